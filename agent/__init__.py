@@ -1,0 +1,1 @@
+"""The clarify-bt runtime: one asyncio event loop, dialogue, question generation, CLI."""

@@ -1,0 +1,57 @@
+"""The robot interface the tree's actions use; sim/ implements it, a real robot could too.
+
+Why a Protocol: bt/ must run unchanged on PyBullet, ROS 2 or ABB RWS. Skills are coroutines (long
+work the behaviours start as tasks); state queries are instantaneous reads of cached state, so a
+tick stays pure logic.
+
+Errors::
+
+    SkillError                 any skill that did not achieve its post-condition
+    ├── UnreachableError       no arm reaches the pose
+    ├── GraspMissedError       the gripper closed on nothing
+    └── ObjectSlippedError     the held object fell during the motion
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from vision.geometry import Pose
+
+
+class SkillError(RuntimeError):
+    """A skill failed; the tree sees FAILURE and may retry."""
+
+
+class UnreachableError(SkillError):
+    """No arm can reach the requested pose."""
+
+
+class GraspMissedError(SkillError):
+    """The gripper closed without holding anything."""
+
+
+class ObjectSlippedError(SkillError):
+    """The object was lost from the gripper during the motion."""
+
+
+class Robot(Protocol):
+    """A manipulator with a parallel gripper, acting in the robot base frame (metres)."""
+
+    def gripper_is_open(self) -> bool:
+        """True when the gripper of the arm that acts next is open."""
+
+    def is_holding(self) -> bool:
+        """True when a gripper holds an object."""
+
+    async def open_gripper(self) -> None:
+        """Open every gripper that holds nothing."""
+
+    async def pick(self, grasp_in_base: Pose) -> None:
+        """Approach from above, grasp at ``grasp_in_base`` (gripper pointing down), lift, verify."""
+
+    async def place(self, place_in_base: Pose) -> None:
+        """Lower the held object so the gripper reaches ``place_in_base``, release, retreat."""
+
+    async def drop(self, release_in_base: Pose) -> None:
+        """Move the held object above ``release_in_base`` and let go."""

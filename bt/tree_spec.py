@@ -1,0 +1,174 @@
+"""A learned tree as plain data: what learning produces, files store, and the runtime builds.
+
+Why a spec separate from py_trees behaviours: a tree must be saved, reloaded, exported and rendered
+with no robot around; the runtime turns a spec into behaviours bound to a robot and a registry.
+
+YAML (one mapping per node; ``children`` only on composites)::
+
+    format: clarify-bt-tree/1
+    root:
+      type: sequence
+      children:
+        - type: fallback
+          children:
+            - {type: scene_clear}
+            - {type: disambiguate}
+        - ...
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from typing import Any
+
+import yaml
+
+from bt.atomic_io import atomic_write_text
+
+FORMAT = "clarify-bt-tree/1"
+
+#: Node kinds and the parameters each requires.
+NODE_PARAMS: dict[str, tuple[str, ...]] = {
+    "sequence": (),
+    "fallback": (),
+    "scene_clear": (),
+    "disambiguate": (),
+    "gripper_open": (),
+    "open_gripper": (),
+    "in_gripper": ("object",),  # object "none": the gripper holds nothing
+    "object_roughly_at": ("object", "frame", "position", "tolerance_m", "shape"),
+    "pick": ("object", "position", "orientation"),
+    "place": ("object", "frame", "position", "orientation"),
+    "drop": ("object", "frame", "position", "orientation"),
+}
+COMPOSITES = ("sequence", "fallback")
+ACTIONS = ("disambiguate", "open_gripper", "pick", "place", "drop")
+
+
+class TreeFileError(ValueError):
+    """A tree file that cannot be read as a clarify-bt tree; the message names the node."""
+
+
+@dataclass(frozen=True)
+class NodeSpec:
+    """One node: ``kind`` from :data:`NODE_PARAMS`, its parameters, and children for composites."""
+
+    kind: str
+    params: dict[str, Any] = field(default_factory=dict)
+    children: tuple[NodeSpec, ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.kind not in NODE_PARAMS:
+            raise TreeFileError(f"unknown node type {self.kind!r} (known: {', '.join(NODE_PARAMS)})")
+        missing = [p for p in NODE_PARAMS[self.kind] if p not in self.params]
+        if missing:
+            raise TreeFileError(f"node {self.kind!r} lacks {', '.join(missing)}")
+        if self.children and self.kind not in COMPOSITES:
+            raise TreeFileError(f"node {self.kind!r} cannot have children")
+
+    @property
+    def is_composite(self) -> bool:
+        return self.kind in COMPOSITES
+
+    def label(self) -> str:
+        """The human-readable name used in renderings and printed trees."""
+        p = self.params
+        if self.kind == "sequence":
+            return "Sequence"
+        if self.kind == "fallback":
+            return "Fallback"
+        if self.kind == "scene_clear":
+            return "Scene Clear?"
+        if self.kind == "disambiguate":
+            return "Disambiguate"
+        if self.kind == "gripper_open":
+            return "gripper open?"
+        if self.kind == "open_gripper":
+            return "open gripper"
+        if self.kind == "in_gripper":
+            return f"in gripper {p['object']}?"
+        if self.kind == "object_roughly_at":
+            x, y, z = p["position"]
+            return f"{p['object']} roughly at ({x:.3f}, {y:.3f}, {z:.3f}) ± {p['tolerance_m']:.2f} in {p['frame']}?"
+        if self.kind == "pick":
+            return f"pick {p['object']}"
+        x, y, z = p["position"]
+        return f"{self.kind} {p['object']} at ({x:.3f}, {y:.3f}, {z:.3f}) in {p['frame']}"
+
+    def walk(self) -> Iterator[NodeSpec]:
+        """Depth-first, parents before children."""
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+    def to_dict(self) -> dict[str, Any]:
+        body: dict[str, Any] = {"type": self.kind}
+        body.update({k: _plain(v) for k, v in self.params.items()})
+        if self.is_composite:
+            body["children"] = [c.to_dict() for c in self.children]
+        return body
+
+    @staticmethod
+    def from_dict(body: Any, path: str = "root") -> NodeSpec:
+        if not isinstance(body, dict) or "type" not in body:
+            raise TreeFileError(f"{path}: expected a mapping with a 'type'")
+        params = {k: v for k, v in body.items() if k not in ("type", "children")}
+        children_raw = body.get("children", [])
+        if not isinstance(children_raw, list):
+            raise TreeFileError(f"{path}: 'children' must be a list")
+        children = tuple(NodeSpec.from_dict(c, f"{path}.children[{i}]") for i, c in enumerate(children_raw))
+        try:
+            return NodeSpec(str(body["type"]), params, children)
+        except TreeFileError as exc:
+            raise TreeFileError(f"{path}: {exc}") from None
+
+
+def _plain(value: Any) -> Any:
+    """Numbers and lists as YAML writes them readably (no numpy scalars)."""
+    if hasattr(value, "tolist"):
+        value = value.tolist()
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, float):
+        return round(value, 6)
+    return value
+
+
+def dump_tree(root: NodeSpec) -> str:
+    return yaml.safe_dump({"format": FORMAT, "root": root.to_dict()}, sort_keys=False, width=100)
+
+
+def save_tree(root: NodeSpec, path: str | os.PathLike[str]) -> None:
+    atomic_write_text(path, dump_tree(root))
+
+
+def load_tree(path: str | os.PathLike[str]) -> NodeSpec:
+    try:
+        with open(path, encoding="utf-8") as handle:
+            data = yaml.safe_load(handle)
+    except FileNotFoundError as exc:
+        raise TreeFileError(f"{path}: file not found") from exc
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+        raise TreeFileError(f"{path}: not a readable YAML tree ({exc.__class__.__name__})") from exc
+    if not isinstance(data, dict) or data.get("format") != FORMAT or "root" not in data:
+        raise TreeFileError(f"{path}: not a clarify-bt tree (expected 'format: {FORMAT}' and 'root')")
+    try:
+        return NodeSpec.from_dict(data["root"])
+    except TreeFileError as exc:
+        raise TreeFileError(f"{path}: {exc}") from None
+
+
+def ascii_tree(root: NodeSpec) -> str:
+    """The tree as indented text with box-drawing branches, as DESIGN.md draws it."""
+    lines = [root.label()]
+
+    def visit(node: NodeSpec, prefix: str) -> None:
+        for i, child in enumerate(node.children):
+            last = i == len(node.children) - 1
+            lines.append(f"{prefix}{'└── ' if last else '├── '}{child.label()}")
+            visit(child, prefix + ("    " if last else "│   "))
+
+    visit(root, "")
+    return "\n".join(lines)

@@ -1,0 +1,1 @@
+"""The PyBullet world: YuMi, table objects, RGB-D camera, skills, demonstrator."""

@@ -1,0 +1,1 @@
+"""Speech: recognisers, synthesisers, audio sources and sinks."""
