@@ -1,0 +1,16 @@
+"""One module per subcommand, each with ``register(subparsers)``; the parser calls ``args.handler(args)``.
+
+A handler returns the exit status (0 success) or raises :class:`agent.errors.CommandError`.
+"""
+
+COMMAND_MODULES = (
+    "demo",
+    "learn",
+    "export",
+    "run",
+    "record_demos",
+    "say",
+    "transcribe",
+    "fetch_model",
+    "bench",
+)
