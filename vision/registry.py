@@ -86,6 +86,7 @@ class FrameRegistry:
         self._paused = False
         self._moved_hint: int | None = None
         self._listeners: list[Callable[[NameChange], None]] = []
+        self.update_count = 0  # detections merged (not counting paused frames)
 
     # -- perception side -------------------------------------------------------------------------
 
@@ -109,6 +110,7 @@ class FrameRegistry:
         """Merge one frame's detections; returns True when the names changed. Ignored while paused."""
         if self._paused:
             return False
+        self.update_count += 1
         before = self.name_map()
         matched: set[int] = set()
         unmatched: list[Detection] = []

@@ -1,0 +1,189 @@
+"""Actions: start a robot skill as an asyncio task in ``initialise``, poll it in ``update``.
+
+A manipulation pauses perception (the arm occludes the scene) and only succeeds once perception
+has seen the scene again, so the next tick judges conditions on fresh positions, never stale ones.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+from collections.abc import Coroutine
+from typing import Any
+
+import numpy as np
+import py_trees
+from py_trees.common import Status
+
+from bt.behaviours.context import ExecutionContext
+from bt.robot import SkillError
+from vision.geometry import Pose
+from vision.registry import AmbiguousFrameError, FrameError
+
+log = logging.getLogger(__name__)
+
+
+class AsyncAction(py_trees.behaviour.Behaviour):
+    """Runs :meth:`start` as a task; RUNNING until it ends, then SUCCESS or FAILURE."""
+
+    pauses_perception = False
+
+    def __init__(self, name: str, context: ExecutionContext) -> None:
+        super().__init__(name)
+        self.context = context
+        self._task: asyncio.Task[Any] | None = None
+        self._failed: str | None = None
+        self._moved_instance: int | None = None
+        self._await_perception_from: int | None = None
+
+    def start(self) -> Coroutine[Any, Any, Any] | None:
+        """The skill to run, or None (with ``self._failed`` set) when it cannot start."""
+        raise NotImplementedError
+
+    def on_success(self) -> None:
+        """Bookkeeping once the skill finished (blackboard, events)."""
+
+    def initialise(self) -> None:
+        self._failed = None
+        self._await_perception_from = None
+        try:
+            coro = self.start()
+        except AmbiguousFrameError as exc:
+            self.context.report_ambiguity(exc.category)
+            self._failed = str(exc)
+            return
+        except FrameError as exc:
+            self._failed = str(exc)
+            return
+        if coro is None:
+            return
+        if self.pauses_perception:
+            self.context.registry.pause()
+        self._task = self.context.spawn(coro, name=f"skill:{self.name}")
+
+    def update(self) -> Status:
+        if self._failed is not None:
+            self.feedback_message = self._failed
+            self.context.last_failure = f"{self.name}: {self._failed}"
+            return Status.FAILURE
+        if self._await_perception_from is not None:
+            # The skill is done; wait for one perception update on the scene as it is now.
+            if self.context.registry.update_count > self._await_perception_from:
+                self._await_perception_from = None
+                return Status.SUCCESS
+            return Status.RUNNING
+        if self._task is None:
+            return Status.SUCCESS
+        if not self._task.done():
+            return Status.RUNNING
+        task, self._task = self._task, None
+        error = task.exception() if not task.cancelled() else asyncio.CancelledError()
+        if self.pauses_perception:
+            self.context.registry.resume(moved_instance=self._moved_instance)
+        if error is not None:
+            reason = str(error) if isinstance(error, SkillError) else f"{error.__class__.__name__}: {error}"
+            self.feedback_message = reason
+            self.context.last_failure = f"{self.name}: {reason}"
+            self.context.record("skill_failed", action=self.name, reason=reason)
+            if not isinstance(error, SkillError | asyncio.CancelledError):
+                log.error("skill %s crashed", self.name, exc_info=error)
+            return Status.FAILURE
+        self.on_success()
+        if self.pauses_perception:
+            self._await_perception_from = self.context.registry.update_count
+            return Status.RUNNING
+        return Status.SUCCESS
+
+    def terminate(self, new_status: Status) -> None:
+        if self._task is not None and not self._task.done():
+            self._task.cancel()
+            if self.pauses_perception:
+                self.context.registry.resume(moved_instance=self._moved_instance)
+        self._task = None
+
+
+def _pose(position: list[float], orientation: list[float]) -> Pose:
+    return Pose(np.asarray(position, dtype=float), np.asarray(orientation, dtype=float))
+
+
+class OpenGripper(AsyncAction):
+    def start(self) -> Coroutine[Any, Any, Any]:
+        return self.context.robot.open_gripper()
+
+
+class Pick(AsyncAction):
+    """Grasp ``obj`` at the learned end-effector pose in the object's frame."""
+
+    pauses_perception = True
+
+    def __init__(self, name: str, context: ExecutionContext, obj: str, position: list[float],
+                 orientation: list[float]) -> None:
+        super().__init__(name, context)
+        self.obj = obj
+        self.grasp_in_object = _pose(position, orientation)
+        self._instance: int | None = None
+
+    def start(self) -> Coroutine[Any, Any, Any]:
+        target = self.context.registry.lookup(self.obj)
+        self._instance = self._moved_instance = target.instance_id
+        grasp = target.pose_in_base.compose(self.grasp_in_object)
+        self.context.record("pick_started", object=self.obj, instance=target.instance_id,
+                            grasp_in_base=grasp.as_lists()[0])
+        return self.context.robot.pick(grasp)
+
+    def on_success(self) -> None:
+        self.context.blackboard.held = self._instance
+        self.context.record("picked", object=self.obj, instance=self._instance)
+
+
+class _Release(AsyncAction):
+    """Shared by drop and place: move the held object to a pose in another object's frame."""
+
+    pauses_perception = True
+    verb = "release"
+    event = "released"
+
+    def __init__(self, name: str, context: ExecutionContext, obj: str, frame: str, position: list[float],
+                 orientation: list[float]) -> None:
+        super().__init__(name, context)
+        self.obj = obj
+        self.frame = frame
+        self.release_in_frame = _pose(position, orientation)
+        self._reference: int | None = None
+
+    def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
+        raise NotImplementedError
+
+    def start(self) -> Coroutine[Any, Any, Any] | None:
+        held = self.context.blackboard.held
+        if held is None or not self.context.robot.is_holding():
+            self._failed = f"nothing in the gripper to {self.verb}"
+            return None
+        reference = self.context.registry.lookup(self.frame)
+        self._reference = reference.instance_id
+        self._moved_instance = held
+        pose = reference.pose_in_base.compose(self.release_in_frame)
+        self.context.record(f"{self.event}_started", object=self.obj, frame=self.frame,
+                            instance=reference.instance_id, release_in_base=pose.as_lists()[0])
+        return self.skill(pose)
+
+    def on_success(self) -> None:
+        self.context.record(self.event, object=self.obj, frame=self.frame, instance=self._reference,
+                            held=self.context.blackboard.held)
+        self.context.blackboard.held = None
+
+
+class Drop(_Release):
+    verb = "drop"
+    event = "dropped"
+
+    def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
+        return self.context.robot.drop(pose)
+
+
+class Place(_Release):
+    verb = "place"
+    event = "placed"
+
+    def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
+        return self.context.robot.place(pose)

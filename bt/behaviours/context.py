@@ -1,0 +1,69 @@
+"""What the behaviours of one run share: robot, frames, clock, blackboard, and how to start work.
+
+Why one object: behaviours are built from a spec with no robot around; the runtime binds them to a
+context, so tests can give each run a fresh one (no class-level state across runs).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import itertools
+import logging
+from collections.abc import Callable, Coroutine
+from dataclasses import dataclass, field
+from typing import Any
+
+import py_trees
+
+from agent.clock import Clock
+from bt.robot import Robot
+from vision.registry import FrameRegistry
+
+log = logging.getLogger(__name__)
+
+_run_ids = itertools.count(1)
+
+#: Chooses one instance of a category by asking the person; returns the registry name chosen.
+Disambiguator = Callable[[str], Coroutine[Any, Any, str]]
+
+
+@dataclass
+class ExecutionEvent:
+    """Something the report wants to know: a pick, a drop, a resolution, a failure."""
+
+    at_s: float
+    kind: str
+    detail: dict[str, Any]
+
+
+@dataclass
+class ExecutionContext:
+    robot: Robot
+    registry: FrameRegistry
+    clock: Clock
+    disambiguator: Disambiguator
+    events: list[ExecutionEvent] = field(default_factory=list)
+    abort_reason: str | None = None  # set when the run must stop (a dialogue failed safely)
+    last_failure: str | None = None  # the latest reason a behaviour failed, for the report
+    blackboard: py_trees.blackboard.Client = field(init=False)
+
+    def __post_init__(self) -> None:
+        # A namespace per run keeps py_trees' process-wide storage from leaking between runs.
+        self.blackboard = py_trees.blackboard.Client(name="clarify-bt", namespace=f"/run{next(_run_ids)}")
+        for key in ("scene_clear", "target", "held"):
+            self.blackboard.register_key(key, access=py_trees.common.Access.WRITE)
+        self.blackboard.scene_clear = True
+        self.blackboard.target = None
+        self.blackboard.held = None  # instance id of the object in the gripper
+
+    def spawn(self, coro: Coroutine[Any, Any, Any], name: str) -> asyncio.Task[Any]:
+        return self.clock.create_task(coro, name=name)
+
+    def record(self, kind: str, **detail: Any) -> None:
+        self.events.append(ExecutionEvent(self.clock.now(), kind, detail))
+        log.info("%s %s", kind, detail)
+
+    def report_ambiguity(self, category: str) -> None:
+        """What a condition does when its frame is ambiguous (DESIGN.md)."""
+        self.blackboard.scene_clear = False
+        self.blackboard.target = category

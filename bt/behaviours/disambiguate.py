@@ -1,0 +1,81 @@
+"""Disambiguate: ask the person which instance of the ambiguous category is meant.
+
+Reads ``target`` from the blackboard, runs the dialogue as a task, renames the chosen instance to
+the plain category name and sets ``scene_clear`` again. If the scene becomes unambiguous on its own
+(the person took a banana away), the dialogue is cancelled and the tree goes on without a guess.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+from typing import Any
+
+import py_trees
+from py_trees.common import Status
+
+from bt.behaviours.context import ExecutionContext
+from vision.registry import FrameError
+
+log = logging.getLogger(__name__)
+
+
+class DisambiguationAborted(RuntimeError):
+    """The dialogue ended without an answer the robot may act on."""
+
+
+class Disambiguate(py_trees.behaviour.Behaviour):
+    def __init__(self, name: str, context: ExecutionContext) -> None:
+        super().__init__(name)
+        self.context = context
+        self._task: asyncio.Task[str] | None = None
+        self._category: str | None = None
+
+    def initialise(self) -> None:
+        self._category = self.context.blackboard.target
+        self._task = None
+        if self._category and self.context.registry.is_ambiguous(self._category):
+            self.context.record("disambiguation_started", category=self._category,
+                                candidates=[n for n, _ in self.context.registry.candidates(self._category)])
+            self._task = self.context.spawn(self.context.disambiguator(self._category), name="dialogue")
+
+    def _clear(self) -> Status:
+        self.context.blackboard.scene_clear = True
+        self.context.blackboard.target = None
+        return Status.SUCCESS
+
+    def update(self) -> Status:
+        category = self._category
+        if category is None or not self.context.registry.is_ambiguous(category):
+            if self._task is not None and not self._task.done():
+                self._task.cancel()
+                self.context.record("disambiguation_cancelled", category=category,
+                                    reason="the scene is no longer ambiguous")
+            self._task = None
+            return self._clear()
+        assert self._task is not None  # is_ambiguous held in initialise, or we returned above
+        if not self._task.done():
+            return Status.RUNNING
+        task, self._task = self._task, None
+        if task.cancelled():
+            self.context.abort_reason = "the dialogue was cancelled"
+            return Status.FAILURE
+        error = task.exception()
+        if error is not None:
+            self.context.abort_reason = f"could not tell which {category} is meant: {error}"
+            self.context.record("disambiguation_failed", category=category, reason=str(error))
+            return Status.FAILURE
+        chosen: Any = task.result()
+        try:
+            obj = self.context.registry.lookup(chosen)
+            self.context.registry.resolve(category, obj.instance_id)
+        except FrameError as exc:
+            self.context.abort_reason = f"the chosen {category} is gone: {exc}"
+            return Status.FAILURE
+        self.context.record("resolved", category=category, instance_name=chosen, instance=obj.instance_id)
+        return self._clear()
+
+    def terminate(self, new_status: Status) -> None:
+        if self._task is not None and not self._task.done():
+            self._task.cancel()
+        self._task = None
