@@ -13,7 +13,8 @@ benchmarks must not wait for that, so every component takes a :class:`Clock` and
 
 Rule for participants: block only on the clock's own primitives, or on external work (threads).
 Waiting on another participant without a clock primitive would freeze time; use
-``clock.wait_for(awaitable, timeout_s)`` for that.
+``clock.wait_for(awaitable, timeout_s)`` for that (it counts as waiting on the clock, so do not
+wrap thread work in it: time would run on to the deadline).
 """
 
 from __future__ import annotations

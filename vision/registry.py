@@ -87,6 +87,7 @@ class FrameRegistry:
         self._moved_hint: int | None = None
         self._listeners: list[Callable[[NameChange], None]] = []
         self.update_count = 0  # detections merged (not counting paused frames)
+        self.epoch = 0  # bumped on every pause and resume: a frame captured in another epoch is stale
 
     # -- perception side -------------------------------------------------------------------------
 
@@ -97,11 +98,13 @@ class FrameRegistry:
     def pause(self) -> None:
         """Stop accepting detections (the arm occludes the scene during manipulation)."""
         self._paused = True
+        self.epoch += 1
 
     def resume(self, moved_instance: int | None = None) -> None:
         """Accept detections again; ``moved_instance`` is the one object that may have moved."""
         self._paused = False
         self._moved_hint = moved_instance
+        self.epoch += 1
 
     def subscribe(self, listener: Callable[[NameChange], None]) -> None:
         self._listeners.append(listener)
