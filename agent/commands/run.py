@@ -1,0 +1,104 @@
+"""``clarify-bt run``: execute a learned tree in a scene, asking the person when it is ambiguous."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from typing import TYPE_CHECKING
+
+from agent.errors import BadInputError, TaskFailedError
+from agent.report import RunReport
+from agent.users import USER_KINDS, UserSettings, channel_factory
+from bt.tree_spec import NodeSpec, TreeFileError, load_tree
+
+if TYPE_CHECKING:  # the runtime pulls in PyBullet; load it only when a run starts
+    from agent.runtime import RunSettings
+
+
+def add_run_options(parser: argparse.ArgumentParser) -> None:
+    """Options shared by ``run`` and ``demo``."""
+    parser.add_argument("--user", choices=USER_KINDS, default="sim",
+                        help="who answers: simulated (text), simulated through TTS+STT, keyboard, microphone")
+    parser.add_argument("--answers", metavar="FILE", help="replay answers: one per line, text or a WAV path")
+    parser.add_argument("--policy", choices=("paper", "split"), default="paper",
+                        help="paper: one candidate per question; split: questions about groups")
+    parser.add_argument("--user-noise", type=float, default=0.0, metavar="P",
+                        help="the simulated user's answers are flipped with probability P")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (simulated user, world)")
+    parser.add_argument("--tick-hz", type=float, default=0.4, help="tree ticks per second (paper: 0.4)")
+    parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time")
+    parser.add_argument("--gui", action="store_true", help="show PyBullet's window (needs a display; implies --realtime)")
+    parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi",
+                        help="YuMi meshes, or primitive shapes with the same kinematics (faster)")
+    parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
+                        help="speech recogniser for sim-voice, voice and WAV answers")
+    parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
+    parser.add_argument("--listen-timeout", type=float, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
+
+
+def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
+    from agent.runtime import RunSettings
+
+    if args.tick_hz <= 0:
+        raise BadInputError(f"--tick-hz must be positive, got {args.tick_hz}")
+    if args.listen_timeout <= 0:
+        raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
+    run = RunSettings(tick_hz=args.tick_hz, realtime=args.realtime or args.gui, gui=args.gui, policy=args.policy,
+                      robot_model=args.robot_model, listen_timeout_s=args.listen_timeout, seed=args.seed)
+    user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
+                        engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
+    return run, user
+
+
+def print_dialogue(report: RunReport, out=sys.stdout) -> None:
+    for line in report.transcript:
+        print(f"  [{line['t_s']:7.1f} s] {line['speaker']:>6}: {line['text']}", file=out)
+
+
+def print_outcome(report: RunReport, out=sys.stdout) -> None:
+    if report.success:
+        print(f"success: picked {report.picked}, put in {report.placed_in}; {len(report.questions)} question(s), "
+              f"{report.ticks} ticks, {report.sim_time_s:.1f} s simulated, {report.wall_s:.1f} s wall", file=out)
+    else:
+        print(f"task failed: {report.error} ({report.ticks} ticks, {report.sim_time_s:.1f} s simulated)", file=out)
+
+
+def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
+    """Run, print the dialogue and the outcome, save the report; the exit status of a run."""
+    from agent.runtime import run_task
+    from speech.errors import SpeechError
+
+    run_settings, user_settings = settings_from(args)
+    factory = channel_factory(user_settings)
+    try:
+        report = run_task(tree, scene, run_settings, factory)
+    except SpeechError as exc:
+        raise BadInputError(str(exc)) from exc
+    print_dialogue(report)
+    print_outcome(report)
+    if args.report:
+        report.save(args.report)
+    if not report.success:
+        raise TaskFailedError(report.error or "the task failed")
+    return 0
+
+
+def handle(args: argparse.Namespace) -> int:
+    from sim.scene import SceneError, load_scene
+
+    try:
+        tree = load_tree(args.tree)
+        scene = load_scene(args.scene)
+    except (TreeFileError, SceneError) as exc:
+        raise BadInputError(str(exc)) from exc
+    return execute(tree, scene, args)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    parser = sub.add_parser("run", help="run a learned tree in a scene", description=__doc__)
+    parser.add_argument("--tree", required=True, help="tree file written by 'clarify-bt learn'")
+    parser.add_argument("--scene", required=True, help="scene YAML (objects, user position)")
+    add_run_options(parser)
+    parser.set_defaults(handler=handle)

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Sets up whatever is missing (apt packages, a virtual environment, the package), then runs
+#   scripts/quickstart.sh demo [ARGS...]   the demo on the embedded defaults
+#   scripts/quickstart.sh test [ARGS...]   the whole test suite (fast tests, then the slow ones)
+# Safe to run again: each step is skipped when already done.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+venv="${CLARIFY_BT_VENV:-$here/.venv}"
+python="${PYTHON:-python3}"
+apt_packages=(espeak-ng libespeak-ng1 libportaudio2 graphviz)
+
+say() { printf 'quickstart: %s\n' "$*" >&2; }
+
+install_apt() {
+  local missing=()
+  for pkg in "${apt_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+      say "missing system packages: ${missing[*]} (install them as root: apt-get install -y ${missing[*]})"; return 1
+    fi
+  fi
+  say "installing system packages: ${missing[*]}"
+  $sudo apt-get update -q >/dev/null
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "${missing[@]}" >/dev/null
+}
+
+install_venv() {
+  local stamp="$venv/.clarify-bt-installed"
+  local want
+  want="$(sha256sum pyproject.toml | cut -c1-16)"
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && "$venv/bin/python" -c "import agent, pybullet" 2>/dev/null; then
+    return 0
+  fi
+  if [ ! -x "$venv/bin/python" ]; then
+    say "creating the virtual environment in $venv"
+    "$python" -m venv "$venv"
+  fi
+  say "installing clarify-bt and its dependencies (a few minutes the first time)"
+  "$venv/bin/python" -m pip install -q --upgrade pip
+  # The CPU build of torch first, pinned, so no resolver pulls a multi-GB CUDA build.
+  "$venv/bin/python" -m pip install -q "torch==2.13.0"
+  "$venv/bin/python" -m pip install -q -e ".[test]"
+  echo "$want" > "$stamp"
+}
+
+cmd="${1:-}"
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  demo|test) ;;
+  *) echo "usage: scripts/quickstart.sh demo|test [ARGS...]" >&2; exit 2 ;;
+esac
+
+install_apt
+install_venv
+export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1
+
+if [ "$cmd" = demo ]; then
+  exec "$venv/bin/clarify-bt" demo "$@"
+fi
+# Fast tests first (they fail quickly), then the slow end-to-end ones.
+"$venv/bin/python" -m pytest -m "not slow" -q "$@"
+"$venv/bin/python" -m pytest -m slow -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
