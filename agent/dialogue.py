@@ -1,0 +1,278 @@
+"""The dialogue manager: one disambiguation round, in the event loop and in Clock time.
+
+Why: the Disambiguate behaviour starts :meth:`DialogueManager.disambiguate` as a task and polls
+it. The round asks questions (a policy chooses them), listens with a timeout, understands the
+answer (:mod:`agent.intents`), updates its belief in each candidate, and ends when one candidate
+is likely enough. It never guesses: when answers stay unclear, contradict each other beyond
+repair, or the questions run out, it raises :class:`DisambiguationFailedError` with a one-line
+reason, after telling the person why the robot will not move.
+
+It blocks only on the channel (through ``clock.wait_for`` with a timeout), so under
+:class:`agent.clock.SimClock` a round with a simulated user takes simulated seconds. Cancelling
+the task (the scene became unambiguous) cancels the question in flight and leaves nothing
+running; the transcript notes it.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.channel import ChannelClosedError, Heard, Question, Transcript, UserChannel
+from agent.clock import Clock
+from agent.intents import Understanding, understand
+from agent.policies import LIVE_BELIEF, DialogueState, Policy, make_policy, order_by_informativeness
+from agent.questions import QuestionGenerator, usable_landmarks
+from agent.relations import SceneObject, Viewpoint, depth_order, lateral_order, view_boxes
+
+__all__ = ["DialogueManager", "DisambiguationFailedError", "QuestionRecord", "SceneObject"]
+
+log = logging.getLogger(__name__)
+
+
+class DisambiguationFailedError(RuntimeError):
+    """The round ended without a candidate the robot may act on; ``reason`` is one line."""
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(reason)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class QuestionRecord:
+    """One question of a round and its answer, as the report lists it."""
+
+    text: str
+    candidates: tuple[str, ...]
+    heard: str
+    intent: str
+    about: tuple[str, ...] = ()
+    at_s: float = 0.0  # clock time the question was asked
+
+    def to_dict(self) -> dict[str, object]:
+        """The report's ``questions`` entry: ``{text, candidates, heard, intent}``."""
+        return {"text": self.text, "candidates": list(self.candidates), "heard": self.heard, "intent": self.intent}
+
+
+class DialogueManager:
+    """Asks yes/no questions until one candidate is the one the person means.
+
+    ``answer_error_rate`` is how often an answer is assumed wrong (0: the paper's trusting logic;
+    0.1 for a noisy user); a candidate is accepted when its belief reaches ``accept_belief``.
+    ``max_unclear`` unclear answers in a row (silence, "I don't know", gibberish, "repeat") are
+    tolerated per question; one more fails the round. ``speak_allowance_s`` bounds the time the
+    channel may take to say a question, on top of ``listen_timeout_s``.
+    """
+
+    def __init__(
+        self,
+        channel: UserChannel,
+        clock: Clock,
+        *,
+        policy: str = "paper",
+        generator: QuestionGenerator | None = None,
+        listen_timeout_s: float = 8.0,
+        max_unclear: int = 2,
+        transcript: Transcript | None = None,
+        answer_error_rate: float = 0.0,
+        accept_belief: float = 0.99,
+        max_questions: int = 15,
+        speak_allowance_s: float = 30.0,
+        announce: bool = True,
+    ) -> None:
+        if not 0.0 <= answer_error_rate < 0.5:
+            raise ValueError(f"answer_error_rate must be in [0, 0.5), got {answer_error_rate}")
+        if not 0.5 < accept_belief <= 1.0:
+            raise ValueError(f"accept_belief must be in (0.5, 1], got {accept_belief}")
+        if listen_timeout_s <= 0 or max_unclear < 0 or max_questions < 1:
+            raise ValueError("listen_timeout_s must be > 0, max_unclear >= 0 and max_questions >= 1")
+        self.channel = channel
+        self.clock = clock
+        self.policy: Policy = make_policy(policy)
+        self.generator = generator or QuestionGenerator()
+        self.listen_timeout_s = listen_timeout_s
+        self.max_unclear = max_unclear
+        self.transcript = transcript if transcript is not None else Transcript()
+        self.answer_error_rate = answer_error_rate
+        self.accept_belief = accept_belief
+        self.max_questions = max_questions
+        self.speak_allowance_s = speak_allowance_s
+        self.announce = announce
+        self.records: list[QuestionRecord] = []
+
+    # -- the round ---------------------------------------------------------------------------
+
+    async def disambiguate(
+        self,
+        category: str,
+        candidates: Sequence[SceneObject],
+        others: Sequence[SceneObject],
+        user_position_m: Sequence[float],
+    ) -> str:
+        """The name of the candidate the person means; raises :class:`DisambiguationFailedError`."""
+        if not candidates:
+            raise DisambiguationFailedError(f"no {category} in the scene to choose from")
+        if any(c.category != category for c in candidates):
+            raise DisambiguationFailedError(f"candidates for {category!r} include other categories")
+        if len({c.name for c in candidates}) != len(candidates):
+            raise DisambiguationFailedError(f"candidate names for {category!r} repeat")
+        if len(candidates) == 1:
+            return candidates[0].name
+        try:
+            state = self._new_state(category, candidates, others, user_position_m)
+        except ValueError as exc:  # RelationError: a bad user position or object position
+            raise DisambiguationFailedError(str(exc)) from exc
+        log.info("disambiguating %s among %s (%s policy)", category, ", ".join(state.order), self.policy.name)
+        try:
+            chosen = await self._run(state)
+        except asyncio.CancelledError:
+            self._note("dialogue cancelled")
+            log.info("dialogue about %s cancelled", category)
+            raise
+        except DisambiguationFailedError as exc:
+            self._note(f"failed: {exc.reason}")
+            await self._say(f"Sorry, I could not tell which {category.replace('_', ' ')} you mean, so I will not move.")
+            raise
+        self._note(f"resolved {category} as {chosen}")
+        if self.announce:
+            await self._say(f"Thank you. I will use that {category.replace('_', ' ')}.")
+        return chosen
+
+    async def _run(self, state: DialogueState) -> str:
+        restarted = False
+        asked_count = 0
+        while True:
+            best = max(state.order, key=lambda n: state.belief[n])
+            if state.belief[best] >= self.accept_belief:
+                return best
+            if asked_count >= self.max_questions:
+                raise DisambiguationFailedError(
+                    f"still unsure which {state.category} after {asked_count} questions"
+                )
+            question = self.policy.next_question(state, self.generator)
+            if question is None:
+                raise DisambiguationFailedError(f"no questions left to tell the {state.category} candidates apart")
+            state.asked.add(question.text)
+            asked_count += 1
+            understood, confidence = await self._ask_until_clear(question, state)
+            if not self._update(state, question, understood, confidence):
+                if restarted:
+                    raise DisambiguationFailedError(f"the answers contradict each other about every {state.category}")
+                restarted = True
+                self._note("answers contradict each other: starting over")
+                await self._say("I am confused by the answers. Let me ask again.")
+                state.belief = {n: 1.0 / len(state.order) for n in state.order}
+
+    async def _ask_until_clear(self, question: Question, state: DialogueState) -> tuple[Understanding, float]:
+        """Ask ``question`` (again after silence, "repeat" or an unclear answer) until it is answered."""
+        for attempt in range(self.max_unclear + 1):
+            heard = await self._ask(question)
+            understood = understand(heard.text, question)
+            self.records.append(
+                QuestionRecord(question.text, question.candidates, heard.text, understood.intent, question.about,
+                               self.clock.now())
+            )
+            self.transcript.add(self.clock.now(), "user", heard.text or "(silence)")
+            log.info("asked %r, heard %r: %s", question.text, heard.text, understood.intent)
+            if understood.is_answer:
+                return understood, heard.confidence
+            if attempt < self.max_unclear:
+                await self._say(_RETRY_LINES[understood.intent if understood.intent in _RETRY_LINES else "unknown"])
+        reason = {"none": "no answer", "repeat": "no answer after repeating"}.get(understood.intent, "no clear answer")
+        raise DisambiguationFailedError(f"{reason} to {question.text!r} after {self.max_unclear + 1} tries")
+
+    async def _ask(self, question: Question) -> Heard:
+        self.transcript.add(self.clock.now(), "robot", question.text)
+        try:
+            return await self.clock.wait_for(
+                self.channel.ask(question, self.listen_timeout_s), self.listen_timeout_s + self.speak_allowance_s
+            )
+        except TimeoutError:
+            return Heard("")
+        except ChannelClosedError as exc:
+            raise DisambiguationFailedError(f"the person's side closed: {exc}") from exc
+
+    async def _say(self, text: str) -> None:
+        self.transcript.add(self.clock.now(), "robot", text)
+        try:
+            await self.clock.wait_for(self.channel.say(text), self.speak_allowance_s)
+        except (TimeoutError, ChannelClosedError) as exc:
+            log.warning("could not say %r: %s", text, exc)
+
+    def _note(self, text: str) -> None:
+        self.transcript.add(self.clock.now(), "system", text)
+
+    # -- belief ----------------------------------------------------------------------------------
+
+    def _new_state(
+        self, category: str, candidates: Sequence[SceneObject], others: Sequence[SceneObject],
+        user_position_m: Sequence[float],
+    ) -> DialogueState:
+        descriptions = self.generator.describe(candidates, others, user_position_m)
+        order = order_by_informativeness([c.name for c in candidates], descriptions)
+        return DialogueState(
+            category=category,
+            candidates=tuple(candidates),
+            others=tuple(others),
+            user_position_m=tuple(float(v) for v in user_position_m),
+            descriptions=descriptions,
+            order=order,
+            belief={n: 1.0 / len(order) for n in order},
+            error_rate=self.answer_error_rate,
+        )
+
+    def _update(self, state: DialogueState, question: Question, understood: Understanding, confidence: float) -> bool:
+        """Bayes update from one answer; False when it contradicts every candidate (belief unchanged)."""
+        error = min(0.45, max(self.answer_error_rate, 0.5 * (1.0 - float(confidence))))
+        evidence: list[tuple[set[str], bool]] = []
+        if understood.intent in ("yes", "no", "other"):
+            evidence.append((set(question.about), understood.intent == "yes"))
+        picked = self._picked(state, understood)
+        if picked is not None and understood.intent != "yes":
+            evidence.append(({picked}, True))
+        state.last_intent = understood.intent
+        belief = dict(state.belief)
+        for members, is_yes in evidence:
+            for name in belief:
+                agrees = (name in members) == is_yes
+                belief[name] *= (1.0 - error) if agrees else error
+        total = sum(belief.values())
+        if total <= 0.0:
+            return False
+        state.belief = {n: b / total for n, b in belief.items()}
+        log.debug("belief: %s", {n: round(b, 4) for n, b in state.belief.items()})
+        return True
+
+    def _picked(self, state: DialogueState, understood: Understanding) -> str | None:
+        """The live candidate a direct pick names ("the left one", "the one near the cup")."""
+        choice = understood.choice
+        if not choice:
+            return None
+        live = [c for c in state.candidates if state.belief[c.name] > LIVE_BELIEF]
+        if len(live) < 2:
+            return live[0].name if live else None
+        view = Viewpoint.facing(state.user_position_m)
+        if choice.landmark:
+            marks = [o for o in usable_landmarks(state.category, state.others) if o.category == choice.landmark]
+            if marks:
+                lm = np.asarray(marks[0].position_m, dtype=float)[:2]
+                return min(live, key=lambda c: float(np.hypot(*(np.asarray(c.position_m, float)[:2] - lm)))).name
+        boxes = view_boxes(live, view, self.generator.table_center_m)
+        if choice.side:
+            order = lateral_order(boxes)
+            return live[order[0] if choice.side == "left" else order[-1]].name
+        if choice.distance:
+            order = depth_order(boxes)
+            return live[order[0] if choice.distance == "near" else order[-1]].name
+        return None
+
+
+_RETRY_LINES = {
+    "none": "I did not hear an answer.",
+    "repeat": "Of course.",
+    "unknown": "Sorry, please answer yes or no.",
+}

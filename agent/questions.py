@@ -1,0 +1,280 @@
+"""Questions: describe a candidate by the relation that singles it out, in words the person knows.
+
+Why: "Is the banana to the left of the bowl?" is only a useful question if that relation holds
+for this banana and for no other banana (otherwise "yes" leaves the robot as unsure as before).
+For each candidate the generator ranks the descriptions that are unique among its look-alikes:
+
+1. pair relations with a landmark of another, unambiguous category (``left_of bowl``), ranked by
+   informativeness × how surely no other candidate has the same relation to that landmark;
+2. the paper's backup by table position ("on your left side of the table", "closer to you");
+3. an ordinal ("the second banana from your left"), which always exists.
+
+It also words group questions for the ``split`` policy ("Is it one of the two bananas on your
+left?"). Everything here is pure computation on numpy arrays: well under a millisecond for a few
+objects, a few milliseconds for twenty (``bench/bench_dialogue.py``).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.channel import Question
+from agent.relations import (
+    PAIR_RELATIONS,
+    TABLE_RELATIONS,
+    AnalyticInformativeness,
+    AnalyticPresence,
+    InformativenessModel,
+    PresenceModel,
+    SceneObject,
+    Viewpoint,
+    depth_order,
+    lateral_order,
+    table_relations,
+    view_boxes,
+)
+
+log = logging.getLogger(__name__)
+
+_PAIR_PHRASES = {
+    "left_of": "to the left of the {lm}",
+    "right_of": "to the right of the {lm}",
+    "in_front_of": "in front of the {lm}",
+    "behind": "behind the {lm}",
+    "close_to": "close to the {lm}",
+}
+_TABLE_PHRASES = {
+    "table_left": ("on your left side of the table", "on your left side of the table"),
+    "table_right": ("on your right side of the table", "on your right side of the table"),
+    # (two candidates, more than two)
+    "table_near": ("closer to you", "closest to you"),
+    "table_far": ("farther from you", "farthest from you"),
+    "table_leftmost": ("more to your left", "furthest to your left"),
+    "table_rightmost": ("more to your right", "furthest to your right"),
+}
+#: Table-position descriptions rank below every clear pair relation (the paper's backup).
+_TABLE_WEIGHT = 0.3
+_ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
+_NUMBERS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+
+
+def plural(noun: str) -> str:
+    """English plural of a category name ("banana" → "bananas", "glass" → "glasses")."""
+    if noun.endswith(("s", "x", "z", "ch", "sh")):
+        return noun + "es"
+    if noun.endswith("y") and len(noun) > 1 and noun[-2] not in "aeiou":
+        return noun[:-1] + "ies"
+    return noun + "s"
+
+
+def number_word(n: int) -> str:
+    return _NUMBERS[n] if 0 <= n < len(_NUMBERS) else str(n)
+
+
+def _spoken(category: str) -> str:
+    return category.replace("_", " ")
+
+
+@dataclass(frozen=True)
+class Description:
+    """One way to single out a candidate: ``phrase`` completes "the banana …"."""
+
+    candidate: str  # registry name, e.g. "banana_2"
+    relation: str  # one of PAIR_RELATIONS, TABLE_RELATIONS, or "ordinal"
+    landmark: str  # landmark category ("bowl"), empty for table positions and ordinals
+    phrase: str  # e.g. "to the left of the bowl"
+    score: float  # informativeness × uniqueness, 0..1; higher is asked first
+
+    def question_text(self, category: str) -> str:
+        if self.relation in ("left_of", "right_of", "in_front_of", "behind", "close_to", "table_left", "table_right"):
+            return f"Is the {_spoken(category)} {self.phrase}?"
+        return f"Is it the {_spoken(category)} {self.phrase}?"
+
+    def confirmation_texts(self, category: str) -> tuple[str, ...]:
+        """Different wordings of the same description, to confirm it without repeating a question."""
+        c = _spoken(category)
+        return (
+            f"Just to be sure, do you mean the {c} {self.phrase}?",
+            f"So it is the {c} {self.phrase}, right?",
+            f"Let me check once more: the {c} {self.phrase}?",
+        )
+
+
+@dataclass(frozen=True)
+class Group:
+    """A set of candidates the ``split`` policy can ask about in one question."""
+
+    members: tuple[str, ...]
+    text: str
+    relation: str
+    landmark: str = ""
+
+
+class QuestionGenerator:
+    """Ranks unique descriptions of candidates and words questions; the models are swappable.
+
+    ``table_center_m`` is the table's centre in the base frame (for "your left side of the
+    table"); by default the centroid of the objects in the question.
+    """
+
+    def __init__(
+        self,
+        presence: PresenceModel | None = None,
+        informativeness: InformativenessModel | None = None,
+        *,
+        table_center_m: Sequence[float] | None = None,
+    ) -> None:
+        self.presence_model: PresenceModel = presence or AnalyticPresence()
+        self.informativeness_model: InformativenessModel = informativeness or AnalyticInformativeness()
+        self.table_center_m = None if table_center_m is None else tuple(float(v) for v in table_center_m[:2])
+
+    # -- descriptions ------------------------------------------------------------------------
+
+    def describe(
+        self,
+        candidates: Sequence[SceneObject],
+        others: Sequence[SceneObject],
+        user_position_m: Sequence[float],
+    ) -> dict[str, list[Description]]:
+        """Unique descriptions per candidate name, best first (never empty for distinct positions)."""
+        view = Viewpoint.facing(user_position_m)
+        category = candidates[0].category if candidates else ""
+        landmarks = usable_landmarks(category, others)
+        everything = list(candidates) + list(landmarks)
+        boxes = view_boxes(everything, view, self.table_center_m)
+        cand_boxes, lm_boxes = boxes[: len(candidates)], boxes[len(candidates):]
+        out: dict[str, list[Description]] = {c.name: [] for c in candidates}
+        n, m = len(candidates), len(landmarks)
+        if n == 0:
+            return out
+        if m:
+            a = np.repeat(cand_boxes, m, axis=0)  # pair (i, j) at row i*m + j
+            b = np.tile(lm_boxes, (n, 1))
+            presence = np.asarray(self.presence_model.presence(a, b), dtype=float).reshape(n, m, len(PAIR_RELATIONS))
+            holds = presence > 0.5
+            rel_idx = np.tile(np.arange(len(PAIR_RELATIONS)), n * m)
+            info = np.asarray(
+                self.informativeness_model.informativeness(
+                    np.repeat(a, len(PAIR_RELATIONS), axis=0), np.repeat(b, len(PAIR_RELATIONS), axis=0), rel_idx
+                ),
+                dtype=float,
+            ).reshape(n, m, len(PAIR_RELATIONS))
+            for i, cand in enumerate(candidates):
+                rivals = np.delete(np.arange(n), i)
+                unique = holds[i] & ~holds[rivals].any(axis=0)
+                margin = np.prod(1.0 - presence[rivals], axis=0) if rivals.size else np.ones((m, len(PAIR_RELATIONS)))
+                for j, r in zip(*np.nonzero(unique)):
+                    lm = _spoken(landmarks[j].category)
+                    out[cand.name].append(
+                        Description(cand.name, PAIR_RELATIONS[r], landmarks[j].category,
+                                    _PAIR_PHRASES[PAIR_RELATIONS[r]].format(lm=lm),
+                                    float(info[i, j, r] * margin[j, r]))
+                    )
+        table = table_relations(cand_boxes)
+        many = 1 if n > 2 else 0
+        for i, cand in enumerate(candidates):
+            rivals = np.delete(np.arange(n), i)
+            for k, rel in enumerate(TABLE_RELATIONS):
+                if table[i, k] <= 0.5 or (rivals.size and np.any(table[rivals, k] > 0.5)):
+                    continue
+                margin = float(np.prod(1.0 - table[rivals, k])) if rivals.size else 1.0
+                out[cand.name].append(
+                    Description(cand.name, rel, "", _TABLE_PHRASES[rel][many], _TABLE_WEIGHT * float(table[i, k]) * margin)
+                )
+        order = lateral_order(cand_boxes)
+        for rank, i in enumerate(order):
+            ordinal = _ORDINALS[rank] if rank < len(_ORDINALS) else f"number {rank + 1}"
+            out[candidates[i].name].append(
+                Description(candidates[i].name, "ordinal", "", f"{ordinal} from your left", 0.01 / (rank + 1))
+            )
+        for name in out:
+            out[name].sort(key=lambda d: -d.score)
+        return out
+
+    def question(self, description: Description, candidates: Sequence[SceneObject], *, text: str | None = None) -> Question:
+        """The yes/no :class:`Question` asking whether the person means ``description``'s candidate."""
+        category = candidates[0].category
+        return Question(
+            text=text or description.question_text(category),
+            category=category,
+            about=(description.candidate,),
+            candidates=tuple(c.name for c in candidates),
+            relation=description.relation,
+            landmark=description.landmark,
+        )
+
+    def best_question(
+        self,
+        target: str,
+        candidates: Sequence[SceneObject],
+        others: Sequence[SceneObject],
+        user_position_m: Sequence[float],
+        asked: set[str] | frozenset[str] = frozenset(),
+    ) -> Question | None:
+        """The most informative question about ``target`` whose text was not asked yet (None when exhausted)."""
+        for d in self.describe(candidates, others, user_position_m)[target]:
+            text = d.question_text(candidates[0].category)
+            if text not in asked:
+                return self.question(d, candidates)
+        return None
+
+    # -- groups (split policy) -----------------------------------------------------------------
+
+    def groups(
+        self,
+        live: Sequence[SceneObject],
+        all_candidates: Sequence[SceneObject],
+        others: Sequence[SceneObject],
+        user_position_m: Sequence[float],
+        context: str = "",
+    ) -> list[Group]:
+        """Questions about sets of ``live`` candidates: runs from the left, right, near and far side.
+
+        ``context`` prefixes the text when ``live`` is not every candidate ("Of those three, …").
+        Single-member groups use the best unique description within ``live``.
+        """
+        view = Viewpoint.facing(user_position_m)
+        center = self.table_center_m
+        if center is None:
+            pts = [np.asarray(o.position_m, dtype=float)[:2] for o in list(all_candidates) + usable_landmarks(all_candidates[0].category, others)]
+            center = tuple(np.mean(pts, axis=0))
+        boxes = view_boxes(live, view, center)
+        n = len(live)
+        cat = _spoken(live[0].category)
+        cats = plural(cat)
+        out: list[Group] = []
+        seen: set[tuple[str, ...]] = set()
+        lat, dep = lateral_order(boxes), depth_order(boxes)
+        for order, (side_a, side_b), rel in (
+            (lat, ("on your left", "on your right"), "group_lateral"),
+            (dep, ("closest to you", "farthest from you"), "group_depth"),
+        ):
+            for k in range(1, n):
+                for members, side in ((order[:k], side_a), (order[k:], side_b)):
+                    key = tuple(sorted(live[i].name for i in members))
+                    if key in seen or len(members) == 1:
+                        continue
+                    seen.add(key)
+                    count = number_word(len(members))
+                    text = f"{context}is it one of the {count} {cats} {side}?"
+                    out.append(Group(key, text[0].upper() + text[1:], rel))
+        descriptions = self.describe(all_candidates, others, user_position_m)
+        for obj in live:  # single members: described among *all* candidates, as the person sees them
+            descs = descriptions[obj.name]
+            texts = [(d.question_text(obj.category), d) for d in descs]
+            texts += [(t, descs[0]) for t in descs[0].confirmation_texts(obj.category)]
+            for text, d in texts:
+                out.append(Group((obj.name,), text, d.relation, d.landmark))
+        return out
+
+
+def usable_landmarks(category: str, others: Sequence[SceneObject]) -> list[SceneObject]:
+    """Objects of other categories that "the <category>" names unambiguously."""
+    counts: dict[str, int] = {}
+    for o in others:
+        counts[o.category] = counts.get(o.category, 0) + 1
+    return [o for o in others if o.category != category and counts[o.category] == 1]
