@@ -1,0 +1,62 @@
+"""``clarify-bt learn DEMOS_DIR [-o tree.yaml] [--no-disambiguation] [--render tree.svg]``.
+
+Learns the tree, prints it (ASCII) with the inferred frames and targets, and saves it atomically.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from agent.errors import BadInputError, TaskFailedError
+from bt.demonstrations import DemonstrationError, load_demonstrations
+from bt.learning import FrameOptions, LearningOptions, PlanningError, learn_tree
+from bt.tree_spec import ascii_tree, save_tree
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "learn",
+        help="learn a Behavior Tree from demonstrations",
+        description="Learn a pick-and-place Behavior Tree from demonstrations in the paper's format.",
+    )
+    parser.add_argument("demos_dir", metavar="DEMOS_DIR", help="folder with info.yaml and demoN/data_K.yaml")
+    parser.add_argument("-o", "--output", default="tree.yaml", help="where to save the tree (default: tree.yaml)")
+    parser.add_argument("--no-disambiguation", action="store_true",
+                        help="leave out the Scene Clear? / Disambiguate subtree")
+    parser.add_argument("--render", metavar="FILE", help="also draw the tree (.svg, .png, .pdf or .dot)")
+    parser.add_argument("--eps", type=float, default=FrameOptions.eps_m,
+                        help="DBSCAN eps in metres (default: %(default)s, the paper's)")
+    parser.add_argument("--tolerance", choices=("paper", "spread"), default="paper",
+                        help="paper: place 3 cm sphere, drop 10 cm cylinder; spread: the targets' max "
+                             "distance to their mean (as the paper's code writes it)")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.eps <= 0:
+        raise BadInputError(f"--eps must be positive, got {args.eps}")
+    try:
+        demo_set = load_demonstrations(args.demos_dir)
+        options = LearningOptions(frames=FrameOptions(eps_m=args.eps, tolerance=args.tolerance))
+        task = learn_tree(demo_set, disambiguation=not args.no_disambiguation, options=options)
+    except DemonstrationError as exc:
+        raise BadInputError(str(exc)) from exc
+    except PlanningError as exc:
+        raise TaskFailedError(f"cannot build a tree from {args.demos_dir}: {exc}") from exc
+    try:
+        save_tree(task.tree, args.output)
+    except OSError as exc:
+        raise BadInputError(f"cannot write {args.output}: {exc.strerror or exc}") from exc
+    print(ascii_tree(task.tree))
+    print()
+    print(task.describe())
+    print(f"saved {args.output}")
+    if args.render:
+        from bt.render import RenderError, render
+
+        try:
+            render(task.tree, None, args.render)
+        except RenderError as exc:
+            raise BadInputError(str(exc)) from exc
+        print(f"rendered {args.render}")
+    return 0
