@@ -136,8 +136,20 @@ def _plain(value: Any) -> Any:
     return value
 
 
+class _TreeDumper(yaml.SafeDumper):
+    """Writes lists of numbers on one line (``position: [0.023, 0.003, 0.056]``), the rest as blocks."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
+    flow = all(isinstance(v, int | float | str) for v in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+_TreeDumper.add_representer(list, _represent_list)
+
+
 def dump_tree(root: NodeSpec) -> str:
-    return yaml.safe_dump({"format": FORMAT, "root": root.to_dict()}, sort_keys=False, width=100)
+    return yaml.dump({"format": FORMAT, "root": root.to_dict()}, Dumper=_TreeDumper, sort_keys=False, width=100)
 
 
 def save_tree(root: NodeSpec, path: str | os.PathLike[str]) -> None:

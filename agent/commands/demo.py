@@ -1,0 +1,74 @@
+"""``clarify-bt demo``: teach, learn and run — the whole system on its embedded defaults.
+
+A scripted demonstrator records three demonstrations in an unambiguous scene, the tree is learned
+from them, and one of the built-in ambiguous scenes (the paper's experiments, see
+:mod:`agent.experiments`) is run: the robot asks, understands, and finishes the task.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+from pathlib import Path
+
+from agent.commands.run import add_run_options, print_dialogue, print_outcome, settings_from
+from agent.errors import BadInputError, TaskFailedError
+from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS, TEACH
+from bt.atomic_io import atomic_write_text
+from bt.tree_spec import ascii_tree
+
+
+def handle(args: argparse.Namespace) -> int:
+    from agent.runtime import run_task
+    from agent.users import channel_factory
+    from bt.demonstrations import load_demonstrations
+    from bt.learning import learn_tree
+    from sim.demonstrator import record_demonstrations
+    from sim.scene import Scene, SceneError
+    from speech.errors import SpeechError
+
+    names = EXPERIMENT_NAMES if args.experiment == "all" else (args.experiment,)
+    run_settings, user_settings = settings_from(args)
+    with tempfile.TemporaryDirectory(prefix="clarify-bt-demo-") as tmp:
+        demos_dir = Path(args.demos_dir) if args.demos_dir else Path(tmp) / "demos"
+        print(f"1. teaching: {args.demonstrations} scripted demonstrations (put the banana in the bowl) -> {demos_dir}")
+        record_demonstrations(Scene.from_dict(TEACH), n=args.demonstrations, out_dir=demos_dir, seed=args.seed,
+                              robot_model=args.robot_model)
+        learned = learn_tree(load_demonstrations(demos_dir))
+        print("2. learned tree:")
+        print("   " + ascii_tree(learned.tree).replace("\n", "\n   "))
+        reports = {}
+        for name in names:
+            try:
+                scene = Scene.from_dict(EXPERIMENTS[name])
+            except SceneError as exc:  # a built-in scene must be valid: this is a bug, say so plainly
+                raise BadInputError(f"built-in experiment {name}: {exc}") from exc
+            print(f"3. experiment {name}: {', '.join(o.category for o in scene.objects)}")
+            try:
+                report = run_task(learned.tree, scene, run_settings, channel_factory(user_settings))
+            except SpeechError as exc:
+                raise BadInputError(str(exc)) from exc
+            print_dialogue(report)
+            print_outcome(report)
+            reports[name] = report
+    if args.report:
+        if len(reports) == 1:
+            next(iter(reports.values())).save(args.report)
+        else:
+            body = {name: json.loads(r.to_json()) for name, r in reports.items()}
+            atomic_write_text(args.report, json.dumps({"experiments": body}, indent=2) + "\n")
+    failed = [name for name, r in reports.items() if not r.success]
+    if failed:
+        raise TaskFailedError(f"experiment(s) {', '.join(failed)} failed")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    parser = sub.add_parser("demo", help="teach, learn and run on the embedded defaults", description=__doc__)
+    parser.add_argument("--experiment", choices=(*EXPERIMENT_NAMES, "all"), default="b",
+                        help="which built-in scene to run (default b: two bananas)")
+    parser.add_argument("--demonstrations", type=int, default=3, metavar="N", help="demonstrations to record")
+    parser.add_argument("--demos-dir", metavar="DIR", help="keep the recorded demonstrations here")
+    add_run_options(parser)
+    parser.set_defaults(handler=handle)
