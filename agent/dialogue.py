@@ -169,9 +169,11 @@ class DialogueManager:
 
     async def _ask_until_clear(self, question: Question, state: DialogueState) -> tuple[Understanding, float]:
         """Ask ``question`` (again after silence, "repeat" or an unclear answer) until it is answered."""
+        intents: list[str] = []
         for attempt in range(self.max_unclear + 1):
             heard = await self._ask(question)
             understood = understand(heard.text, question)
+            intents.append(understood.intent)
             self.records.append(
                 QuestionRecord(question.text, question.candidates, heard.text, understood.intent, question.about,
                                self.clock.now())
@@ -182,7 +184,7 @@ class DialogueManager:
                 return understood, heard.confidence
             if attempt < self.max_unclear:
                 await self._say(_RETRY_LINES[understood.intent if understood.intent in _RETRY_LINES else "unknown"])
-        reason = {"none": "no answer", "repeat": "no answer after repeating"}.get(understood.intent, "no clear answer")
+        reason = "no answer" if set(intents) == {"none"} else "no clear answer"
         raise DisambiguationFailedError(f"{reason} to {question.text!r} after {self.max_unclear + 1} tries")
 
     async def _ask(self, question: Question) -> Heard:

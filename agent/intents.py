@@ -67,7 +67,9 @@ _YES_PHRASES = (
 _NO_PHRASES = (
     "no", "nope", "nah", "know", "wrong", "incorrect", "negative", "not that one", "it isnt",
     "it is not", "not really", "no way", "thats wrong", "that is wrong", "not", "false", "nay",
-    "no it isnt", "no it is not", "no no",
+    "no it isnt", "no it is not", "no no", "not correct", "not right", "thats not right",
+    "that is not right", "thats not it", "that is not it", "not it", "not that", "not this one",
+    "thats not the one", "not the one",
 )
 _UNKNOWN_PHRASES = (
     "i dont know", "dont know", "i do not know", "do not know", "not sure", "im not sure",
@@ -87,9 +89,19 @@ _NEAR_WORDS = ("closer", "closest", "nearer", "nearest", "front")
 _FAR_WORDS = ("farther", "further", "farthest", "furthest", "behind", "back")
 _LANDMARK_LEAD = ("near", "next to", "close to", "by", "beside", "besides", "at", "with")
 
-#: Lower-case words and phrases the recognisers' grammars should accept (vosk/pocketsphinx).
+_CONTRACTIONS = {"thats": "that's", "dont": "don't", "isnt": "isn't", "im": "i'm", "cant": "can't",
+                 "didnt": "didn't", "its": "it's"}
+
+
+def _spelled(phrase: str) -> str:
+    """A phrase as recognisers spell it: "thats right" → "that's right"."""
+    return " ".join(_CONTRACTIONS.get(w, w) for w in phrase.split())
+
+
+#: Lower-case words and phrases the recognisers' grammars should accept (vosk/pocketsphinx),
+#: spelled with apostrophes as their vocabularies are; :func:`understand` accepts both spellings.
 EXPECTED_PHRASES: list[str] = sorted(
-    {
+    _spelled(p) for p in {
         *(p for p in _YES_PHRASES), *(p for p in _NO_PHRASES), *_UNKNOWN_PHRASES, *_REPEAT_PHRASES,
         "no the other one", "the other one", "the other", "the left one", "the right one",
         "the one on the left", "the one on the right", "the one on my left", "the one on my right",
@@ -175,13 +187,15 @@ def understand(text: str, question: Question | None = None) -> Understanding:
         return Understanding("unknown", text=norm)
     words = _words(norm)
     yes_phrases = tuple(p for p in _YES_PHRASES if p != "right")
-    says_yes = _has_phrase(norm, yes_phrases) or (norm in _AGREEING_RIGHT and (norm != "right" or question is not None))
+    # "not that one", "that's not right": a yes phrase inside a negation is a no
+    unnegated = _strip_phrases(norm, tuple(p for p in _NO_PHRASES if " " in p))
+    says_yes = _has_phrase(unnegated, yes_phrases) or (norm in _AGREEING_RIGHT and (norm != "right" or question is not None))
     says_no = _has_phrase(norm, _NO_PHRASES)
     if _has_phrase(norm, _REPEAT_PHRASES) and not (says_yes or says_no):
         return Understanding("repeat", text=norm)
     if norm == "right" and question is None:
         return Understanding("right", choice=Choice(side="right"), text=norm)
-    choice = _choice(norm, question)
+    choice = _choice(unnegated, question)
     if any(w in _OTHER_WORDS for w in words):
         return Understanding("other", choice=choice, text=norm)
     if says_yes and says_no:
