@@ -1,0 +1,154 @@
+"""Benchmark of the dialogue: question generation time, questions per round, noisy-user outcomes.
+
+Runs in simulated time (SimClock) with pure-logic simulated users, so hundreds of rounds take
+seconds. Prints three tables:
+
+1. question generation time (``QuestionGenerator.describe``) for 2 to 20 objects;
+2. questions per round against the number of candidates N, for both policies, truthful user,
+   with ceil(log2 N) for comparison;
+3. success and wrong-pick rates with a noisy user (answers flipped with probability p,
+   "I don't know" now and then), for both policies.
+
+    .venv/bin/python bench/bench_dialogue.py [--rounds 500] [--seed 0] [--models analytic|torch]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agent.clock import SimClock  # noqa: E402
+from agent.dialogue import DialogueManager, DisambiguationFailedError, SceneObject  # noqa: E402
+from agent.questions import QuestionGenerator  # noqa: E402
+from agent.sim_users import SimulatedUser  # noqa: E402
+
+USER = (1.2, 0.0)
+LANDMARKS = ("bowl", "cup", "apple", "box", "plate", "mug", "can", "lemon", "pear", "sponge", "spoon", "orange")
+
+
+def random_scene(rng: np.random.Generator, n: int, n_landmarks: int = 3) -> tuple[list[SceneObject], list[SceneObject]]:
+    """N bananas and some landmarks on a 0.45 × 0.8 m table area, 7 cm apart (5 cm when crowded)."""
+    total = n + n_landmarks
+    gap_m = 0.07 if total <= 12 else 0.05
+    for _ in range(10_000):
+        pts = rng.uniform([0.25, -0.4], [0.70, 0.4], (total, 2))
+        d = np.hypot(*(pts[:, None, :] - pts[None, :, :]).transpose(2, 0, 1))
+        if np.all(d[np.triu_indices(total, 1)] > gap_m):
+            break
+    cands = [SceneObject(f"banana_{i + 1}", "banana", np.array([*pts[i], 0.0])) for i in range(n)]
+    others = [SceneObject(LANDMARKS[k], LANDMARKS[k], np.array([*pts[n + k], 0.0])) for k in range(n_landmarks)]
+    return cands, others
+
+
+def one_round(
+    rng: np.random.Generator, n: int, policy: str, generator: QuestionGenerator, *,
+    flip_p: float = 0.0, unknown_p: float = 0.0, error_rate: float = 0.0,
+) -> tuple[str, int, float]:
+    """One disambiguation round: (outcome "ok"/"wrong"/"failed", questions asked, sim seconds)."""
+    cands, others = random_scene(rng, n)
+    intended = cands[int(rng.integers(n))].name
+    clock = SimClock()
+    user = SimulatedUser(lambda name: name == intended, clock=clock, delay_s=2.0, flip_p=flip_p,
+                         unknown_p=unknown_p, rng=rng, phrasing="varied")
+    dm = DialogueManager(user, clock, policy=policy, generator=generator, answer_error_rate=error_rate,
+                         announce=False)
+
+    async def main() -> str:
+        return await clock.create_task(dm.disambiguate("banana", cands, others, USER), "dialogue")
+
+    try:
+        got = asyncio.run(main())
+        outcome = "ok" if got == intended else "wrong"
+    except DisambiguationFailedError:
+        outcome = "failed"
+    return outcome, len(dm.records), clock.now()
+
+
+def table(title: str, header: list[str], rows: list[list[object]]) -> None:
+    print(f"\n{title}")
+    widths = [max(len(str(x)) for x in [h] + [r[i] for r in rows]) for i, h in enumerate(header)]
+    print("  ".join(h.rjust(w) for h, w in zip(header, widths)))
+    for r in rows:
+        print("  ".join(str(x).rjust(w) for x, w in zip(r, widths)))
+
+
+def bench_generation(generator: QuestionGenerator, rng: np.random.Generator) -> None:
+    rows = []
+    for n_objects in (2, 4, 6, 8, 10, 15, 20):
+        n = max(2, n_objects // 2)
+        times = []
+        for _ in range(30):
+            cands, others = random_scene(rng, n, n_objects - n)
+            t0 = time.perf_counter()
+            generator.describe(cands, others, USER)
+            times.append(time.perf_counter() - t0)
+        rows.append([n_objects, n, f"{1e3 * np.median(times):.2f}", f"{1e3 * np.max(times):.2f}"])
+    table("Question generation (describe every candidate)", ["objects", "candidates", "median ms", "max ms"], rows)
+
+
+def bench_questions(generator: QuestionGenerator, rng: np.random.Generator, rounds: int) -> None:
+    rows = []
+    for n in range(2, 7):
+        row: list[object] = [n, math.ceil(math.log2(n))]
+        for policy in ("paper", "split"):
+            counts, ok = [], 0
+            for _ in range(rounds):
+                outcome, q, _ = one_round(rng, n, policy, generator)
+                counts.append(q)
+                ok += outcome == "ok"
+            row += [f"{np.mean(counts):.2f}", max(counts), f"{ok / rounds:.0%}"]
+        rows.append(row)
+    table(f"Questions per round, truthful user ({rounds} rounds per N)",
+          ["N", "ceil(log2 N)", "paper mean", "paper max", "paper ok", "split mean", "split max", "split ok"], rows)
+
+
+def bench_noise(generator: QuestionGenerator, rng: np.random.Generator, rounds: int) -> None:
+    rows = []
+    for flip_p in (0.05, 0.1, 0.2):
+        for policy in ("paper", "split"):
+            outcomes, counts, sim_s = [], [], []
+            for _ in range(rounds):
+                n = int(rng.integers(2, 7))
+                outcome, q, t = one_round(rng, n, policy, generator, flip_p=flip_p, unknown_p=0.05,
+                                          error_rate=max(flip_p, 0.1))
+                outcomes.append(outcome)
+                counts.append(q)
+                sim_s.append(t)
+            rows.append([flip_p, policy, rounds, f"{outcomes.count('ok') / rounds:.1%}",
+                         f"{outcomes.count('wrong') / rounds:.2%}", f"{outcomes.count('failed') / rounds:.1%}",
+                         f"{np.mean(counts):.2f}", f"{np.mean(sim_s):.1f}"])
+    table("Noisy user (flip p, 5% \"I don't know\"), N = 2..6, assumed error rate max(p, 0.1)",
+          ["p", "policy", "rounds", "success", "wrong pick", "failed", "questions", "sim s"], rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=500, help="rounds per noisy configuration")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--models", choices=("analytic", "torch"), default="analytic")
+    args = parser.parse_args(argv)
+    if args.models == "torch":
+        from agent.models import load_informativeness, load_presence
+
+        generator = QuestionGenerator(load_presence(), load_informativeness())
+    else:
+        generator = QuestionGenerator()
+    rng = np.random.default_rng(args.seed)
+    t0 = time.perf_counter()
+    bench_generation(generator, rng)
+    bench_questions(generator, rng, max(20, args.rounds // 5))
+    bench_noise(generator, rng, args.rounds)
+    print(f"\nwall time {time.perf_counter() - t0:.1f} s ({args.models} models)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
