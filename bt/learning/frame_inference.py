@@ -11,6 +11,13 @@ real banana_in_bowl_hri data (its three drops in the bowl frame lie 6.4, 9.4 and
 so no point has two neighbours within 8 cm); 0.2 m clusters it and the tightness score, not eps,
 keeps a loose 20 cm cluster in the wrong frame from winning over a tight one.
 
+Scales (our extension): DBSCAN runs at eps/4, eps/2 and eps, and every cluster found at any scale
+is a candidate. At 20 cm alone, DBSCAN chains unrelated points onto a tight cluster (with two goals,
+"drop in box" demonstrations lie within 20 cm of the bowl cluster in the bowl frame by chance),
+the swollen cluster scores low and loses to the wrong frame; the same points clustered at 5 cm
+score high and win. A cluster found at several scales is counted once. ``eps_scales=(1.0,)``
+gives the paper's single-scale behaviour.
+
 min_samples: 3 for up to three demonstrations, and a quarter of the demonstrations (at least 3) for
 more, so a spurious cluster needs many coincidences while a task demonstrated with two or three
 different goals still forms one cluster per goal. (The paper's majority rule, ``n // 2 + 1``,
@@ -40,6 +47,7 @@ class FrameOptions:
     """Settings of frame inference; ``tolerance`` is "paper" (fixed) or "spread" (max distance to mean)."""
 
     eps_m: float = 0.2
+    eps_scales: tuple[float, ...] = (0.25, 0.5, 1.0)  # fractions of eps_m tried (see module docstring)
     min_samples: int | None = None  # None: see min_samples_for
     tolerance: str = "paper"
     min_spread_tolerance_m: float = 0.01  # floor for "spread", so 3 identical demos do not give 0
@@ -168,11 +176,18 @@ def _cluster_group(demo_set: DemonstrationSet, action_type: str, obj: str, membe
         points = np.array([pos(m, frame) for m in members])
         if len(points) < min_samples:
             continue
-        labels = DBSCAN(eps=options.eps_m, min_samples=min_samples).fit_predict(points)
-        for label in sorted(set(labels) - {-1}):
-            idx = np.flatnonzero(labels == label)
-            dist, score = _score(points[idx])
-            clusters.append((ClusterScore(frame, len(idx), dist, score), [members[i] for i in idx]))
+        seen: set[tuple[int, ...]] = set()
+        for scale in options.eps_scales:
+            # kd_tree: the same clusters as "auto", about 5x faster on a handful of points.
+            dbscan = DBSCAN(eps=options.eps_m * scale, min_samples=min_samples, algorithm="kd_tree")
+            labels = dbscan.fit_predict(points)
+            for label in sorted(set(labels) - {-1}):
+                idx = np.flatnonzero(labels == label)
+                if tuple(idx) in seen:
+                    continue
+                seen.add(tuple(idx))
+                dist, score = _score(points[idx])
+                clusters.append((ClusterScore(frame, len(idx), dist, score), [members[i] for i in idx]))
     clusters.sort(key=lambda c: -c[0].score)
     candidates = tuple(c[0] for c in clusters)
 
@@ -185,11 +200,21 @@ def _cluster_group(demo_set: DemonstrationSet, action_type: str, obj: str, membe
         else:
             chosen.setdefault(best, []).append(m)
 
+    # Clusters nest across scales: actions whose best clusters lie inside one larger cluster of the
+    # same frame are one action (a tight core and its looser rim), not two slightly different ones.
+    merged: dict[int, list[tuple[int, int]]] = {}
+    for i, ms in sorted(chosen.items()):
+        frame = clusters[i][0].frame
+        root = max((j for j, (c, cms) in enumerate(clusters) if c.frame == frame and set(ms) <= set(cms)),
+                   key=lambda j: clusters[j][0].size)
+        merged.setdefault(root, []).extend(ms)
     out = [_make(demo_set, action_type, obj, clusters[i][0].frame, ms, True, candidates, options)
-           for i, ms in sorted(chosen.items())]
-    if leftover and not chosen:
+           for i, ms in sorted(merged.items())]
+    if leftover and not chosen and len(members) >= min_samples:
         log.warning("%s of %s: no cluster in any frame; using the default frame %s",
                     action_type, obj, demo_set.default_frame)
+        out.append(_make(demo_set, action_type, obj, demo_set.default_frame, leftover, False, candidates, options))
+    elif leftover and not chosen:  # too few to cluster (a one-off action): it keeps the default frame
         out.append(_make(demo_set, action_type, obj, demo_set.default_frame, leftover, False, candidates, options))
     else:
         for m in leftover:  # an outlier (e.g. a wasted action): its own action in the default frame

@@ -1,0 +1,40 @@
+"""``clarify-bt export tree.yaml --format yaml|paper|btcpp [-o FILE]``: print or save a converted tree."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from agent.errors import BadInputError
+from bt.atomic_io import atomic_write_text
+from bt.export import EXPORT_FORMATS, export_tree
+from bt.tree_spec import TreeFileError, load_tree
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "export",
+        help="convert a learned tree to the paper's string list or BehaviorTree.CPP v4 XML",
+        description="Convert a learned tree: yaml (our format), paper (the paper's node string list), "
+        "btcpp (BehaviorTree.CPP v4 XML that Groot2 opens).",
+    )
+    parser.add_argument("tree", metavar="TREE", help="a tree saved by `clarify-bt learn`")
+    parser.add_argument("--format", choices=EXPORT_FORMATS, required=True, help="output format")
+    parser.add_argument("-o", "--output", metavar="FILE", help="write here (atomically) instead of stdout")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        tree = load_tree(args.tree)
+    except TreeFileError as exc:
+        raise BadInputError(str(exc)) from exc
+    text = export_tree(tree, args.format)
+    if args.output:
+        try:
+            atomic_write_text(args.output, text)
+        except OSError as exc:
+            raise BadInputError(f"cannot write {args.output}: {exc.strerror or exc}") from exc
+    else:
+        sys.stdout.write(text)
+    return 0
