@@ -30,7 +30,8 @@ class SimulatedUser:
 
     ``phrasing``: ``"plain"`` always says "yes"/"no"; ``"varied"`` picks among
     :data:`YES_PHRASES`/:data:`NO_PHRASES` (with ``rng``, at random; without, in turn).
-    ``rng`` must be given for any noise, so runs are reproducible.
+    ``rng`` must be given for any noise, so runs are reproducible. ``noise_p`` (the CLI's
+    ``--user-noise``) sets ``flip_p``; ``unknown_p`` defaults to ``min(0.05, flip_p / 2)``.
     """
 
     def __init__(
@@ -40,10 +41,15 @@ class SimulatedUser:
         clock: Clock | None = None,
         delay_s: float = 0.0,
         flip_p: float = 0.0,
-        unknown_p: float = 0.0,
+        unknown_p: float | None = None,
         rng: np.random.Generator | None = None,
         phrasing: str = "plain",
+        noise_p: float | None = None,
     ) -> None:
+        if noise_p is not None:  # the CLI's --user-noise: flips, and "I don't know" now and then
+            flip_p = noise_p
+        if unknown_p is None:
+            unknown_p = min(0.05, flip_p / 2)
         if not (0.0 <= flip_p <= 1.0 and 0.0 <= unknown_p <= 1.0):
             raise ValueError(f"probabilities must be in [0, 1], got flip_p={flip_p}, unknown_p={unknown_p}")
         if (flip_p or unknown_p) and rng is None:

@@ -73,3 +73,10 @@ def test_closed_user_raises() -> None:
     asyncio.run(user.close())
     with pytest.raises(ChannelClosedError):
         ask(user, Q1)
+
+
+def test_noise_p_sets_the_flip_rate_with_occasional_dont_know() -> None:
+    user = SimulatedUser(lambda n: n == "banana_1", noise_p=0.1, rng=np.random.default_rng(1))
+    a = [ask(user, Q1) for _ in range(2000)]
+    assert 0.06 < a.count("no") / len(a) < 0.14
+    assert 0.02 < a.count("I don't know") / len(a) < 0.08
