@@ -1,0 +1,232 @@
+"""Scenes: which objects stand where on the table, and where the person stands.
+
+The scene file (DESIGN.md, contract) is YAML in metres and degrees in the robot base frame, z from
+the table::
+
+    objects:
+      - {category: banana, position: [0.40, -0.10], yaw: 30}
+      - {category: banana, position: [0.45, 0.12], yaw: -20, intended: true}
+      - {category: bowl,   position: [0.50, 0.25]}
+    user: {position: [1.2, 0.0]}
+
+Every problem is one :class:`SceneError` (a ``ValueError``) whose message names the file and the
+object: malformed YAML, a missing file, an unknown category, overlapping objects, a position off
+the table or out of both arms' reach.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from sim.objects import CATEGORIES, footprint_in_table, footprints_overlap
+
+#: The part of the table objects may stand on, base frame, metres (the robot's body is behind x = 0.15).
+TABLE_X_RANGE_M = (0.15, 0.80)
+TABLE_Y_RANGE_M = (-0.60, 0.60)
+DEFAULT_USER_POSITION_M = (1.2, 0.0)
+
+
+class SceneError(ValueError):
+    """A scene that cannot be used; the message says which file, which object and why."""
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object on the table. ``id`` is ``obj<k>`` in scene order (ground-truth key)."""
+
+    id: str
+    category: str
+    x_m: float
+    y_m: float
+    yaw_deg: float = 0.0
+    intended: bool = False
+
+    @property
+    def yaw_rad(self) -> float:
+        return math.radians(self.yaw_deg)
+
+
+@dataclass(frozen=True)
+class Scene:
+    objects: tuple[SceneObject, ...]
+    user_position_m: tuple[float, float] = DEFAULT_USER_POSITION_M
+    source: str = "<scene>"
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @staticmethod
+    def from_dict(data: object, source: str = "<scene>", check_reach: bool = True) -> Scene:
+        """Build and validate a scene from parsed YAML; raises :class:`SceneError`."""
+        scene = _parse(data, source)
+        validate(scene, check_reach=check_reach)
+        return scene
+
+    def to_dict(self) -> dict[str, Any]:
+        objects = []
+        for obj in self.objects:
+            entry: dict[str, Any] = {"category": obj.category, "position": [round(obj.x_m, 4), round(obj.y_m, 4)],
+                                     "yaw": round(obj.yaw_deg, 2)}
+            if obj.intended:
+                entry["intended"] = True
+            objects.append(entry)
+        return {"objects": objects, "user": {"position": list(self.user_position_m)}}
+
+    def with_positions(self, placements: dict[str, tuple[float, float, float]]) -> Scene:
+        """The same scene with some objects moved: id -> (x_m, y_m, yaw_deg)."""
+        objs = tuple(
+            replace(o, x_m=placements[o.id][0], y_m=placements[o.id][1], yaw_deg=placements[o.id][2])
+            if o.id in placements else o
+            for o in self.objects
+        )
+        return replace(self, objects=objs)
+
+    def categories(self) -> list[str]:
+        return [o.category for o in self.objects]
+
+    def first_of(self, category: str) -> SceneObject:
+        for obj in self.objects:
+            if obj.category == category:
+                return obj
+        raise SceneError(f"{self.source}: no {category} in the scene")
+
+
+def _number(source: str, where: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(float(value)):
+        raise SceneError(f"{source}: {where} must be a number, got {value!r}")
+    return float(value)
+
+
+def _xy(source: str, where: str, value: object) -> tuple[float, float]:
+    if not isinstance(value, list | tuple) or len(value) != 2:
+        raise SceneError(f"{source}: {where} must be [x, y] in metres, got {value!r}")
+    return _number(source, where, value[0]), _number(source, where, value[1])
+
+
+def _parse(data: object, source: str) -> Scene:
+    if not isinstance(data, dict):
+        raise SceneError(f"{source}: expected a mapping with 'objects' (and optionally 'user')")
+    raw_objects = data.get("objects")
+    if not isinstance(raw_objects, list) or not raw_objects:
+        raise SceneError(f"{source}: 'objects' must be a non-empty list")
+    objects = []
+    for k, raw in enumerate(raw_objects):
+        where = f"object {k + 1}"
+        if not isinstance(raw, dict):
+            raise SceneError(f"{source}: {where} must be a mapping with category and position")
+        category = raw.get("category")
+        if not isinstance(category, str):
+            raise SceneError(f"{source}: {where} has no category")
+        category = category.strip().lower().replace("_", " ")
+        if category not in CATEGORIES:
+            raise SceneError(
+                f"{source}: {where} has unknown category {raw.get('category')!r} "
+                f"(known: {', '.join(sorted(CATEGORIES))})"
+            )
+        if "position" not in raw:
+            raise SceneError(f"{source}: {where} ({category}) has no position")
+        x, y = _xy(source, f"{where} ({category}) position", raw["position"])
+        yaw = _number(source, f"{where} ({category}) yaw", raw.get("yaw", 0.0))
+        intended = raw.get("intended", False)
+        if not isinstance(intended, bool):
+            raise SceneError(f"{source}: {where} ({category}) intended must be true or false")
+        unknown = set(raw) - {"category", "position", "yaw", "intended"}
+        if unknown:
+            raise SceneError(f"{source}: {where} ({category}) has unknown field(s) {', '.join(sorted(unknown))}")
+        objects.append(SceneObject(f"obj{k}", category, x, y, yaw, intended))
+    user = data.get("user", {})
+    if user is None:
+        user = {}
+    if not isinstance(user, dict):
+        raise SceneError(f"{source}: 'user' must be a mapping with position: [x, y]")
+    user_xy = _xy(source, "user position", user.get("position", list(DEFAULT_USER_POSITION_M)))
+    unknown_top = set(data) - {"objects", "user"}
+    extra = {k: data[k] for k in unknown_top}
+    return Scene(tuple(objects), user_xy, source, extra)
+
+
+def validate(scene: Scene, check_reach: bool = True,
+             reach: Callable[[SceneObject], bool] | None = None) -> None:
+    """Raise :class:`SceneError` for the first object off the table, overlapping, or out of reach."""
+    src = scene.source
+    for obj in scene.objects:
+        name = f"{obj.id} ({obj.category})"
+        spec = CATEGORIES[obj.category]
+        for px, py, r in footprint_in_table(spec, obj.x_m, obj.y_m, obj.yaw_rad):
+            if not (TABLE_X_RANGE_M[0] <= px - r and px + r <= TABLE_X_RANGE_M[1]
+                    and TABLE_Y_RANGE_M[0] <= py - r and py + r <= TABLE_Y_RANGE_M[1]):
+                raise SceneError(
+                    f"{src}: {name} at ({obj.x_m:.3f}, {obj.y_m:.3f}) is off the table "
+                    f"(x {TABLE_X_RANGE_M[0]}..{TABLE_X_RANGE_M[1]} m, y {TABLE_Y_RANGE_M[0]}..{TABLE_Y_RANGE_M[1]} m)"
+                )
+    for i, a in enumerate(scene.objects):
+        fa = footprint_in_table(CATEGORIES[a.category], a.x_m, a.y_m, a.yaw_rad)
+        for b in scene.objects[i + 1:]:
+            fb = footprint_in_table(CATEGORIES[b.category], b.x_m, b.y_m, b.yaw_rad)
+            if footprints_overlap(fa, fb):
+                raise SceneError(
+                    f"{src}: {a.id} ({a.category}) at ({a.x_m:.3f}, {a.y_m:.3f}) overlaps "
+                    f"{b.id} ({b.category}) at ({b.x_m:.3f}, {b.y_m:.3f})"
+                )
+    if not check_reach:
+        return
+    if reach is None:
+        from sim.reach import ReachChecker
+
+        checker = ReachChecker()
+        try:
+            for obj in scene.objects:
+                if not checker.object_reachable(obj):
+                    raise SceneError(
+                        f"{src}: {obj.id} ({obj.category}) at ({obj.x_m:.3f}, {obj.y_m:.3f}) is out of both arms' reach"
+                    )
+        finally:
+            checker.close()
+        return
+    for obj in scene.objects:
+        if not reach(obj):
+            raise SceneError(
+                f"{src}: {obj.id} ({obj.category}) at ({obj.x_m:.3f}, {obj.y_m:.3f}) is out of both arms' reach"
+            )
+
+
+def load_scene(path: str | os.PathLike[str], check_reach: bool = True) -> Scene:
+    """Read and validate a scene file; raises :class:`SceneError` with a one-line reason."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError as exc:
+        raise SceneError(f"{p}: scene file not found") from exc
+    except IsADirectoryError as exc:
+        raise SceneError(f"{p}: is a folder, not a scene file") from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"{p}: cannot read ({exc.__class__.__name__})") from exc
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1})" if mark is not None else ""
+        raise SceneError(f"{p}: malformed YAML{where}") from exc
+    return Scene.from_dict(data, str(p), check_reach=check_reach)
+
+
+def default_scene() -> Scene:
+    """The built-in ambiguous scene: two bananas, a bowl, an apple; the person at (1.2, 0)."""
+    return Scene.from_dict(
+        {
+            "objects": [
+                {"category": "banana", "position": [0.40, -0.10], "yaw": 30},
+                {"category": "banana", "position": [0.45, 0.12], "yaw": -20, "intended": True},
+                {"category": "bowl", "position": [0.50, 0.25]},
+                {"category": "apple", "position": [0.35, 0.02]},
+            ],
+            "user": {"position": [1.2, 0.0]},
+        },
+        "<default scene>",
+        check_reach=False,  # checked once by the tests; keeps start-up fast
+    )

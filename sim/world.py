@@ -1,0 +1,321 @@
+"""The simulated world: a PyBullet physics client with the table, the YuMi and the scene's objects.
+
+Why one class: the physics client, the kinematic (IK) client, the objects' ids and the cached
+robot state belong together and are created and torn down together. Every PyBullet call runs on
+the world's workers (:mod:`sim.worker`): ``physics`` owns the physics client, ``kinematics`` the
+IK client, so the event loop never blocks and IK can run while physics steps.
+
+Ground truth for tests and reports is served from a snapshot refreshed after every physics chunk,
+so :meth:`SimWorld.object_poses` and :meth:`SimWorld.object_frames` are instantaneous and never
+touch PyBullet from the loop.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sim.kinematics import KinematicModel
+from sim.objects import CATEGORIES, CategorySpec, build
+from sim.robot_model import ARMS, FINGER_TRAVEL_M, RobotParts, prepared_urdf, resolve_parts
+from sim.scene import Scene, SceneError
+from sim.worker import PyBulletWorker
+from vision.geometry import Pose, quat_from_yaw, yaw_of
+
+log = logging.getLogger(__name__)
+
+PHYSICS_HZ = 240.0
+#: The table slab, base frame, metres: a 1.1 x 1.4 m top at z = 0 under the robot and the objects.
+TABLE_CENTRE_M = (0.30, 0.0)
+TABLE_HALF_EXTENTS_M = (0.55, 0.70, 0.02)
+ROBOT_BASE_FRAME = "abb_yumi_base_link"
+
+
+@dataclass
+class ArmState:
+    """Cached per-arm state the robot's instantaneous queries read (written by the skills)."""
+
+    q: tuple[float, ...]
+    gripper_open: bool = True
+    held: str | None = None  # object id
+    constraint: int | None = None
+
+
+@dataclass
+class Snapshot:
+    """Object poses (body frame) after the latest physics chunk, and the simulated time of it."""
+
+    poses: dict[str, Pose] = field(default_factory=dict)
+    tools: dict[str, Pose] = field(default_factory=dict)
+    physics_time_s: float = 0.0
+
+
+class SimWorld:
+    """The simulated YuMi world; create with :meth:`create` (blocking) or :meth:`open` (async)."""
+
+    def __init__(self, scene: Scene, robot_model: str, camera_size: tuple[int, int], seed: int,
+                 slip_probability: float) -> None:
+        import pybullet as pb
+
+        self.pb = pb
+        self.scene = scene
+        self.robot_model = robot_model
+        self.camera_size = camera_size
+        self.rng = np.random.default_rng(seed)
+        self.slip_probability = slip_probability
+        self.physics = PyBulletWorker("sim-physics")
+        self.kinematics = PyBulletWorker("sim-kinematics")
+        self.client: int = -1
+        self.robot: int = -1
+        self.table: int = -1
+        self.parts: RobotParts | None = None
+        self.ik: KinematicModel | None = None
+        self.bodies: dict[str, int] = {}
+        self.specs: dict[str, CategorySpec] = {}
+        self.arms: dict[str, ArmState] = {}
+        self.snapshot = Snapshot()
+        self.steps = 0
+        self.physics_running = False
+        self._closed = False
+
+    # -- construction ---------------------------------------------------------------------------
+
+    @classmethod
+    def create(cls, scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = (640, 480),
+               seed: int = 0, slip_probability: float = 0.0) -> SimWorld:
+        """Build the world (blocking: call outside the event loop, or use :meth:`open`)."""
+        if not 0.0 <= slip_probability <= 1.0:
+            raise SceneError(f"slip_probability must be in [0, 1], got {slip_probability}")
+        world = cls(scene, robot_model, camera_size, seed, slip_probability)
+        try:
+            world.kinematics.call_sync(world._build_kinematics)
+            world.physics.call_sync(world._build_physics)
+        except BaseException:
+            world.close()
+            raise
+        return world
+
+    @classmethod
+    async def open(cls, scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = (640, 480),
+                   seed: int = 0, slip_probability: float = 0.0) -> SimWorld:
+        """:meth:`create` from inside the event loop, without blocking it."""
+        return await asyncio.to_thread(cls.create, scene, robot_model, camera_size, seed, slip_probability)
+
+    def _build_kinematics(self) -> None:
+        self.ik = KinematicModel()
+
+    def _build_physics(self) -> None:
+        from sim.kinematics import HOME_Q
+
+        pb = self.pb
+        self.client = pb.connect(pb.DIRECT)
+        cid = self.client
+        pb.setGravity(0, 0, -9.81, physicsClientId=cid)
+        pb.setTimeStep(1.0 / PHYSICS_HZ, physicsClientId=cid)
+        pb.setPhysicsEngineParameter(numSolverIterations=60, physicsClientId=cid)
+        hx, hy, hz = TABLE_HALF_EXTENTS_M
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[hx, hy, hz], physicsClientId=cid)
+        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[hx, hy, hz], rgbaColor=[0.72, 0.6, 0.45, 1],
+                                   physicsClientId=cid)
+        self.table = pb.createMultiBody(0, col, vis, [TABLE_CENTRE_M[0], TABLE_CENTRE_M[1], -hz], physicsClientId=cid)
+        pb.changeDynamics(self.table, -1, lateralFriction=0.7, physicsClientId=cid)
+        self.robot = pb.loadURDF(str(prepared_urdf(self.robot_model)), [0, 0, 0], useFixedBase=True,
+                                 flags=pb.URDF_ENABLE_CACHED_GRAPHICS_SHAPES, physicsClientId=cid)
+        self.parts = resolve_parts(cid, self.robot)
+        for arm_name, arm in self.parts.arms.items():
+            for j, v in zip(arm.joints, HOME_Q[arm_name]):
+                pb.resetJointState(self.robot, j, v, physicsClientId=cid)
+            for link in arm.finger_links:
+                pb.changeDynamics(self.robot, link, lateralFriction=1.2, physicsClientId=cid)
+            for j in arm.fingers:
+                pb.resetJointState(self.robot, j, FINGER_TRAVEL_M, physicsClientId=cid)
+            self.arms[arm_name] = ArmState(q=tuple(HOME_Q[arm_name]))
+            self._hold_arm(arm_name, HOME_Q[arm_name], FINGER_TRAVEL_M)
+        for obj in self.scene.objects:
+            spec = CATEGORIES[obj.category]
+            self.bodies[obj.id] = build(pb, cid, spec, obj.x_m, obj.y_m, obj.yaw_rad)
+            self.specs[obj.id] = spec
+        self._settle(0.3)
+
+    def reset_scene(self, scene: Scene) -> None:
+        """Move the same objects to ``scene``'s placements and the arms home (worker thread).
+
+        Why: reloading the YuMi's meshes takes a second; the demonstrator records several
+        demonstrations in one world.
+        """
+        from sim.kinematics import HOME_Q
+
+        pb, cid = self.pb, self.client
+        if [o.category for o in scene.objects] != [o.category for o in self.scene.objects]:
+            raise SceneError("reset_scene needs the same objects in the same order")
+        assert self.parts is not None
+        for arm_name, arm in self.parts.arms.items():
+            self._release(arm_name)
+            for j, v in zip(arm.joints, HOME_Q[arm_name]):
+                pb.resetJointState(self.robot, j, v, physicsClientId=cid)
+            for j in arm.fingers:
+                pb.resetJointState(self.robot, j, FINGER_TRAVEL_M, physicsClientId=cid)
+            self.arms[arm_name] = ArmState(q=tuple(HOME_Q[arm_name]))
+            self._hold_arm(arm_name, HOME_Q[arm_name], FINGER_TRAVEL_M)
+        for obj in scene.objects:
+            spec = self.specs[obj.id]
+            com = np.array(spec.com_offset_m)
+            c, s = math.cos(obj.yaw_rad), math.sin(obj.yaw_rad)
+            pos = (obj.x_m + c * com[0] - s * com[1], obj.y_m + s * com[0] + c * com[1], com[2] + 0.0005)
+            pb.resetBasePositionAndOrientation(self.bodies[obj.id], pos, tuple(quat_from_yaw(obj.yaw_rad)),
+                                               physicsClientId=cid)
+            pb.resetBaseVelocity(self.bodies[obj.id], [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+        self.scene = scene
+        self._settle(0.3)
+
+    def _settle(self, seconds: float) -> None:
+        self.step(int(seconds * PHYSICS_HZ))
+
+    # -- worker-thread operations ---------------------------------------------------------------
+
+    def step(self, n: int) -> None:
+        """Advance physics by ``n`` steps of 1/240 s and refresh the snapshot (worker thread)."""
+        pb, cid = self.pb, self.client
+        for _ in range(n):
+            pb.stepSimulation(physicsClientId=cid)
+        self.steps += n
+        poses = {}
+        for obj_id, body in self.bodies.items():
+            pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+            com_pose = Pose(np.array(pos), np.array(orn))
+            poses[obj_id] = com_pose.compose(Pose(-np.array(self.specs[obj_id].com_offset_m)))
+        tools = {arm: self.tool_pose(arm) for arm in self.arms}
+        self.snapshot = Snapshot(poses, tools, self.steps / PHYSICS_HZ)
+
+    def _hold_arm(self, arm_name: str, q: tuple[float, ...] | np.ndarray, finger_m: float,
+                  finger_force_n: float = 40.0) -> None:
+        """Set the arm's and both fingers' position targets (worker thread)."""
+        assert self.parts is not None
+        arm = self.parts.arms[arm_name]
+        pb, cid = self.pb, self.client
+        pb.setJointMotorControlArray(self.robot, list(arm.joints), pb.POSITION_CONTROL,
+                                     targetPositions=[float(v) for v in q], forces=[300.0] * 7,
+                                     positionGains=[0.3] * 7, physicsClientId=cid)
+        pb.setJointMotorControlArray(self.robot, list(arm.fingers), pb.POSITION_CONTROL,
+                                     targetPositions=[finger_m, finger_m], forces=[finger_force_n] * 2,
+                                     positionGains=[0.2, 0.2], physicsClientId=cid)
+
+    def joint_positions(self, arm_name: str) -> tuple[float, ...]:
+        assert self.parts is not None
+        arm = self.parts.arms[arm_name]
+        return tuple(s[0] for s in self.pb.getJointStates(self.robot, list(arm.joints), physicsClientId=self.client))
+
+    def finger_positions(self, arm_name: str) -> tuple[float, float]:
+        assert self.parts is not None
+        arm = self.parts.arms[arm_name]
+        s = self.pb.getJointStates(self.robot, list(arm.fingers), physicsClientId=self.client)
+        return float(s[0][0]), float(s[1][0])
+
+    def tool_pose(self, arm_name: str) -> Pose:
+        assert self.parts is not None
+        state = self.pb.getLinkState(self.robot, self.parts.arms[arm_name].tool_link, computeForwardKinematics=True,
+                                     physicsClientId=self.client)
+        return Pose(np.array(state[4]), np.array(state[5]))
+
+    def finger_contacts(self, arm_name: str) -> dict[str, int]:
+        """Object id -> how many fingers (0-2) touch it."""
+        assert self.parts is not None
+        arm = self.parts.arms[arm_name]
+        out: dict[str, int] = {}
+        for obj_id, body in self.bodies.items():
+            n = sum(
+                1 for link in arm.finger_links
+                if self.pb.getContactPoints(self.robot, body, linkIndexA=link, physicsClientId=self.client)
+            )
+            if n:
+                out[obj_id] = n
+        return out
+
+    def attach(self, arm_name: str, obj_id: str) -> None:
+        """Fix ``obj_id`` to the arm's tool at their current relative pose (worker thread)."""
+        assert self.parts is not None
+        pb, cid = self.pb, self.client
+        tool = self.tool_pose(arm_name)
+        pos, orn = pb.getBasePositionAndOrientation(self.bodies[obj_id], physicsClientId=cid)
+        rel = Pose(np.array(pos), np.array(orn)).relative_to(tool)
+        # parent frame: where the object's COM sits in the tool frame; child frame: the COM itself
+        constraint = pb.createConstraint(
+            self.robot, self.parts.arms[arm_name].tool_link, self.bodies[obj_id], -1, pb.JOINT_FIXED,
+            [0, 0, 0], list(rel.position), [0, 0, 0], parentFrameOrientation=list(rel.orientation),
+            physicsClientId=cid,
+        )
+        pb.changeConstraint(constraint, maxForce=200.0, physicsClientId=cid)
+        state = self.arms[arm_name]
+        state.constraint = constraint
+        state.held = obj_id
+
+    def _release(self, arm_name: str) -> str | None:
+        state = self.arms.get(arm_name)
+        if state is None or state.constraint is None:
+            return None
+        self.pb.removeConstraint(state.constraint, physicsClientId=self.client)
+        held = state.held
+        state.constraint = None
+        state.held = None
+        return held
+
+    def release(self, arm_name: str) -> str | None:
+        """Remove the grasp constraint; returns the object id that was held (worker thread)."""
+        return self._release(arm_name)
+
+    # -- ground truth (instantaneous: from the snapshot) ----------------------------------------
+
+    def object_poses(self) -> dict[str, Pose]:
+        """Body frame (footprint centre, z up when upright) of every object, keyed by scene id."""
+        return dict(self.snapshot.poses)
+
+    def object_categories(self) -> dict[str, str]:
+        return {o.id: o.category for o in self.scene.objects}
+
+    def object_frames(self) -> dict[str, Pose]:
+        """Each object's grasp frame (see sim/objects.py): origin at the grasp point, z up, x = yaw."""
+        frames = {}
+        for obj_id, pose in self.snapshot.poses.items():
+            point = pose.transform_point(np.array(self.specs[obj_id].grasp_offset_m))
+            frames[obj_id] = Pose(point, quat_from_yaw(yaw_of(pose.orientation)))
+        return frames
+
+    def held_object(self) -> str | None:
+        for state in self.arms.values():
+            if state.held is not None:
+                return state.held
+        return None
+
+    @property
+    def physics_time_s(self) -> float:
+        return self.snapshot.physics_time_s
+
+    # -- tear-down ------------------------------------------------------------------------------
+
+    def close(self) -> None:
+        """Disconnect both clients and stop the workers; safe to call twice."""
+        if self._closed:
+            return
+        self._closed = True
+        if self.client >= 0:
+            try:
+                self.physics.call_sync(self.pb.disconnect, self.client)
+            except Exception:  # noqa: BLE001 - already disconnected
+                pass
+        if self.ik is not None:
+            self.kinematics.call_sync(self.ik.close)
+        self.physics.close()
+        self.kinematics.close()
+
+    def __enter__(self) -> SimWorld:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+__all__ = ["SimWorld", "ArmState", "PHYSICS_HZ", "ROBOT_BASE_FRAME", "ARMS"]
