@@ -118,6 +118,9 @@ def load_demonstrations(root: str | os.PathLike[str]) -> DemonstrationSet:
     if not isinstance(info, dict) or not isinstance(info.get("frames"), list) or not info["frames"]:
         raise DemonstrationError(f"{root_path / 'info.yaml'}: missing field frames (a list of frame names)")
     frames = tuple(str(f) for f in info["frames"])
+    duplicated = sorted({f for f in frames if frames.count(f) > 1})
+    if duplicated:
+        raise DemonstrationError(f"{root_path / 'info.yaml'}: frames lists {', '.join(duplicated)} more than once")
     default_frame = str(info.get("default_frame", frames[-1]))
     if default_frame not in frames:
         raise DemonstrationError(f"{root_path / 'info.yaml'}: default_frame {default_frame!r} is not in frames")
@@ -129,6 +132,9 @@ def load_demonstrations(root: str | os.PathLike[str]) -> DemonstrationSet:
         files = sorted((int(m.group(1)), p) for p in demo_dir.iterdir() if (m := _DATA_FILE.match(p.name)))
         if not files:
             raise DemonstrationError(f"{demo_dir}: no data_K.yaml files")
+        missing = sorted(set(range(1, files[-1][0] + 1)) - {k for k, _ in files})
+        if missing:
+            raise DemonstrationError(f"{demo_dir}: data_{missing[0]}.yaml is missing (actions are numbered from 1)")
         actions = tuple(load_action(p, frames) for _, p in files)
         _check_sequence(demo_dir, actions)
         demos.append(Demonstration(demo_dir.name, actions))
