@@ -230,3 +230,19 @@ def default_scene() -> Scene:
         "<default scene>",
         check_reach=False,  # checked once by the tests; keeps start-up fast
     )
+
+
+def demonstration_scene() -> Scene:
+    """A built-in unambiguous scene to demonstrate in: one banana, a bowl, an apple."""
+    return Scene.from_dict(
+        {
+            "objects": [
+                {"category": "banana", "position": [0.42, -0.08], "yaw": 20},
+                {"category": "bowl", "position": [0.48, 0.20]},
+                {"category": "apple", "position": [0.33, 0.08]},
+            ],
+            "user": {"position": [1.2, 0.0]},
+        },
+        "<demonstration scene>",
+        check_reach=False,
+    )

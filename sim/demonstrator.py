@@ -1,0 +1,172 @@
+"""A scripted demonstrator: teaches "put the banana in the bowl" as a person would in lead-through.
+
+For each demonstration it randomises the objects' initial placements, guides the gripper to the
+object (a hand is not precise: a few millimetres and degrees of noise), closes it, carries the
+object over the target and lets go (or places it), and records the end effector's pose in every
+candidate frame at the pick and at the drop/place, in the paper's format
+(:func:`bt.demonstrations.write_demonstrations`).
+
+Candidate frames: every category that appears exactly once in the scene, plus
+``abb_yumi_base_link`` (the default frame). The object and target categories must be unique in the
+demonstration scene (the paper demonstrates in an unambiguous scene).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import math
+import os
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.clock import Clock, SimClock
+from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
+from sim.physics import run_physics
+from sim.robot import SimRobot
+from sim.scene import Scene, SceneError, validate
+from sim.world import ROBOT_BASE_FRAME, SimWorld
+from vision.geometry import Pose, quat_from_rpy
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class DemonstrationTask:
+    """What the demonstrator does; offsets in the target's frame, metres."""
+
+    object_category: str = "banana"
+    target_category: str = "bowl"
+    action: str = "drop"  # drop | place
+    release_offset_m: tuple[float, float, float] = (0.02, 0.0, 0.10)
+    position_noise_m: float = 0.004
+    yaw_noise_deg: float = 8.0
+    placement_jitter_m: float = 0.04
+    yaw_jitter_deg: float = 25.0
+
+
+def candidate_frames(scene: Scene) -> tuple[str, ...]:
+    counts = Counter(scene.categories())
+    unique = [c for c in dict.fromkeys(scene.categories()) if counts[c] == 1]
+    return tuple(unique) + (ROBOT_BASE_FRAME,)
+
+
+def _randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask) -> Scene:
+    """The scene with every object moved a little, re-drawn until the placement is valid."""
+    for _ in range(200):
+        placements = {
+            o.id: (o.x_m + rng.uniform(-1, 1) * task.placement_jitter_m,
+                   o.y_m + rng.uniform(-1, 1) * task.placement_jitter_m,
+                   o.yaw_deg + rng.uniform(-1, 1) * task.yaw_jitter_deg)
+            for o in scene.objects
+        }
+        candidate = scene.with_positions(placements)
+        try:
+            validate(candidate, check_reach=False)
+        except SceneError:
+            continue
+        return candidate
+    raise SceneError(f"{scene.source}: could not find a valid random placement of the objects")
+
+
+def _pose_in_frames(tool: Pose, frames: dict[str, Pose]) -> dict[str, Pose]:
+    return {name: tool.relative_to(frame) for name, frame in frames.items()}
+
+
+async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, seed: int = 0,
+                                      clock: Clock | None = None, robot_model: str = "primitive",
+                                      task: DemonstrationTask | None = None) -> DemonstrationSet:
+    """Record ``n`` demonstrations of ``task`` in ``scene``; write them to ``out_dir`` when given."""
+    task = task or DemonstrationTask()
+    if n < 1:
+        raise SceneError(f"need at least one demonstration, got {n}")
+    if task.action not in ("drop", "place"):
+        raise SceneError(f"demonstrated action must be drop or place, got {task.action!r}")
+    counts = Counter(scene.categories())
+    for category in (task.object_category, task.target_category):
+        if counts[category] != 1:
+            raise SceneError(
+                f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]})"
+            )
+    frames = candidate_frames(scene)
+    frame_ids = {c: scene.first_of(c).id for c in frames if c != ROBOT_BASE_FRAME}
+    obj_id = frame_ids[task.object_category]
+    target_id = frame_ids[task.target_category]
+    rng = np.random.default_rng(seed)
+    clock = clock or SimClock()
+    world = await SimWorld.open(scene, robot_model=robot_model, seed=seed)
+    demos: list[Demonstration] = []
+    try:
+        for k in range(n):
+            placed = _randomised(scene, rng, task)
+            await world.physics.call(world.reset_scene, placed)
+            demos.append(await _one(world, clock, task, frames, frame_ids, obj_id, target_id, rng, f"demo{k + 1}"))
+            log.info("recorded demonstration %d/%d", k + 1, n)
+    finally:
+        await asyncio.to_thread(world.close)
+    demo_set = DemonstrationSet(frames, ROBOT_BASE_FRAME, tuple(demos), str(out_dir or ""))
+    if out_dir is not None:
+        await asyncio.to_thread(write_demonstrations, demo_set, out_dir)
+    return demo_set
+
+
+def _all_frames(world: SimWorld, frame_ids: dict[str, str]) -> dict[str, Pose]:
+    truth = world.object_frames()
+    frames = {name: truth[obj] for name, obj in frame_ids.items()}
+    frames[ROBOT_BASE_FRAME] = Pose()
+    return frames
+
+
+async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: tuple[str, ...],
+               frame_ids: dict[str, str], obj_id: str, target_id: str, rng: np.random.Generator,
+               name: str) -> Demonstration:
+    stop = asyncio.Event()
+    robot = SimRobot(world, clock)
+    physics = clock.create_task(run_physics(world, clock, stop), f"sim-{name}")
+    actions: list[DemonstratedAction] = []
+
+    async def guide() -> None:
+        obj_frame = world.object_frames()[obj_id]
+        noise = rng.normal(0.0, task.position_noise_m, 3)
+        yaw = obj_frame.yaw_rad + math.radians(rng.normal(0.0, task.yaw_noise_deg))
+        grasp = Pose(obj_frame.position + np.array([noise[0], noise[1], -0.01 + 0.3 * noise[2]]),
+                     quat_from_rpy(math.pi, 0.0, yaw))
+        # the pose the person holds the gripper at when it closes, in the frames of that moment
+        frames_at_grasp = _all_frames(world, frame_ids)
+        await robot.pick(grasp)
+        actions.append(DemonstratedAction("pick", _pose_in_frames(grasp, frames_at_grasp), name))
+        target_frame = world.object_frames()[target_id]
+        offset = np.array(task.release_offset_m) + rng.normal(0.0, task.position_noise_m, 3)
+        if task.action == "place":
+            offset[2] = 0.0
+        release = Pose(target_frame.transform_point(offset),
+                       quat_from_rpy(math.pi, 0.0, target_frame.yaw_rad + math.radians(rng.normal(0, task.yaw_noise_deg))))
+        frames_then = _all_frames(world, frame_ids)
+        if task.action == "drop":
+            await robot.drop(release)
+        else:
+            await robot.place(release)
+        actions.append(DemonstratedAction(task.action, _pose_in_frames(release, frames_then), name))
+
+    try:
+        await clock.create_task(guide(), f"demonstrator-{name}")
+    finally:
+        stop.set()
+        await physics
+    return Demonstration(name, tuple(actions))
+
+
+def record_demonstrations(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, seed: int = 0,
+                          clock: Clock | None = None, robot_model: str = "primitive",
+                          task: DemonstrationTask | None = None) -> DemonstrationSet:
+    """Blocking form of :func:`record_demonstrations_async` (runs its own event loop).
+
+    Inside a running loop, await :func:`record_demonstrations_async` instead.
+    """
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        return asyncio.run(record_demonstrations_async(scene, n, out_dir, seed, clock, robot_model, task))
+    raise RuntimeError("record_demonstrations called inside an event loop: await record_demonstrations_async")
