@@ -43,6 +43,7 @@ from bt.tree_spec import NodeSpec
 log = logging.getLogger(__name__)
 
 MAX_TICKS = 500
+MAX_PASSES = 10
 
 
 class PlanningError(RuntimeError):
@@ -173,13 +174,19 @@ class Planner:
         root = _Node("sequence")
         for c in goal:
             root.add(_Node("condition", condition=c))
-        for state in initial_states:
-            self._grow(root, state)
+        # Grow from every start until a whole pass adds nothing: a subtree moved by conflict
+        # resolution may meet, from another start, conditions that held where it was grown.
+        for _ in range(MAX_PASSES):
+            if sum(self._grow(root, state) for state in initial_states) == 0:
+                break
+        else:
+            raise PlanningError(f"the tree still grows after {MAX_PASSES} passes over the start states")
         for state in initial_states:
             check(root.to_spec(), state, self.actions, goal)
         return root.to_spec()
 
-    def _grow(self, root: _Node, state: WorldState) -> None:
+    def _grow(self, root: _Node, state: WorldState) -> int:
+        """Tick from ``state``, expanding where the tree fails, until it succeeds; the expansions made."""
         world = _World(state)
         tree = _build(root, world)
         expansions = 0
@@ -187,7 +194,7 @@ class Planner:
             world.failed.clear()
             tree.tick_once()
             if tree.status == py_trees.common.Status.SUCCESS:
-                return
+                return expansions
             if tree.status == py_trees.common.Status.RUNNING:
                 continue  # the same behaviours tick on, so the running action completes
             culprit = next((n for n in reversed(world.failed) if not _is_expanded(n)), None)
