@@ -336,8 +336,8 @@ class SimRobot:
             if k == slip_at:
                 log.info("fault injection: %s slips from the %s gripper", state.held, arm)
                 await self.world.physics.call(self.world.release, arm)
-                await self.world.physics.call(self.world._hold_arm, arm, q, 0.012, force)
-                finger = 0.012
+                finger = FINGER_TRAVEL_M  # the fingers spring open: nothing holds the object any more
+                state.gripper_open = True
             await self.world.physics.call(self.world._hold_arm, arm, q, finger, force)
             state.q = q
             await self.clock.sleep(dt)
