@@ -146,9 +146,31 @@ class QuestionGenerator:
         landmarks = usable_landmarks(category, others)
         everything = list(candidates) + list(landmarks)
         boxes = view_boxes(everything, view, self.table_center_m)
-        cand_boxes, lm_boxes = boxes[: len(candidates)], boxes[len(candidates):]
-        out: dict[str, list[Description]] = {c.name: [] for c in candidates}
-        n, m = len(candidates), len(landmarks)
+        return self.describe_boxes(
+            [c.name for c in candidates], boxes[: len(candidates)],
+            [o.category for o in landmarks], boxes[len(candidates):],
+        )
+
+    def describe_boxes(
+        self,
+        candidate_names: Sequence[str],
+        candidate_boxes: np.ndarray,
+        landmark_categories: Sequence[str],
+        landmark_boxes: np.ndarray,
+    ) -> dict[str, list[Description]]:
+        """:meth:`describe` for image-only input: view boxes (see :mod:`agent.relations`), one per object.
+
+        The boxes are in the person's view, normalised (x to the person's right, y toward them,
+        the table centre at 0.5); each landmark category must appear once.
+        """
+        cand_boxes = np.asarray(candidate_boxes, dtype=float).reshape(-1, 4)
+        lm_boxes = np.asarray(landmark_boxes, dtype=float).reshape(-1, 4)
+        if len(cand_boxes) != len(candidate_names) or len(lm_boxes) != len(landmark_categories):
+            raise ValueError("one box per candidate and per landmark is needed")
+        if len(set(landmark_categories)) != len(landmark_categories):
+            raise ValueError("each landmark category must appear once")
+        out: dict[str, list[Description]] = {name: [] for name in candidate_names}
+        n, m = len(candidate_names), len(landmark_categories)
         if n == 0:
             return out
         if m:
@@ -163,33 +185,33 @@ class QuestionGenerator:
                 ),
                 dtype=float,
             ).reshape(n, m, len(PAIR_RELATIONS))
-            for i, cand in enumerate(candidates):
+            for i, cand in enumerate(candidate_names):
                 rivals = np.delete(np.arange(n), i)
                 unique = holds[i] & ~holds[rivals].any(axis=0)
                 margin = np.prod(1.0 - presence[rivals], axis=0) if rivals.size else np.ones((m, len(PAIR_RELATIONS)))
                 for j, r in zip(*np.nonzero(unique)):
-                    lm = _spoken(landmarks[j].category)
-                    out[cand.name].append(
-                        Description(cand.name, PAIR_RELATIONS[r], landmarks[j].category,
+                    lm = _spoken(landmark_categories[j])
+                    out[cand].append(
+                        Description(cand, PAIR_RELATIONS[r], landmark_categories[j],
                                     _PAIR_PHRASES[PAIR_RELATIONS[r]].format(lm=lm),
                                     float(info[i, j, r] * margin[j, r]))
                     )
         table = table_relations(cand_boxes)
         many = 1 if n > 2 else 0
-        for i, cand in enumerate(candidates):
+        for i, cand in enumerate(candidate_names):
             rivals = np.delete(np.arange(n), i)
             for k, rel in enumerate(TABLE_RELATIONS):
                 if table[i, k] <= 0.5 or (rivals.size and np.any(table[rivals, k] > 0.5)):
                     continue
                 margin = float(np.prod(1.0 - table[rivals, k])) if rivals.size else 1.0
-                out[cand.name].append(
-                    Description(cand.name, rel, "", _TABLE_PHRASES[rel][many], _TABLE_WEIGHT * float(table[i, k]) * margin)
+                out[cand].append(
+                    Description(cand, rel, "", _TABLE_PHRASES[rel][many], _TABLE_WEIGHT * float(table[i, k]) * margin)
                 )
         order = lateral_order(cand_boxes)
         for rank, i in enumerate(order):
             ordinal = _ORDINALS[rank] if rank < len(_ORDINALS) else f"number {rank + 1}"
-            out[candidates[i].name].append(
-                Description(candidates[i].name, "ordinal", "", f"{ordinal} from your left", 0.01 / (rank + 1))
+            out[candidate_names[i]].append(
+                Description(candidate_names[i], "ordinal", "", f"{ordinal} from your left", 0.01 / (rank + 1))
             )
         for name in out:
             out[name].sort(key=lambda d: -d.score)

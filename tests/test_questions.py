@@ -70,3 +70,16 @@ def test_groups_split_by_side_with_counts() -> None:
 
 def test_plural() -> None:
     assert [plural(w) for w in ("banana", "glass", "box", "cherry", "toy")] == ["bananas", "glasses", "boxes", "cherries", "toys"]
+
+
+def test_image_only_boxes_give_the_same_questions_as_positions() -> None:
+    cands = [obj("banana_1", 0.45, -0.20), obj("banana_2", 0.45, 0.20)]
+    others = [obj("bowl", 0.45, 0.0)]
+    gen = QuestionGenerator()
+    from_positions = gen.describe(cands, others, USER)
+    # the same scene as a picture from the person's side: banana_1 on the left of the image
+    boxes = np.array([[0.26, 0.46, 0.34, 0.54], [0.66, 0.46, 0.74, 0.54]])
+    from_boxes = gen.describe_boxes(["banana_1", "banana_2"], boxes, ["bowl"], np.array([[0.46, 0.46, 0.54, 0.54]]))
+    for name in ("banana_1", "banana_2"):
+        assert from_boxes[name][0].question_text("banana") == from_positions[name][0].question_text("banana")
+    assert from_boxes["banana_1"][0].question_text("banana") == "Is the banana to the left of the bowl?"
