@@ -93,3 +93,11 @@ def test_a_wasted_move_does_not_change_the_tree() -> None:
     assert [n.kind for n in wasted.tree.walk()].count("place") == 0  # the one-off place is not in the tree
     drop = next(a for a in wasted.actions if a.type == "drop")
     assert drop.frame == "bowl" and len(drop.members) == 3
+
+
+def test_a_goal_shown_once_adds_no_tree() -> None:
+    """Three bowl demonstrations and one stray box one: the stray goal must not become a do-nothing tree."""
+    demo_set = generate(np.random.default_rng(4), BANANA_IN_BOWL, 4, tasks=(BANANA_IN_BOWL,) * 3 + (BOX,))
+    learned = learn_tree(demo_set, disambiguation=False)
+    assert len(learned.groups) == 1 and learned.groups[0].demonstrations == ("demo1", "demo2", "demo3")
+    assert learned.tree.kind == "sequence"

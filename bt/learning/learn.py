@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass, field
 
-from bt.demonstrations import DemonstrationSet
+from bt.demonstrations import DemonstrationError, DemonstrationSet
 from bt.learning.conditions import (
     Action,
     Condition,
@@ -25,12 +25,14 @@ from bt.learning.conditions import (
     WorldState,
     apply,
 )
-from bt.learning.frame_inference import FrameInference, FrameOptions, InferredAction, infer_frames
+from bt.learning.frame_inference import MIN_DEMONSTRATIONS, FrameInference, FrameOptions, InferredAction, infer_frames
 from bt.learning.planner import Planner, check
 from bt.tree_spec import NodeSpec
 
 log = logging.getLogger(__name__)
 
+#: A goal shown fewer times than this is treated as a stray demonstration, not a goal.
+MIN_GOAL_DEMONSTRATIONS = MIN_DEMONSTRATIONS
 #: The planner grows the tree from both gripper states, so "gripper open?" before a pick is expanded.
 INITIAL_STATES = (WorldState(gripper_open=False), WorldState(gripper_open=True))
 
@@ -119,6 +121,19 @@ def learn_tree(demo_set: DemonstrationSet, *, disambiguation: bool = True,
     grouped: dict[frozenset[Condition], list[int]] = {}
     for d, goal in enumerate(goals):
         grouped.setdefault(frozenset(goal), []).append(d)
+    # A goal must be shown as often as a cluster needs, and must move something: an odd
+    # demonstration (a mis-grasp, a stray move) must not add a tree that "succeeds" doing nothing.
+    needed = min(MIN_GOAL_DEMONSTRATIONS, len(demo_set.demonstrations))
+    for key, members in list(grouped.items()):
+        names = ", ".join(demo_set.demonstrations[d].name for d in members)
+        if len(members) < needed or not any(isinstance(c, ObjectAt) for c in key):
+            log.warning("goal of %s left out: shown %d time(s), moves %s", names, len(members),
+                        "something" if any(isinstance(c, ObjectAt) for c in key) else "nothing")
+            del grouped[key]
+    if not grouped:
+        raise DemonstrationError(
+            f"{demo_set.root or 'demonstrations'}: no goal was demonstrated {needed} times "
+            "(each demonstration must put the objects in the same place)")
     planner = Planner(actions)
     groups = []
     for members in sorted(grouped.values(), key=lambda m: (-len(m), m[0])):
