@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import argparse
 
-from agent.errors import BadInputError, TaskFailedError
+from agent.errors import BadInputError
 from bt.demonstrations import DemonstrationError, load_demonstrations
 from bt.learning import FrameOptions, LearningOptions, PlanningError, learn_tree
 from bt.tree_spec import ascii_tree, save_tree
@@ -41,8 +41,8 @@ def run(args: argparse.Namespace) -> int:
         task = learn_tree(demo_set, disambiguation=not args.no_disambiguation, options=options)
     except DemonstrationError as exc:
         raise BadInputError(str(exc)) from exc
-    except PlanningError as exc:
-        raise TaskFailedError(f"cannot build a tree from {args.demos_dir}: {exc}") from exc
+    except PlanningError as exc:  # the demonstrations do not reach their own goal: bad input too
+        raise BadInputError(f"cannot build a tree from {args.demos_dir}: {exc}") from exc
     try:
         save_tree(task.tree, args.output)
     except OSError as exc:

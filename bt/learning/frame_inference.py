@@ -210,11 +210,10 @@ def _cluster_group(demo_set: DemonstrationSet, action_type: str, obj: str, membe
         merged.setdefault(root, []).extend(ms)
     out = [_make(demo_set, action_type, obj, clusters[i][0].frame, ms, True, candidates, options)
            for i, ms in sorted(merged.items())]
-    if leftover and not chosen and len(members) >= min_samples:
-        log.warning("%s of %s: no cluster in any frame; using the default frame %s",
-                    action_type, obj, demo_set.default_frame)
-        out.append(_make(demo_set, action_type, obj, demo_set.default_frame, leftover, False, candidates, options))
-    elif leftover and not chosen:  # too few to cluster (a one-off action): it keeps the default frame
+    if leftover and not chosen:
+        if len(members) >= min_samples:  # fewer is a one-off action: no cluster was possible
+            log.warning("%s of %s: no cluster in any frame; using the default frame %s",
+                        action_type, obj, demo_set.default_frame)
         out.append(_make(demo_set, action_type, obj, demo_set.default_frame, leftover, False, candidates, options))
     else:
         for m in leftover:  # an outlier (e.g. a wasted action): its own action in the default frame
