@@ -103,3 +103,13 @@ def test_quaternions_are_ros_xyzw_with_the_gripper_pointing_down(task: str) -> N
             tool_z = rotate(q, np.array([0.0, 0.0, 1.0]))
             assert tool_z[2] < -0.95, (action.source, tool_z)
             assert abs(q[3]) < 0.1  # read as (w, x, y, z) it would be a small tilt of an upward gripper
+
+
+def test_upstream_eps_of_8_cm_misses_the_hri_drop_and_20_cm_finds_it() -> None:
+    """Why eps is 0.2 m: the three real drops in the bowl lie 6-13 cm apart."""
+    from bt.learning import FrameOptions, infer_frames
+
+    demo_set = load_demonstrations(DATA / "banana_in_bowl_hri")
+    drop = lambda opts: next(a for a in infer_frames(demo_set, opts).actions if a.type == "drop")  # noqa: E731
+    assert drop(FrameOptions(eps_m=0.08, eps_scales=(1.0,))).clustered is False
+    assert drop(FrameOptions(eps_m=0.2, eps_scales=(1.0,))).frame == "bowl"
