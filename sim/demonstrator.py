@@ -167,6 +167,9 @@ def record_demonstrations(scene: Scene, n: int, out_dir: str | os.PathLike[str] 
     """
     try:
         asyncio.get_running_loop()
+        in_loop = True
     except RuntimeError:
-        return asyncio.run(record_demonstrations_async(scene, n, out_dir, seed, clock, robot_model, task))
-    raise RuntimeError("record_demonstrations called inside an event loop: await record_demonstrations_async")
+        in_loop = False
+    if in_loop:
+        raise RuntimeError("record_demonstrations called inside an event loop: await record_demonstrations_async")
+    return asyncio.run(record_demonstrations_async(scene, n, out_dir, seed, clock, robot_model, task))

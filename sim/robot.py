@@ -59,6 +59,13 @@ class MotionSettings:
     gripper_time_s: float = 0.5
 
 
+def _close_enough(sol: IkSolution, final: bool) -> bool:
+    """Key poses need the IK tolerance; via points between them may be a few millimetres off."""
+    if final:
+        return reached(sol)
+    return sol.position_error_m <= 0.004 and sol.angle_error_rad <= 0.05
+
+
 def _slerp(a: np.ndarray, b: np.ndarray, t: float) -> np.ndarray:
     if float(np.dot(a, b)) < 0:
         b = -b
@@ -124,14 +131,17 @@ class SimRobot:
             raise SkillError("pick: a gripper already holds an object; drop or place it first")
         target = np.asarray(grasp_in_base.position, dtype=float)
         yaw = yaw_of(grasp_in_base.orientation)
-        errors = []
-        plan = None
+        plans = []
         for arm in self._arms_for(float(target[1])):
             try:
-                plan = await self._plan_route(arm, target, yaw)
-                break
-            except UnreachableError as exc:
-                errors.append(str(exc))
+                plans.append(await self._plan_route(arm, target, yaw))
+            except UnreachableError:
+                continue
+        plan = None
+        if plans:
+            # both arms reach: take the one that also reaches the containers (where it will likely drop)
+            scores = [await self.world.kinematics.call(self._containers_reached, arm) for arm, _ in plans]
+            plan = plans[int(np.argmax(scores))]
         if plan is None:
             raise UnreachableError(
                 f"pick: no arm reaches ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) pointing down"
@@ -208,7 +218,9 @@ class SimRobot:
         obj_id = state.held
         assert obj_id is not None
         target = np.asarray(pose.position, dtype=float)
-        _, route = await self._plan_route(arm, target, yaw_of(pose.orientation), lift_first=True)
+        # a parallel gripper is symmetric; a drop does not care about yaw, so it may turn a quarter too
+        turns = (0.0, math.pi, math.pi / 2, -math.pi / 2) if not lower else (0.0, math.pi)
+        _, route = await self._plan_route(arm, target, yaw_of(pose.orientation), turns=turns)
         await self._follow(arm, route, None, may_slip=True)
         await self._verify_hold(arm, obj_id, min_rise_m=None, start_z=None)
         await self.world.physics.call(self.world.release, arm)
@@ -236,22 +248,24 @@ class SimRobot:
             raise ObjectSlippedError(f"the {arm} gripper lost {obj_id} ({self.world.specs[obj_id].name})")
 
     async def _plan_route(self, arm: str, target: np.ndarray, yaw: float,
-                          lift_first: bool = True) -> tuple[str, list[tuple[float, ...]]]:
+                          turns: tuple[float, ...] = (0.0, math.pi)) -> tuple[str, list[tuple[float, ...]]]:
         """Up to travel height, over to above the target, down; raises UnreachableError."""
         travel_z = max(self._travel_z(), float(target[2]))
-        return arm, await self.world.kinematics.call(self._solve_route, arm, target, yaw, travel_z)
+        return arm, await self.world.kinematics.call(self._solve_route, arm, target, yaw, travel_z, turns)
 
     async def _plan_line(self, arm: str, points: list[np.ndarray]) -> list[tuple[float, ...]]:
         return await self.world.kinematics.call(self._solve_points, arm, points, None)
 
-    def _solve_route(self, arm: str, target: np.ndarray, yaw: float, travel_z: float) -> list[tuple[float, ...]]:
+    def _solve_route(self, arm: str, target: np.ndarray, yaw: float, travel_z: float,
+                     turns: tuple[float, ...]) -> list[tuple[float, ...]]:
         start = self._commanded_tool(arm)
         p0 = start.position
         approach_z = min(travel_z, float(target[2]) + self.settings.approach_height_m)
         best: list[tuple[float, ...]] | None = None
         best_cost = float("inf")
         last_error = ""
-        for candidate_yaw in (yaw, yaw + math.pi):
+        for turn in turns:
+            candidate_yaw = yaw + turn
             q_end = down_pose(target, candidate_yaw).orientation
             keys = [
                 (np.array([p0[0], p0[1], max(travel_z, p0[2])]), start.orientation),
@@ -275,6 +289,19 @@ class SimRobot:
         start = self._commanded_tool(arm)
         return self._solve_keys(arm, start, [(p, start.orientation) for p in points])
 
+    def _containers_reached(self, arm: str) -> int:
+        """How many containers' drop points ``arm`` reaches (kinematics thread)."""
+        ik = self.world.ik
+        assert ik is not None
+        count = 0
+        for obj_id, frame in self.world.object_frames().items():
+            if self.world.specs[obj_id].opening_radius_m <= 0:
+                continue
+            point = frame.position + np.array([0.0, 0.0, 0.10])
+            if any(reached(ik.solve(arm, down_pose(point, t), restarts=1)) for t in (0.0, math.pi / 2)):
+                count += 1
+        return count
+
     def _commanded_tool(self, arm: str) -> Pose:
         """Tool pose at the last commanded joint values (kinematics thread)."""
         assert self.world.ik is not None
@@ -294,8 +321,11 @@ class SimRobot:
             for k in range(1, n + 1):
                 t = k / n
                 pose = Pose(prev_p + (p - prev_p) * t, _slerp(prev_o, o, t))
-                sol: IkSolution = ik.solve(arm, pose, seed=q, restarts=2 if k == n else 0)
-                if not reached(sol):
+                final = k == n
+                sol: IkSolution = ik.solve(arm, pose, seed=q, restarts=0)
+                if not _close_enough(sol, final):
+                    sol = ik.solve(arm, pose, seed=q, restarts=3)
+                if not _close_enough(sol, final):
                     raise UnreachableError(
                         f"the {arm} arm cannot reach ({pose.position[0]:.3f}, {pose.position[1]:.3f}, "
                         f"{pose.position[2]:.3f}) (off by {sol.position_error_m * 1000:.0f} mm)"

@@ -237,9 +237,9 @@ def demonstration_scene() -> Scene:
     return Scene.from_dict(
         {
             "objects": [
-                {"category": "banana", "position": [0.42, -0.08], "yaw": 20},
-                {"category": "bowl", "position": [0.48, 0.20]},
-                {"category": "apple", "position": [0.33, 0.08]},
+                {"category": "banana", "position": [0.40, 0.06], "yaw": 20},
+                {"category": "bowl", "position": [0.47, 0.24]},
+                {"category": "apple", "position": [0.33, -0.10]},
             ],
             "user": {"position": [1.2, 0.0]},
         },
