@@ -217,3 +217,19 @@ def test_single_candidate_and_bad_inputs() -> None:
         run(lambda c: dm.disambiguate("banana", CANDS, OTHERS, (0.0, 0.0)), dm.clock)
     with pytest.raises(ValueError, match="unknown policy"):
         DialogueManager(ScriptedUser([]), SimClock(), policy="random")
+
+
+def test_cancelling_on_the_realtime_clock_leaves_nothing_running() -> None:
+    async def main() -> set[asyncio.Task]:
+        clock = RealtimeClock()
+        user = SimulatedUser(lambda n: n == "banana_2", clock=clock, delay_s=5.0)
+        dm = DialogueManager(user, clock)
+        task = asyncio.get_running_loop().create_task(dm.disambiguate("banana", CANDS, OTHERS, USER))
+        await asyncio.sleep(0.05)
+        task.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await task
+        await asyncio.sleep(0)
+        return {t for t in asyncio.all_tasks() if t is not asyncio.current_task()}
+
+    assert asyncio.run(main()) == set()

@@ -86,8 +86,8 @@ def test_train_command_writes_loadable_weights(tmp_path, capsys) -> None:
 
     parser = argparse.ArgumentParser()
     train_relations.register(parser.add_subparsers())
-    args = parser.parse_args(["train-relations", "-o", str(tmp_path), "--presence-pairs", "2000",
-                              "--informativeness-pairs", "500", "--epochs", "3", "--min-agreement", "0"])
+    args = parser.parse_args(["train-relations", "-o", str(tmp_path), "--presence-pairs", "1000",
+                              "--informativeness-pairs", "300", "--epochs", "2", "--min-agreement", "0"])
     assert args.handler(args) == 0
     assert "presence agreement" in capsys.readouterr().out
     assert load_presence(tmp_path / "presence.pt").presence(np.zeros((1, 4)), np.ones((1, 4))).shape == (1, 5)
