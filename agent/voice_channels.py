@@ -1,0 +1,310 @@
+"""User channels that go through speech or text: sim-voice, recorded answers, keyboard, microphone.
+
+Why: the dialogue manager talks to one :class:`agent.channel.UserChannel`; these implementations
+put real TTS and STT (or the keyboard) between it and the person, so the same dialogue is tested
+with synthetic voices in simulated time and used with a real person in real time.
+
+* :class:`SimVoiceChannel` — a simulated user's text answer goes TTS → audio → the recogniser;
+  the clock advances by the audio's duration (question and answer), so runs stay in simulated time.
+* :class:`ReplayChannel` — ``--answers FILE``: one answer per line, text or a WAV path (recognised).
+* :class:`TextChannel` — prints the question, reads a line from the keyboard on a reader thread.
+* :class:`VoiceChannel` — speaker + microphone + recogniser, with end-of-utterance detection.
+
+Every ``ask`` decodes against the phrases that answer the question (:func:`expected_phrases`).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import sys
+import threading
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TextIO
+
+from agent.channel import ChannelClosedError, Heard, Question, UserChannel
+from agent.clock import Clock
+from speech.errors import AudioFileError
+from speech.recognizers.base import DEFAULT_ANSWER_PHRASES, SpeechToText
+from speech.tts import TextToSpeech
+from speech.wav import duration_s, read_wav, read_wav_info
+
+log = logging.getLogger(__name__)
+
+CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
+
+
+class ChannelSetupError(ValueError):
+    """A channel cannot be built from what the user gave (an answers file, a device, a voice)."""
+
+
+@dataclass(frozen=True)
+class SpeechSettings:
+    """How the runtime speaks and listens; built by the CLI from its options."""
+
+    engine: str = "auto"  #: auto | vosk | pocketsphinx
+    vosk_model: str | None = None  #: folder of a vosk model; None: $CLARIFY_BT_VOSK_MODEL, then the cache
+    voice: str | None = None  #: espeak-ng voice of the robot (None: gmw/en-us)
+    rate: int | None = None  #: robot's speech rate, words per minute
+    listen_timeout_s: float = 8.0  #: how long to wait for the person to start answering
+    user_voice: str = "en-gb"  #: voice of the simulated user in sim-voice runs
+    answers_file: str | None = None  #: ``--answers FILE`` for the "answers" kind
+
+
+def expected_phrases(question: Question) -> tuple[str, ...]:
+    """The phrases that answer ``question``: the recogniser's grammar for this turn.
+
+    Taken from :mod:`agent.intents` when it offers them (one place understands answers),
+    otherwise every default answer phrase.
+    """
+    try:
+        from agent import intents
+    except ImportError:
+        return DEFAULT_ANSWER_PHRASES
+    for name in ("expected_phrases", "answer_phrases"):
+        provider = getattr(intents, name, None)
+        if callable(provider):
+            try:
+                phrases = tuple(provider(question))
+            except TypeError:
+                phrases = tuple(provider())
+            if phrases:
+                return phrases
+        elif isinstance(provider, (tuple, list)) and provider:
+            return tuple(provider)
+    return DEFAULT_ANSWER_PHRASES
+
+
+class SimVoiceChannel:
+    """A simulated user heard through real TTS and STT (``--user sim-voice``)."""
+
+    def __init__(self, inner: UserChannel, tts: TextToSpeech, stt: SpeechToText, clock: Clock,
+                 robot_tts: TextToSpeech | None = None) -> None:
+        self._inner = inner
+        self._tts = tts  # the user's voice
+        self._robot_tts = robot_tts
+        self._stt = stt
+        self._clock = clock
+
+    async def _robot_says(self, text: str) -> None:
+        if self._robot_tts is not None:
+            synthesis = await self._robot_tts.synthesize(text)
+            await self._clock.sleep(synthesis.duration_s)
+
+    async def say(self, text: str) -> None:
+        await self._robot_says(text)
+        await self._inner.say(text)
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        await self._robot_says(question.text)
+        answer = await self._inner.ask(question, listen_timeout_s)
+        if not answer.text.strip():
+            await self._clock.sleep(listen_timeout_s)
+            return Heard(text="", confidence=0.0, source="sim-voice")
+        synthesis = await self._tts.synthesize(answer.text)
+        recognition = await self._stt.transcribe(synthesis.audio, expected_phrases(question))
+        await self._clock.sleep(synthesis.duration_s)
+        log.info("sim-voice: user said %r, heard %r (%.2f)", answer.text, recognition.text, recognition.confidence)
+        return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=synthesis.duration_s,
+                     source=f"sim-voice:{answer.text}")
+
+    async def close(self) -> None:
+        await self._inner.close()
+        await self._stt.close()
+        await self._tts.close()
+        if self._robot_tts is not None:
+            await self._robot_tts.close()
+
+
+def _is_wav_line(line: str) -> bool:
+    return line.lower().endswith(".wav")
+
+
+class ReplayChannel:
+    """Answers replayed from a file (``--answers FILE``): text lines, or WAV paths to recognise.
+
+    Blank lines are silence, ``#`` starts a comment line; relative WAV paths are taken from the
+    answers file's folder. Every WAV is checked when the channel is built, so a bad file fails
+    before the robot moves.
+    """
+
+    def __init__(self, answers: Sequence[str], clock: Clock, stt: SpeechToText | None = None,
+                 base_dir: Path | None = None, out: TextIO | None = None) -> None:
+        self._clock = clock
+        self._stt = stt
+        self._out = out
+        self._lines: list[str] = []
+        base = base_dir or Path.cwd()
+        for number, raw in enumerate(answers, start=1):
+            line = raw.strip()
+            if line.startswith("#"):
+                continue
+            if _is_wav_line(line):
+                path = Path(line) if Path(line).is_absolute() else base / line
+                try:
+                    read_wav_info(path)
+                except AudioFileError as exc:
+                    raise ChannelSetupError(f"answer {number}: {exc}") from exc
+                if stt is None:
+                    raise ChannelSetupError(f"answer {number} is a WAV ({line}) but no recogniser was given")
+                line = str(path)
+            self._lines.append(line)
+        self._next = 0
+
+    @classmethod
+    def from_file(cls, path: str | Path, clock: Clock, stt: SpeechToText | None = None,
+                  out: TextIO | None = None) -> "ReplayChannel":
+        p = Path(path)
+        try:
+            lines = p.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ChannelSetupError(f"cannot read answers file {p}: {exc}") from exc
+        return cls(lines, clock, stt, base_dir=p.parent, out=out)
+
+    @staticmethod
+    def needs_recognizer(path: str | Path) -> bool:
+        """Whether an answers file holds WAV lines (so the caller builds a recogniser only then)."""
+        try:
+            return any(_is_wav_line(line.strip()) for line in Path(path).read_text(encoding="utf-8").splitlines())
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ChannelSetupError(f"cannot read answers file {path}: {exc}") from exc
+
+    @property
+    def remaining(self) -> int:
+        return len(self._lines) - self._next
+
+    async def say(self, text: str) -> None:
+        if self._out is not None:
+            print(f"robot: {text}", file=self._out, flush=True)
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        if self._next >= len(self._lines):
+            raise ChannelClosedError(f"no answer left for {question.text!r}: all {len(self._lines)} replayed")
+        await self.say(question.text)
+        line = self._lines[self._next]
+        self._next += 1
+        if not line:
+            await self._clock.sleep(listen_timeout_s)
+            return Heard(text="", confidence=0.0, source="answers:silence")
+        if not _is_wav_line(line):
+            return Heard(text=line, confidence=1.0, source="answers")
+        assert self._stt is not None  # checked in __init__
+        audio = await asyncio.to_thread(read_wav, line)
+        recognition = await self._stt.transcribe(audio, expected_phrases(question))
+        await self._clock.sleep(duration_s(audio))
+        return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=duration_s(audio),
+                     source=line)
+
+    async def close(self) -> None:
+        if self._stt is not None:
+            await self._stt.close()
+
+
+class TextChannel:
+    """The keyboard: prints the question and reads one line per answer.
+
+    A daemon thread reads stdin (a blocking ``readline`` has no place in the event loop) and hands
+    lines over with ``call_soon_threadsafe``; end of input closes the channel.
+    """
+
+    def __init__(self, clock: Clock, stdin: TextIO | None = None, stdout: TextIO | None = None) -> None:
+        self._clock = clock
+        self._stdin = stdin or sys.stdin
+        self._stdout = stdout or sys.stdout
+        self._queue: asyncio.Queue[str | None] | None = None
+        self._reader: threading.Thread | None = None
+
+    def _start_reader(self) -> asyncio.Queue[str | None]:
+        if self._queue is None:
+            loop = asyncio.get_running_loop()
+            queue: asyncio.Queue[str | None] = asyncio.Queue()
+
+            def read_lines() -> None:
+                for line in self._stdin:
+                    loop.call_soon_threadsafe(queue.put_nowait, line.rstrip("\n"))
+                loop.call_soon_threadsafe(queue.put_nowait, None)
+
+            self._reader = threading.Thread(target=read_lines, name="keyboard", daemon=True)
+            self._reader.start()
+            self._queue = queue
+        return self._queue
+
+    async def say(self, text: str) -> None:
+        print(f"robot: {text}", file=self._stdout, flush=True)
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        queue = self._start_reader()
+        print(f"robot: {question.text}", file=self._stdout, flush=True)
+        print("you> ", end="", file=self._stdout, flush=True)
+        try:
+            line = await self._clock.wait_for(queue.get(), listen_timeout_s)
+        except TimeoutError:
+            print("", file=self._stdout, flush=True)
+            return Heard(text="", confidence=0.0, source="keyboard")
+        if line is None:
+            raise ChannelClosedError("the keyboard input ended")
+        return Heard(text=line.strip(), confidence=1.0, source="keyboard")
+
+    async def close(self) -> None:
+        return None
+
+
+def make_channel(kind: str, inner_sim_user: UserChannel | None, settings: SpeechSettings, clock: Clock) -> UserChannel:
+    """The channel for ``--user``/``--answers``: "sim-voice", "text", "voice" or "answers"."""
+    from speech.recognizers import make_recognizer
+    from speech.tts import Pyttsx3Speaker
+
+    if kind == "sim-voice":
+        if inner_sim_user is None:
+            raise ChannelSetupError("sim-voice needs a simulated user to answer")
+        stt = make_recognizer(settings.engine, settings.vosk_model)
+        return SimVoiceChannel(inner_sim_user, Pyttsx3Speaker(settings.user_voice), stt, clock,
+                               robot_tts=Pyttsx3Speaker(settings.voice, settings.rate))
+    if kind == "text":
+        return TextChannel(clock)
+    if kind == "answers":
+        if not settings.answers_file:
+            raise ChannelSetupError("the answers channel needs an answers file (--answers FILE)")
+        stt = None
+        if ReplayChannel.needs_recognizer(settings.answers_file):
+            stt = make_recognizer(settings.engine, settings.vosk_model)
+        return ReplayChannel.from_file(settings.answers_file, clock, stt, out=sys.stdout)
+    if kind == "voice":
+        from speech.audio import MicrophoneSource, SpeakerSink
+
+        stt = make_recognizer(settings.engine, settings.vosk_model)
+        sink = SpeakerSink()
+        source = MicrophoneSource()
+        return VoiceChannel(Pyttsx3Speaker(settings.voice, settings.rate, sink=sink), source, stt, clock)
+    raise ChannelSetupError(f"unknown user channel {kind!r}; choose one of {', '.join(CHANNEL_KINDS)}")
+
+
+class VoiceChannel:
+    """A person at a microphone and speaker: speak, listen until the end of the utterance, decode."""
+
+    def __init__(self, tts: TextToSpeech, source: Any, stt: SpeechToText, clock: Clock,
+                 end_silence_s: float = 0.7) -> None:
+        self._tts = tts
+        self._source = source
+        self._stt = stt
+        self._clock = clock
+        self._end_silence_s = end_silence_s
+
+    async def say(self, text: str) -> None:
+        await self._tts.speak(text)
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        from speech.listen import listen
+
+        await self._tts.speak(question.text)
+        result = await listen(self._source, self._stt, expected_phrases(question), self._clock,
+                              listen_timeout_s=listen_timeout_s, end_silence_s=self._end_silence_s)
+        return Heard(text=result.recognition.text, confidence=result.recognition.confidence,
+                     audio_s=result.speech_s, source="microphone")
+
+    async def close(self) -> None:
+        await self._source.close()
+        await self._stt.close()
+        await self._tts.close()

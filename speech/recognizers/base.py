@@ -1,0 +1,123 @@
+"""The one streaming interface every speech-to-text engine implements, and what it returns.
+
+Why: the dialogue must not care whether vosk or pocketsphinx listens. Audio goes in as 16 kHz mono
+``int16`` chunks; partial and final :class:`Recognition` results come out. Engines block (Kaldi and
+PocketSphinx decode on the calling thread), so each engine owns one worker thread and the event loop
+only awaits it: a tree keeps ticking while an answer is decoded.
+
+Each utterance is decoded against the phrases the question expects (a runtime grammar), so a
+"no" is not forced into "yes" and words outside the grammar are *rejected* (``Recognition.text``
+empty, ``rejected`` true) rather than mapped onto the nearest answer.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import re
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from typing import Any, Callable, Protocol, TypeVar
+
+import numpy as np
+
+T = TypeVar("T")
+
+#: Samples per chunk when a whole recording is fed at once (0.25 s at 16 kHz).
+CHUNK_SAMPLES = 4000
+
+#: Answer phrases for when a caller gives none: every way a person answers the robot's questions.
+DEFAULT_ANSWER_PHRASES: tuple[str, ...] = (
+    "yes", "yeah", "yep", "yes it is", "yes please", "correct", "that's right", "that one", "right",
+    "no", "nope", "no it isn't", "no it's not", "not that one", "wrong",
+    "the other one", "no the other one", "the other", "no the other",
+    "the left one", "left", "the one on the left", "on the left",
+    "the right one", "the one on the right", "on the right",
+    "i don't know", "i'm not sure", "not sure", "no idea",
+    "say that again", "repeat", "repeat please", "pardon", "repeat the question",
+)
+
+
+@dataclass(frozen=True)
+class Recognition:
+    """What an engine heard in one utterance (or so far, when ``partial``)."""
+
+    text: str  #: lower-case words, empty when nothing in the grammar was heard
+    confidence: float  #: 0..1, the engine's own word confidence (mean over words)
+    partial: bool = False
+    rejected: bool = False  #: speech was heard but matched nothing expected ("[unk]")
+    engine: str = ""
+    audio_s: float = 0.0  #: seconds of audio decoded
+
+
+class RecognitionStream(Protocol):
+    """One utterance being decoded: feed chunks, then finish."""
+
+    async def feed(self, chunk: np.ndarray) -> Recognition | None:
+        """Decode ``chunk`` (16 kHz mono int16); returns the partial result when it changed."""
+
+    async def finish(self) -> Recognition:
+        """End of utterance: the final result."""
+
+
+class SpeechToText(Protocol):
+    """A recogniser: streams for live audio, ``transcribe`` for a whole recording."""
+
+    name: str
+
+    async def open_stream(self, expected_phrases: Sequence[str]) -> RecognitionStream:
+        """Start an utterance decoded against ``expected_phrases`` (empty: the default answers)."""
+
+    async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
+        """Decode a whole recording."""
+
+    async def close(self) -> None:
+        """Stop the worker thread and free the model."""
+
+
+_NON_WORD = re.compile(r"[^a-z' ]+")
+
+
+def normalise_phrase(phrase: str) -> str:
+    """Lower-case words separated by single spaces: the form grammars and results use."""
+    return " ".join(_NON_WORD.sub(" ", phrase.lower().replace("\u2019", "'")).split())
+
+
+def grammar_phrases(expected_phrases: Sequence[str]) -> list[str]:
+    """The normalised, de-duplicated phrases to decode against (the defaults when none given)."""
+    phrases = [normalise_phrase(p) for p in (expected_phrases or DEFAULT_ANSWER_PHRASES)]
+    seen: dict[str, None] = {}
+    for phrase in phrases:
+        if phrase:
+            seen.setdefault(phrase, None)
+    return list(seen)
+
+
+def as_pcm16(chunk: np.ndarray) -> bytes:
+    """Little-endian 16-bit PCM bytes of a mono chunk, validating what came in."""
+    pcm = np.asarray(chunk)
+    if pcm.ndim != 1:
+        raise ValueError(f"expected mono audio (1-D samples), got shape {pcm.shape}")
+    if pcm.dtype != np.int16:
+        raise ValueError(f"expected int16 samples at 16 kHz, got {pcm.dtype}")
+    return pcm.astype("<i2", copy=False).tobytes()
+
+
+class EngineThread:
+    """One worker thread per engine: decoders are not thread-safe and must not run on the loop."""
+
+    def __init__(self, name: str) -> None:
+        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix=name)
+
+    async def run(self, fn: Callable[..., T], *args: Any) -> T:
+        return await asyncio.get_running_loop().run_in_executor(self._executor, fn, *args)
+
+    def shutdown(self) -> None:
+        self._executor.shutdown(wait=False, cancel_futures=True)
+
+
+async def transcribe_by_stream(stt: SpeechToText, audio: np.ndarray, expected_phrases: Sequence[str]) -> Recognition:
+    """Whole-recording decoding through the streaming interface (the generic ``transcribe``)."""
+    stream = await stt.open_stream(expected_phrases)
+    await stream.feed(audio)
+    return await stream.finish()

@@ -1,0 +1,90 @@
+"""Choosing a recogniser: vosk when its model is found, otherwise the embedded pocketsphinx.
+
+Why one place: the CLI, the channels and the benchmark all need the same rule for where the vosk
+model lives (``--vosk-model``, then ``$CLARIFY_BT_VOSK_MODEL``, then ``~/.cache/vosk/``) and the
+same one-line message when it is nowhere.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from pathlib import Path
+
+from speech.errors import ModelNotFoundError, RecognizerError
+from speech.recognizers.base import SpeechToText
+
+log = logging.getLogger(__name__)
+
+VOSK_MODEL_NAME = "vosk-model-small-en-us-0.15"
+VOSK_MODEL_ENV = "CLARIFY_BT_VOSK_MODEL"
+ENGINES = ("auto", "vosk", "pocketsphinx")
+
+
+def vosk_cache_dir() -> Path:
+    """Where ``fetch-model`` unpacks models and where we look last."""
+    return Path.home() / ".cache" / "vosk"
+
+
+def is_vosk_model(path: Path) -> bool:
+    """A folder that looks like a vosk model (acoustic model + graph)."""
+    return (path / "am" / "final.mdl").is_file() and (path / "graph").is_dir()
+
+
+def vosk_model_candidates(vosk_model: str | os.PathLike[str] | None) -> list[tuple[str, Path]]:
+    """(where it came from, path) in the order we look."""
+    places: list[tuple[str, Path]] = []
+    if vosk_model:
+        places.append(("--vosk-model", Path(vosk_model).expanduser()))
+    env = os.environ.get(VOSK_MODEL_ENV)
+    if env:
+        places.append((f"${VOSK_MODEL_ENV}", Path(env).expanduser()))
+    places.append(("cache", vosk_cache_dir() / VOSK_MODEL_NAME))
+    return places
+
+
+def find_vosk_model(vosk_model: str | os.PathLike[str] | None = None) -> Path:
+    """The vosk model folder, or :class:`ModelNotFoundError` naming every place we looked.
+
+    An explicit ``vosk_model`` that is not a model is an error even when a cached one exists:
+    the user asked for that folder.
+    """
+    places = vosk_model_candidates(vosk_model)
+    if vosk_model:
+        label, path = places[0]
+        if is_vosk_model(path):
+            return path
+        raise ModelNotFoundError(f"{path} (from --vosk-model) is not a vosk model folder (no am/final.mdl); "
+                                 f"get one with `clarify-bt fetch-model`")
+    for _, path in places:
+        if is_vosk_model(path):
+            return path
+    looked = ", ".join(f"{label} {path}" for label, path in places)
+    raise ModelNotFoundError(f"no vosk model found (looked in: {looked}); download it with "
+                             f"`clarify-bt fetch-model`, or use --engine pocketsphinx")
+
+
+def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | None = None) -> SpeechToText:
+    """A recogniser by name; ``auto`` is vosk when a model is found, else pocketsphinx.
+
+    Cheap: models load on the engine thread at the first utterance (or ``await stt.load()``).
+    """
+    if engine not in ENGINES:
+        raise RecognizerError(f"unknown speech engine {engine!r}; choose one of {', '.join(ENGINES)}")
+    if engine == "pocketsphinx":
+        from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
+
+        return PocketSphinxRecognizer()
+    if engine == "vosk" or vosk_model:
+        path = find_vosk_model(vosk_model)
+    else:
+        try:
+            path = find_vosk_model(None)
+        except ModelNotFoundError as exc:
+            log.info("%s; using pocketsphinx", exc)
+            from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
+
+            return PocketSphinxRecognizer()
+    from speech.recognizers.vosk_engine import VoskRecognizer
+
+    return VoskRecognizer(path)

@@ -1,0 +1,173 @@
+"""PocketSphinx recognition with a JSGF grammar: the embedded default, no download needed.
+
+Why: the English acoustic model, dictionary and language model ship inside the ``pocketsphinx``
+wheel, so a fresh install can listen with nothing to fetch. Each utterance is decoded against a
+JSGF grammar of the expected answers. JSGF has no ``[unk]``, so a plain answer grammar forces
+every sound into the nearest answer ("go" → "no"); the grammar therefore also offers a *filler*
+alternative: a loop over common English words that are no answer. Speech that matches the filler
+better than any answer is rejected. (The list is generic English, not the words tests use.)
+
+Decoding runs on the engine's worker thread; the decoder is created there once and reused.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from speech.errors import RecognizerError
+from speech.recognizers.base import EngineThread, Recognition, as_pcm16, grammar_phrases, transcribe_by_stream
+from speech.wav import SAMPLE_RATE_HZ
+
+log = logging.getLogger(__name__)
+
+#: Frequent English words that answer nothing: the filler branch of the grammar (see module doc).
+FILLER_WORDS: tuple[str, ...] = (
+    "a", "an", "and", "are", "as", "at", "be", "been", "but", "by", "can", "come", "day", "did", "do",
+    "down", "for", "from", "get", "go", "good", "got", "had", "has", "have", "he", "her", "here",
+    "him", "his", "how", "if", "in", "into", "is", "it", "just", "like", "look", "made", "make", "man",
+    "many", "me", "more", "my", "new", "now", "of", "off", "oh", "ok", "on", "or", "out", "over",
+    "people", "said", "see", "she", "so", "some", "stop", "take", "than", "them", "then", "there",
+    "they", "thing", "think", "this", "time", "to", "two", "three", "four", "up", "us", "very", "was",
+    "water", "way", "we", "well", "went", "were", "when", "where", "which", "who", "will", "with",
+    "word", "work", "would", "you", "your", "bed", "bird", "house", "tree", "car", "dog", "cat",
+    "wow", "hello", "hi", "okay", "music", "light", "dark", "red", "blue", "green", "big", "small",
+)
+
+FILLER_TAG = "<filler>"
+
+
+def jsgf(phrases: Sequence[str], fillers: Sequence[str]) -> str:
+    """A JSGF grammar: one of ``phrases``, or one or more filler words (tagged as rejected)."""
+    answers = " | ".join(f"( {p} )" for p in phrases) or "<VOID>"
+    body = f"#JSGF V1.0;\ngrammar answers;\npublic <utterance> = <answer> | <filler>;\n<answer> = {answers};\n"
+    if fillers:
+        body += "<filler> = ( " + " | ".join(fillers) + " )+;\n"
+    else:
+        body = body.replace(" | <filler>", "")
+    return body
+
+
+class PocketSphinxStream:
+    """One utterance on the engine's decoder."""
+
+    def __init__(self, engine: "PocketSphinxRecognizer", answers: set[str]) -> None:
+        self._engine = engine
+        self._answers = answers
+        self._samples = 0
+        self._last_partial = ""
+
+    def _result(self, partial: bool) -> Recognition:
+        decoder = self._engine._decoder
+        hyp = decoder.hyp()
+        text = hyp.hypstr.strip() if hyp is not None else ""
+        audio_s = self._samples / SAMPLE_RATE_HZ
+        if text and text not in self._answers:
+            if partial:
+                return Recognition(text="", confidence=0.0, partial=True, engine=self._engine.name, audio_s=audio_s)
+            log.debug("pocketsphinx: %r is filler, rejected", text)
+            return Recognition(text="", confidence=0.0, rejected=True, engine=self._engine.name, audio_s=audio_s)
+        confidence = 0.0
+        if text and hyp is not None:
+            confidence = float(min(1.0, max(0.0, decoder.get_logmath().exp(hyp.prob))))
+        return Recognition(text=text, confidence=confidence, partial=partial, engine=self._engine.name,
+                           audio_s=audio_s)
+
+    def _feed_blocking(self, chunk: np.ndarray) -> Recognition | None:
+        if len(chunk) == 0:
+            return None
+        self._samples += len(chunk)
+        self._engine._decoder.process_raw(as_pcm16(chunk), False, False)
+        partial = self._result(partial=True)
+        if partial.text == self._last_partial:
+            return None
+        self._last_partial = partial.text
+        return partial
+
+    def _finish_blocking(self) -> Recognition:
+        self._engine._decoder.end_utt()
+        return self._result(partial=False)
+
+    async def feed(self, chunk: np.ndarray) -> Recognition | None:
+        as_pcm16(chunk[:1])
+        return await self._engine._thread.run(self._feed_blocking, chunk)
+
+    async def finish(self) -> Recognition:
+        return await self._engine._thread.run(self._finish_blocking)
+
+
+class PocketSphinxRecognizer:
+    """PocketSphinx with the wheel's en-us model and a per-utterance JSGF grammar.
+
+    ``fillers`` is the rejection branch; pass ``()`` to measure the bare answer grammar.
+    """
+
+    name = "pocketsphinx"
+
+    def __init__(self, fillers: Sequence[str] = ()) -> None:
+        self._thread = EngineThread("pocketsphinx")
+        self._decoder: Any | None = None
+        self._fillers = tuple(fillers)
+        self._grammars: dict[tuple[str, ...], str] = {}
+        self._answer_sets: dict[str, set[str]] = {}
+
+    def _decoder_blocking(self) -> Any:
+        if self._decoder is None:
+            import pocketsphinx
+
+            try:
+                self._decoder = pocketsphinx.Decoder(samprate=SAMPLE_RATE_HZ, loglevel="FATAL")
+            except Exception as exc:  # noqa: BLE001
+                raise RecognizerError(f"pocketsphinx could not start with its bundled model: {exc}") from exc
+        return self._decoder
+
+    async def load(self) -> None:
+        await self._thread.run(self._decoder_blocking)
+
+    def _known(self, phrase: str) -> bool:
+        return all(self._decoder_blocking().lookup_word(w) is not None for w in phrase.split())
+
+    def _open_blocking(self, expected_phrases: tuple[str, ...]) -> PocketSphinxStream:
+        decoder = self._decoder_blocking()
+        phrases = grammar_phrases(expected_phrases)
+        key = tuple(phrases)
+        name = self._grammars.get(key)
+        if name is None:
+            kept = [p for p in phrases if self._known(p)]
+            for dropped in set(phrases) - set(kept):
+                log.warning("pocketsphinx: dropping %r from the grammar, not in its dictionary", dropped)
+            if not kept:
+                raise RecognizerError("pocketsphinx: none of the expected answers is in its dictionary")
+            answers = set(kept)
+            fillers = [w for w in self._fillers if w not in {x for p in kept for x in p.split()} and self._known(w)]
+            name = f"answers{len(self._grammars)}"
+            try:
+                decoder.add_jsgf_string(name, jsgf(kept, fillers))
+            except ValueError as exc:
+                raise RecognizerError(f"pocketsphinx rejected the answer grammar: {exc}") from exc
+            self._grammars[key] = name
+            self._answer_sets[name] = answers
+        decoder.activate_search(name)
+        decoder.start_utt()
+        return PocketSphinxStream(self, self._answer_sets[name])
+
+    async def open_stream(self, expected_phrases: Sequence[str] = ()) -> PocketSphinxStream:
+        return await self._thread.run(self._open_blocking, tuple(expected_phrases))
+
+    async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
+        return await transcribe_by_stream(self, audio, expected_phrases)
+
+    async def close(self) -> None:
+        self._thread.shutdown()
+        self._decoder = None
+
+
+def bundled_model_dir() -> str:
+    """Where the wheel keeps its English model (for messages and the benchmark)."""
+    import pocketsphinx
+
+    return os.path.join(os.path.dirname(pocketsphinx.__file__), "model", "en-us")
