@@ -13,7 +13,7 @@ from agent.clock import SimClock
 from bt.robot import GraspMissedError, ObjectSlippedError, UnreachableError
 from sim.physics import run_physics
 from sim.robot import PhysicsNotRunningError, SimRobot
-from sim.scene import Scene, default_scene
+from sim.scene import Scene, SceneError, default_scene
 from sim.world import SimWorld
 from vision.geometry import Pose, quat_from_rpy
 
@@ -130,14 +130,19 @@ def test_skill_without_physics_task_fails_clearly(world_factory) -> None:
 
 
 def _random_single_banana(rng: np.random.Generator, side: float) -> Scene:
-    x = rng.uniform(0.32, 0.52)
-    y = side * rng.uniform(0.05, 0.25)
-    return Scene.from_dict({
-        "objects": [
-            {"category": "banana", "position": [x, y], "yaw": float(rng.uniform(-90, 90))},
-            {"category": "bowl", "position": [0.45, -side * 0.2]},
-        ]
-    }, check_reach=False)
+    """A banana anywhere on one arm's side of the workspace, the bowl on the same side."""
+    while True:
+        data = {
+            "objects": [
+                {"category": "banana", "position": [float(rng.uniform(0.30, 0.52)), float(side * rng.uniform(0.02, 0.28))],
+                 "yaw": float(rng.uniform(-90, 90))},
+                {"category": "bowl", "position": [float(rng.uniform(0.32, 0.50)), float(side * rng.uniform(0.10, 0.30))]},
+            ]
+        }
+        try:
+            return Scene.from_dict(data, check_reach=False)
+        except SceneError:
+            continue
 
 
 @pytest.mark.slow
@@ -146,7 +151,7 @@ def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory
     rng = np.random.default_rng(7 if arm == "right" else 8)
     base = _random_single_banana(rng, side)
     world = world_factory(base)
-    successes, arms_used = 0, set()
+    successes, arms_used, failures = 0, set(), []
     for trial in range(50):
         scene = _random_single_banana(rng, side)
         world.physics.call_sync(world.reset_scene, scene)
@@ -165,6 +170,8 @@ def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory
         banana, bowl = world.object_frames()["obj0"], world.object_frames()["obj1"]
         if "error" not in outcome and np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.10:
             successes += 1
+        else:
+            failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'missed the bowl')}")
         arms_used.add(outcome.get("arm"))
     assert arm in arms_used
-    assert successes >= 49, f"{successes}/50 pick-and-drops succeeded"
+    assert successes >= 49, f"{successes}/50 pick-and-drops succeeded; failures: {failures[:3]}"
