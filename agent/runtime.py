@@ -32,6 +32,9 @@ from agent.report import ObjectEntry, QuestionEntry, RunReport
 from bt.behaviours.context import ExecutionContext
 from bt.builder import build_tree
 from bt.tree_spec import NodeSpec
+from sim.camera import SimCamera
+from sim.physics import run_physics
+from sim.robot import SimRobot
 from sim.scene import Scene
 from sim.world import SimWorld
 from vision.detectors import SegmentationDetector
@@ -85,6 +88,8 @@ class TaskRun:
         self.transcript = Transcript()
         self.state = _RunState()
         self.world: SimWorld | None = None
+        self.robot: SimRobot | None = None
+        self.camera: SimCamera | None = None
         self.dialogue: DialogueManager | None = None
         self.context: ExecutionContext | None = None
         self.node_index: dict[str, Any] = {}
@@ -94,16 +99,21 @@ class TaskRun:
     def _scene_index_at(self, position: np.ndarray, category: str | None = None,
                         poses: dict[int, np.ndarray] | None = None) -> int | None:
         """The scene object (index) nearest to a base-frame position, from ground truth."""
-        assert self.world is not None
-        poses = poses if poses is not None else self.world.object_positions()
+        poses = poses if poses is not None else self._object_positions()
         best, best_d = None, float("inf")
         for i, obj in enumerate(self.scene.objects):
-            if category is not None and obj.category != category:
+            if (category is not None and obj.category != category) or i not in poses:
                 continue
             d = float(np.linalg.norm(poses[i][:2] - np.asarray(position)[:2]))
             if d < best_d:
                 best, best_d = i, d
         return best
+
+    def _object_positions(self) -> dict[int, np.ndarray]:
+        """Ground-truth body positions by scene index (the report and the simulated user use them)."""
+        assert self.world is not None
+        poses = self.world.object_poses()
+        return {i: poses[o.id].position.copy() for i, o in enumerate(self.scene.objects)}
 
     def is_intended(self, instance_name: str) -> bool:
         """Does the registry instance ``instance_name`` stand for the scene object marked ``intended``?"""
@@ -118,14 +128,14 @@ class TaskRun:
         candidates = [SceneObject(name, o.category, o.position.copy()) for name, o in self.registry.candidates(category)]
         others = [SceneObject(self.registry.name_of(o), o.category, o.position.copy())
                   for o in self.registry.objects() if o.category != category]
-        return await self.dialogue.disambiguate(category, candidates, others, self.scene.user_position)
+        return await self.dialogue.disambiguate(category, candidates, others, self.scene.user_position_m)
 
     # -- tasks ------------------------------------------------------------------------------------
 
     async def _perceive_once(self) -> None:
-        assert self.world is not None
+        assert self.camera is not None
         epoch = self.registry.epoch
-        frame = await self.world.camera.capture()
+        frame = await self.camera.capture()
         detections = await asyncio.to_thread(self.detector.detect, frame)
         if self.registry.epoch == epoch:  # the arm did not start or stop moving meanwhile
             self.registry.update(detections, self.clock.now())
@@ -170,22 +180,22 @@ class TaskRun:
 
     async def run(self) -> RunReport:
         wall_start = time.perf_counter()
-        self.world = await SimWorld.open(
-            self.scene, self.clock, robot_model=self.settings.robot_model,
-            camera_size=self.settings.camera_size, gui=self.settings.gui, seed=self.settings.seed,
-        )
+        self.world = await SimWorld.open(self.scene, robot_model=self.settings.robot_model,
+                                         camera_size=self.settings.camera_size, seed=self.settings.seed)
+        self.robot = SimRobot(self.world, self.clock)
+        self.camera = SimCamera(self.world, self.clock, size=self.settings.camera_size)
         error: str | None = None
         try:
-            start_positions = self.world.object_positions()
+            start_positions = self._object_positions()
             channel = self.channel_factory(self.is_intended, self.clock)
             self.dialogue = DialogueManager(channel, self.clock, policy=self.settings.policy,
                                             listen_timeout_s=self.settings.listen_timeout_s,
                                             max_unclear=self.settings.max_unclear, transcript=self.transcript)
-            self.context = ExecutionContext(self.world.robot, self.registry, self.clock, self._disambiguate)
+            self.context = ExecutionContext(self.robot, self.registry, self.clock, self._disambiguate)
             tree, self.node_index = build_tree(self.tree_spec, self.context)
             tree.setup()
             stop = asyncio.Event()
-            physics = self.clock.create_task(self.world.run_physics(stop), name="physics")
+            physics = self.clock.create_task(run_physics(self.world, self.clock, stop), name="physics")
             try:
                 await self.clock.create_task(self._perceive_once(), name="first-look")
                 perception = self.clock.create_task(self._perception_task(stop), name="perception")
@@ -199,9 +209,9 @@ class TaskRun:
                     if not task.done():
                         task.cancel()
                 await channel.close()
-            end_positions = self.world.object_positions()
+            end_positions = self._object_positions()
         finally:
-            await self.world.close()
+            await asyncio.to_thread(self.world.close)
         if self.state.outcome != "success":
             error = self.state.outcome or "the run ended without an outcome"
         return self._report(error, start_positions, end_positions, time.perf_counter() - wall_start)

@@ -27,6 +27,8 @@ class AsyncAction(py_trees.behaviour.Behaviour):
     """Runs :meth:`start` as a task; RUNNING until it ends, then SUCCESS or FAILURE."""
 
     pauses_perception = False
+    #: Wait for one perception update after the skill, so the next tick sees where things went.
+    awaits_perception = False
 
     def __init__(self, name: str, context: ExecutionContext) -> None:
         super().__init__(name)
@@ -59,6 +61,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             return
         if self.pauses_perception:
             self.context.registry.pause()
+        self.context.skill_started()
         self._task = self.context.spawn(coro, name=f"skill:{self.name}")
 
     def update(self) -> Status:
@@ -77,6 +80,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         if not self._task.done():
             return Status.RUNNING
         task, self._task = self._task, None
+        self.context.skill_ended()
         error = task.exception() if not task.cancelled() else asyncio.CancelledError()
         if self.pauses_perception:
             self.context.registry.resume(moved_instance=self._moved_instance)
@@ -89,17 +93,24 @@ class AsyncAction(py_trees.behaviour.Behaviour):
                 log.error("skill %s crashed", self.name, exc_info=error)
             return Status.FAILURE
         self.on_success()
-        if self.pauses_perception:
+        if self.awaits_perception:
             self._await_perception_from = self.context.registry.update_count
             return Status.RUNNING
         return Status.SUCCESS
 
     def terminate(self, new_status: Status) -> None:
-        if self._task is not None and not self._task.done():
-            self._task.cancel()
-            if self.pauses_perception:
-                self.context.registry.resume(moved_instance=self._moved_instance)
-        self._task = None
+        """Preempted (or the run ends): cancel the skill and let perception look again."""
+        task, self._task = self._task, None
+        if task is None:
+            return
+        self.context.skill_ended()
+        if task.done():
+            if not task.cancelled():
+                task.exception()  # retrieved: a finished skill's error was already reported
+        else:
+            task.cancel()
+        if self.pauses_perception:
+            self.context.registry.resume(moved_instance=self._moved_instance)
 
 
 def _pose(position: list[float], orientation: list[float]) -> Pose:
@@ -140,6 +151,7 @@ class _Release(AsyncAction):
     """Shared by drop and place: move the held object to a pose in another object's frame."""
 
     pauses_perception = True
+    awaits_perception = True
     verb = "release"
     event = "released"
 
@@ -156,7 +168,7 @@ class _Release(AsyncAction):
 
     def start(self) -> Coroutine[Any, Any, Any] | None:
         held = self.context.blackboard.held
-        if held is None or not self.context.robot.is_holding():
+        if held is None or not self.context.is_holding():
             self._failed = f"nothing in the gripper to {self.verb}"
             return None
         reference = self.context.registry.lookup(self.frame)

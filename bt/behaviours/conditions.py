@@ -37,7 +37,7 @@ class SceneClear(Condition):
 
 class GripperOpen(Condition):
     def update(self) -> Status:
-        return Status.SUCCESS if self.context.robot.gripper_is_open() else Status.FAILURE
+        return Status.SUCCESS if self.context.gripper_is_open() else Status.FAILURE
 
 
 class InGripper(Condition):
@@ -48,7 +48,7 @@ class InGripper(Condition):
         self.obj = obj
 
     def update(self) -> Status:
-        holding = self.context.robot.is_holding()
+        holding = self.context.is_holding()
         if self.obj == "none":
             return Status.FAILURE if holding else Status.SUCCESS
         if not holding:
@@ -91,7 +91,7 @@ class ObjectRoughlyAt(Condition):
         except FrameError as exc:
             self.feedback_message = str(exc)
             return Status.FAILURE
-        if self.context.blackboard.held == target.instance_id and self.context.robot.is_holding():
+        if self.context.blackboard.held == target.instance_id and self.context.is_holding():
             return Status.FAILURE  # still in the gripper: not placed yet
         offset = reference.pose_in_base.inverse().transform_point(target.position) - self.position
         if self.shape == "cylinder":

@@ -46,6 +46,8 @@ class ExecutionContext:
     abort_reason: str | None = None  # set when the run must stop (a dialogue failed safely)
     last_failure: str | None = None  # the latest reason a behaviour failed, for the report
     blackboard: py_trees.blackboard.Client = field(init=False)
+    running_skills: int = 0
+    _frozen_state: tuple[bool, bool] | None = None  # (gripper open, holding) as a running skill began
 
     def __post_init__(self) -> None:
         # A namespace per run keeps py_trees' process-wide storage from leaking between runs.
@@ -55,6 +57,28 @@ class ExecutionContext:
         self.blackboard.scene_clear = True
         self.blackboard.target = None
         self.blackboard.held = None  # instance id of the object in the gripper
+
+    def gripper_is_open(self) -> bool:
+        """The gripper as conditions see it: between actions, never half-way through one.
+
+        Why: sequences are reactive, so every tick re-checks ``gripper open?`` above a running
+        pick; when the fingers close at the end of the grasp the tree would otherwise preempt
+        its own pick and open the gripper again.
+        """
+        return self._frozen_state[0] if self._frozen_state is not None else self.robot.gripper_is_open()
+
+    def is_holding(self) -> bool:
+        return self._frozen_state[1] if self._frozen_state is not None else self.robot.is_holding()
+
+    def skill_started(self) -> None:
+        if self.running_skills == 0:
+            self._frozen_state = (self.robot.gripper_is_open(), self.robot.is_holding())
+        self.running_skills += 1
+
+    def skill_ended(self) -> None:
+        self.running_skills = max(0, self.running_skills - 1)
+        if self.running_skills == 0:
+            self._frozen_state = None
 
     def spawn(self, coro: Coroutine[Any, Any, Any], name: str) -> asyncio.Task[Any]:
         return self.clock.create_task(coro, name=name)

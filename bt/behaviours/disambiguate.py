@@ -76,6 +76,10 @@ class Disambiguate(py_trees.behaviour.Behaviour):
         return self._clear()
 
     def terminate(self, new_status: Status) -> None:
-        if self._task is not None and not self._task.done():
-            self._task.cancel()
-        self._task = None
+        task, self._task = self._task, None
+        if task is None:
+            return
+        if not task.done():
+            task.cancel()
+        elif not task.cancelled():
+            task.exception()  # retrieved, so asyncio does not log it as lost
