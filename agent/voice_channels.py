@@ -53,6 +53,11 @@ class SpeechSettings:
     answers_file: str | None = None  #: ``--answers FILE`` for the "answers" kind
 
 
+def expected_phrases_default() -> tuple[str, ...]:
+    """The grammar for an answer to no particular question (``transcribe``)."""
+    return DEFAULT_ANSWER_PHRASES
+
+
 def expected_phrases(question: Question) -> tuple[str, ...]:
     """The phrases that answer ``question``: the recogniser's grammar for this turn.
 

@@ -28,13 +28,26 @@ CHUNK_SAMPLES = 4000
 
 #: Answer phrases for when a caller gives none: every way a person answers the robot's questions.
 DEFAULT_ANSWER_PHRASES: tuple[str, ...] = (
-    "yes", "yeah", "yep", "yes it is", "yes please", "correct", "that's right", "that one", "right",
+    "yes", "yeah", "yep", "yes it is", "yes please", "correct", "that's right", "right",
     "no", "nope", "no it isn't", "no it's not", "not that one", "wrong",
     "the other one", "no the other one", "the other", "no the other",
     "the left one", "left", "the one on the left", "on the left",
     "the right one", "the one on the right", "on the right",
     "i don't know", "i'm not sure", "not sure", "no idea",
     "say that again", "repeat", "repeat please", "pardon", "repeat the question",
+)
+
+#: Frequent English words that answer nothing, offered to the grammar as alternatives so that
+#: speech outside the answers has somewhere to go ("go" and "on" sound close to "no"). A hit on one
+#: of them is a rejection. Generic English (short common words), not a list of test words.
+FILLER_WORDS: tuple[str, ...] = (
+    "a", "and", "are", "at", "be", "but", "by", "can", "come", "day", "did", "do", "down", "for",
+    "from", "get", "go", "good", "got", "had", "has", "have", "he", "her", "here", "him", "his",
+    "how", "if", "in", "into", "is", "just", "like", "look", "made", "make", "man", "many", "me",
+    "more", "new", "now", "of", "off", "oh", "on", "or", "out", "over", "said", "see", "she", "so",
+    "some", "stop", "take", "than", "them", "then", "there", "they", "thing", "think", "time", "to",
+    "two", "three", "four", "up", "us", "very", "was", "way", "we", "well", "went", "were", "when",
+    "where", "which", "who", "will", "with", "work", "would", "you", "your", "hello", "okay",
 )
 
 

@@ -3,9 +3,9 @@
 Why: the English acoustic model, dictionary and language model ship inside the ``pocketsphinx``
 wheel, so a fresh install can listen with nothing to fetch. Each utterance is decoded against a
 JSGF grammar of the expected answers. JSGF has no ``[unk]``, so a plain answer grammar forces
-every sound into the nearest answer ("go" → "no"); the grammar therefore also offers a *filler*
-alternative: a loop over common English words that are no answer. Speech that matches the filler
-better than any answer is rejected. (The list is generic English, not the words tests use.)
+every sound into the nearest answer ("go" → "no"); the grammar therefore also offers *filler*
+alternatives (:data:`speech.recognizers.base.FILLER_WORDS`, frequent English words that answer
+nothing). Speech that matches a filler better than any answer is rejected.
 
 Decoding runs on the engine's worker thread; the decoder is created there once and reused.
 """
@@ -20,25 +20,11 @@ from typing import Any
 import numpy as np
 
 from speech.errors import RecognizerError
-from speech.recognizers.base import EngineThread, Recognition, as_pcm16, grammar_phrases, transcribe_by_stream
+from speech.recognizers.base import FILLER_WORDS, EngineThread, Recognition, as_pcm16, grammar_phrases
 from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
 
-#: Frequent English words that answer nothing: the filler branch of the grammar (see module doc).
-FILLER_WORDS: tuple[str, ...] = (
-    "a", "an", "and", "are", "as", "at", "be", "been", "but", "by", "can", "come", "day", "did", "do",
-    "down", "for", "from", "get", "go", "good", "got", "had", "has", "have", "he", "her", "here",
-    "him", "his", "how", "if", "in", "into", "is", "it", "just", "like", "look", "made", "make", "man",
-    "many", "me", "more", "my", "new", "now", "of", "off", "oh", "ok", "on", "or", "out", "over",
-    "people", "said", "see", "she", "so", "some", "stop", "take", "than", "them", "then", "there",
-    "they", "thing", "think", "this", "time", "to", "two", "three", "four", "up", "us", "very", "was",
-    "water", "way", "we", "well", "went", "were", "when", "where", "which", "who", "will", "with",
-    "word", "work", "would", "you", "your", "bed", "bird", "house", "tree", "car", "dog", "cat",
-    "wow", "hello", "hi", "okay", "music", "light", "dark", "red", "blue", "green", "big", "small",
-)
-
-FILLER_TAG = "<filler>"
 
 
 def jsgf(phrases: Sequence[str], fillers: Sequence[str]) -> str:
@@ -46,7 +32,7 @@ def jsgf(phrases: Sequence[str], fillers: Sequence[str]) -> str:
     answers = " | ".join(f"( {p} )" for p in phrases) or "<VOID>"
     body = f"#JSGF V1.0;\ngrammar answers;\npublic <utterance> = <answer> | <filler>;\n<answer> = {answers};\n"
     if fillers:
-        body += "<filler> = ( " + " | ".join(fillers) + " )+;\n"
+        body += "<filler> = " + " | ".join(fillers) + ";\n"
     else:
         body = body.replace(" | <filler>", "")
     return body
@@ -88,6 +74,13 @@ class PocketSphinxStream:
         self._last_partial = partial.text
         return partial
 
+    def _whole_blocking(self, audio: np.ndarray) -> Recognition:
+        # A whole recording is decoded in batch mode (``full_utt``): cepstral mean normalisation
+        # then uses the whole clip, where live mode starts from a default that fails short clips.
+        self._samples = len(audio)
+        self._engine._decoder.process_raw(as_pcm16(audio), False, True)
+        return self._finish_blocking()
+
     def _finish_blocking(self) -> Recognition:
         self._engine._decoder.end_utt()
         return self._result(partial=False)
@@ -108,7 +101,8 @@ class PocketSphinxRecognizer:
 
     name = "pocketsphinx"
 
-    def __init__(self, fillers: Sequence[str] = ()) -> None:
+    def __init__(self, fillers: Sequence[str] = FILLER_WORDS, **config: Any) -> None:
+        self._config = config  # extra pocketsphinx.Config options, e.g. cmn="batch"
         self._thread = EngineThread("pocketsphinx")
         self._decoder: Any | None = None
         self._fillers = tuple(fillers)
@@ -120,7 +114,7 @@ class PocketSphinxRecognizer:
             import pocketsphinx
 
             try:
-                self._decoder = pocketsphinx.Decoder(samprate=SAMPLE_RATE_HZ, loglevel="FATAL")
+                self._decoder = pocketsphinx.Decoder(samprate=SAMPLE_RATE_HZ, loglevel="FATAL", **self._config)
             except Exception as exc:  # noqa: BLE001
                 raise RecognizerError(f"pocketsphinx could not start with its bundled model: {exc}") from exc
         return self._decoder
@@ -159,7 +153,8 @@ class PocketSphinxRecognizer:
         return await self._thread.run(self._open_blocking, tuple(expected_phrases))
 
     async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
-        return await transcribe_by_stream(self, audio, expected_phrases)
+        stream = await self.open_stream(expected_phrases)
+        return await self._thread.run(stream._whole_blocking, audio)
 
     async def close(self) -> None:
         self._thread.shutdown()

@@ -4,7 +4,9 @@ Why a grammar: the small English model decoding freely turns a short, clipped "n
 "now" or "go". With the question's answer phrases as the grammar (vosk compiles them into a word
 bigram over the model's dynamic graph ``HCLr.fst``/``Gr.fst``), the search is restricted to what
 a person can answer, and ``[unk]`` soaks up everything else so that "go" or "bird" comes out as
-*rejected*, not as the closest answer. Words the model does not know are dropped from the grammar
+*rejected*, not as the closest answer. ``[unk]`` alone is weak against short words ("go" → "know"),
+so the grammar also lists :data:`speech.recognizers.base.FILLER_WORDS`, frequent words that answer
+nothing; hearing only those is a rejection too. Words the model does not know are dropped from the grammar
 here (vosk would drop them with a warning) so a phrase never silently turns into a shorter one.
 
 Model loading (~0.3 s, 70 MB) and every ``AcceptWaveform`` run on the engine's worker thread.
@@ -23,6 +25,7 @@ import numpy as np
 from speech.errors import RecognizerError
 from speech.recognizers.base import (
     CHUNK_SAMPLES,
+    FILLER_WORDS,
     EngineThread,
     Recognition,
     as_pcm16,
@@ -36,7 +39,7 @@ log = logging.getLogger(__name__)
 UNK = "[unk]"
 
 
-def _parse(result_json: str, partial: bool, audio_s: float) -> Recognition:
+def _parse(result_json: str, partial: bool, audio_s: float, fillers: frozenset[str] = frozenset()) -> Recognition:
     result = json.loads(result_json)
     if partial:
         words = result.get("partial", "").split()
@@ -44,8 +47,11 @@ def _parse(result_json: str, partial: bool, audio_s: float) -> Recognition:
     else:
         words = result.get("text", "").split()
         confs = [float(w.get("conf", 0.0)) for w in result.get("result", []) if w.get("word") != UNK]
-    heard_unk = UNK in words
-    words = [w for w in words if w != UNK]
+    heard_unk = UNK in words or any(w in fillers for w in words)
+    if not partial:
+        confs = [float(w.get("conf", 0.0)) for w in result.get("result", [])
+                 if w.get("word") != UNK and w.get("word") not in fillers]
+    words = [w for w in words if w != UNK and w not in fillers]
     text = " ".join(words)
     confidence = float(np.mean(confs)) if confs else (0.0 if not text else 1.0)
     return Recognition(text=text, confidence=confidence, partial=partial, rejected=heard_unk and not text,
@@ -71,7 +77,8 @@ class VoskStream:
             self._samples += len(piece)
             if self._rec.AcceptWaveform(as_pcm16(piece)):
                 self._keep(self._rec.Result())
-        partial = _parse(self._rec.PartialResult(), partial=True, audio_s=self._samples / SAMPLE_RATE_HZ)
+        partial = _parse(self._rec.PartialResult(), partial=True, audio_s=self._samples / SAMPLE_RATE_HZ,
+                         fillers=self._engine._filler_set)
         text = " ".join([*(s for s in self._segments if s), partial.text]).strip()
         if text == self._last_partial:
             return None
@@ -80,7 +87,7 @@ class VoskStream:
                            audio_s=partial.audio_s)
 
     def _keep(self, result_json: str) -> None:
-        seg = _parse(result_json, partial=False, audio_s=0.0)
+        seg = _parse(result_json, partial=False, audio_s=0.0, fillers=self._engine._filler_set)
         self._segments.append(seg.text)
         self._confs.append((seg.text, seg.confidence))
         if seg.rejected:
@@ -108,9 +115,13 @@ class VoskRecognizer:
 
     name = "vosk"
 
-    def __init__(self, model_path: str | Path, free_vocabulary: bool = False) -> None:
+    def __init__(self, model_path: str | Path, free_vocabulary: bool = False,
+                 fillers: Sequence[str] = FILLER_WORDS) -> None:
         self.model_path = Path(model_path)
         self.free_vocabulary = free_vocabulary
+        self._fillers = tuple(fillers)
+        self._filler_set: frozenset[str] = frozenset()
+        self._grammars: dict[tuple[str, ...], list[str]] = {}
         self._thread = EngineThread("vosk")
         self._model: Any | None = None
 
@@ -133,6 +144,9 @@ class VoskRecognizer:
     def grammar(self, expected_phrases: Sequence[str]) -> list[str]:
         """The grammar vosk gets: known-word phrases plus ``[unk]`` (needs the model loaded)."""
         model = self._model_blocking()
+        key = tuple(expected_phrases)
+        if key in self._grammars:
+            return self._grammars[key]
         kept = []
         for phrase in grammar_phrases(expected_phrases):
             missing = [w for w in phrase.split() if model.vosk_model_find_word(w) < 0]
@@ -140,7 +154,11 @@ class VoskRecognizer:
                 log.warning("vosk: dropping %r from the grammar, not in the model's words: %s", phrase, missing)
                 continue
             kept.append(phrase)
-        return [*kept, UNK]
+        answer_words = {w for p in kept for w in p.split()}
+        fillers = [w for w in self._fillers if w not in answer_words and model.vosk_model_find_word(w) >= 0]
+        self._filler_set = self._filler_set | frozenset(fillers)
+        self._grammars[key] = [*kept, *fillers, UNK]
+        return self._grammars[key]
 
     def _open_blocking(self, expected_phrases: Sequence[str]) -> VoskStream:
         import vosk

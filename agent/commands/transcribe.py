@@ -1,0 +1,65 @@
+"""``clarify-bt transcribe WAV... [--engine vosk|pocketsphinx] [--vosk-model DIR] [--json]``.
+
+Loads the recogniser once, decodes each file against the answer grammar, and understands it with
+:func:`agent.intents.understand` (the one place answers are understood). ``--json`` prints one
+object per file per line: ``{"file", "text", "intent", "confidence"}``. A bad WAV stops with one line
+and exit status 2 before anything is decoded.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+
+from agent.errors import BadInputError
+from speech.errors import AudioFileError, SpeechError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("transcribe", help="recognise spoken answers in WAV files")
+    parser.add_argument("wavs", metavar="WAV", nargs="+")
+    parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
+                        help="auto: vosk when its model is found, else pocketsphinx")
+    parser.add_argument("--vosk-model", metavar="DIR", default=None,
+                        help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, else ~/.cache/vosk/)")
+    parser.add_argument("--json", action="store_true", help="one JSON object per file per line")
+    parser.set_defaults(handler=run)
+
+
+async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
+    from agent.intents import understand
+    from agent.voice_channels import expected_phrases_default
+    from speech.recognizers import make_recognizer
+
+    stt = make_recognizer(args.engine, args.vosk_model)
+    rows = []
+    try:
+        for path, audio in audios:
+            recognition = await stt.transcribe(audio, expected_phrases_default())
+            rows.append({"file": path, "text": recognition.text, "intent": understand(recognition.text).intent,
+                         "confidence": round(recognition.confidence, 3)})
+    finally:
+        await stt.close()
+    return rows
+
+
+def run(args: argparse.Namespace) -> int:
+    from speech.wav import read_wav
+
+    audios = []
+    try:
+        for path in args.wavs:
+            audios.append((path, read_wav(os.fspath(path))))
+        rows = asyncio.run(_transcribe(args, audios))
+    except AudioFileError as exc:
+        raise BadInputError(str(exc)) from exc
+    except SpeechError as exc:
+        raise BadInputError(str(exc)) from exc
+    for row in rows:
+        if args.json:
+            print(json.dumps(row), flush=True)
+        else:
+            print(f"{row['file']}: {row['text']!r} -> {row['intent']} ({row['confidence']:.2f})", flush=True)
+    return 0

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""Generate recordings/: the spoken answers the tests replay, with recordings/manifest.csv.
+
+Why generated: the clips must be reproducible (same espeak-ng, same seed → same files) and small.
+Every answer intent is spoken in several phrasings, by several espeak-ng voices and speeds
+(through pyttsx3, the synthesiser the product uses); some are mixed with white noise at 20 and
+10 dB SNR; and there are clips of silence and of noise alone, which must be heard as nothing.
+All clips are 16 kHz mono 16-bit with 0.3 s of lead-in and 0.4 s of trailing room tone.
+
+    .venv/bin/python scripts/make_recordings.py [--out recordings] [--seed 7]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import csv
+import io
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from bt.atomic_io import atomic_write_text  # noqa: E402
+from speech.tts import Pyttsx3Speaker  # noqa: E402
+from speech.wav import SAMPLE_RATE_HZ, write_wav  # noqa: E402
+
+#: (text, intent) — the answers a person gives to "Is the banana to the left of the bowl?"
+PHRASES: tuple[tuple[str, str], ...] = (
+    ("yes", "yes"),
+    ("yeah", "yes"),
+    ("yes it is", "yes"),
+    ("correct", "yes"),
+    ("no", "no"),
+    ("nope", "no"),
+    ("no it isn't", "no"),
+    ("no, the other one", "other"),
+    ("the other one", "other"),
+    ("the left one", "left"),
+    ("the one on the left", "left"),
+    ("the right one", "right"),
+    ("the one on the right", "right"),
+    ("I don't know", "unknown"),
+    ("I'm not sure", "unknown"),
+    ("say that again", "repeat"),
+    ("repeat please", "repeat"),
+    ("pardon", "repeat"),
+)
+
+#: (espeak-ng voice, words per minute); each phrase is spoken by two of them, in rotation.
+VOICES: tuple[tuple[str, int], ...] = (
+    ("gmw/en-us", 160),
+    ("en-gb", 175),
+    ("en-gb-x-rp", 140),
+    ("en-us+f3", 190),
+    ("en-gb-scotland", 150),
+    ("en-us+m3", 220),
+    ("en-029", 165),
+    ("en-us+f5", 130),
+)
+
+NOISY_SNR_DB = (20.0, 10.0)
+LEAD_S, TAIL_S = 0.3, 0.4
+
+
+def slug(text: str) -> str:
+    return "".join(c if c.isalnum() else "-" for c in text.lower()).strip("-").replace("--", "-")
+
+
+def mix_at_snr(speech: np.ndarray, snr_db: float, rng: np.random.Generator) -> np.ndarray:
+    """Add white noise so that speech power / noise power = ``snr_db`` (power over voiced samples)."""
+    x = speech.astype(np.float64)
+    voiced = x[np.abs(x) > 0.02 * np.abs(x).max()]
+    p_speech = float(np.mean(voiced**2))
+    noise = rng.normal(0.0, np.sqrt(p_speech / 10 ** (snr_db / 10.0)), size=len(x))
+    return np.clip(np.round(x + noise), -32768, 32767).astype(np.int16)
+
+
+def pad(audio: np.ndarray) -> np.ndarray:
+    return np.concatenate([np.zeros(int(LEAD_S * SAMPLE_RATE_HZ), np.int16), audio,
+                           np.zeros(int(TAIL_S * SAMPLE_RATE_HZ), np.int16)])
+
+
+async def make(out: Path, seed: int) -> list[dict[str, str]]:
+    rng = np.random.default_rng(seed)
+    rows: list[dict[str, str]] = []
+    speakers: dict[tuple[str, int], Pyttsx3Speaker] = {}
+
+    async def speak(text: str, voice: str, rate: int) -> np.ndarray:
+        key = (voice, rate)
+        if key not in speakers:
+            speakers[key] = Pyttsx3Speaker(voice, rate)
+        return pad((await speakers[key].synthesize(text)).audio)
+
+    def keep(name: str, audio: np.ndarray, text: str, intent: str, voice: str, rate: str, condition: str,
+             snr: str, how: str) -> None:
+        write_wav(out / name, audio)
+        rows.append({"file": name, "text": text, "intent": intent, "voice": voice, "rate_wpm": rate,
+                     "condition": condition, "snr_db": snr, "made_by": how})
+
+    for i, (text, intent) in enumerate(PHRASES):
+        for k in range(2):
+            voice, rate = VOICES[(2 * i + k) % len(VOICES)]
+            audio = await speak(text, voice, rate)
+            name = f"clean/{slug(text)}__{slug(voice)}-{rate}.wav"
+            keep(name, audio, text, intent, voice, str(rate), "clean", "",
+                 f"pyttsx3 {voice} {rate} wpm")
+            if k == 0 and i % 2 == 0:  # every other phrase, first voice: noisy copies
+                for snr in NOISY_SNR_DB:
+                    noisy = mix_at_snr(audio, snr, rng)
+                    keep(f"noisy/{slug(text)}__{slug(voice)}-{rate}__snr{int(snr)}.wav", noisy, text, intent,
+                         voice, str(rate), "noisy", f"{snr:g}", f"pyttsx3 {voice} {rate} wpm + white noise seed {seed}")
+    for seconds in (1.0, 2.5):
+        keep(f"none/silence-{seconds:g}s.wav", np.zeros(int(seconds * SAMPLE_RATE_HZ), np.int16), "", "none",
+             "", "", "silence", "", "digital silence")
+    for level_dbfs in (-50.0, -35.0, -25.0):
+        amp = 32768.0 * 10 ** (level_dbfs / 20.0)
+        noise = np.clip(np.round(rng.normal(0.0, amp, size=2 * SAMPLE_RATE_HZ)), -32768, 32767).astype(np.int16)
+        keep(f"none/white-noise-{int(-level_dbfs)}dbfs.wav", noise, "", "none", "", "", "noise", "",
+             f"white noise {level_dbfs:g} dBFS seed {seed}")
+    for speaker in speakers.values():
+        await speaker.close()
+    return rows
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "recordings")
+    parser.add_argument("--seed", type=int, default=7)
+    args = parser.parse_args()
+    rows = asyncio.run(make(args.out, args.seed))
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write_text(args.out / "manifest.csv", buf.getvalue())
+    print(f"wrote {len(rows)} clips and {args.out / 'manifest.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
