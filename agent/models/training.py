@@ -41,6 +41,7 @@ class TrainingOptions:
     batch: int = 512
     learning_rate: float = 3e-3
     seed: int = 0
+    threads: int = 1  # tiny networks: more threads only contend (4 min instead of 40 s on 2 busy cores)
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,17 @@ def _train(net, inputs, targets, loss_fn, options: TrainingOptions) -> None:
     import torch
 
     torch.manual_seed(options.seed)
+    previous_threads = torch.get_num_threads()
+    torch.set_num_threads(options.threads)
+    try:
+        _epochs(net, inputs, targets, loss_fn, options)
+    finally:
+        torch.set_num_threads(previous_threads)
+
+
+def _epochs(net, inputs, targets, loss_fn, options: TrainingOptions) -> None:
+    import torch
+
     opt = torch.optim.Adam(net.parameters(), lr=options.learning_rate)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, options.epochs)
     x = torch.as_tensor(inputs)
