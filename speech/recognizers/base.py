@@ -23,8 +23,8 @@ import numpy as np
 
 T = TypeVar("T")
 
-#: Samples per chunk when a whole recording is fed at once (0.25 s at 16 kHz).
-CHUNK_SAMPLES = 4000
+#: Samples per chunk when a whole recording is fed at once (0.1 s at 16 kHz).
+CHUNK_SAMPLES = 1600
 
 #: Answer phrases for when a caller gives none: every way a person answers the robot's questions.
 DEFAULT_ANSWER_PHRASES: tuple[str, ...] = (

@@ -14,13 +14,14 @@ from __future__ import annotations
 
 import logging
 import os
+import time
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from speech.errors import RecognizerError
-from speech.recognizers.base import FILLER_WORDS, EngineThread, Recognition, as_pcm16, grammar_phrases
+from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, EngineThread, Recognition, as_pcm16, grammar_phrases
 from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
@@ -75,10 +76,13 @@ class PocketSphinxStream:
         return partial
 
     def _whole_blocking(self, audio: np.ndarray) -> Recognition:
-        # A whole recording is decoded in batch mode (``full_utt``): cepstral mean normalisation
-        # then uses the whole clip, where live mode starts from a default that fails short clips.
-        self._samples = len(audio)
-        self._engine._decoder.process_raw(as_pcm16(audio), False, True)
+        # pocketsphinx holds the GIL while it decodes: feed short pieces so the event loop gets the
+        # interpreter between them (one 2 s call stalled the loop for 0.2 s). Batch mode
+        # (``full_utt``) measured no better on our recordings, so live mode it is.
+        for start in range(0, len(audio), CHUNK_SAMPLES):
+            self._samples += len(audio[start:start + CHUNK_SAMPLES])
+            self._engine._decoder.process_raw(as_pcm16(audio[start:start + CHUNK_SAMPLES]), False, False)
+            time.sleep(0)  # yield the GIL to the event loop between pieces
         return self._finish_blocking()
 
     def _finish_blocking(self) -> Recognition:

@@ -1,0 +1,85 @@
+"""Listening for one answer: energy VAD, end of utterance after silence, and a listen timeout.
+
+Why: a person answers after a pause of unknown length and stops without telling us. The loop
+streams chunks into the recogniser as they arrive (so decoding keeps pace with speech and the
+result is ready soon after the person stops), declares speech when a chunk is well above the noise
+floor, and ends the utterance after ``end_silence_s`` of quiet; nobody speaking within
+``listen_timeout_s`` gives an empty result. Times are the injected clock's.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.clock import Clock
+from speech.recognizers.base import Recognition, SpeechToText
+from speech.wav import SAMPLE_RATE_HZ
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Listened:
+    recognition: Recognition
+    speech_s: float  #: seconds from the start of speech to its end (0 when none)
+    waited_s: float  #: clock seconds from the start of listening to the end of the utterance
+
+
+def level_dbfs(chunk: np.ndarray) -> float:
+    """RMS level of a chunk in dB relative to full scale."""
+    rms = float(np.sqrt(np.mean(chunk.astype(np.float64) ** 2))) if len(chunk) else 0.0
+    return 20.0 * np.log10(max(rms, 1e-3) / 32768.0)
+
+
+class EnergyVad:
+    """Speech when a chunk is ``margin_db`` above the running noise floor (and above ``min_dbfs``)."""
+
+    def __init__(self, margin_db: float = 12.0, min_dbfs: float = -45.0) -> None:
+        self.margin_db = margin_db
+        self.min_dbfs = min_dbfs
+        self.floor_dbfs = -70.0
+
+    def is_speech(self, chunk: np.ndarray) -> bool:
+        level = level_dbfs(chunk)
+        speech = level > max(self.floor_dbfs + self.margin_db, self.min_dbfs)
+        if not speech:  # adapt the floor to the room, slowly upwards and quickly downwards
+            self.floor_dbfs = level if level < self.floor_dbfs else 0.9 * self.floor_dbfs + 0.1 * level
+        return speech
+
+
+async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clock: Clock,  # noqa: ANN001
+                 listen_timeout_s: float = 8.0, end_silence_s: float = 0.7, max_speech_s: float = 10.0,
+                 vad: EnergyVad | None = None) -> Listened:
+    """Listen for one utterance from ``source`` and decode it against ``expected_phrases``."""
+    vad = vad or EnergyVad()
+    start = clock.now()
+    stream = await stt.open_stream(expected_phrases)
+    speech_start: float | None = None
+    last_speech = start
+    pre_roll: list[np.ndarray] = []
+    async for chunk in source.chunks():
+        now = clock.now()
+        speaking = vad.is_speech(chunk)
+        if speech_start is None:
+            pre_roll = (pre_roll + [chunk])[-3:]  # keep 0.3 s before the onset: soft word starts
+            if speaking:
+                speech_start = now - len(chunk) / SAMPLE_RATE_HZ
+                last_speech = now
+                await stream.feed(np.concatenate(pre_roll))
+            elif now - start >= listen_timeout_s:
+                break
+            continue
+        await stream.feed(chunk)
+        if speaking:
+            last_speech = now
+        if now - last_speech >= end_silence_s or now - speech_start >= max_speech_s:
+            break
+    recognition = await stream.finish()
+    if speech_start is None:
+        recognition = Recognition(text="", confidence=0.0, engine=recognition.engine)
+    speech_s = 0.0 if speech_start is None else max(0.0, last_speech - speech_start)
+    return Listened(recognition=recognition, speech_s=speech_s, waited_s=clock.now() - start)

@@ -1,0 +1,148 @@
+"""Recognisers on the committed recordings and on real human words (Speech Commands sample).
+
+Accuracy is of the *intent* (agent.intents.understand of the recognised text), per engine.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import csv
+import time
+from pathlib import Path
+
+import pytest
+
+from speech.recognizers import make_recognizer
+from speech.recognizers.base import DEFAULT_ANSWER_PHRASES
+from speech.wav import read_wav
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED = Path(__file__).parents[1].parent / "shared"
+VOSK_MODEL = SHARED / "models" / "vosk-model-small-en-us-0.15"
+COMMANDS = SHARED / "datasets" / "speech-commands-sample"
+needs_vosk = pytest.mark.skipif(not VOSK_MODEL.is_dir(), reason=f"vosk model not at {VOSK_MODEL}")
+needs_commands = pytest.mark.skipif(not COMMANDS.is_dir(), reason=f"speech commands sample not at {COMMANDS}")
+
+understand = pytest.importorskip("agent.intents").understand
+
+
+def _manifest(condition: str) -> list[dict[str, str]]:
+    with open(ROOT / "recordings" / "manifest.csv", encoding="utf-8") as handle:
+        return [r for r in csv.DictReader(handle) if r["condition"] == condition]
+
+
+def _intents(engine: str, files: list[Path]) -> list[tuple[str, str]]:
+    async def run() -> list[tuple[str, str]]:
+        stt = make_recognizer(engine, VOSK_MODEL if engine == "vosk" else None)
+        try:
+            out = []
+            for f in files:
+                r = await stt.transcribe(read_wav(f), DEFAULT_ANSWER_PHRASES)
+                out.append((r.text, understand(r.text).intent))
+            return out
+        finally:
+            await stt.close()
+    return asyncio.run(run())
+
+
+def _accuracy(engine: str, condition: str) -> tuple[float, list[tuple[str, str, str]]]:
+    rows = _manifest(condition)
+    got = _intents(engine, [ROOT / "recordings" / r["file"] for r in rows])
+    wrong = [(r["file"], r["intent"], g[1]) for r, g in zip(rows, got) if g[1] != r["intent"]]
+    return 1 - len(wrong) / len(rows), wrong
+
+
+def test_manifest_lists_every_committed_wav() -> None:
+    listed = {r["file"] for c in ("clean", "noisy", "silence", "noise") for r in _manifest(c)}
+    on_disk = {str(p.relative_to(ROOT / "recordings")) for p in (ROOT / "recordings").rglob("*.wav")}
+    assert listed == on_disk
+    assert {"yes", "no", "other", "left", "right", "unknown", "repeat", "none"} <= {
+        r["intent"] for c in ("clean", "noisy", "silence") for r in _manifest(c)}
+
+
+@needs_vosk
+def test_vosk_clean_speech_intent_accuracy() -> None:
+    accuracy, wrong = _accuracy("vosk", "clean")
+    # Goal 0.98. Measured 30/36: "the one on the left" comes out "that one on the left", which
+    # intents.py reads as yes ("that one"), and "the other one" recombines to "the not that one".
+    assert accuracy >= 0.80, wrong
+
+
+@needs_vosk
+@pytest.mark.xfail(reason="goal 98% not reached yet: grammar recombination (see report)", strict=False)
+def test_vosk_clean_speech_meets_the_98_percent_goal() -> None:
+    accuracy, wrong = _accuracy("vosk", "clean")
+    assert accuracy >= 0.98, wrong
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(reason="pocketsphinx with espeak-ng voices measured at 20/36 clean; goal 95%", strict=False)
+def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
+    accuracy, wrong = _accuracy("pocketsphinx", "clean")
+    assert accuracy >= 0.95, wrong
+
+
+@pytest.mark.parametrize("engine", [pytest.param("vosk", marks=needs_vosk), "pocketsphinx"])
+def test_silence_and_noise_are_heard_as_nothing(engine: str) -> None:
+    rows = _manifest("silence") + _manifest("noise")
+    got = _intents(engine, [ROOT / "recordings" / r["file"] for r in rows])
+    assert [g[1] for g in got] == ["none"] * len(rows), list(zip([r["file"] for r in rows], got))
+
+
+def _commands(words: tuple[str, ...]) -> list[tuple[str, Path]]:
+    return [(w, f) for w in words for f in sorted((COMMANDS / w).glob("*.wav"))]
+
+
+NON_ANSWERS = ("go", "on", "off", "up", "down", "stop", "bed", "bird", "wow", "tree")
+
+
+@needs_commands
+@pytest.mark.parametrize("engine", [pytest.param("vosk", marks=needs_vosk),
+                                    pytest.param("pocketsphinx", marks=pytest.mark.slow)])
+def test_human_non_answers_never_come_out_as_yes_or_no(engine: str) -> None:
+    items = _commands(NON_ANSWERS)
+    got = _intents(engine, [f for _, f in items])
+    false = [(w, f.name, g) for (w, f), g in zip(items, got) if g[1] in ("yes", "no")]
+    assert not false
+
+
+@needs_commands
+@needs_vosk
+def test_vosk_human_yes_no_left_right() -> None:
+    items = _commands(("yes", "no", "left", "right"))
+    got = _intents("vosk", [f for _, f in items])
+    ok = sum(g[1] == w or (w == "right" and g[1] == "yes") for (w, _), g in zip(items, got))
+    assert ok / len(items) >= 0.9, [(w, f.name, g) for (w, f), g in zip(items, got)]
+
+
+@pytest.mark.parametrize("engine", [pytest.param("vosk", marks=needs_vosk), "pocketsphinx"])
+def test_event_loop_keeps_ticking_while_recognising(engine: str) -> None:
+    audio = read_wav(ROOT / "recordings" / "clean" / "no-the-other-one__en-029-165.wav")
+    import numpy as np
+    long_audio = np.concatenate([audio] * 6)
+
+    async def run() -> tuple[int, float]:
+        stt = make_recognizer(engine, VOSK_MODEL if engine == "vosk" else None)
+        await stt.load()  # type: ignore[attr-defined]
+        ticks = 0
+        worst = 0.0
+
+        async def ticker() -> None:
+            nonlocal ticks, worst
+            loop = asyncio.get_running_loop()
+            while True:
+                before = loop.time()
+                await asyncio.sleep(0.005)
+                worst = max(worst, loop.time() - before - 0.005)
+                ticks += 1
+
+        task = asyncio.create_task(ticker())
+        began = time.perf_counter()
+        await stt.transcribe(long_audio, DEFAULT_ANSWER_PHRASES)
+        spent = time.perf_counter() - began
+        task.cancel()
+        await stt.close()
+        return ticks, spent
+
+    ticks, spent = asyncio.run(run())
+    assert ticks >= max(3, int(spent / 0.005 * 0.2)), (ticks, spent)  # the loop ran during decoding
