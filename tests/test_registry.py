@@ -1,27 +1,52 @@
-"""Frame registry: names for one and several instances, tracking, ambiguity, resolution."""
+"""Frame registry: names, tracking, hysteresis, category voting, resolution, pause and resume."""
 
 from __future__ import annotations
 
 import pytest
 
 from vision.geometry import Pose
-from vision.registry import AmbiguousFrameError, Detection, FrameRegistry, UnknownFrameError
+from vision.registry import AmbiguousFrameError, Detection, FrameRegistry, NameChange, UnknownFrameError
+
+BANANAS = [("banana", 0.40, -0.10), ("banana", 0.45, 0.12)]
+BOWL = ("bowl", 0.50, 0.25)
 
 
-def det(category: str, x: float, y: float) -> Detection:
-    return Detection(category, Pose.from_xyz_yaw(x, y, 0.02))
+def det(category: str, x: float, y: float, yaw: float = 0.0) -> Detection:
+    return Detection(category, Pose.from_xyz_yaw(x, y, 0.02, yaw))
+
+
+def see(reg: FrameRegistry, objects: list[tuple[str, float, float]], start_s: float = 0.0, frames: int = 2) -> float:
+    """The same scene for ``frames`` frames at 1 Hz; returns the next stamp."""
+    for k in range(frames):
+        reg.update([det(*o) for o in objects], start_s + k)
+    return start_s + frames
 
 
 def test_single_instance_takes_the_plain_category_name():
     reg = FrameRegistry()
-    reg.update([det("banana", 0.4, -0.1), det("bowl", 0.5, 0.25)], 0.0)
+    see(reg, [BANANAS[0], BOWL])
     assert set(reg.name_map()) == {"banana", "bowl"}
     assert reg.lookup("banana").category == "banana"
 
 
+def test_a_new_object_gets_a_name_only_after_confirm_frames_consecutive_frames():
+    reg = FrameRegistry(confirm_frames=2)
+    reg.update([det(*BOWL)], 0.0)
+    assert reg.name_map() == {}
+    with pytest.raises(UnknownFrameError):
+        reg.lookup("bowl")
+    reg.update([det(*BOWL)], 1.0)
+    assert set(reg.name_map()) == {"bowl"}
+    reg3 = FrameRegistry(confirm_frames=3)
+    see(reg3, [BOWL], frames=2)
+    assert reg3.name_map() == {}
+    reg3.update([det(*BOWL)], 2.0)
+    assert set(reg3.name_map()) == {"bowl"}
+
+
 def test_two_instances_are_numbered_and_plain_lookup_is_ambiguous():
     reg = FrameRegistry()
-    reg.update([det("banana", 0.4, -0.1), det("banana", 0.45, 0.12), det("bowl", 0.5, 0.25)], 0.0)
+    see(reg, [*BANANAS, BOWL])
     assert set(reg.name_map()) == {"banana_1", "banana_2", "bowl"}
     with pytest.raises(AmbiguousFrameError) as err:
         reg.lookup("banana")
@@ -32,48 +57,150 @@ def test_two_instances_are_numbered_and_plain_lookup_is_ambiguous():
 
 def test_names_are_stable_when_detections_come_in_another_order_and_jitter():
     reg = FrameRegistry()
-    reg.update([det("banana", 0.40, -0.10), det("banana", 0.45, 0.12)], 0.0)
+    see(reg, BANANAS)
     first = reg.lookup("banana_1").instance_id
-    reg.update([det("banana", 0.452, 0.118), det("banana", 0.401, -0.102)], 1.0)
+    reg.update([det("banana", 0.452, 0.118), det("banana", 0.401, -0.102)], 2.0)
     assert reg.lookup("banana_1").instance_id == first
-    assert reg.lookup("banana_1").position[1] == pytest.approx(-0.102)
+    # the pose is the mean of the agreeing observations: the jitter averages out
+    assert reg.lookup("banana_1").position[1] == pytest.approx((-0.10 - 0.10 - 0.102) / 3)
+
+
+def test_an_object_that_moved_follows_at_once_instead_of_being_averaged():
+    reg = FrameRegistry()
+    see(reg, [BANANAS[0]])
+    reg.update([det("banana", 0.43, -0.10)], 2.0)  # 3 cm: moved, not jitter
+    assert reg.lookup("banana").position[0] == pytest.approx(0.43)
 
 
 def test_resolved_instance_takes_plain_name_others_keep_theirs():
     reg = FrameRegistry()
-    reg.update([det("banana", 0.40, -0.10), det("banana", 0.45, 0.12)], 0.0)
+    see(reg, BANANAS)
     chosen = reg.lookup("banana_2").instance_id
+    changes: list[NameChange] = []
+    reg.subscribe(changes.append)
     reg.resolve("banana", chosen)
     assert reg.lookup("banana").instance_id == chosen
     assert set(reg.name_map()) == {"banana", "banana_1"}
     assert not reg.is_ambiguous("banana")
+    assert changes and changes[-1].removed == {"banana_2"} and changes[-1].added == {"banana"}
 
 
-def test_a_single_missed_frame_does_not_rename_but_a_vanished_object_does():
+def test_a_missed_frame_does_not_rename_but_a_vanished_object_does():
     reg = FrameRegistry(miss_limit=2)
-    reg.update([det("banana", 0.40, -0.10), det("banana", 0.45, 0.12)], 0.0)
-    reg.update([det("banana", 0.40, -0.10)], 1.0)
+    t = see(reg, BANANAS)
+    reg.update([det(*BANANAS[0])], t)
+    reg.update([det(*BANANAS[0])], t + 1)
     assert set(reg.name_map()) == {"banana_1", "banana_2"}
-    reg.update([det("banana", 0.40, -0.10)], 2.0)
-    reg.update([det("banana", 0.40, -0.10)], 3.0)
+    reg.update([det(*BANANAS[0])], t + 2)
     assert set(reg.name_map()) == {"banana"}
+
+
+def test_a_miss_in_between_keeps_the_object_alive():
+    reg = FrameRegistry(miss_limit=1)
+    t = see(reg, BANANAS)
+    for k in range(6):  # banana_2 blinks every other frame: never two misses in a row
+        reg.update([det(*b) for b in (BANANAS if k % 2 else BANANAS[:1])], t + k)
+        assert set(reg.name_map()) == {"banana_1", "banana_2"}
+
+
+def test_a_wrong_label_now_and_then_neither_renames_nor_adds_a_phantom():
+    reg = FrameRegistry()
+    t = see(reg, [*BANANAS, BOWL])
+    ids = reg.name_map()
+    for k in range(10):
+        wrong = [("apple", 0.40, -0.10) if k % 3 == 0 else BANANAS[0], BANANAS[1], BOWL]
+        reg.update([det(*o) for o in wrong], t + k)
+        assert reg.name_map() == ids
+    assert reg.lookup("banana_1").position[0] == pytest.approx(0.40)
+    assert reg.lookup("banana_1").misses == 0  # the mislabelled sighting counted as seen
+
+
+def test_a_label_that_stays_wrong_wins_the_vote_in_the_end():
+    reg = FrameRegistry(history_len=6)
+    t = see(reg, [BANANAS[0]])
+    for k in range(4):
+        reg.update([det("apple", 0.40, -0.10)], t + k)
+    assert set(reg.name_map()) == {"apple"}
+
+
+def test_a_spurious_detection_in_one_frame_never_gets_a_name():
+    reg = FrameRegistry()
+    t = see(reg, [BANANAS[0], BOWL])
+    changes: list[NameChange] = []
+    reg.subscribe(changes.append)
+    reg.update([det(*BANANAS[0]), det(*BOWL), det("banana", 0.70, -0.40)], t)
+    reg.update([det(*BANANAS[0]), det(*BOWL)], t + 1)
+    reg.update([det(*BANANAS[0]), det(*BOWL), det("banana", 0.30, 0.40)], t + 2)
+    assert set(reg.name_map()) == {"banana", "bowl"} and changes == []
+    assert not reg.is_ambiguous("banana")
+
+
+def test_an_object_added_mid_run_is_numbered_and_the_others_keep_their_names():
+    reg = FrameRegistry()
+    t = see(reg, BANANAS)
+    first, second = reg.lookup("banana_1").instance_id, reg.lookup("banana_2").instance_id
+    see(reg, [*BANANAS, ("banana", 0.60, -0.30)], t)
+    assert reg.name_map() == {"banana_1": first, "banana_2": second, "banana_3": reg.lookup("banana_3").instance_id}
+
+
+def test_removing_a_candidate_during_a_dialogue_clears_the_scene_and_tells_listeners():
+    reg = FrameRegistry(miss_limit=2)
+    t = see(reg, [*BANANAS, BOWL])
+    assert reg.is_ambiguous("banana")
+    changes: list[NameChange] = []
+    reg.subscribe(changes.append)
+    for k in range(3):
+        reg.update([det(*BANANAS[1]), det(*BOWL)], t + k)
+    assert not reg.is_ambiguous("banana")
+    assert reg.lookup("banana").position[1] == pytest.approx(0.12)
+    assert len(changes) == 1 and changes[0].removed == {"banana_1", "banana_2"} and changes[0].added == {"banana"}
 
 
 def test_paused_registry_ignores_detections_and_resume_rematches_the_moved_object():
     reg = FrameRegistry()
-    reg.update([det("banana", 0.40, -0.10), det("banana", 0.45, 0.12), det("bowl", 0.5, 0.25)], 0.0)
+    t = see(reg, [*BANANAS, BOWL])
     moved = reg.lookup("banana_2").instance_id
     reg.resolve("banana", moved)
     reg.pause()
-    assert reg.update([det("bowl", 0.5, 0.25)], 1.0) is False
+    count = reg.update_count
+    assert reg.update([det(*BOWL)], t) is False
+    assert reg.update_count == count and set(reg.name_map()) == {"banana", "banana_1", "bowl"}
     reg.resume(moved_instance=moved)
-    reg.update([det("banana", 0.40, -0.10), det("banana", 0.50, 0.25), det("bowl", 0.5, 0.25)], 2.0)
+    reg.update([det(*BANANAS[0]), det("banana", 0.50, 0.25), det(*BOWL)], t + 1)
     assert reg.lookup("banana").instance_id == moved  # still the resolved one, now in the bowl
     assert reg.lookup("banana").position[0] == pytest.approx(0.50)
+    assert set(reg.name_map()) == {"banana", "banana_1", "bowl"}
+
+
+def test_the_moved_object_missed_right_after_resume_is_found_in_a_later_frame():
+    reg = FrameRegistry()
+    t = see(reg, [*BANANAS, BOWL])
+    moved = reg.lookup("banana_1").instance_id
+    reg.resolve("banana", moved)
+    reg.pause()
+    reg.resume(moved_instance=moved)
+    reg.update([det(*BANANAS[1]), det(*BOWL)], t)  # the moved banana is not seen
+    reg.update([det(*BANANAS[1]), det("banana", 0.50, 0.24), det(*BOWL)], t + 1)
+    assert reg.lookup("banana").instance_id == moved
+    assert reg.lookup("banana").position[1] == pytest.approx(0.24)
+    assert len(reg.candidates("banana")) == 2
+
+
+def test_resolving_a_tentative_or_foreign_instance_is_refused():
+    reg = FrameRegistry()
+    see(reg, [BANANAS[0], BOWL])
+    bowl = reg.lookup("bowl").instance_id
+    with pytest.raises(UnknownFrameError):
+        reg.resolve("banana", bowl)
 
 
 def test_unknown_name_lists_what_is_known():
     reg = FrameRegistry()
-    reg.update([det("bowl", 0.5, 0.25)], 0.0)
+    see(reg, [BOWL])
     with pytest.raises(UnknownFrameError, match="known: bowl"):
         reg.lookup("cup")
+
+
+def test_bad_settings_are_refused():
+    with pytest.raises(ValueError, match="confirm_frames"):
+        FrameRegistry(confirm_frames=0)

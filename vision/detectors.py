@@ -1,93 +1,61 @@
 """Detectors: camera frames in, categorised objects with grasp frames (in the base frame) out.
 
-Why per-category grasp heuristics: the frame an object is known by is its grasp frame, estimated
-from its mask and depth as in the paper — an elongated object (banana) by the midpoint of a
-segment cut through the middle of its mask, with x along its main axis; a container (bowl, cup)
-by the depth at the mask's centre (its inner bottom); anything else by the top of its centre.
+All detectors share one interface (:class:`Detector`) and one ending: a mask per object, turned
+into a grasp frame by the per-category heuristics of :mod:`vision.grasp`. This module holds the
+simulation default, :class:`SegmentationDetector` (instance masks and categories from the
+simulator's segmentation); :mod:`vision.detr` holds the learned one. Either can be wrapped in
+:class:`vision.noise.NoisyDetector`, or given a ``noise`` model directly.
 """
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Sequence
 from typing import Protocol
 
 import numpy as np
-from numpy.typing import NDArray
 
 from vision.camera import CameraFrame
-from vision.geometry import Pose
+from vision.grasp import ELONGATED, GraspError, GraspSettings, grasp_frame, mask_points_in_base
+from vision.noise import DetectionNoise, apply_noise
 from vision.registry import Detection
 
-ELONGATED = frozenset({"banana", "bottle", "carrot", "knife", "spoon", "fork", "toothbrush"})
-CONTAINERS = frozenset({"bowl", "cup"})
-CENTRE_RADIUS_M = 0.012  # the patch around a mask's centre whose depth gives a round object's frame
+__all__ = ["Detector", "SegmentationDetector", "ELONGATED", "grasp_frame", "mask_points_in_base"]
+
+log = logging.getLogger(__name__)
 
 
 class Detector(Protocol):
     def detect(self, frame: CameraFrame) -> list[Detection]:
         """Objects seen in ``frame``; pure computation (call it from a worker thread)."""
+        ...
 
 
-def mask_points_in_base(frame: CameraFrame, mask: NDArray[np.bool_]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    """3-D points (N, 3) in the base frame of the mask's pixels, and their (v, u) pixel coordinates."""
+def mask_bbox(mask: np.ndarray) -> tuple[int, int, int, int]:
+    """(u_min, v_min, u_max, v_max) pixel box of a non-empty mask, inclusive."""
     vs, us = np.nonzero(mask)
-    depth = frame.depth_m[vs, us].astype(float)
-    k = frame.intrinsics
-    optical = np.stack([(us - k.cx) * depth / k.fx, (vs - k.cy) * depth / k.fy, depth], axis=1)
-    pose = frame.camera_in_base
-    rot = _rotation_matrix(pose.orientation)
-    return optical @ rot.T + pose.position, np.stack([vs, us], axis=1)
-
-
-def _rotation_matrix(q: NDArray[np.float64]) -> NDArray[np.float64]:
-    x, y, z, w = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-
-
-def grasp_frame(category: str, points: NDArray[np.float64]) -> Pose:
-    """The grasp frame of an object from its visible surface points in the base frame."""
-    xy = points[:, :2]
-    centre = xy.mean(axis=0)
-    centred = xy - centre
-    cov = centred.T @ centred / max(len(points) - 1, 1)
-    eigvals, eigvecs = np.linalg.eigh(cov)
-    axis = eigvecs[:, int(np.argmax(eigvals))]
-    yaw = float(np.arctan2(axis[1], axis[0]))
-    if yaw > np.pi / 2:  # x and -x are the same grasp; keep yaw in (-90°, 90°]
-        yaw -= np.pi
-    elif yaw <= -np.pi / 2:
-        yaw += np.pi
-    if category in ELONGATED:
-        along = centred @ axis
-        length = float(along.max() - along.min())
-        cut = np.abs(along - np.median(along)) <= max(0.1 * length, 0.004)
-        section = points[cut]
-        position = np.array([*section[:, :2].mean(axis=0), np.percentile(section[:, 2], 90)])
-        return Pose.from_xyz_yaw(*position, yaw_rad=yaw)
-    near_centre = np.linalg.norm(centred, axis=1) <= CENTRE_RADIUS_M
-    core = points[near_centre] if near_centre.any() else points
-    if category in CONTAINERS:
-        z = float(np.median(core[:, 2]))
-        return Pose.from_xyz_yaw(centre[0], centre[1], z, 0.0)
-    z = float(np.percentile(core[:, 2], 90))
-    return Pose.from_xyz_yaw(centre[0], centre[1], z, 0.0)
+    return int(us.min()), int(vs.min()), int(us.max()), int(vs.max())
 
 
 class SegmentationDetector:
     """Categories and masks from the simulator's segmentation; positions from depth, as a real detector would.
 
-    ``min_pixels`` drops slivers (an object mostly hidden by the arm).
+    ``min_pixels`` drops slivers (an object mostly hidden by the arm); ``categories`` keeps only
+    those; ``noise`` (with its seeded ``rng``) makes it blink like a real detector.
     """
 
-    def __init__(self, min_pixels: int = 40, categories: Sequence[str] | None = None) -> None:
+    def __init__(self, min_pixels: int = 40, categories: Sequence[str] | None = None,
+                 noise: DetectionNoise | None = None, rng: np.random.Generator | None = None,
+                 grasp: GraspSettings | None = None) -> None:
+        if min_pixels < 1:
+            raise ValueError(f"min_pixels must be at least 1, got {min_pixels}")
+        if noise is not None and noise.enabled and rng is None:
+            raise ValueError("a noise model needs a seeded numpy Generator (rng=np.random.default_rng(seed))")
         self.min_pixels = min_pixels
         self.categories = set(categories) if categories is not None else None
+        self.noise = noise
+        self.rng = rng
+        self.grasp = grasp or GraspSettings()
 
     def detect(self, frame: CameraFrame) -> list[Detection]:
         detections = []
@@ -98,5 +66,13 @@ class SegmentationDetector:
             if int(mask.sum()) < self.min_pixels:
                 continue
             points, _ = mask_points_in_base(frame, mask)
-            detections.append(Detection(category, grasp_frame(category, points), score=1.0))
+            try:
+                pose = grasp_frame(category, points, self.grasp)
+            except GraspError as exc:
+                log.debug("segment %d skipped: %s", seg_id, exc)
+                continue
+            detections.append(Detection(category, pose, score=1.0, mask=mask, box=mask_bbox(mask)))
+        if self.noise is not None and self.noise.enabled:
+            assert self.rng is not None  # checked in __init__
+            detections = apply_noise(detections, self.noise, self.rng)
         return detections

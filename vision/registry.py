@@ -5,6 +5,24 @@ seen several times, its instances are named ``banana_1``, ``banana_2`` … (stab
 detections by tracking), and looking up plain ``banana`` raises :class:`AmbiguousFrameError`
 until the person has said which one is meant; that instance then takes the plain name.
 
+Why hysteresis: a detector blinks. An object that is missed for one frame must keep its name, and
+a detection of nothing (or a banana labelled "apple" once) must not become a phantom instance that
+makes the scene look ambiguous — or, worse, makes a vanished banana look present. So
+
+* a new detection starts a *tentative* track, which gets a name only once it has been seen in
+  ``confirm_frames`` consecutive frames (a tentative track missed once is dropped);
+* a named track is forgotten only after more than ``miss_limit`` consecutive missed frames;
+* detections are matched to tracks by position across categories (a wrong label costs
+  ``mismatch_cost_m`` extra), and a track's category is the majority vote of its last labels,
+  so a label that is wrong now and then changes nothing;
+* the pose is the mean of the recent observations that agree with the latest one (jitter
+  averages out; an object that moved follows at once).
+
+During manipulation detection is paused; on resume the one object that may have moved
+(``moved_instance``) takes the leftover detection of its category, and keeps that privilege until
+it has been seen ``confirm_frames`` times at its new place. Listeners (:meth:`subscribe`) hear of
+every change of names, so a dialogue about a banana that was taken away can stop.
+
 Errors::
 
     FrameError
@@ -15,23 +33,31 @@ Errors::
 from __future__ import annotations
 
 import logging
+import math
+from collections import Counter, deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
-from vision.geometry import Pose
+from vision.geometry import Pose, quat_from_yaw
 
 log = logging.getLogger(__name__)
 
+_FAR = 1e6  # assignment cost of a pair outside the gate
+
+
 class FrameError(LookupError):
     """A frame name that cannot be resolved to one object."""
+
 
 class UnknownFrameError(FrameError):
     def __init__(self, name: str, known: Sequence[str]) -> None:
         super().__init__(f"no object named {name!r} in the scene (known: {', '.join(known) or 'none'})")
         self.name = name
+
 
 class AmbiguousFrameError(FrameError):
     def __init__(self, category: str, candidates: Sequence[str]) -> None:
@@ -39,13 +65,21 @@ class AmbiguousFrameError(FrameError):
         self.category = category
         self.candidates = list(candidates)
 
+
 @dataclass(frozen=True)
 class Detection:
-    """One object seen in one camera frame, in the robot base frame."""
+    """One object seen in one camera frame, in the robot base frame.
+
+    ``mask`` (image-sized, boolean) and ``box`` (u_min, v_min, u_max, v_max pixels) are what the
+    detector saw, when it has them; the registry itself uses only category, pose and score.
+    """
 
     category: str
     pose_in_base: Pose
     score: float = 1.0
+    mask: NDArray[np.bool_] | None = field(default=None, compare=False, repr=False)
+    box: tuple[int, int, int, int] | None = field(default=None, compare=False)
+
 
 @dataclass
 class TrackedObject:
@@ -57,13 +91,17 @@ class TrackedObject:
     score: float
     first_seen_s: float
     last_seen_s: float
-    ordinal: int  # order of appearance within its category: the k of banana_k
-    misses: int = 0
-    history: list[tuple[float, Pose]] = field(default_factory=list)
+    ordinal: int  # order of appearance within its category: the k of banana_k (0 while tentative)
+    misses: int = 0  # consecutive frames without a detection
+    hits: int = 1  # consecutive frames with one
+    confirmed: bool = False
+    history: list[tuple[float, Pose]] = field(default_factory=list)  # observations of its own category
+    labels: deque[str] = field(default_factory=deque)  # the categories it was detected as, newest last
 
     @property
     def position(self) -> np.ndarray:
         return self.pose_in_base.position
+
 
 @dataclass(frozen=True)
 class NameChange:
@@ -72,13 +110,32 @@ class NameChange:
     before: dict[str, int]
     after: dict[str, int]
 
+    @property
+    def removed(self) -> set[str]:
+        return set(self.before) - set(self.after)
+
+    @property
+    def added(self) -> set[str]:
+        return set(self.after) - set(self.before)
+
+
 class FrameRegistry:
     """Keeps detected objects, tracks them, names them, and resolves ambiguity."""
 
-    def __init__(self, match_radius_m: float = 0.06, miss_limit: int = 2, history_len: int = 20) -> None:
+    def __init__(self, match_radius_m: float = 0.06, miss_limit: int = 6, history_len: int = 20,
+                 confirm_frames: int = 2, mismatch_cost_m: float = 0.03, still_radius_m: float = 0.015,
+                 smooth_frames: int = 5) -> None:
+        if confirm_frames < 1 or miss_limit < 0 or history_len < 1 or smooth_frames < 1:
+            raise ValueError("confirm_frames, history_len and smooth_frames must be at least 1, miss_limit at least 0")
+        if match_radius_m <= 0:
+            raise ValueError(f"match_radius_m must be positive, got {match_radius_m}")
         self.match_radius_m = match_radius_m
         self.miss_limit = miss_limit
         self.history_len = history_len
+        self.confirm_frames = confirm_frames
+        self.mismatch_cost_m = mismatch_cost_m
+        self.still_radius_m = still_radius_m
+        self.smooth_frames = smooth_frames
         self._objects: dict[int, TrackedObject] = {}
         self._next_id = 1
         self._next_ordinal: dict[str, int] = {}
@@ -103,10 +160,13 @@ class FrameRegistry:
     def resume(self, moved_instance: int | None = None) -> None:
         """Accept detections again; ``moved_instance`` is the one object that may have moved."""
         self._paused = False
-        self._moved_hint = moved_instance
+        if moved_instance is not None and moved_instance in self._objects:
+            self._moved_hint = moved_instance
+            self._objects[moved_instance].hits = 0
         self.epoch += 1
 
     def subscribe(self, listener: Callable[[NameChange], None]) -> None:
+        """Call ``listener`` with a :class:`NameChange` whenever the names change."""
         self._listeners.append(listener)
 
     def update(self, detections: Sequence[Detection], stamp_s: float) -> bool:
@@ -115,84 +175,159 @@ class FrameRegistry:
             return False
         self.update_count += 1
         before = self.name_map()
-        matched: set[int] = set()
-        unmatched: list[Detection] = []
-        for category in sorted({d.category for d in detections} | {o.category for o in self._objects.values()}):
-            dets = [d for d in detections if d.category == category]
-            tracks = [o for o in self._objects.values() if o.category == category]
-            pairs, leftover = self._associate(dets, tracks)
-            for det, obj in pairs:
-                self._observe(obj, det, stamp_s)
-                matched.add(obj.instance_id)
-            unmatched.extend(leftover)
-        # The manipulated object may have moved anywhere: give it the leftover of its category.
         hint = self._objects.get(self._moved_hint) if self._moved_hint is not None else None
-        if hint is not None and hint.instance_id not in matched:
-            for det in unmatched:
-                if det.category == hint.category:
-                    self._observe(hint, det, stamp_s)
-                    matched.add(hint.instance_id)
-                    unmatched.remove(det)
-                    break
-        self._moved_hint = None
+        tracks = [o for o in self._objects.values() if o is not hint]
+        pairs, leftover = self._associate(list(detections), tracks)
+        matched: set[int] = set()
+        for det, obj in pairs:
+            self._observe(obj, det, stamp_s)
+            matched.add(obj.instance_id)
+        if hint is not None:
+            # The manipulated object may be anywhere: near its last pose, else the best leftover of its category.
+            own = [d for d in leftover if d.category == hint.category]
+            if own:
+                det = min(own, key=lambda d: (float(np.linalg.norm(d.pose_in_base.position - hint.position)) > self.match_radius_m,
+                                              -d.score))
+                leftover.remove(det)
+                if float(np.linalg.norm(det.pose_in_base.position - hint.position)) > self.match_radius_m:
+                    hint.history.clear()  # a new place: the old observations say nothing about it
+                self._observe(hint, det, stamp_s)
+                matched.add(hint.instance_id)
+                if hint.hits >= self.confirm_frames:
+                    self._moved_hint = None
         for obj in list(self._objects.values()):
-            if obj.instance_id not in matched:
-                obj.misses += 1
-                if obj.misses > self.miss_limit:
-                    self._forget(obj)
-        for det in unmatched:
+            if obj.instance_id in matched:
+                continue
+            obj.misses += 1
+            obj.hits = 0
+            if not obj.confirmed or obj.misses > self.miss_limit:
+                self._forget(obj)
+        for det in leftover:
             self._add(det, stamp_s)
+        return self._announce(before)
+
+    def _announce(self, before: dict[str, int]) -> bool:
         after = self.name_map()
-        if after != before:
-            change = NameChange(before, after)
-            log.info("frames renamed: %s -> %s", sorted(before), sorted(after))
-            for listener in self._listeners:
-                listener(change)
-            return True
-        return False
+        if after == before:
+            return False
+        log.info("frames renamed: %s -> %s", sorted(before), sorted(after))
+        change = NameChange(before, after)
+        for listener in list(self._listeners):
+            listener(change)
+        return True
 
     def _associate(
         self, dets: list[Detection], tracks: list[TrackedObject]
     ) -> tuple[list[tuple[Detection, TrackedObject]], list[Detection]]:
+        """Gated minimum-cost matching of detections to tracks; a different label costs extra."""
         if not dets or not tracks:
             return [], list(dets)
-        cost = np.array([[float(np.linalg.norm(d.pose_in_base.position - t.position)) for t in tracks] for d in dets])
+        cost = np.full((len(dets), len(tracks)), _FAR)
+        for i, d in enumerate(dets):
+            for j, t in enumerate(tracks):
+                c = float(np.linalg.norm(d.pose_in_base.position - t.position))
+                if d.category != t.category:
+                    c += self.mismatch_cost_m
+                if c <= self.match_radius_m:
+                    cost[i, j] = c
         rows, cols = linear_sum_assignment(cost)
         pairs, used = [], set()
         for r, c in zip(rows, cols, strict=True):
-            if cost[r, c] <= self.match_radius_m:
+            if cost[r, c] < _FAR:
                 pairs.append((dets[r], tracks[c]))
                 used.add(r)
         return pairs, [d for i, d in enumerate(dets) if i not in used]
 
     def _observe(self, obj: TrackedObject, det: Detection, stamp_s: float) -> None:
-        obj.pose_in_base = det.pose_in_base
-        obj.score = det.score
         obj.last_seen_s = stamp_s
         obj.misses = 0
-        obj.history.append((stamp_s, det.pose_in_base))
-        del obj.history[: -self.history_len]
+        obj.hits += 1
+        obj.labels.append(det.category)
+        while len(obj.labels) > self.history_len:
+            obj.labels.popleft()
+        voted = self._vote(obj)
+        if voted != obj.category:
+            self._recategorise(obj, voted)
+        if det.category == obj.category:  # a mislabelled sighting keeps the track alive but says nothing of its pose
+            obj.score = det.score
+            obj.history.append((stamp_s, det.pose_in_base))
+            del obj.history[: -self.history_len]
+            obj.pose_in_base = self._smoothed(obj)
+        if not obj.confirmed and obj.hits >= self.confirm_frames:
+            self._confirm(obj)
+
+    def _vote(self, obj: TrackedObject) -> str:
+        counts = Counter(obj.labels)
+        best = max(counts.values())
+        if counts.get(obj.category, 0) == best:
+            return obj.category  # ties keep the category it has
+        return max(counts, key=lambda c: counts[c])
+
+    def _recategorise(self, obj: TrackedObject, category: str) -> None:
+        log.info("instance %d is a %s after all (was %s)", obj.instance_id, category, obj.category)
+        if self._resolved.get(obj.category) == obj.instance_id:
+            del self._resolved[obj.category]
+        obj.category = category
+        obj.history.clear()
+        if obj.confirmed:
+            obj.ordinal = self._take_ordinal(category)
+
+    def _smoothed(self, obj: TrackedObject) -> Pose:
+        """Mean of the latest observations that lie within ``still_radius_m`` of the newest one."""
+        latest = obj.history[-1][1]
+        recent = [p for _, p in obj.history[-self.smooth_frames:]]
+        still = [p for p in recent if float(np.linalg.norm(p.position - latest.position)) <= self.still_radius_m]
+        position = np.mean([p.position for p in still], axis=0)
+        yaw0 = latest.yaw_rad
+        turns = [_wrap(p.yaw_rad - yaw0) for p in still]
+        turns = [t for t in turns if abs(t) < math.radians(30)]  # a half-turn flip of a symmetric object is no turn
+        yaw = yaw0 + (float(np.mean(turns)) if turns else 0.0)
+        return Pose(position, quat_from_yaw(yaw))
+
+    def _take_ordinal(self, category: str) -> int:
+        if not any(o.confirmed and o.category == category for o in self._objects.values()):
+            self._next_ordinal[category] = 1  # nobody left to confuse: numbering starts again
+        ordinal = self._next_ordinal.get(category, 1)
+        self._next_ordinal[category] = ordinal + 1
+        return ordinal
+
+    def _confirm(self, obj: TrackedObject) -> None:
+        obj.ordinal = self._take_ordinal(obj.category)
+        obj.confirmed = True
+        log.debug("instance %d confirmed as %s #%d", obj.instance_id, obj.category, obj.ordinal)
 
     def _add(self, det: Detection, stamp_s: float) -> None:
-        ordinal = self._next_ordinal.get(det.category, 1)
-        self._next_ordinal[det.category] = ordinal + 1
-        obj = TrackedObject(self._next_id, det.category, det.pose_in_base, det.score, stamp_s, stamp_s, ordinal)
+        obj = TrackedObject(self._next_id, det.category, det.pose_in_base, det.score, stamp_s, stamp_s, 0)
         obj.history.append((stamp_s, det.pose_in_base))
+        obj.labels.append(det.category)
         self._objects[obj.instance_id] = obj
         self._next_id += 1
+        if self.confirm_frames <= 1:
+            self._confirm(obj)
 
     def _forget(self, obj: TrackedObject) -> None:
         del self._objects[obj.instance_id]
+        if obj.confirmed:
+            log.info("instance %d (%s) is gone", obj.instance_id, obj.category)
         if self._resolved.get(obj.category) == obj.instance_id:
             del self._resolved[obj.category]
+        if self._moved_hint == obj.instance_id:
+            self._moved_hint = None
 
     # -- naming and lookup -------------------------------------------------------------------------
 
     def objects(self) -> list[TrackedObject]:
+        """The named (confirmed) objects, oldest first."""
+        return sorted((o for o in self._objects.values() if o.confirmed), key=lambda o: o.instance_id)
+
+    def tracks(self) -> list[TrackedObject]:
+        """Every track, tentative ones included (for diagnostics)."""
         return sorted(self._objects.values(), key=lambda o: o.instance_id)
 
     def name_of(self, obj: TrackedObject) -> str:
-        same = [o for o in self._objects.values() if o.category == obj.category]
+        if not obj.confirmed:
+            raise UnknownFrameError(f"#{obj.instance_id} (not confirmed yet)", sorted(self.name_map()))
+        same = [o for o in self._objects.values() if o.confirmed and o.category == obj.category]
         if len(same) == 1 or self._resolved.get(obj.category) == obj.instance_id:
             return obj.category
         # The ordinal is fixed at first sight, so an instance keeps its name while others come and go.
@@ -202,7 +337,7 @@ class FrameRegistry:
         return {self.name_of(o): o.instance_id for o in self.objects()}
 
     def candidates(self, category: str) -> list[tuple[str, TrackedObject]]:
-        """Every instance of ``category`` with its current name, in name order."""
+        """Every named instance of ``category`` with its current name, in name order."""
         found = [(self.name_of(o), o) for o in self.objects() if o.category == category]
         return sorted(found, key=lambda item: item[1].ordinal)
 
@@ -211,7 +346,7 @@ class FrameRegistry:
 
     def lookup(self, name: str) -> TrackedObject:
         """The object called ``name``: a plain category, or an instance name such as ``banana_2``."""
-        for obj in self._objects.values():
+        for obj in self.objects():
             if self.name_of(obj) == name:
                 return obj
         if self.is_ambiguous(name):
@@ -219,18 +354,21 @@ class FrameRegistry:
         raise UnknownFrameError(name, sorted(self.name_map()))
 
     def get(self, instance_id: int) -> TrackedObject | None:
-        return self._objects.get(instance_id)
+        obj = self._objects.get(instance_id)
+        return obj if obj is not None and obj.confirmed else None
 
     def resolve(self, category: str, instance_id: int) -> None:
         """The person chose ``instance_id``: it takes the plain name ``category``."""
-        obj = self._objects.get(instance_id)
+        obj = self.get(instance_id)
         if obj is None or obj.category != category:
             raise UnknownFrameError(f"{category}#{instance_id}", sorted(self.name_map()))
         before = self.name_map()
         self._resolved[category] = instance_id
-        after = self.name_map()
-        for listener in self._listeners:
-            listener(NameChange(before, after))
+        self._announce(before)
 
     def resolved(self) -> dict[str, int]:
         return dict(self._resolved)
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2 * math.pi) - math.pi
