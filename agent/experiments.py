@@ -6,7 +6,8 @@ c          two bananas and an apple; the person means the one on their right
 d          two bowls; the person means the far one
 e          two bananas and two bowls: the bowl is asked about first, then the banana
 e-remove   as e, but the person takes a banana away while the robot asks about bananas
-TEACH      the unambiguous scene the scripted demonstrator teaches in
+
+The scripted demonstrator teaches in sim.scene.demonstration_scene() (one banana, one bowl).
 """
 
 from __future__ import annotations
@@ -14,14 +15,6 @@ from __future__ import annotations
 from typing import Any
 
 USER = {"position": [1.2, 0.0]}
-
-TEACH: dict[str, Any] = {
-    "objects": [
-        {"category": "banana", "position": [0.42, -0.15], "yaw": 20},
-        {"category": "bowl", "position": [0.50, 0.18]},
-    ],
-    "user": USER,
-}
 
 EXPERIMENTS: dict[str, dict[str, Any]] = {
     "a": {
@@ -42,9 +35,9 @@ EXPERIMENTS: dict[str, dict[str, Any]] = {
     "c": {
         "objects": [
             {"category": "banana", "position": [0.38, -0.16], "yaw": 10},
-            {"category": "banana", "position": [0.46, 0.06], "yaw": -30, "intended": True},
-            {"category": "bowl", "position": [0.55, -0.05]},
-            {"category": "apple", "position": [0.36, 0.20]},
+            {"category": "banana", "position": [0.44, 0.10], "yaw": -30, "intended": True},
+            {"category": "bowl", "position": [0.58, -0.05]},
+            {"category": "apple", "position": [0.34, 0.24]},
         ],
         "user": USER,
     },

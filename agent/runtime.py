@@ -28,14 +28,16 @@ from py_trees.common import Status
 from agent.channel import Transcript, UserChannel
 from agent.clock import Clock, RealtimeClock, SimClock
 from agent.dialogue import DialogueManager, SceneObject
+from agent.questions import QuestionGenerator
 from agent.report import ObjectEntry, QuestionEntry, RunReport
+from agent.scenario import ScriptedPerson, parse_events
 from bt.behaviours.context import ExecutionContext
 from bt.builder import build_tree
 from bt.tree_spec import NodeSpec
 from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
-from sim.scene import Scene
+from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
 from sim.world import SimWorld
 from vision.detectors import SegmentationDetector
 from vision.registry import FrameRegistry
@@ -56,6 +58,8 @@ class RunSettings:
     robot_model: str = "yumi"
     listen_timeout_s: float = 8.0
     max_unclear: int = 2
+    #: How often the dialogue assumes an answer is wrong (0 trusts every answer, as the paper did).
+    answer_error_rate: float = 0.0
     max_sim_time_s: float = 900.0
     max_failed_ticks: int = 4  # ticks that fail for a reason other than ambiguity before giving up
     seed: int = 0
@@ -93,6 +97,7 @@ class TaskRun:
         self.dialogue: DialogueManager | None = None
         self.context: ExecutionContext | None = None
         self.node_index: dict[str, Any] = {}
+        self.events = parse_events(scene.extra.get("events"), len(scene.objects), scene.source)
 
     # -- the sim user's oracle ---------------------------------------------------------------------
 
@@ -120,6 +125,12 @@ class TaskRun:
         obj = self.registry.lookup(instance_name)
         index = self._scene_index_at(obj.position, obj.category)
         return index is not None and bool(self.scene.objects[index].intended)
+
+    async def _take_away(self, index: int) -> None:
+        assert self.world is not None
+        obj = self.scene.objects[index]
+        self.transcript.add(self.clock.now(), "user", f"(takes the {obj.category} objects[{index}] away)")
+        await self.world.physics.call(self.world.take_away, obj.id)
 
     # -- dialogue ---------------------------------------------------------------------------------
 
@@ -188,7 +199,12 @@ class TaskRun:
         try:
             start_positions = self._object_positions()
             channel = self.channel_factory(self.is_intended, self.clock)
+            if self.events:
+                channel = ScriptedPerson(channel, self.events, self._take_away, self.clock)
+            table_centre_m = (sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2)
             self.dialogue = DialogueManager(channel, self.clock, policy=self.settings.policy,
+                                            generator=QuestionGenerator(table_center_m=table_centre_m),
+                                            answer_error_rate=self.settings.answer_error_rate,
                                             listen_timeout_s=self.settings.listen_timeout_s,
                                             max_unclear=self.settings.max_unclear, transcript=self.transcript)
             self.context = ExecutionContext(self.robot, self.registry, self.clock, self._disambiguate)

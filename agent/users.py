@@ -54,9 +54,9 @@ def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], 
         from agent.voice_channels import SpeechSettings, make_channel
 
         speech = SpeechSettings(engine=settings.engine, vosk_model=settings.vosk_model, voice=settings.voice,
-                                rate=settings.rate_wpm, listen_timeout_s=settings.listen_timeout_s)
+                                rate=settings.rate_wpm, listen_timeout_s=settings.listen_timeout_s,
+                                answers_file=settings.answers_file)
         kind = "answers" if settings.answers_file is not None else settings.kind
-        return make_channel(kind, sim_user() if kind == "sim-voice" else None, speech, clock,
-                            answers_file=settings.answers_file)
+        return make_channel(kind, sim_user() if kind == "sim-voice" else None, speech, clock)
 
     return make

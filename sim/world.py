@@ -267,6 +267,20 @@ class SimWorld:
         """Remove the grasp constraint; returns the object id that was held (worker thread)."""
         return self._release(arm_name)
 
+    def take_away(self, obj_id: str) -> None:
+        """A person lifts ``obj_id`` off the table and keeps it (worker thread; experiment e-remove).
+
+        The body is parked, static, far outside the camera's view, so perception sees it vanish.
+        """
+        pb, cid = self.pb, self.client
+        if obj_id not in self.bodies:
+            raise SceneError(f"no object {obj_id!r} to take away (known: {', '.join(self.bodies)})")
+        body = self.bodies[obj_id]
+        pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+        pb.changeDynamics(body, -1, mass=0.0, physicsClientId=cid)
+        pb.resetBasePositionAndOrientation(body, (2.5, 0.0, 0.05), (0, 0, 0, 1), physicsClientId=cid)
+        self.step(1)
+
     # -- ground truth (instantaneous: from the snapshot) ----------------------------------------
 
     def object_poses(self) -> dict[str, Pose]:

@@ -12,5 +12,6 @@ COMMAND_MODULES = (
     "say",
     "transcribe",
     "fetch_model",
+    "train_relations",
     "bench",
 )

@@ -14,18 +14,19 @@ from pathlib import Path
 
 from agent.commands.run import add_run_options, print_dialogue, print_outcome, settings_from
 from agent.errors import BadInputError, TaskFailedError
-from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS, TEACH
+from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS
 from bt.atomic_io import atomic_write_text
 from bt.tree_spec import ascii_tree
 
 
 def handle(args: argparse.Namespace) -> int:
     from agent.runtime import run_task
+    from agent.scenario import ScenarioError
     from agent.users import channel_factory
     from bt.demonstrations import load_demonstrations
     from bt.learning import learn_tree
     from sim.demonstrator import record_demonstrations
-    from sim.scene import Scene, SceneError
+    from sim.scene import Scene, SceneError, demonstration_scene
     from speech.errors import SpeechError
 
     names = EXPERIMENT_NAMES if args.experiment == "all" else (args.experiment,)
@@ -33,7 +34,7 @@ def handle(args: argparse.Namespace) -> int:
     with tempfile.TemporaryDirectory(prefix="clarify-bt-demo-") as tmp:
         demos_dir = Path(args.demos_dir) if args.demos_dir else Path(tmp) / "demos"
         print(f"1. teaching: {args.demonstrations} scripted demonstrations (put the banana in the bowl) -> {demos_dir}")
-        record_demonstrations(Scene.from_dict(TEACH), n=args.demonstrations, out_dir=demos_dir, seed=args.seed,
+        record_demonstrations(demonstration_scene(), n=args.demonstrations, out_dir=demos_dir, seed=args.seed,
                               robot_model=args.robot_model)
         learned = learn_tree(load_demonstrations(demos_dir))
         print("2. learned tree:")
@@ -47,7 +48,7 @@ def handle(args: argparse.Namespace) -> int:
             print(f"3. experiment {name}: {', '.join(o.category for o in scene.objects)}")
             try:
                 report = run_task(learned.tree, scene, run_settings, channel_factory(user_settings))
-            except SpeechError as exc:
+            except (SpeechError, ScenarioError) as exc:
                 raise BadInputError(str(exc)) from exc
             print_dialogue(report)
             print_outcome(report)

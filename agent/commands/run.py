@@ -45,8 +45,13 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         raise BadInputError(f"--tick-hz must be positive, got {args.tick_hz}")
     if args.listen_timeout <= 0:
         raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
+    if not 0.0 <= args.user_noise < 0.5:
+        raise BadInputError(f"--user-noise must be a probability in [0, 0.5), got {args.user_noise}")
+    # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
+    error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
     run = RunSettings(tick_hz=args.tick_hz, realtime=args.realtime or args.gui, gui=args.gui, policy=args.policy,
-                      robot_model=args.robot_model, listen_timeout_s=args.listen_timeout, seed=args.seed)
+                      robot_model=args.robot_model, listen_timeout_s=args.listen_timeout, seed=args.seed,
+                      answer_error_rate=error_rate)
     user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
                         engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user
@@ -72,9 +77,12 @@ def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
 
     run_settings, user_settings = settings_from(args)
     factory = channel_factory(user_settings)
+    from agent.scenario import ScenarioError
+    from agent.voice_channels import ChannelSetupError
+
     try:
         report = run_task(tree, scene, run_settings, factory)
-    except SpeechError as exc:
+    except (SpeechError, ScenarioError, ChannelSetupError) as exc:
         raise BadInputError(str(exc)) from exc
     print_dialogue(report)
     print_outcome(report)

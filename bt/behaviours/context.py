@@ -88,6 +88,11 @@ class ExecutionContext:
         log.info("%s %s", kind, detail)
 
     def report_ambiguity(self, category: str) -> None:
-        """What a condition does when its frame is ambiguous (DESIGN.md)."""
-        self.blackboard.scene_clear = False
-        self.blackboard.target = category
+        """What a condition does when its frame is ambiguous (DESIGN.md).
+
+        The first ambiguity found wins until it is resolved: the drop frame's condition is
+        evaluated first, so the bowl is asked about before the banana (paper, experiment e).
+        """
+        if self.blackboard.scene_clear:
+            self.blackboard.scene_clear = False
+            self.blackboard.target = category
