@@ -1,0 +1,112 @@
+"""The whole task through the command line: learn from the real demonstrations, run, ask, finish."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tests.conftest import REPO
+
+DATA = Path(__file__).parent / "data"
+BOWL_RADIUS_M = 0.09
+
+
+def clarify(*args: str, cwd: Path | None = None, timeout: float = 240) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONUNBUFFERED": "1"}
+    return subprocess.run([sys.executable, "-m", "agent", *args], cwd=cwd or REPO, env=env, text=True,
+                          capture_output=True, timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def real_tree(tmp_path_factory, request) -> Path:
+    from tests.conftest import PAPER_DEMOS, require
+
+    demos = require(PAPER_DEMOS / "banana_in_bowl_hri")
+    out = tmp_path_factory.mktemp("tree") / "tree.yaml"
+    result = clarify("learn", str(demos), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    return out
+
+
+def test_learn_real_demonstrations_prints_and_saves_the_tree(real_tree: Path):
+    text = real_tree.read_text()
+    assert "type: disambiguate" in text
+    assert "frame: bowl" in text and "object: banana" in text
+    from bt.tree_spec import load_tree
+
+    drop = next(n for n in load_tree(real_tree).walk() if n.kind == "drop")
+    assert np.allclose(drop.params["position"], [0.023, 0.003, 0.056], atol=0.0015)
+
+
+def _run(tree: Path, scene: Path, tmp_path: Path, *extra: str) -> tuple[subprocess.CompletedProcess[str], dict]:
+    report = tmp_path / "report.json"
+    result = clarify("run", "--tree", str(tree), "--scene", str(scene), "--user", "sim",
+                     "--report", str(report), *extra)
+    return result, json.loads(report.read_text()) if report.exists() else {}
+
+
+@pytest.mark.parametrize("side, intended, other", [("left", 0, 1), ("right", 1, 0)])
+def test_the_intended_banana_ends_in_the_bowl_and_the_other_does_not_move(real_tree, tmp_path, side, intended, other):
+    result, report = _run(real_tree, DATA / f"two_bananas_{side}.yaml", tmp_path)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert report["success"] is True and report["error"] is None
+    assert report["questions"], "an ambiguous scene must lead to at least one question"
+    first = report["questions"][0]
+    assert first["text"].startswith("Is ") and "banana" in first["text"]
+    assert sorted(first["candidates"]) == ["banana_1", "banana_2"]
+    objects = report["objects"]
+    bowl = np.array(objects[2]["start"][:2])
+    assert np.linalg.norm(np.array(objects[intended]["end"][:2]) - bowl) < BOWL_RADIUS_M
+    assert np.allclose(objects[other]["end"], objects[other]["start"], atol=0.01)
+    assert report["picked"] == f"objects[{intended}] (banana)"
+    assert report["placed_in"] == "objects[2] (bowl)"
+    assert report["ticks"] > 0 and report["sim_time_s"] > 0
+    # The tree ticks at 0.4 Hz of simulated time: ticks * 2.5 s spans the run.
+    assert report["sim_time_s"] == pytest.approx((report["ticks"] - 1) * 2.5, abs=2.5)
+
+
+def test_missing_scene_file_is_exit_2_with_one_line(real_tree, tmp_path):
+    result, _ = _run(real_tree, tmp_path / "nope.yaml", tmp_path)
+    assert result.returncode == 2
+    lines = [ln for ln in result.stderr.splitlines() if ln.strip() and not ln.startswith(("pybullet", "b3"))]
+    assert len(lines) == 1 and "nope.yaml" in lines[0]
+    assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("body, words", [
+    ("objects: [ {category: banana, position: [0.4, -0.1]\n", "yaml"),
+    ("objects:\n  - {category: unicorn, position: [0.4, 0.0]}\n", "unicorn"),
+    ("objects:\n  - {category: banana, position: [0.4]}\n", "position"),
+])
+def test_malformed_scene_is_exit_2_with_one_line(real_tree, tmp_path, body, words):
+    scene = tmp_path / "bad.yaml"
+    scene.write_text(body)
+    result, _ = _run(real_tree, scene, tmp_path)
+    assert result.returncode == 2, result.stderr
+    lines = [ln for ln in result.stderr.splitlines() if ln.strip() and not ln.startswith(("pybullet", "b3"))]
+    assert len(lines) == 1 and words in lines[0].lower(), lines
+    assert "Traceback" not in result.stderr
+
+
+def test_malformed_tree_is_exit_2(tmp_path):
+    tree = tmp_path / "tree.yaml"
+    tree.write_text("format: clarify-bt-tree/1\nroot: {type: teleport}\n")
+    result = clarify("run", "--tree", str(tree), "--scene", str(DATA / "two_bananas_left.yaml"))
+    assert result.returncode == 2 and "teleport" in result.stderr
+
+
+@pytest.mark.slow
+def test_demo_runs_self_contained_from_an_empty_folder(tmp_path):
+    """A fresh clone has no ../shared: the demo must need nothing beside the package."""
+    report = tmp_path / "demo.json"
+    result = clarify("demo", "--report", str(report), cwd=tmp_path)
+    assert result.returncode == 0, result.stdout + result.stderr
+    body = json.loads(report.read_text())
+    assert body["success"] and body["questions"]
+    assert "Is " in result.stdout and "success" in result.stdout
