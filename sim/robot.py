@@ -1,15 +1,30 @@
 """SimRobot: the :class:`bt.robot.Robot` interface on the simulated YuMi.
 
-Skills plan a Cartesian route (up, over, down, so the hand never sweeps through other objects),
-solve it with IK in the kinematic client, then stream joint targets to the physics client at
-``control_hz``, sleeping on the injected Clock between control steps; the physics task
-(:func:`sim.physics.run_physics`) moves the arm in between. Under a SimClock a pick takes a few
-simulated seconds and little wall time.
+A skill is planned on the kinematics worker (:mod:`sim.planner`), then streamed as joint targets to
+the physics client at ``control_hz``, sleeping on the injected Clock between control steps; the
+physics task (:func:`sim.physics.run_physics`) moves the arm in between. Under a SimClock a
+pick-and-drop takes about ten simulated seconds and about a second of wall time.
 
-The arm is chosen by reachability: the arm on the object's side first, the other if that one
-cannot reach. Grasping closes both fingers (PyBullet ignores ``<mimic>``), requires both to touch
-the same object, then fixes it to the tool (friction grasps are flaky in PyBullet) and verifies the
-hold after the lift: the object must have risen with the gripper and stay between the fingers.
+Motions: up to the travel height, across in joint space (a corridor that keeps the tool above
+every object and pointing down; yaw chosen freely where the task allows), then straight down,
+slowly for the last centimetres. So the hand never sweeps through other objects, and carrying
+across the table does not run the wrist into its limits.
+
+The arm is chosen by reachability: every arm that reaches the grasp is a candidate; the one that
+also reaches where the object will go wins (``release_hint`` when the caller knows it, otherwise
+the containers in the scene), the arm on the object's side on a tie. When the caller gives a
+``release_hint`` that no arm reaches together with the grasp, the pick fails with
+:class:`~bt.robot.UnreachableError` before anything moves.
+
+Grasping closes both fingers (PyBullet ignores ``<mimic>``), requires both to touch the same
+object, then fixes it to the tool (friction grasps are flaky in PyBullet) and verifies the hold
+after the lift: the object must have risen with the gripper and stay between the fingers.
+
+Releasing (drop and place) is gentle: the arm stops over the target, settles, lets go and opens,
+waits until the object has left the fingers, and retreats straight up before going home. A drop
+lowers the held object only as far as its lowest point stays ``drop_clearance_m`` above the rims
+of the containers under it (measured from the object's actual hold), so it falls in rather than
+being pushed through a wall.
 
 Fault injection: ``slip_probability`` (per transport, from the world's seeded generator) or
 :meth:`SimRobot.force_slip` lets the next transport drop the object, which the skill reports as
@@ -26,8 +41,9 @@ import numpy as np
 
 from agent.clock import Clock
 from bt.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
-from sim.kinematics import HOME_Q, IkSolution, reached
-from sim.objects import CATEGORIES
+from sim.kinematics import HOME_Q
+from sim.objects import CATEGORIES, footprint_in_table
+from sim.planner import ArmPlanner, Config, Corridor
 from sim.reach import down_pose
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
@@ -39,6 +55,22 @@ log = logging.getLogger(__name__)
 MIN_GRASP_FINGER_M = 0.004
 #: The held object must stay this close (horizontally) to the tool point, metres.
 HOLD_TOLERANCE_M = 0.04
+#: Drops may turn the wrist to any of these yaws (relative to the current one): a drop ignores yaw.
+DROP_TURNS_RAD = tuple(k * math.pi / 4 for k in (0, 1, -1, 2, -2, 3, -3, 4))
+#: A place keeps the object's yaw; the symmetric gripper may still hold it turned by a half.
+PLACE_TURNS_RAD = (0.0, math.pi, -math.pi)
+#: When the caller gives no release hint, how high above a container's frame the arm must reach.
+CONTAINER_REACH_HEIGHT_M = 0.13
+
+
+
+@dataclass(frozen=True)
+class Segment:
+    """Joint waypoints, the tool position at each (for timing), and the tool speed, m/s."""
+
+    waypoints: list[Config]
+    tool_m: list[np.ndarray]
+    speed_m_s: float
 
 
 class PhysicsNotRunningError(RuntimeError):
@@ -47,34 +79,20 @@ class PhysicsNotRunningError(RuntimeError):
 
 @dataclass(frozen=True)
 class MotionSettings:
-    """How skills move; speeds in m/s and rad/s, rates in hertz."""
+    """How skills move; speeds in m/s and rad/s, rates in hertz, heights and distances in metres."""
 
     control_hz: float = 60.0
     tool_speed_m_s: float = 0.35
-    approach_speed_m_s: float = 0.15  # the last centimetres down to a grasp or placement
+    approach_speed_m_s: float = 0.15  # the last centimetres down to a grasp or release, and back up
     waypoint_spacing_m: float = 0.02
     approach_height_m: float = 0.08  # above a grasp / release point the slow approach starts
-    clearance_m: float = 0.10  # travel height above the tallest object
+    clearance_m: float = 0.10  # travel height of the tool above the tallest object
+    corridor_dip_m: float = 0.04  # a transport's tool may sag this far below the travel height
+    drop_clearance_m: float = 0.02  # a dropped object's lowest point above the rims under it
     settle_timeout_s: float = 1.0
     gripper_time_s: float = 0.5
-
-
-def _close_enough(sol: IkSolution, final: bool) -> bool:
-    """Key poses need the IK tolerance; via points between them may be a few millimetres off."""
-    if final:
-        return reached(sol)
-    return sol.position_error_m <= 0.004 and sol.angle_error_rad <= 0.05
-
-
-def _slerp(a: np.ndarray, b: np.ndarray, t: float) -> np.ndarray:
-    if float(np.dot(a, b)) < 0:
-        b = -b
-    dot = min(1.0, float(np.dot(a, b)))
-    if dot > 0.9995:
-        q = a + t * (b - a)
-        return q / np.linalg.norm(q)
-    theta = math.acos(dot)
-    return (math.sin((1 - t) * theta) * a + math.sin(t * theta) * b) / math.sin(theta)
+    release_timeout_s: float = 2.0  # waiting for a released object to leave the fingers
+    max_joint_speed_rad_s: float = 1.5
 
 
 class SimRobot:
@@ -86,7 +104,11 @@ class SimRobot:
         self.settings = settings or MotionSettings()
         self._next_arm = "right"
         self._force_slip = False
+        self._planner: ArmPlanner | None = None
+        self._planner_seed = int(world.rng.integers(1 << 31))
         self.last_arm: str | None = None
+        #: The release point of the latest drop/place, after the rim adjustment (for tests, reports).
+        self.last_release_m: np.ndarray | None = None
 
     # -- instantaneous queries (cached state only) -----------------------------------------------
 
@@ -124,29 +146,37 @@ class SimRobot:
         for arm in arms:
             self.world.arms[arm].gripper_open = True
 
-    async def pick(self, grasp_in_base: Pose) -> None:
-        """Approach from above, close on the object at ``grasp_in_base``, lift and verify the hold."""
+    async def pick(self, grasp_in_base: Pose, release_hint: Pose | None = None) -> None:
+        """Approach from above, close on the object at ``grasp_in_base``, lift and verify the hold.
+
+        ``release_hint``: where the object will be dropped or placed next (tool pose), if known;
+        the arm must reach it too, else :class:`UnreachableError` before anything moves.
+        """
         self._require_physics()
         if self.is_holding():
             raise SkillError("pick: a gripper already holds an object; drop or place it first")
         target = np.asarray(grasp_in_base.position, dtype=float)
         yaw = yaw_of(grasp_in_base.orientation)
-        plans = []
+        where = f"({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f})"
+        candidates: list[tuple[int, str, list[Segment]]] = []
         for arm in self._arms_for(float(target[1])):
             try:
-                plans.append(await self._plan_route(arm, target, yaw))
-            except UnreachableError:
+                route = await self.world.kinematics.call(self._plan_pick, arm, target, yaw)
+            except UnreachableError as exc:
+                log.debug("pick: %s arm: %s", arm, exc)
                 continue
-        plan = None
-        if plans:
-            # both arms reach: take the one that also reaches the containers (where it will likely drop)
-            scores = [await self.world.kinematics.call(self._containers_reached, arm) for arm, _ in plans]
-            plan = plans[int(np.argmax(scores))]
-        if plan is None:
+            score = await self.world.kinematics.call(self._release_reach, arm, release_hint)
+            candidates.append((score, arm, route))
+        if not candidates:
+            raise UnreachableError(f"pick: no arm reaches {where} pointing down")
+        if release_hint is not None and all(score == 0 for score, _, _ in candidates):
+            r = release_hint.position
             raise UnreachableError(
-                f"pick: no arm reaches ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) pointing down"
+                f"pick: no arm reaches both the grasp at {where} and the release at "
+                f"({r[0]:.3f}, {r[1]:.3f}, {r[2]:.3f})"
             )
-        arm, route = plan
+        best = max(score for score, _, _ in candidates)
+        _, arm, route = next(c for c in candidates if c[0] == best)  # ties: the arm on the object's side
         self._next_arm = arm
         self.last_arm = arm
         state = self.world.arms[arm]
@@ -154,7 +184,7 @@ class SimRobot:
             await self.world.physics.call(self.world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
             await self.clock.sleep(self.settings.gripper_time_s)
             state.gripper_open = True
-        await self._follow(arm, route, FINGER_TRAVEL_M)
+        await self._run(arm, route, FINGER_TRAVEL_M)
         # close both fingers until they stop
         await self.world.physics.call(self.world._hold_arm, arm, state.q, 0.0, 25.0)
         await self._wait_fingers(arm)
@@ -163,15 +193,14 @@ class SimRobot:
         contacts = await self.world.physics.call(self.world.finger_contacts, arm)
         gripped = [obj for obj, n in contacts.items() if n == 2]
         if min(fingers) < MIN_GRASP_FINGER_M or not gripped:
-            raise GraspMissedError(
-                f"pick: the {arm} gripper closed on nothing at ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f})"
-            )
+            raise GraspMissedError(f"pick: the {arm} gripper closed on nothing at {where}")
         obj_id = gripped[0]
         await self.world.physics.call(self.world.attach, arm, obj_id)
         start_z = self.world.object_frames()[obj_id].position[2]
-        lift = await self._plan_line(arm, [target + np.array([0, 0, self._travel_z() - target[2]])])
-        await self._follow(arm, lift, None, may_slip=True)
-        await self._verify_hold(arm, obj_id, min_rise_m=0.5 * (self._travel_z() - target[2]), start_z=start_z)
+        travel_z = self._travel_z()
+        lift = await self.world.kinematics.call(self._plan_vertical, arm, travel_z)
+        await self._run(arm, [lift], None, may_slip=True)
+        await self._verify_hold(arm, obj_id, min_rise_m=0.5 * (travel_z - target[2]), start_z=start_z)
         log.info("picked %s (%s) with the %s arm", obj_id, self.world.specs[obj_id].name, arm)
 
     async def drop(self, release_in_base: Pose) -> None:
@@ -183,14 +212,106 @@ class SimRobot:
         await self._release_at(place_in_base, lower=True)
 
     async def home(self) -> None:
-        """Move every empty arm back to its home pose (out of the camera's way)."""
+        """Move every empty arm back to its home pose (out of the camera's way), up first."""
         self._require_physics()
         for arm, state in self.world.arms.items():
-            q_now = np.array(state.q)
-            q_home = np.array(HOME_Q[arm])
-            steps = max(2, int(np.max(np.abs(q_home - q_now)) / 1.5 * self.settings.control_hz))
-            path = [tuple(q_now + (q_home - q_now) * (k / steps)) for k in range(1, steps + 1)]
-            await self._stream(arm, path, None if not state.gripper_open else FINGER_TRAVEL_M)
+            if state.held is not None:
+                continue
+            if float(np.max(np.abs(np.array(HOME_Q[arm]) - np.array(state.q)))) < 1e-3:
+                continue
+            route = await self.world.kinematics.call(self._plan_home, arm)
+            await self._run(arm, route, FINGER_TRAVEL_M if state.gripper_open else 0.0)
+
+    # -- planning (kinematics thread) -------------------------------------------------------------
+
+    def _planner_on_thread(self) -> ArmPlanner:
+        if self._planner is None:
+            assert self.world.ik is not None
+            self._planner = ArmPlanner(self.world.ik, np.random.default_rng(self._planner_seed))
+        return self._planner
+
+    def _segment(self, arm: str, waypoints: list[Config], speed_m_s: float) -> Segment:
+        model = self._planner_on_thread().model
+        return Segment(waypoints, [model.forward(arm, q).position for q in waypoints], speed_m_s)
+
+    def _corridor(self, travel_z: float) -> Corridor:
+        return Corridor(min_tool_z_m=travel_z - self.settings.corridor_dip_m)
+
+    def _up_first(self, arm: str, travel_z: float) -> tuple[list[Segment], Config]:
+        """A straight climb to ``travel_z`` when the tool is below it (e.g. after a missed grasp)."""
+        planner = self._planner_on_thread()
+        q0: Config = tuple(self.world.arms[arm].q)
+        p0 = planner.model.forward(arm, q0).position
+        if p0[2] >= travel_z - 0.01:
+            return [], q0
+        up = planner.line(arm, q0, [np.array([p0[0], p0[1], travel_z])])
+        return [self._segment(arm, up, self.settings.approach_speed_m_s)], up[-1]
+
+    def _plan_vertical(self, arm: str, z_m: float) -> Segment:
+        """Straight up (or down) to ``z_m`` from where the tool is, slowly: lifts and retreats."""
+        planner = self._planner_on_thread()
+        q0: Config = tuple(self.world.arms[arm].q)
+        p0 = planner.model.forward(arm, q0).position
+        path = planner.line(arm, q0, [np.array([p0[0], p0[1], z_m])])
+        return self._segment(arm, path, self.settings.approach_speed_m_s)
+
+    def _plan_pick(self, arm: str, target: np.ndarray, yaw: float) -> list[Segment]:
+        """Up, across in joint space to above the grasp, straight down; raises UnreachableError."""
+        return self._plan_descent(arm, target, [yaw + t for t in PLACE_TURNS_RAD], self._travel_z())
+
+    def _plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float) -> list[Segment]:
+        planner = self._planner_on_thread()
+        s = self.settings
+        segments, q0 = self._up_first(arm, travel_z)
+        top = max(travel_z, float(target[2]))
+        approach_z = min(top, float(target[2]) + s.approach_height_m)
+        above = np.array([target[0], target[1], top])
+        candidates = planner.solve_down(arm, above, yaws, q0)
+        last = f"the {arm} arm cannot reach above ({target[0]:.3f}, {target[1]:.3f}) pointing down"
+        for yaw, sol in candidates:
+            try:
+                try:  # a straight line across when the IK follows it smoothly, else joint space
+                    across = planner.line(arm, q0, [above], orientation=down_pose(above, yaw).orientation)
+                except UnreachableError as exc:
+                    log.debug("%s arm: no straight line across (%s); planning in joint space", arm, exc)
+                    across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z))
+                fast = planner.line(arm, across[-1], [np.array([target[0], target[1], approach_z])])
+                slow = planner.line(arm, fast[-1], [target.copy()])
+            except UnreachableError as exc:
+                last = str(exc)
+                continue
+            return segments + [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
+                               self._segment(arm, slow, s.approach_speed_m_s)]
+        raise UnreachableError(last)
+
+    def _plan_home(self, arm: str) -> list[Segment]:
+        planner = self._planner_on_thread()
+        travel_z = self._travel_z()
+        segments, q0 = self._up_first(arm, travel_z)
+        try:
+            home = planner.joint_path(arm, q0, tuple(HOME_Q[arm]), self._corridor(travel_z))
+        except UnreachableError as exc:  # the home pose itself is high; a straight joint move is the fallback
+            log.warning("going home the direct way: %s", exc)
+            home = planner.joint_path(arm, q0, tuple(HOME_Q[arm]), Corridor(-1.0, math.pi))
+        return segments + [self._segment(arm, home, self.settings.tool_speed_m_s)]
+
+    def _release_reach(self, arm: str, hint: Pose | None) -> int:
+        """How well ``arm`` reaches where the object goes next: 1/0 for a hint, else containers reached."""
+        planner = self._planner_on_thread()
+        seed: Config = tuple(HOME_Q[arm])
+        yaws = [k * math.pi / 2 for k in range(4)]
+        if hint is not None:
+            point = np.asarray(hint.position, dtype=float).copy()
+            point[2] = max(point[2], CONTAINER_REACH_HEIGHT_M)
+            return int(bool(planner.solve_down(arm, point, yaws, seed, restarts=1)))
+        count = 0
+        for obj_id, frame in self.world.object_frames().items():
+            if self.world.specs[obj_id].opening_radius_m <= 0:
+                continue
+            point = frame.position + np.array([0.0, 0.0, CONTAINER_REACH_HEIGHT_M])
+            if planner.solve_down(arm, point, yaws, seed, restarts=1):
+                count += 1
+        return count
 
     # -- internals ---------------------------------------------------------------------------------
 
@@ -203,9 +324,23 @@ class SimRobot:
     def _arms_for(self, y_m: float) -> tuple[str, ...]:
         return ARMS if y_m < 0 else tuple(reversed(ARMS))
 
-    def _travel_z(self) -> float:
+    def _travel_z(self, hang_m: float = 0.0) -> float:
+        """Tool height for moving across: clear of the tallest object, and of it by what hangs below."""
         tallest = max((CATEGORIES[o.category].height_m for o in self.world.scene.objects), default=0.0)
-        return max(0.20, tallest + self.settings.clearance_m)
+        return max(0.20, tallest + self.settings.clearance_m, tallest + hang_m + self.settings.clearance_m / 2)
+
+    def _rim_under(self, xy: np.ndarray, radius_m: float, exclude: str) -> float:
+        """Top of the tallest object whose footprint comes within ``radius_m`` of ``xy`` (0: the table)."""
+        top = 0.0
+        for obj_id, pose in self.world.object_poses().items():
+            if obj_id == exclude:
+                continue
+            spec = self.world.specs[obj_id]
+            circles = footprint_in_table(spec, float(pose.position[0]), float(pose.position[1]),
+                                         yaw_of(pose.orientation))
+            if any(math.hypot(x - xy[0], y - xy[1]) < r + radius_m for x, y, r in circles):
+                top = max(top, float(pose.position[2]) + spec.height_m)
+        return top
 
     async def _release_at(self, pose: Pose, lower: bool) -> None:
         self._require_physics()
@@ -217,20 +352,70 @@ class SimRobot:
         state = self.world.arms[arm]
         obj_id = state.held
         assert obj_id is not None
-        target = np.asarray(pose.position, dtype=float)
-        # a parallel gripper is symmetric; a drop does not care about yaw, so it may turn a quarter too
-        turns = (0.0, math.pi, math.pi / 2, -math.pi / 2) if not lower else (0.0, math.pi)
-        _, route = await self._plan_route(arm, target, yaw_of(pose.orientation), turns=turns)
-        await self._follow(arm, route, None, may_slip=True)
+        s = self.settings
+        target = np.asarray(pose.position, dtype=float).copy()
+        hang, reach = await self.world.physics.call(self.world.held_extent, arm)
+        if not lower:
+            rim = self._rim_under(target[:2], reach, exclude=obj_id)
+            lowest_tool_z = rim + s.drop_clearance_m + hang
+            if target[2] < lowest_tool_z:
+                log.debug("drop: release raised from %.3f to %.3f m to clear the rim at %.3f m",
+                          target[2], lowest_tool_z, rim)
+                target[2] = lowest_tool_z
+        self.last_release_m = target.copy()
+        travel_z = max(self._travel_z(hang), float(target[2]))
+        tool_yaw = yaw_of(self.world.snapshot.tools[arm].orientation)
+        if lower:
+            yaws = [yaw_of(pose.orientation) + t for t in PLACE_TURNS_RAD]
+        else:
+            yaws = [tool_yaw + t for t in DROP_TURNS_RAD]
+        try:
+            route = await self.world.kinematics.call(self._plan_descent, arm, target, yaws, travel_z)
+        except UnreachableError as exc:
+            raise UnreachableError(f"{verb}: {exc}") from exc
+        await self._run(arm, route, None, may_slip=True)
         await self._verify_hold(arm, obj_id, min_rise_m=None, start_z=None)
+        await self._settle_tool(arm)
         await self.world.physics.call(self.world.release, arm)
         await self.world.physics.call(self.world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
-        await self.clock.sleep(self.settings.gripper_time_s)
+        await self._wait_released(arm, obj_id)
         state.gripper_open = True
-        retreat = await self._plan_line(arm, [np.array([target[0], target[1], max(self._travel_z(), target[2])])])
-        await self._follow(arm, retreat, FINGER_TRAVEL_M)
+        retreat = await self.world.kinematics.call(self._plan_vertical, arm, travel_z)
+        await self._run(arm, [retreat], FINGER_TRAVEL_M)
         await self.home()
         log.info("%s %s with the %s arm", "placed" if lower else "dropped", obj_id, arm)
+
+    async def _settle_tool(self, arm: str) -> None:
+        """Wait until the tool has stopped (under 0.5 mm per control step) before letting go."""
+        dt = 1.0 / self.settings.control_hz
+        deadline = self.clock.now() + self.settings.settle_timeout_s
+        previous = self.world.snapshot.tools[arm].position.copy()
+        still = 0
+        while self.clock.now() < deadline and still < 3:
+            await self.clock.sleep(dt)
+            now = self.world.snapshot.tools[arm].position.copy()
+            still = still + 1 if float(np.linalg.norm(now - previous)) < 5e-4 else 0
+            previous = now
+
+    async def _wait_released(self, arm: str, obj_id: str) -> None:
+        """Wait until the fingers are open, nothing of the object touches them and it has come to rest."""
+        dt = 1.0 / self.settings.control_hz
+        deadline = self.clock.now() + max(self.settings.release_timeout_s, self.settings.gripper_time_s)
+        earliest = self.clock.now() + self.settings.gripper_time_s / 2
+        previous = self.world.object_poses()[obj_id].position.copy()
+        while self.clock.now() < deadline:
+            await self.clock.sleep(dt)
+            now = self.world.object_poses()[obj_id].position.copy()
+            speed = float(np.linalg.norm(now - previous)) / dt
+            previous = now
+            if self.clock.now() < earliest:
+                continue
+            fingers = await self.world.physics.call(self.world.finger_positions, arm)
+            contacts = await self.world.physics.call(self.world.finger_contacts, arm)
+            if min(fingers) > 0.8 * FINGER_TRAVEL_M and obj_id not in contacts and speed < 0.05:
+                return
+        log.warning("the released %s did not leave the %s gripper cleanly within %.1f s",
+                    obj_id, arm, self.settings.release_timeout_s)
 
     async def _verify_hold(self, arm: str, obj_id: str, min_rise_m: float | None, start_z: float | None) -> None:
         """The object must be near the tool (the grasp point between the fingers) and have risen."""
@@ -247,109 +432,22 @@ class SimRobot:
             state.held = None
             raise ObjectSlippedError(f"the {arm} gripper lost {obj_id} ({self.world.specs[obj_id].name})")
 
-    async def _plan_route(self, arm: str, target: np.ndarray, yaw: float,
-                          turns: tuple[float, ...] = (0.0, math.pi)) -> tuple[str, list[tuple[float, ...]]]:
-        """Up to travel height, over to above the target, down; raises UnreachableError."""
-        travel_z = max(self._travel_z(), float(target[2]))
-        return arm, await self.world.kinematics.call(self._solve_route, arm, target, yaw, travel_z, turns)
-
-    async def _plan_line(self, arm: str, points: list[np.ndarray]) -> list[tuple[float, ...]]:
-        return await self.world.kinematics.call(self._solve_points, arm, points, None)
-
-    def _solve_route(self, arm: str, target: np.ndarray, yaw: float, travel_z: float,
-                     turns: tuple[float, ...]) -> list[tuple[float, ...]]:
-        start = self._commanded_tool(arm)
-        p0 = start.position
-        approach_z = min(travel_z, float(target[2]) + self.settings.approach_height_m)
-        best: list[tuple[float, ...]] | None = None
-        best_cost = float("inf")
-        last_error = ""
-        for turn in turns:
-            candidate_yaw = yaw + turn
-            q_end = down_pose(target, candidate_yaw).orientation
-            keys = [
-                (np.array([p0[0], p0[1], max(travel_z, p0[2])]), start.orientation),
-                (np.array([target[0], target[1], travel_z]), q_end),
-                (np.array([target[0], target[1], approach_z]), q_end),
-                (target.copy(), q_end),
-            ]
-            try:
-                path = self._solve_keys(arm, start, keys)
-            except UnreachableError as exc:
-                last_error = str(exc)
-                continue
-            cost = float(sum(np.abs(np.array(a) - np.array(b)).sum() for a, b in zip(path, path[1:])))
-            if cost < best_cost:
-                best, best_cost = path, cost
-        if best is None:
-            raise UnreachableError(last_error or f"the {arm} arm cannot reach {target}")
-        return best
-
-    def _solve_points(self, arm: str, points: list[np.ndarray], _: object) -> list[tuple[float, ...]]:
-        start = self._commanded_tool(arm)
-        return self._solve_keys(arm, start, [(p, start.orientation) for p in points])
-
-    def _containers_reached(self, arm: str) -> int:
-        """How many containers' drop points ``arm`` reaches (kinematics thread)."""
-        ik = self.world.ik
-        assert ik is not None
-        count = 0
-        for obj_id, frame in self.world.object_frames().items():
-            if self.world.specs[obj_id].opening_radius_m <= 0:
-                continue
-            point = frame.position + np.array([0.0, 0.0, 0.10])
-            if any(reached(ik.solve(arm, down_pose(point, t), restarts=1)) for t in (0.0, math.pi / 2)):
-                count += 1
-        return count
-
-    def _commanded_tool(self, arm: str) -> Pose:
-        """Tool pose at the last commanded joint values (kinematics thread)."""
-        assert self.world.ik is not None
-        return self.world.ik.forward(arm, self.world.arms[arm].q)
-
-    def _solve_keys(self, arm: str, start: Pose, keys: list[tuple[np.ndarray, np.ndarray]]) -> list[tuple[float, ...]]:
-        """IK along straight lines between key poses, every ``waypoint_spacing_m``; the joint path."""
-        ik = self.world.ik
-        assert ik is not None
-        q = tuple(self.world.arms[arm].q)
-        path: list[tuple[float, ...]] = []
-        prev_p, prev_o = start.position, start.orientation
-        for p, o in keys:
-            dist = float(np.linalg.norm(p - prev_p))
-            turn = 2 * math.acos(min(1.0, abs(float(np.dot(prev_o, o)))))
-            n = max(1, int(math.ceil(max(dist / self.settings.waypoint_spacing_m, turn / 0.15))))
-            for k in range(1, n + 1):
-                t = k / n
-                pose = Pose(prev_p + (p - prev_p) * t, _slerp(prev_o, o, t))
-                final = k == n
-                sol: IkSolution = ik.solve(arm, pose, seed=q, restarts=0)
-                if not _close_enough(sol, final):
-                    sol = ik.solve(arm, pose, seed=q, restarts=3)
-                if not _close_enough(sol, final):
-                    raise UnreachableError(
-                        f"the {arm} arm cannot reach ({pose.position[0]:.3f}, {pose.position[1]:.3f}, "
-                        f"{pose.position[2]:.3f}) (off by {sol.position_error_m * 1000:.0f} mm)"
-                    )
-                if path and float(np.max(np.abs(np.array(sol.q) - np.array(q)))) > 1.0:
-                    raise UnreachableError(f"the {arm} arm would flip its wrist on the way to {p}")
-                q = sol.q
-                path.append(q)
-            prev_p, prev_o = p, o
-        return path
-
-    async def _follow(self, arm: str, waypoints: list[tuple[float, ...]], finger_m: float | None,
-                      may_slip: bool = False) -> None:
-        """Stream the joint path at the tool speed, then wait for the arm to settle."""
+    async def _run(self, arm: str, segments: list[Segment], finger_m: float | None, may_slip: bool = False) -> None:
+        """Stream the segments' joint paths, each at its tool speed, then wait for the arm to settle."""
         s = self.settings
-        per_step = s.tool_speed_m_s / s.control_hz
         steps: list[tuple[float, ...]] = []
         q_prev = np.array(self.world.arms[arm].q)
-        for q in waypoints:
-            q_arr = np.array(q)
-            n = max(1, int(math.ceil(s.waypoint_spacing_m / per_step)))
-            for k in range(1, n + 1):
-                steps.append(tuple(q_prev + (q_arr - q_prev) * (k / n)))
-            q_prev = q_arr
+        p_prev: np.ndarray | None = self.world.snapshot.tools[arm].position.copy()
+        joint_step = s.max_joint_speed_rad_s / s.control_hz
+        for segment in segments:
+            tool_step = segment.speed_m_s / s.control_hz
+            for q, p in zip(segment.waypoints, segment.tool_m):
+                q_arr = np.array(q)
+                travel = float(np.linalg.norm(p - p_prev)) if p_prev is not None else s.waypoint_spacing_m
+                n = max(1, int(math.ceil(max(travel / tool_step, float(np.max(np.abs(q_arr - q_prev))) / joint_step))))
+                for k in range(1, n + 1):
+                    steps.append(tuple(q_prev + (q_arr - q_prev) * (k / n)))
+                q_prev, p_prev = q_arr, p
         slip_at = -1
         if may_slip and self.world.arms[arm].held is not None:
             if self._force_slip or (self.world.slip_probability > 0 and self.world.rng.random() < self.world.slip_probability):

@@ -253,6 +253,21 @@ class SimWorld:
         state.constraint = constraint
         state.held = obj_id
 
+    def held_extent(self, arm_name: str) -> tuple[float, float]:
+        """How far the held object reaches below the tool point and around it, metres (worker thread).
+
+        From the object's bounding box as it hangs now, so a drop can keep it above the rims
+        whatever the grasp left it like; (0, 0) when the arm holds nothing.
+        """
+        held = self.arms[arm_name].held
+        if held is None:
+            return 0.0, 0.0
+        lo, hi = (np.array(v) for v in self.pb.getAABB(self.bodies[held], physicsClientId=self.client))
+        tool = self.tool_pose(arm_name).position
+        corners = [(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])]
+        reach = max(math.hypot(x - tool[0], y - tool[1]) for x, y in corners)
+        return max(0.0, float(tool[2] - lo[2])), float(reach)
+
     def _release(self, arm_name: str) -> str | None:
         state = self.arms.get(arm_name)
         if state is None or state.constraint is None:

@@ -1,0 +1,199 @@
+"""Arm motion planning for the simulated YuMi: joint-space transports, straight approaches, homing.
+
+Why joint space for transports: a straight Cartesian line across the table (object on one side,
+bowl on the other) drives a 7-joint arm's IK through its wrist limits, so the solution jumps
+(a "wrist flip") or fails. A joint-space segment between two IK solutions is smooth by
+construction; forward kinematics then checks that the tool stays in a :class:`Corridor` (high
+above the objects, gripper pointing down). Where it leaves the corridor, a Cartesian via-point
+half-way, solved by IK seeded from the joint midpoint, splits the segment, recursively.
+
+Why a free yaw: the parallel gripper is symmetric (yaw and yaw + pi are the same grasp) and a drop
+does not care about yaw at all, so the planner solves the key pose for several yaws, seeded from
+the current configuration, and keeps the one closest in joint space.
+
+Approaches and retreats (the last centimetres down to a grasp or a release, and back up) stay
+straight vertical lines solved every ``TOOL_STEP_M``, so the hand never sweeps sideways near the
+objects. Everything here runs on the kinematics worker (it sets joint states of the kinematic
+client); raise :class:`~bt.robot.UnreachableError` when no plan exists.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from bt.robot import UnreachableError
+from sim.kinematics import IkSolution, KinematicModel, reached
+from sim.reach import down_pose
+from vision.geometry import Pose, rotate
+
+log = logging.getLogger(__name__)
+
+Config = tuple[float, ...]
+
+#: Joint-space paths are sampled so no joint moves more than this between waypoints, radians.
+JOINT_STEP_RAD = 0.04
+#: ... and the tool moves at most this far between waypoints, metres (the skills' waypoint spacing).
+TOOL_STEP_M = 0.02
+#: A transport keeps the gripper within this angle of straight down, radians.
+MAX_TILT_RAD = 0.35
+#: Between two waypoints of a Cartesian line, a joint moving more than this is a wrist flip, radians.
+FLIP_RAD = 1.0
+#: Via-point subdivisions of one joint segment before giving up.
+MAX_SUBDIVISIONS = 5
+
+
+@dataclass(frozen=True)
+class Corridor:
+    """Where the tool may go during a transport: at or above ``min_tool_z_m``, pointing down."""
+
+    min_tool_z_m: float
+    max_tilt_rad: float = MAX_TILT_RAD
+
+
+def tilt_of(pose: Pose) -> float:
+    """Angle between the tool's z axis and straight down, radians."""
+    axis = rotate(pose.orientation, np.array([0.0, 0.0, 1.0]))
+    return float(math.acos(max(-1.0, min(1.0, -float(axis[2])))))
+
+
+def joint_distance(a: Sequence[float], b: Sequence[float]) -> float:
+    """Largest joint move plus a tenth of the total: time-like, and prefers moving fewer joints."""
+    d = np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))
+    return float(d.max() + 0.1 * d.sum())
+
+
+def _slerp(a: np.ndarray, b: np.ndarray, t: float) -> np.ndarray:
+    if float(np.dot(a, b)) < 0:
+        b = -b
+    dot = min(1.0, float(np.dot(a, b)))
+    if dot > 0.9995:
+        q = a + t * (b - a)
+        return q / np.linalg.norm(q)
+    theta = math.acos(dot)
+    return (math.sin((1 - t) * theta) * a + math.sin(t * theta) * b) / math.sin(theta)
+
+
+def _via_ok(sol: IkSolution) -> bool:
+    """Via points between key poses may be a few millimetres off; key poses need :func:`reached`."""
+    return sol.position_error_m <= 0.004 and sol.angle_error_rad <= 0.05
+
+
+class ArmPlanner:
+    """Plans on the kinematic client ``model``; use only from the thread that owns it."""
+
+    def __init__(self, model: KinematicModel, rng: np.random.Generator | None = None) -> None:
+        self.model = model
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+
+    # -- key poses ------------------------------------------------------------------------------
+
+    def solve(self, arm: str, pose: Pose, seed: Config, restarts: int = 2) -> IkSolution | None:
+        """IK seeded from ``seed`` first (the nearest solution), then random restarts; None if unreached."""
+        sol = self.model.solve(arm, pose, seed=seed, restarts=0)
+        if not reached(sol) and restarts > 0:
+            sol = self.model.solve(arm, pose, seed=seed, rng=self.rng, restarts=restarts)
+        return sol if reached(sol) else None
+
+    def solve_down(self, arm: str, position: np.ndarray, yaws: Sequence[float], seed: Config,
+                   restarts: int = 2) -> list[tuple[float, IkSolution]]:
+        """Every yaw in ``yaws`` the arm reaches pointing down at ``position``, nearest to ``seed`` first."""
+        found = []
+        for yaw in yaws:
+            sol = self.solve(arm, down_pose(np.asarray(position, dtype=float), yaw), seed, restarts)
+            if sol is not None:
+                found.append((yaw, sol))
+        found.sort(key=lambda item: joint_distance(item[1].q, seed))
+        return found
+
+    # -- paths ----------------------------------------------------------------------------------
+
+    def line(self, arm: str, q_start: Config, points: Sequence[np.ndarray],
+             orientation: np.ndarray | None = None) -> list[Config]:
+        """Straight lines from the tool at ``q_start`` through ``points`` (orientation kept or slerped)."""
+        start = self.model.forward(arm, q_start)
+        target_o = start.orientation if orientation is None else np.asarray(orientation, dtype=float)
+        q: Config = tuple(q_start)
+        path: list[Config] = []
+        prev_p, prev_o = start.position, start.orientation
+        for p in points:
+            p = np.asarray(p, dtype=float)
+            dist = float(np.linalg.norm(p - prev_p))
+            turn = 2 * math.acos(min(1.0, abs(float(np.dot(prev_o, target_o)))))
+            n = max(1, int(math.ceil(max(dist / TOOL_STEP_M, turn / 0.15))))
+            for k in range(1, n + 1):
+                t = k / n
+                pose = Pose(prev_p + (p - prev_p) * t, _slerp(prev_o, target_o, t))
+                sol = self.model.solve(arm, pose, seed=q, restarts=0)
+                final = k == n
+                ok = reached(sol) if final else _via_ok(sol)
+                if not ok:
+                    sol = self.model.solve(arm, pose, seed=q, rng=self.rng, restarts=2)
+                    ok = reached(sol) if final else _via_ok(sol)
+                if not ok:
+                    raise UnreachableError(
+                        f"the {arm} arm cannot reach ({pose.position[0]:.3f}, {pose.position[1]:.3f}, "
+                        f"{pose.position[2]:.3f}) (off by {sol.position_error_m * 1000:.0f} mm)"
+                    )
+                if float(np.max(np.abs(np.array(sol.q) - np.array(q)))) > FLIP_RAD:
+                    raise UnreachableError(
+                        f"the {arm} arm would flip its wrist on the straight line to "
+                        f"({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f})"
+                    )
+                q = sol.q
+                path.append(q)
+            prev_p, prev_o = p, target_o
+        return path
+
+    def joint_path(self, arm: str, qa: Config, qb: Config, corridor: Corridor, _depth: int = 0) -> list[Config]:
+        """Waypoints from ``qa`` (excluded) to ``qb`` in joint space, inside ``corridor``."""
+        a, b = np.asarray(qa, dtype=float), np.asarray(qb, dtype=float)
+        samples, poses = self._sample(arm, a, b)
+        bad = [k for k, pose in enumerate(poses[:-1])
+               if pose.position[2] < corridor.min_tool_z_m or tilt_of(pose) > corridor.max_tilt_rad]
+        if not bad:
+            return samples
+        if _depth >= MAX_SUBDIVISIONS:
+            pose = poses[bad[0]]
+            raise UnreachableError(
+                f"the {arm} arm finds no way above the table near ({pose.position[0]:.3f}, "
+                f"{pose.position[1]:.3f}) (the tool would dip to {pose.position[2]:.3f} m)"
+            )
+        pa, pb = self.model.forward(arm, qa), self.model.forward(arm, qb)
+        mid_z = max(corridor.min_tool_z_m + 0.03, (pa.position[2] + pb.position[2]) / 2)
+        mid = Pose(np.array([(pa.position[0] + pb.position[0]) / 2, (pa.position[1] + pb.position[1]) / 2, mid_z]),
+                   _slerp(pa.orientation, pb.orientation, 0.5))
+        seed = tuple((a + b) / 2)
+        sol = self.model.solve(arm, mid, seed=seed, restarts=0)
+        if not _via_ok(sol):
+            sol = self.model.solve(arm, mid, seed=seed, rng=self.rng, restarts=3)
+        if not _via_ok(sol):
+            raise UnreachableError(
+                f"the {arm} arm cannot pass over ({mid.position[0]:.3f}, {mid.position[1]:.3f}, "
+                f"{mid.position[2]:.3f}) on its way"
+            )
+        return (self.joint_path(arm, qa, sol.q, corridor, _depth + 1)
+                + self.joint_path(arm, sol.q, qb, corridor, _depth + 1))
+
+    def _sample(self, arm: str, a: np.ndarray, b: np.ndarray) -> tuple[list[Config], list[Pose]]:
+        """Samples of the straight joint segment, fine enough in joints and in tool travel."""
+        n = max(1, int(math.ceil(float(np.max(np.abs(b - a))) / JOINT_STEP_RAD)))
+        for _ in range(4):
+            samples = [tuple(float(v) for v in a + (b - a) * (k / n)) for k in range(1, n + 1)]
+            poses = [self.model.forward(arm, q) for q in samples]
+            prev = self.model.forward(arm, tuple(a)).position
+            longest = 0.0
+            for pose in poses:
+                longest = max(longest, float(np.linalg.norm(pose.position - prev)))
+                prev = pose.position
+            if longest <= TOOL_STEP_M * 1.05:
+                break
+            n = int(math.ceil(n * longest / TOOL_STEP_M))
+        return samples, poses
+
+
+__all__ = ["ArmPlanner", "Corridor", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M"]
