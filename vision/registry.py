@@ -10,7 +10,8 @@ a detection of nothing (or a banana labelled "apple" once) must not become a pha
 makes the scene look ambiguous — or, worse, makes a vanished banana look present. So
 
 * a new detection starts a *tentative* track, which gets a name only once it has been seen in
-  ``confirm_frames`` consecutive frames (a tentative track missed once is dropped);
+  ``confirm_frames`` consecutive frames, with the same label, within ``confirm_radius_m`` (a
+  tentative track missed once is dropped);
 * a named track is forgotten only after more than ``miss_limit`` consecutive missed frames;
 * detections are matched to tracks by position across categories (a wrong label costs
   ``mismatch_cost_m`` extra), and a track's category is the majority vote of its last labels,
@@ -124,7 +125,7 @@ class FrameRegistry:
 
     def __init__(self, match_radius_m: float = 0.06, miss_limit: int = 6, history_len: int = 20,
                  confirm_frames: int = 2, mismatch_cost_m: float = 0.03, still_radius_m: float = 0.015,
-                 smooth_frames: int = 5) -> None:
+                 smooth_frames: int = 5, confirm_radius_m: float = 0.025) -> None:
         if confirm_frames < 1 or miss_limit < 0 or history_len < 1 or smooth_frames < 1:
             raise ValueError("confirm_frames, history_len and smooth_frames must be at least 1, miss_limit at least 0")
         if match_radius_m <= 0:
@@ -136,6 +137,7 @@ class FrameRegistry:
         self.mismatch_cost_m = mismatch_cost_m
         self.still_radius_m = still_radius_m
         self.smooth_frames = smooth_frames
+        self.confirm_radius_m = confirm_radius_m
         self._objects: dict[int, TrackedObject] = {}
         self._next_id = 1
         self._next_ordinal: dict[str, int] = {}
@@ -226,7 +228,12 @@ class FrameRegistry:
         for i, d in enumerate(dets):
             for j, t in enumerate(tracks):
                 c = float(np.linalg.norm(d.pose_in_base.position - t.position))
-                if d.category != t.category:
+                if not t.confirmed:
+                    # A tentative track must be seen again at the same place with the same label:
+                    # two phantoms in a row rarely agree on both.
+                    if d.category != t.category or c > self.confirm_radius_m:
+                        continue
+                elif d.category != t.category:
                     c += self.mismatch_cost_m
                 if c <= self.match_radius_m:
                     cost[i, j] = c
