@@ -83,6 +83,11 @@ _REPEAT_PHRASES = (
     "i didnt hear", "i did not hear", "i didnt catch that", "one more time",
 )
 _OTHER_WORDS = ("other", "another", "different")
+#: "That one" points without saying where: as an answer it agrees, but a side named with it
+#: ("that one on the left", how vosk's bigram often recombines "the one on the left") is the pick.
+_POINTING_PHRASES = ("that one", "this one")
+#: How recognisers recombine "the other one" from grammar words ("the not that one"): other.
+_OTHER_PHRASES = ("the not that one", "the not the one")
 _LEFT_WORDS = ("left", "leftmost")
 _RIGHT_WORDS = ("right", "rightmost")
 _NEAR_WORDS = ("closer", "closest", "nearer", "nearest", "front")
@@ -111,6 +116,33 @@ EXPECTED_PHRASES: list[str] = sorted(
         "your", "i", "it", "is", "that", "this", "please",
     }
 )
+
+#: What people answer to a yes/no question, in a few forms per intent: the *grammar* a recogniser
+#: decodes one turn against (:func:`expected_phrases`). Small on purpose: every extra phrase is a
+#: way to mishear (vosk compiles the list into a word bigram, so words of different phrases
+#: recombine), so this holds the common forms, not every form :func:`understand` accepts.
+_GRAMMAR_YES = ("yes", "yeah", "yep", "yes it is", "yes please", "correct", "that's right", "right")
+_GRAMMAR_NO = ("no", "nope", "no it isn't", "no it's not", "wrong")
+_GRAMMAR_OTHER = ("the other one", "no the other one")
+_GRAMMAR_SIDES = ("left", "the left one", "the one on the left", "the right one", "the one on the right")
+_GRAMMAR_UNKNOWN = ("i don't know", "i'm not sure")
+_GRAMMAR_REPEAT = ("say that again", "repeat", "repeat please", "repeat the question", "pardon")
+
+
+def expected_phrases(question: Question | None = None) -> list[str]:
+    """The phrases that answer ``question``: the recogniser's grammar for this turn.
+
+    yes/no forms, the other one, the sides, don't know and repeat requests; for a question with a
+    landmark also "the one near the <landmark>" (a direct pick). Lower case, spelled with
+    apostrophes as the recognisers' vocabularies are; every phrase is understood as its intent.
+    """
+    phrases = [*_GRAMMAR_YES, *_GRAMMAR_NO, *_GRAMMAR_OTHER, *_GRAMMAR_SIDES, *_GRAMMAR_UNKNOWN,
+               *_GRAMMAR_REPEAT]
+    if question is not None and question.landmark and question.landmark.isalpha():
+        landmark = question.landmark.lower()
+        phrases += [f"the one near the {landmark}", f"the one next to the {landmark}"]
+    return phrases
+
 
 _APOSTROPHE_RE = re.compile(r"[’'`]")
 _NON_WORD_RE = re.compile(r"[^a-z0-9 ]+")
@@ -186,6 +218,8 @@ def understand(text: str, question: Question | None = None) -> Understanding:
     if _has_phrase(norm, _UNKNOWN_PHRASES):
         return Understanding("unknown", text=norm)
     words = _words(norm)
+    if _has_phrase(norm, _OTHER_PHRASES):
+        return Understanding("other", choice=_choice(norm, question), text=norm)
     yes_phrases = tuple(p for p in _YES_PHRASES if p != "right")
     # "not that one", "that's not right": a yes phrase inside a negation is a no
     unnegated = _strip_phrases(norm, tuple(p for p in _NO_PHRASES if " " in p))
@@ -196,6 +230,8 @@ def understand(text: str, question: Question | None = None) -> Understanding:
     if norm == "right" and question is None:
         return Understanding("right", choice=Choice(side="right"), text=norm)
     choice = _choice(unnegated, question)
+    if says_yes and choice.side and not _has_phrase(_strip_phrases(unnegated, _POINTING_PHRASES), yes_phrases):
+        says_yes = False  # "that one on the left": the side is the answer, "that one" only points
     if any(w in _OTHER_WORDS for w in words):
         return Understanding("other", choice=choice, text=norm)
     if says_yes and says_no:

@@ -70,3 +70,29 @@ def test_expected_phrases_are_lower_case_and_cover_the_answer_words() -> None:
 @pytest.mark.parametrize("text", ["not that one", "that's not right", "no, not correct", "not this one"])
 def test_negated_agreement_is_no(text: str) -> None:
     assert understand(text, Q).intent == "no"
+
+
+@pytest.mark.parametrize("text, intent", [
+    ("that one on the left", "left"), ("that one on the right", "right"), ("this one on the left", "left"),
+    ("yes that one on the left", "yes"), ("that one", "yes"),
+    ("the not that one", "other"), ("not that one", "no"),
+])
+def test_recognisers_recombinations_keep_their_meaning(text: str, intent: str) -> None:
+    # vosk compiles a grammar into a word bigram: "the one on the left" comes out "that one on the
+    # left", "the other one" as "the not that one". A named side outweighs a bare "that one".
+    assert understand(text, Q).intent == intent
+
+
+def test_the_question_grammar_is_small_and_every_phrase_means_its_intent() -> None:
+    from agent.intents import expected_phrases
+
+    phrases = expected_phrases(Q)
+    assert len(phrases) <= 30 and len(set(phrases)) == len(phrases)
+    assert all(p == p.lower() and p.strip() == p for p in phrases)
+    by_intent = {p: understand(p, Q).intent for p in phrases}
+    for intent in ("yes", "no", "other", "left", "right", "unknown", "repeat"):
+        assert intent in by_intent.values(), intent
+    assert by_intent["i don't know"] == "unknown" and by_intent["no the other one"] == "other"
+    assert "the one near the cup" in expected_phrases(CLOSE_Q)
+    assert understand("the one near the cup", CLOSE_Q).intent == "yes"
+    assert not any("cup" in p for p in expected_phrases(Q))

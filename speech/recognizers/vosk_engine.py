@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import logging
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -39,33 +40,83 @@ log = logging.getLogger(__name__)
 UNK = "[unk]"
 
 
-def _parse(result_json: str, partial: bool, audio_s: float, fillers: frozenset[str] = frozenset()) -> Recognition:
+#: N-best hypotheses asked of vosk per segment (see :func:`choose_hypothesis`).
+MAX_ALTERNATIVES = 10
+
+
+@dataclass(frozen=True)
+class Grammar:
+    """One turn's grammar: the list vosk compiles, and what its phrases and fillers are."""
+
+    entries: tuple[str, ...]  #: phrases, fillers and ``[unk]``, as given to ``KaldiRecognizer``
+    phrases: frozenset[str]  #: the answer phrases (exact word sequences)
+    fillers: frozenset[str]  #: words that answer nothing (a hit is a rejection)
+
+    def well_formed(self, words: Sequence[str]) -> bool:
+        """An exact answer phrase, or nothing but fillers and ``[unk]`` (a rejection)."""
+        if not words:
+            return True
+        if " ".join(words) in self.phrases:
+            return True
+        return all(w == UNK or w in self.fillers for w in words)
+
+
+def choose_hypothesis(alternatives: Sequence[dict[str, Any]], grammar: Grammar | None) -> tuple[list[str], float]:
+    """The words of the best *well-formed* hypothesis of vosk's N-best list, and its posterior.
+
+    Why: vosk compiles the grammar into a word bigram with backoff, so its best path may be a
+    recombination no phrase allows ("that one on the left", "the not that one"). Taking the first
+    hypothesis that is an exact phrase (or a pure rejection) restores the grammar as written; the
+    confidence is that hypothesis's posterior among the well-formed ones (1.0 when it has no rival;
+    0.5 for a tie such as "no"/"know"). With no well-formed hypothesis (or no grammar) the top one
+    is taken as it is.
+    """
+    if not alternatives:
+        return [], 0.0
+    scored = [(str(a.get("text", "")).split(), float(a.get("confidence", 0.0))) for a in alternatives]
+    if grammar is None:
+        return scored[0][0], 1.0 if len(scored) == 1 else _posterior(scored, 0)
+    formed = [(w, c) for w, c in scored if grammar.well_formed(w)]
+    if not formed:
+        return scored[0][0], _posterior(scored, 0)
+    return formed[0][0], _posterior(formed, 0)
+
+
+def _posterior(scored: Sequence[tuple[list[str], float]], index: int) -> float:
+    """Softmax of the hypotheses' total scores (natural-log likelihoods) at ``index``."""
+    best = max(c for _, c in scored)
+    weights = [np.exp(c - best) for _, c in scored]
+    return float(weights[index] / sum(weights))
+
+
+def _final(result_json: str, grammar: Grammar | None) -> tuple[str, float, bool]:
+    """(answer text, confidence, rejected) of one finished segment."""
     result = json.loads(result_json)
-    if partial:
-        words = result.get("partial", "").split()
-        confs: list[float] = []
+    if "alternatives" in result:
+        words, confidence = choose_hypothesis(result["alternatives"], grammar)
     else:
-        words = result.get("text", "").split()
-        confs = [float(w.get("conf", 0.0)) for w in result.get("result", []) if w.get("word") != UNK]
-    heard_unk = UNK in words or any(w in fillers for w in words)
-    if not partial:
-        confs = [float(w.get("conf", 0.0)) for w in result.get("result", [])
-                 if w.get("word") != UNK and w.get("word") not in fillers]
-    words = [w for w in words if w != UNK and w not in fillers]
-    text = " ".join(words)
-    confidence = float(np.mean(confs)) if confs else (0.0 if not text else 1.0)
-    return Recognition(text=text, confidence=confidence, partial=partial, rejected=heard_unk and not text,
-                       engine="vosk", audio_s=audio_s)
+        words = str(result.get("text", "")).split()
+        confidence = 1.0 if words else 0.0
+    fillers = grammar.fillers if grammar is not None else frozenset()
+    kept = [w for w in words if w != UNK and w not in fillers]
+    rejected = bool(words) and not kept
+    return " ".join(kept), (confidence if kept else 0.0), rejected
+
+
+def _partial_text(result_json: str, grammar: Grammar | None) -> str:
+    fillers = grammar.fillers if grammar is not None else frozenset()
+    words = str(json.loads(result_json).get("partial", "")).split()
+    return " ".join(w for w in words if w != UNK and w not in fillers)
 
 
 class VoskStream:
     """One utterance on a ``KaldiRecognizer`` (created on the engine thread)."""
 
-    def __init__(self, engine: "VoskRecognizer", recognizer: Any) -> None:
+    def __init__(self, engine: "VoskRecognizer", recognizer: Any, grammar: Grammar | None) -> None:
         self._engine = engine
         self._rec = recognizer
-        self._segments: list[str] = []  # texts of segments vosk already closed (an inner pause)
-        self._confs: list[tuple[str, float]] = []
+        self._grammar = grammar
+        self._segments: list[tuple[str, float, bool]] = []  # segments vosk closed (at an inner pause)
         self._samples = 0
         self._last_partial = ""
 
@@ -76,28 +127,20 @@ class VoskStream:
                 break
             self._samples += len(piece)
             if self._rec.AcceptWaveform(as_pcm16(piece)):
-                self._keep(self._rec.Result())
-        partial = _parse(self._rec.PartialResult(), partial=True, audio_s=self._samples / SAMPLE_RATE_HZ,
-                         fillers=self._engine._filler_set)
-        text = " ".join([*(s for s in self._segments if s), partial.text]).strip()
+                self._segments.append(_final(self._rec.Result(), self._grammar))
+        partial = _partial_text(self._rec.PartialResult(), self._grammar)
+        text = " ".join([*(t for t, _, _ in self._segments if t), partial]).strip()
         if text == self._last_partial:
             return None
         self._last_partial = text
-        return Recognition(text=text, confidence=partial.confidence, partial=True, engine="vosk",
-                           audio_s=partial.audio_s)
-
-    def _keep(self, result_json: str) -> None:
-        seg = _parse(result_json, partial=False, audio_s=0.0, fillers=self._engine._filler_set)
-        self._segments.append(seg.text)
-        self._confs.append((seg.text, seg.confidence))
-        if seg.rejected:
-            self._confs.append((UNK, 0.0))
+        return Recognition(text=text, confidence=0.0, partial=True, engine="vosk",
+                           audio_s=self._samples / SAMPLE_RATE_HZ)
 
     def _finish_blocking(self) -> Recognition:
-        self._keep(self._rec.FinalResult())
-        spoken = [(t, c) for t, c in self._confs if t and t != UNK]
+        self._segments.append(_final(self._rec.FinalResult(), self._grammar))
+        spoken = [(t, c) for t, c, _ in self._segments if t]
         text = " ".join(t for t, _ in spoken)
-        rejected = not text and any(t == UNK for t, _ in self._confs)
+        rejected = not text and any(r for _, _, r in self._segments)
         confidence = float(np.mean([c for _, c in spoken])) if spoken else 0.0
         return Recognition(text=text, confidence=confidence, rejected=rejected, engine="vosk",
                            audio_s=self._samples / SAMPLE_RATE_HZ)
@@ -120,8 +163,7 @@ class VoskRecognizer:
         self.model_path = Path(model_path)
         self.free_vocabulary = free_vocabulary
         self._fillers = tuple(fillers)
-        self._filler_set: frozenset[str] = frozenset()
-        self._grammars: dict[tuple[str, ...], list[str]] = {}
+        self._grammars: dict[tuple[str, ...], Grammar] = {}
         self._thread = EngineThread("vosk")
         self._model: Any | None = None
 
@@ -141,8 +183,8 @@ class VoskRecognizer:
         """Load the model now (otherwise the first utterance does)."""
         await self._thread.run(self._model_blocking)
 
-    def grammar(self, expected_phrases: Sequence[str]) -> list[str]:
-        """The grammar vosk gets: known-word phrases plus ``[unk]`` (needs the model loaded)."""
+    def grammar(self, expected_phrases: Sequence[str]) -> Grammar:
+        """The grammar vosk gets: known-word phrases, fillers and ``[unk]`` (needs the model loaded)."""
         model = self._model_blocking()
         key = tuple(expected_phrases)
         if key in self._grammars:
@@ -154,22 +196,25 @@ class VoskRecognizer:
                 log.warning("vosk: dropping %r from the grammar, not in the model's words: %s", phrase, missing)
                 continue
             kept.append(phrase)
+        if not kept:
+            raise RecognizerError("vosk: none of the expected answers is in the model's vocabulary")
         answer_words = {w for p in kept for w in p.split()}
         fillers = [w for w in self._fillers if w not in answer_words and model.vosk_model_find_word(w) >= 0]
-        self._filler_set = self._filler_set | frozenset(fillers)
-        self._grammars[key] = [*kept, *fillers, UNK]
-        return self._grammars[key]
+        grammar = Grammar(entries=(*kept, *fillers, UNK), phrases=frozenset(kept), fillers=frozenset(fillers))
+        self._grammars[key] = grammar
+        return grammar
 
     def _open_blocking(self, expected_phrases: Sequence[str]) -> VoskStream:
         import vosk
 
         model = self._model_blocking()
-        if self.free_vocabulary:
+        grammar = None if self.free_vocabulary else self.grammar(expected_phrases)
+        if grammar is None:
             rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
         else:
-            rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(self.grammar(expected_phrases)))
-        rec.SetWords(True)
-        return VoskStream(self, rec)
+            rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
+        rec.SetMaxAlternatives(MAX_ALTERNATIVES)
+        return VoskStream(self, rec, grammar)
 
     async def open_stream(self, expected_phrases: Sequence[str] = ()) -> VoskStream:
         return await self._thread.run(self._open_blocking, tuple(expected_phrases))
