@@ -28,6 +28,7 @@ Errors::
 
     FrameError
     ├── UnknownFrameError      no object of that name or category is known
+    ├── PendingFrameError      the category may have another instance not confirmed yet: wait
     └── AmbiguousFrameError    several instances of the category, none resolved
 """
 
@@ -58,6 +59,14 @@ class UnknownFrameError(FrameError):
     def __init__(self, name: str, known: Sequence[str]) -> None:
         super().__init__(f"no object named {name!r} in the scene (known: {', '.join(known) or 'none'})")
         self.name = name
+
+
+class PendingFrameError(FrameError):
+    """A plain category name while another instance of it is still tentative: it may become ambiguous."""
+
+    def __init__(self, category: str) -> None:
+        super().__init__(f"{category!r} is not settled yet: another one may be there (wait for the next frames)")
+        self.category = category
 
 
 class AmbiguousFrameError(FrameError):
@@ -348,6 +357,14 @@ class FrameRegistry:
         found = [(self.name_of(o), o) for o in self.objects() if o.category == category]
         return sorted(found, key=lambda item: item[1].ordinal)
 
+    def pending(self, category: str) -> bool:
+        """Is a tentative track of ``category`` being watched (a second banana that may be real)?
+
+        Why: acting on the plain name while a second instance is about to be confirmed would pick
+        one of two bananas without asking. Tentative tracks live ``confirm_frames`` frames at most.
+        """
+        return any(not o.confirmed and o.category == category for o in self._objects.values())
+
     def is_ambiguous(self, category: str) -> bool:
         return len(self.candidates(category)) > 1 and category not in self._resolved
 
@@ -355,6 +372,8 @@ class FrameRegistry:
         """The object called ``name``: a plain category, or an instance name such as ``banana_2``."""
         for obj in self.objects():
             if self.name_of(obj) == name:
+                if name == obj.category and obj.category not in self._resolved and self.pending(name):
+                    raise PendingFrameError(name)
                 return obj
         if self.is_ambiguous(name):
             raise AmbiguousFrameError(name, [n for n, _ in self.candidates(name)])
