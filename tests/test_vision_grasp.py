@@ -94,3 +94,9 @@ def test_circle_fit_finds_the_centre_of_a_partly_hidden_rim() -> None:
     xy = np.stack([0.5 + 0.09 * np.cos(angles), 0.2 + 0.09 * np.sin(angles)], axis=1)
     centre, radius = fit_circle(xy)
     assert np.allclose(centre, [0.5, 0.2], atol=1e-6) and radius == pytest.approx(0.09)
+
+
+def test_an_elongated_mask_with_its_middle_hidden_is_a_grasp_error() -> None:
+    ends = np.array([[x, 0.0, 0.03] for x in np.r_[np.linspace(-0.08, -0.03, 10), np.linspace(0.03, 0.08, 10)]])
+    with pytest.raises(GraspError, match="middle"):
+        grasp_frame("carrot", ends)

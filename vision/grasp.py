@@ -146,6 +146,8 @@ def _elongated(category: str, points: NDArray[np.float64], s: GraspSettings) -> 
     middle = (lo + hi) / 2
     cut = np.abs(along - middle) <= max(s.cut_fraction * (hi - lo), 0.004)
     section = points[cut]
+    if len(section) < 3:
+        raise GraspError(f"{category}: nothing seen at the middle of its mask (hidden there?)")
     top, z_top = _top(section, s.top_band_m)
     # The cut segment across the top surface; its midpoint is the grasp point.
     offsets = top[:, :2] @ across
