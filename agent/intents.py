@@ -122,7 +122,7 @@ EXPECTED_PHRASES: list[str] = sorted(
 #: way to mishear (vosk compiles the list into a word bigram, so words of different phrases
 #: recombine), so this holds the common forms, not every form :func:`understand` accepts.
 _GRAMMAR_YES = ("yes", "yeah", "yep", "yes it is", "yes please", "correct", "that's right", "right")
-_GRAMMAR_NO = ("no", "nope", "no it isn't", "no it's not", "wrong")
+_GRAMMAR_NO = ("no", "nope", "no it isn't", "no it's not")  # not "wrong": heard for "on", "off", "up"
 _GRAMMAR_OTHER = ("the other one", "no the other one")
 _GRAMMAR_SIDES = ("left", "the left one", "the one on the left", "the right one", "the one on the right")
 _GRAMMAR_UNKNOWN = ("i don't know", "i'm not sure")

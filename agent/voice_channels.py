@@ -24,10 +24,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
+from agent import intents
 from agent.channel import ChannelClosedError, Heard, Question, UserChannel
 from agent.clock import Clock
 from speech.errors import AudioFileError
-from speech.recognizers.base import DEFAULT_ANSWER_PHRASES, SpeechToText
+from speech.recognizers.base import SpeechToText
 from speech.tts import TextToSpeech
 from speech.wav import duration_s, read_wav, read_wav_info
 
@@ -55,31 +56,15 @@ class SpeechSettings:
 
 def expected_phrases_default() -> tuple[str, ...]:
     """The grammar for an answer to no particular question (``transcribe``)."""
-    return DEFAULT_ANSWER_PHRASES
+    return tuple(intents.expected_phrases(None))
 
 
 def expected_phrases(question: Question) -> tuple[str, ...]:
     """The phrases that answer ``question``: the recogniser's grammar for this turn.
 
-    Taken from :mod:`agent.intents` when it offers them (one place understands answers),
-    otherwise every default answer phrase.
+    Taken from :func:`agent.intents.expected_phrases`, the one place that knows what answers mean.
     """
-    try:
-        from agent import intents
-    except ImportError:
-        return DEFAULT_ANSWER_PHRASES
-    for name in ("expected_phrases", "answer_phrases"):
-        provider = getattr(intents, name, None)
-        if callable(provider):
-            try:
-                phrases = tuple(provider(question))
-            except TypeError:
-                phrases = tuple(provider())
-            if phrases:
-                return phrases
-        elif isinstance(provider, (tuple, list)) and provider:
-            return tuple(provider)
-    return DEFAULT_ANSWER_PHRASES
+    return tuple(intents.expected_phrases(question))
 
 
 class SimVoiceChannel:

@@ -106,7 +106,10 @@ class PocketSphinxRecognizer:
     name = "pocketsphinx"
 
     def __init__(self, fillers: Sequence[str] = FILLER_WORDS, **config: Any) -> None:
-        self._config = config  # extra pocketsphinx.Config options, e.g. cmn="batch"
+        # bestpath off: the lattice rescoring pass picked an empty, all-silence path through our
+        # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
+        # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
+        self._config = {"bestpath": False, **config}  # extra pocketsphinx.Config options
         self._thread = EngineThread("pocketsphinx")
         self._decoder: Any | None = None
         self._fillers = tuple(fillers)
