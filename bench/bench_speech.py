@@ -1,0 +1,205 @@
+#!/usr/bin/env python3
+"""Speech benchmark: speed, latency, event-loop lag and accuracy per engine and per espeak-ng voice.
+
+Prints tables (markdown):
+
+1. per engine over the committed clean recordings: real-time factor (decode seconds / audio
+   seconds, whole clips), end-of-speech → intent latency (the clip streamed in 0.1 s chunks as a
+   microphone delivers them; timed from the last chunk to the understood intent: last feed, finish,
+   ``understand``; goal under 0.3 s), and the event loop's worst lag while recognising (a ticker
+   coroutine sleeping 5 ms, its worst overshoot during the decoding of a 10 s answer);
+2. intent accuracy per engine and condition (clean, noisy, silence/noise) on ``recordings/``;
+3. intent accuracy per engine and voice: every answer phrase of ``scripts/make_recordings.py``
+   synthesised now in every voice (``--no-voices`` skips it).
+
+Latency excludes the listener's end-of-utterance wait (``end_silence_s``, 0.7 s by default): that
+is a policy, not computation. Every clip is decoded against the grammar of the question it answers.
+
+    .venv/bin/python bench/bench_speech.py [--vosk-model DIR] [--engines vosk,pocketsphinx] [--no-voices]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import csv
+import importlib.util
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from agent.channel import Question  # noqa: E402
+from agent.intents import expected_phrases, understand  # noqa: E402
+from speech.recognizers import make_recognizer  # noqa: E402
+from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText  # noqa: E402
+from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
+
+DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
+Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
+             "left_of", "bowl")
+LATENCY_GOAL_S = 0.3
+TICK_S = 0.005
+
+
+def manifest() -> list[dict[str, str]]:
+    with open(ROOT / "recordings" / "manifest.csv", encoding="utf-8") as handle:
+        return list(csv.DictReader(handle))
+
+
+def recordings_script():  # noqa: ANN201 - the module object of scripts/make_recordings.py
+    spec = importlib.util.spec_from_file_location("make_recordings", ROOT / "scripts" / "make_recordings.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def make(engine: str, vosk_model: Path) -> SpeechToText:
+    return make_recognizer(engine, vosk_model if engine == "vosk" else None)
+
+
+async def rtf(stt: SpeechToText, clips: list[np.ndarray]) -> float:
+    audio_s = sum(len(c) for c in clips) / SAMPLE_RATE_HZ
+    began = time.perf_counter()
+    for clip in clips:
+        await stt.transcribe(clip, expected_phrases(Q))
+    return (time.perf_counter() - began) / audio_s
+
+
+async def latency(stt: SpeechToText, clip: np.ndarray) -> float:
+    """Seconds from the last chunk of a streamed clip to its understood intent."""
+    stream = await stt.open_stream(expected_phrases(Q))
+    last = (len(clip) - 1) // CHUNK_SAMPLES * CHUNK_SAMPLES
+    for start in range(0, last, CHUNK_SAMPLES):
+        await stream.feed(clip[start:start + CHUNK_SAMPLES])
+    began = time.perf_counter()
+    await stream.feed(clip[last:])
+    understand((await stream.finish()).text, Q)
+    return time.perf_counter() - began
+
+
+async def loop_lag(stt: SpeechToText, clip: np.ndarray) -> tuple[float, int]:
+    """Worst overshoot of a 5 ms sleep while ``clip`` is decoded, and the ticks that ran."""
+    worst, ticks = 0.0, 0
+    loop = asyncio.get_running_loop()
+
+    async def ticker() -> None:
+        nonlocal worst, ticks
+        while True:
+            before = loop.time()
+            await asyncio.sleep(TICK_S)
+            worst = max(worst, loop.time() - before - TICK_S)
+            ticks += 1
+
+    task = asyncio.create_task(ticker(), name="ticker")
+    await asyncio.sleep(0)
+    await stt.transcribe(clip, expected_phrases(Q))
+    task.cancel()
+    return worst, ticks
+
+
+async def intents_of(stt: SpeechToText, clips: list[np.ndarray]) -> list[str]:
+    return [understand((await stt.transcribe(c, expected_phrases(Q))).text, Q).intent for c in clips]
+
+
+async def voice_clips() -> list[tuple[str, str, str, np.ndarray]]:
+    """(voice, text, intent, audio) for every phrase in every voice of the recordings script."""
+    from speech.tts import Pyttsx3Speaker
+
+    script = recordings_script()
+    out = []
+    for voice, rate in script.VOICES:
+        speaker = Pyttsx3Speaker(voice, rate)
+        try:
+            for text, intent in script.PHRASES:
+                out.append((f"{voice} {rate}", text, intent, script.pad((await speaker.synthesize(text)).audio)))
+        finally:
+            await speaker.close()
+    return out
+
+
+def table(header: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+async def main_async(args: argparse.Namespace) -> int:
+    engines = [e for e in args.engines.split(",") if e]
+    rows = manifest()
+    rec = {r["file"]: read_wav(ROOT / "recordings" / r["file"]) for r in rows}
+    clean = [r for r in rows if r["condition"] == "clean"]
+    long_clip = np.concatenate([rec[r["file"]] for r in clean[:6]])
+    long_clip = long_clip[: int(10 * SAMPLE_RATE_HZ)]
+    voices = await voice_clips() if args.voices else []
+
+    speed_rows, acc_rows, voice_acc = [], [], {}
+    for engine in engines:
+        stt = make(engine, args.vosk_model)
+        try:
+            await stt.load()  # type: ignore[attr-defined]
+            await stt.transcribe(rec[clean[0]["file"]], expected_phrases(Q))  # warm up
+            factor = await rtf(stt, [rec[r["file"]] for r in clean])
+            lat = [await latency(stt, rec[r["file"]]) for r in clean]
+            worst, ticks = await loop_lag(stt, long_clip)
+            speed_rows.append([engine, f"{factor:.3f}", f"{statistics.median(lat) * 1000:.0f}",
+                               f"{max(lat) * 1000:.0f}", "yes" if max(lat) < LATENCY_GOAL_S else "NO",
+                               f"{worst * 1000:.1f}", str(ticks)])
+            for label, conds in (("clean", ("clean",)), ("noisy", ("noisy",)), ("silence+noise", ("silence", "noise"))):
+                sel = [r for r in rows if r["condition"] in conds]
+                got = await intents_of(stt, [rec[r["file"]] for r in sel])
+                ok = sum(g == r["intent"] for g, r in zip(got, sel))
+                acc_rows.append([engine, label, f"{ok}/{len(sel)}", f"{ok / len(sel):.0%}"])
+            if voices:
+                got = await intents_of(stt, [v[3] for v in voices])
+                for (voice, _, intent, _), g in zip(voices, got):
+                    hit = voice_acc.setdefault(voice, {}).setdefault(engine, [0, 0])
+                    hit[0] += g == intent
+                    hit[1] += 1
+        finally:
+            await stt.close()
+
+    print("## Speed (committed clean recordings, grammar of a left_of question)\n")
+    print(table(["engine", "real-time factor", "end-of-speech → intent median ms", "max ms",
+                 f"under {LATENCY_GOAL_S} s", "worst loop lag ms (5 ms ticker, 10 s clip)", "ticks"], speed_rows))
+    print("\n## Intent accuracy on recordings/\n")
+    print(table(["engine", "condition", "correct", "accuracy"], acc_rows))
+    if voices:
+        print(f"\n## Intent accuracy per espeak-ng voice ({len(voices) // len(voice_acc)} phrases each, "
+              "synthesised now)\n")
+        body = []
+        totals = {e: [0, 0] for e in engines}
+        for voice, per in voice_acc.items():
+            cells = []
+            for e in engines:
+                ok, n = per[e]
+                totals[e][0] += ok
+                totals[e][1] += n
+                cells.append(f"{ok}/{n} ({ok / n:.0%})")
+            body.append([voice, *cells])
+        body.append(["all", *(f"{ok}/{n} ({ok / n:.0%})" for ok, n in totals.values())])
+        print(table(["voice", *engines], body))
+    return 0
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--vosk-model", type=Path, default=DEFAULT_VOSK)
+    parser.add_argument("--engines", default="vosk,pocketsphinx")
+    parser.add_argument("--no-voices", dest="voices", action="store_false", help="skip the per-voice sweep")
+    args = parser.parse_args()
+    if "vosk" in args.engines and not args.vosk_model.is_dir():
+        print(f"bench_speech: no vosk model at {args.vosk_model} (use --vosk-model or --engines pocketsphinx)",
+              file=sys.stderr)
+        return 2
+    return asyncio.run(main_async(args))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
