@@ -7,8 +7,9 @@ is likely enough. It never guesses: when answers stay unclear, contradict each o
 repair, or the questions run out, it raises :class:`DisambiguationFailedError` with a one-line
 reason, after telling the person why the robot will not move.
 
-It blocks only on the channel (through ``clock.wait_for`` with a timeout), so under
-:class:`agent.clock.SimClock` a round with a simulated user takes simulated seconds. Cancelling
+It blocks only on the channel, awaited in its own task (the channel keeps its listen timeout
+in clock time), so under :class:`agent.clock.SimClock` a round with a simulated user takes
+simulated seconds and a recogniser's thread work takes none. Cancelling
 the task (the scene became unambiguous) cancels the question in flight and leaves nothing
 running; the transcript notes it.
 """
@@ -189,10 +190,12 @@ class DialogueManager:
 
     async def _ask(self, question: Question) -> Heard:
         self.transcript.add(self.clock.now(), "robot", question.text)
+        # The channel keeps its own listen timeout in clock time. It runs in this task, so its thread
+        # work (TTS, STT) freezes simulated time; the outer bound is a wall-clock guard against a hung
+        # device or engine (clock.wait_for would let simulated time run on to it during thread work).
         try:
-            return await self.clock.wait_for(
-                self.channel.ask(question, self.listen_timeout_s), self.listen_timeout_s + self.speak_allowance_s
-            )
+            async with asyncio.timeout(self.listen_timeout_s + self.speak_allowance_s):
+                return await self.channel.ask(question, self.listen_timeout_s)
         except TimeoutError:
             return Heard("")
         except ChannelClosedError as exc:
@@ -201,7 +204,8 @@ class DialogueManager:
     async def _say(self, text: str) -> None:
         self.transcript.add(self.clock.now(), "robot", text)
         try:
-            await self.clock.wait_for(self.channel.say(text), self.speak_allowance_s)
+            async with asyncio.timeout(self.speak_allowance_s):
+                await self.channel.say(text)
         except (TimeoutError, ChannelClosedError) as exc:
             log.warning("could not say %r: %s", text, exc)
 

@@ -40,6 +40,7 @@ from sim.robot import SimRobot
 from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
 from sim.world import SimWorld
 from vision.detectors import SegmentationDetector
+from vision.noise import DetectionNoise
 from vision.registry import FrameRegistry
 
 log = logging.getLogger(__name__)
@@ -60,6 +61,8 @@ class RunSettings:
     max_unclear: int = 2
     #: How often the dialogue assumes an answer is wrong (0 trusts every answer, as the paper did).
     answer_error_rate: float = 0.0
+    #: Noise on the simulated detector (missed detections, jitter, wrong labels); None: clean.
+    detection_noise: DetectionNoise | None = None
     max_sim_time_s: float = 900.0
     max_failed_ticks: int = 4  # ticks that fail for a reason other than ambiguity before giving up
     seed: int = 0
@@ -88,7 +91,8 @@ class TaskRun:
         self.channel_factory = channel_factory
         self.clock: Clock = RealtimeClock() if settings.realtime else SimClock()
         self.registry = FrameRegistry()
-        self.detector = SegmentationDetector()
+        self.detector = SegmentationDetector(noise=settings.detection_noise,
+                                             rng=np.random.default_rng(settings.seed + 1))
         self.transcript = Transcript()
         self.state = _RunState()
         self.world: SimWorld | None = None
@@ -150,6 +154,13 @@ class TaskRun:
         detections = await asyncio.to_thread(self.detector.detect, frame)
         if self.registry.epoch == epoch:  # the arm did not start or stop moving meanwhile
             self.registry.update(detections, self.clock.now())
+
+    async def _first_look(self) -> None:
+        """Look until new objects are confirmed (the registry names them after a few frames)."""
+        for k in range(self.registry.confirm_frames):
+            if k:
+                await self.clock.sleep(1.0 / self.settings.perception_hz)
+            await self._perceive_once()
 
     async def _perception_task(self, stop: asyncio.Event) -> None:
         period = 1.0 / self.settings.perception_hz
@@ -213,7 +224,7 @@ class TaskRun:
             stop = asyncio.Event()
             physics = self.clock.create_task(run_physics(self.world, self.clock, stop), name="physics")
             try:
-                await self.clock.create_task(self._perceive_once(), name="first-look")
+                await self.clock.create_task(self._first_look(), name="first-look")
                 perception = self.clock.create_task(self._perception_task(stop), name="perception")
                 ticking = self.clock.create_task(self._tick_task(stop, tree), name="tick")
                 await ticking

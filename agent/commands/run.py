@@ -35,11 +35,14 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
     parser.add_argument("--listen-timeout", type=float, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--detection-noise", action="store_true",
+                        help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
 
 
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     from agent.runtime import RunSettings
+    from vision.noise import DetectionNoise
 
     if args.tick_hz <= 0:
         raise BadInputError(f"--tick-hz must be positive, got {args.tick_hz}")
@@ -51,7 +54,8 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
     run = RunSettings(tick_hz=args.tick_hz, realtime=args.realtime or args.gui, gui=args.gui, policy=args.policy,
                       robot_model=args.robot_model, listen_timeout_s=args.listen_timeout, seed=args.seed,
-                      answer_error_rate=error_rate)
+                      answer_error_rate=error_rate,
+                      detection_noise=DetectionNoise.typical() if args.detection_noise else None)
     user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
                         engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user

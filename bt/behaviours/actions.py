@@ -18,7 +18,7 @@ from py_trees.common import Status
 from bt.behaviours.context import ExecutionContext
 from bt.robot import SkillError
 from vision.geometry import Pose
-from vision.registry import AmbiguousFrameError, FrameError
+from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError
 
 log = logging.getLogger(__name__)
 
@@ -37,6 +37,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self._failed: str | None = None
         self._moved_instance: int | None = None
         self._await_perception_from: int | None = None
+        self._pending = False  # the frame is not settled yet (a second instance may be appearing)
 
     def start(self) -> Coroutine[Any, Any, Any] | None:
         """The skill to run, or None (with ``self._failed`` set) when it cannot start."""
@@ -48,8 +49,15 @@ class AsyncAction(py_trees.behaviour.Behaviour):
     def initialise(self) -> None:
         self._failed = None
         self._await_perception_from = None
+        self._try_start()
+
+    def _try_start(self) -> None:
+        self._pending = False
         try:
             coro = self.start()
+        except PendingFrameError:
+            self._pending = True  # never act on a frame that may turn out ambiguous: wait
+            return
         except AmbiguousFrameError as exc:
             self.context.report_ambiguity(exc.category)
             self._failed = str(exc)
@@ -65,6 +73,11 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self._task = self.context.spawn(coro, name=f"skill:{self.name}")
 
     def update(self) -> Status:
+        if self._pending:
+            self._try_start()
+            if self._pending:
+                self.feedback_message = "waiting for perception to settle"
+                return Status.RUNNING
         if self._failed is not None:
             self.feedback_message = self._failed
             self.context.last_failure = f"{self.name}: {self._failed}"
