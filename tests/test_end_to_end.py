@@ -110,3 +110,13 @@ def test_demo_runs_self_contained_from_an_empty_folder(tmp_path):
     body = json.loads(report.read_text())
     assert body["success"] and body["questions"]
     assert "Is " in result.stdout and "success" in result.stdout
+
+
+def test_a_tree_for_objects_the_scene_lacks_is_exit_2(tmp_path):
+    from tests.conftest import PAPER_DEMOS, require
+
+    tree = tmp_path / "cube.yaml"
+    assert clarify("learn", str(require(PAPER_DEMOS / "cube_in_box")), "-o", str(tree)).returncode == 0
+    result = clarify("run", "--tree", str(tree), "--scene", str(DATA / "two_bananas_left.yaml"))
+    assert result.returncode == 2
+    assert "A, marker_61" in result.stderr and "Traceback" not in result.stderr

@@ -74,8 +74,20 @@ def print_outcome(report: RunReport, out=sys.stdout) -> None:
         print(f"task failed: {report.error} ({report.ticks} ticks, {report.sim_time_s:.1f} s simulated)", file=out)
 
 
+def check_tree_fits_scene(tree: NodeSpec, scene) -> None:
+    """Every object the tree acts on or refers to must be a category in the scene (else exit 2)."""
+    needed = sorted({str(node.params[key]) for node in tree.walk() for key in ("object", "frame")
+                     if key in node.params and node.params[key] != "none"})
+    present = set(scene.categories())
+    missing = [name for name in needed if name not in present]
+    if missing:
+        raise BadInputError(f"the tree needs {', '.join(missing)}, which the scene does not have "
+                            f"(scene: {', '.join(sorted(present)) or 'nothing'})")
+
+
 def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
     """Run, print the dialogue and the outcome, save the report; the exit status of a run."""
+    check_tree_fits_scene(tree, scene)
     from agent.runtime import run_task
     from speech.errors import SpeechError
 
