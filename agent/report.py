@@ -43,6 +43,7 @@ class RunReport:
     wall_s: float = 0.0
     transcript: list[dict[str, Any]] = field(default_factory=list)
     events: list[dict[str, Any]] = field(default_factory=list)
+    tree_status: dict[str, str] = field(default_factory=dict)  # node path ("0.1.0") -> its last status
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2)

@@ -274,6 +274,7 @@ class TaskRun:
             wall_s=round(wall_s, 3),
             transcript=[{"t_s": round(t, 2), "speaker": who, "text": text} for t, who, text in self.transcript.lines],
             events=[{"t_s": round(e.at_s, 2), "kind": e.kind, **_jsonable(e.detail)} for e in events],
+            tree_status=dict(self.state.statuses),
         )
 
 

@@ -38,6 +38,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--detection-noise", action="store_true",
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
+    parser.add_argument("--render", metavar="F.svg", help="draw the tree with each node's last status in colour")
 
 
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
@@ -104,6 +105,13 @@ def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
     print_outcome(report)
     if args.report:
         report.save(args.report)
+    if args.render:
+        from bt.render import RenderError, render
+
+        try:
+            render(tree, report.tree_status, args.render)
+        except RenderError as exc:
+            raise BadInputError(str(exc)) from exc
     if not report.success:
         raise TaskFailedError(report.error or "the task failed")
     return 0
