@@ -262,8 +262,9 @@ def make_channel(kind: str, inner_sim_user: UserChannel | None, settings: Speech
             stt = make_recognizer(settings.engine, settings.vosk_model)
         return ReplayChannel.from_file(settings.answers_file, clock, stt, out=sys.stdout)
     if kind == "voice":
-        from speech.audio import MicrophoneSource, SpeakerSink
+        from speech.audio import MicrophoneSource, SpeakerSink, require_audio_devices
 
+        require_audio_devices()
         stt = make_recognizer(settings.engine, settings.vosk_model)
         sink = SpeakerSink()
         source = MicrophoneSource()

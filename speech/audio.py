@@ -120,3 +120,19 @@ class ClockSink:
         seconds = len(audio) / SAMPLE_RATE_HZ
         self.played_s += seconds
         await self._clock.sleep(seconds)
+
+
+def require_audio_devices(need_input: bool = True, need_output: bool = True) -> None:
+    """Fail early, in one line, when there is no microphone or speaker (before the robot moves)."""
+    try:
+        import sounddevice as sd
+    except OSError as exc:  # PortAudio itself is missing
+        raise AudioDeviceError(f"no audio system ({exc}); install libportaudio2, or use --user text") from exc
+    for kind, needed in (("input", need_input), ("output", need_output)):
+        if not needed:
+            continue
+        try:
+            sd.query_devices(kind=kind)
+        except Exception as exc:  # sounddevice raises PortAudioError or ValueError here
+            what = "microphone" if kind == "input" else "speaker"
+            raise AudioDeviceError(f"no {what} found ({exc}); use --user text or --answers FILE") from exc
