@@ -28,7 +28,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=float, default=0.4, help="tree ticks per second (paper: 0.4)")
     parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time")
-    parser.add_argument("--gui", action="store_true", help="show PyBullet's window (needs a display; implies --realtime)")
+    parser.add_argument("--gui", action="store_true", help="show PyBullet's window (needs a display; not available yet)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi",
                         help="YuMi meshes, or primitive shapes with the same kinematics (faster)")
     parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
@@ -45,6 +45,12 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     from agent.runtime import RunSettings
     from vision.noise import DetectionNoise
 
+    if args.gui:
+        import os
+
+        if not os.environ.get("DISPLAY"):
+            raise BadInputError("--gui needs a display (DISPLAY is not set); run without --gui for headless")
+        raise BadInputError("--gui is not available in this version; run headless and use --render/--report")
     if args.tick_hz <= 0:
         raise BadInputError(f"--tick-hz must be positive, got {args.tick_hz}")
     if args.listen_timeout <= 0:
