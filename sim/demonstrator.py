@@ -24,6 +24,7 @@ import numpy as np
 
 from agent.clock import Clock, SimClock
 from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
+from sim.objects import CATEGORIES, footprint_in_table
 from sim.physics import run_physics
 from sim.robot import SimRobot
 from sim.scene import Scene, SceneError, validate
@@ -67,8 +68,32 @@ def _randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask)
             validate(candidate, check_reach=False)
         except SceneError:
             continue
+        if not _grasp_clear(candidate, task):
+            continue
         return candidate
     raise SceneError(f"{scene.source}: could not find a valid random placement of the objects")
+
+
+#: The gripper's housing is about 9 cm across: a person demonstrating leaves this much room between
+#: the grasp point of the object to pick and the edge of any other object, metres.
+GRIPPER_CLEARANCE_M = 0.05
+
+
+def _grasp_clear(scene: Scene, task: DemonstrationTask) -> bool:
+    """The object to pick has room for the gripper around its grasp point (no rim in the way)."""
+    picked = [o for o in scene.objects if o.category == task.object_category]
+    for obj in picked:
+        spec = CATEGORIES[obj.category]
+        gx, gy, _ = spec.grasp_offset_m
+        c, s_ = math.cos(obj.yaw_rad), math.sin(obj.yaw_rad)
+        point = (obj.x_m + c * gx - s_ * gy, obj.y_m + s_ * gx + c * gy)
+        for other in scene.objects:
+            if other is obj:
+                continue
+            for x, y, r in footprint_in_table(CATEGORIES[other.category], other.x_m, other.y_m, other.yaw_rad):
+                if math.hypot(x - point[0], y - point[1]) < r + GRIPPER_CLEARANCE_M:
+                    return False
+    return True
 
 
 def _pose_in_frames(tool: Pose, frames: dict[str, Pose]) -> dict[str, Pose]:

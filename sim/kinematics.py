@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim.objects import CategorySpec, build
 from sim.robot_model import ArmParts, RobotParts, prepared_urdf, resolve_parts
 from vision.geometry import Pose, quat_conjugate, quat_multiply
 
@@ -30,6 +31,9 @@ HOME_Q: dict[str, tuple[float, ...]] = {
     "left": (0.63, -0.835, 0.932, 0.873, -0.08, 0.361, -0.337),
 }
 POSITION_TOLERANCE_M = 1e-3
+#: Null-space pull toward the rest posture per iteration, and the most iterations spent on it.
+POSTURE_GAIN = 0.1
+POSTURE_ITERATIONS = 30
 ANGLE_TOLERANCE_RAD = 0.02
 
 
@@ -64,6 +68,34 @@ class KinematicModel:
         self.body = pb.loadURDF(str(prepared_urdf("primitive")), useFixedBase=True, physicsClientId=self.client)
         self.parts: RobotParts = resolve_parts(self.client, self.body)
         self._n = len(self.parts.movable_joints)
+        self._obstacles: dict[str, int] = {}
+
+    def set_scene(self, objects: dict[str, tuple[CategorySpec, Pose]], arms_q: dict[str, tuple[float, ...]]) -> None:
+        """Mirror the objects (spec, body-frame pose) and the arms' joints, for collision checks.
+
+        The first call builds a static copy of each object; later calls only move them.
+        """
+        pb = self._pb
+        for obj_id, (spec, pose) in objects.items():
+            if obj_id not in self._obstacles:
+                self._obstacles[obj_id] = build(pb, self.client, spec, 0.0, 0.0, 0.0)
+            com = pose.transform_point(np.array(spec.com_offset_m))
+            pb.resetBasePositionAndOrientation(self._obstacles[obj_id], list(com), list(pose.orientation),
+                                               physicsClientId=self.client)
+        for arm_name, q in arms_q.items():
+            self._set(self.parts.arms[arm_name], np.asarray(q, dtype=float))
+
+    def collisions(self, arm_name: str, q: tuple[float, ...], ignore: frozenset[str] = frozenset(),
+                   margin_m: float = 0.003) -> list[str]:
+        """Objects the robot comes within ``margin_m`` of with ``arm_name`` at ``q`` (the other arm as set)."""
+        self._set(self.parts.arms[arm_name], np.asarray(q, dtype=float))
+        hits = []
+        for obj_id, body in self._obstacles.items():
+            if obj_id in ignore:
+                continue
+            if self._pb.getClosestPoints(self.body, body, margin_m, physicsClientId=self.client):
+                hits.append(obj_id)
+        return hits
 
     def close(self) -> None:
         try:
@@ -114,9 +146,45 @@ class KinematicModel:
             q = np.clip(q + dq, lower, upper)
         return IkSolution(arm.arm, tuple(float(v) for v in q), pos_err, ang_err)
 
+    def _polish(self, arm: ArmParts, target: Pose, sol: IkSolution, rest: np.ndarray) -> IkSolution:
+        """Move a reached solution toward ``rest`` in the null space while the tool stays on target."""
+        pb = self._pb
+        lower, upper = np.array(arm.lower), np.array(arm.upper)
+        cols = [self.parts.ik_index(j) for j in arm.joints]
+        zeros = [0.0] * self._n
+        q = np.array(sol.q)
+        best = sol
+        for _ in range(POSTURE_ITERATIONS):
+            self._set(arm, q)
+            state = pb.getLinkState(self.body, arm.tool_link, computeForwardKinematics=True,
+                                    physicsClientId=self.client)
+            e_pos = target.position - np.array(state[4])
+            e_rot = _orientation_error(target.orientation, np.array(state[5]))
+            candidate = IkSolution(arm.arm, tuple(float(v) for v in q), float(np.linalg.norm(e_pos)),
+                                   float(np.linalg.norm(e_rot)))
+            if reached(candidate):
+                best = candidate
+            all_q = [pb.getJointState(self.body, j, physicsClientId=self.client)[0] for j in self.parts.movable_joints]
+            jac_t, jac_r = pb.calculateJacobian(self.body, arm.tool_link, [0.0, 0.0, 0.0], all_q, zeros, zeros,
+                                                physicsClientId=self.client)
+            jac = np.vstack([np.array(jac_t)[:, cols], np.array(jac_r)[:, cols]])
+            jac[3:] *= 0.3
+            pinv = np.linalg.pinv(jac, rcond=1e-3)
+            pull = (np.eye(len(cols)) - pinv @ jac) @ (POSTURE_GAIN * (rest - q))
+            if float(np.max(np.abs(pull))) < 1e-3:
+                break
+            q = np.clip(q + pinv @ np.concatenate([e_pos, 0.3 * e_rot]) + pull, lower, upper)
+        return best
+
     def solve(self, arm_name: str, target: Pose, seed: tuple[float, ...] | None = None,
-              rng: np.random.Generator | None = None, restarts: int = 4) -> IkSolution:
-        """Best joint solution for the tool at ``target``; check ``reached`` on the result."""
+              rng: np.random.Generator | None = None, restarts: int = 4,
+              rest: tuple[float, ...] | None = None) -> IkSolution:
+        """Best joint solution for the tool at ``target``; check ``reached`` on the result.
+
+        ``rest``: a posture a reached solution is then moved toward in the arm's null space (the
+        seventh joint's freedom), so solutions across the workspace stay on one branch, away from
+        the joint limits, and joint-space moves between them stay short.
+        """
         arm = self.parts.arms[arm_name]
         rng = rng if rng is not None else np.random.default_rng(0)
         starts = [np.array(seed if seed is not None else HOME_Q[arm_name], dtype=float)]
@@ -135,6 +203,8 @@ class KinematicModel:
             if reached(best):
                 break
         assert best is not None
+        if rest is not None and reached(best):
+            best = self._polish(arm, target, best, np.array(rest, dtype=float))
         return best
 
 

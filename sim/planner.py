@@ -27,9 +27,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from bt.robot import UnreachableError
-from sim.kinematics import IkSolution, KinematicModel, reached
+from sim.kinematics import HOME_Q, IkSolution, KinematicModel, reached
 from sim.reach import down_pose
-from vision.geometry import Pose, rotate
+from vision.geometry import Pose, rotate, yaw_of
 
 log = logging.getLogger(__name__)
 
@@ -41,8 +41,8 @@ JOINT_STEP_RAD = 0.04
 TOOL_STEP_M = 0.02
 #: A transport keeps the gripper within this angle of straight down, radians.
 MAX_TILT_RAD = 0.35
-#: Between two waypoints of a Cartesian line, a joint moving more than this is a wrist flip, radians.
-FLIP_RAD = 1.0
+#: Along a straight line, one tracking step (at most ``TOOL_STEP_M``) may move a joint this far, radians.
+JUMP_PER_STEP_RAD = 0.35
 #: Via-point subdivisions of one joint segment before giving up.
 MAX_SUBDIVISIONS = 5
 
@@ -89,32 +89,88 @@ class ArmPlanner:
     def __init__(self, model: KinematicModel, rng: np.random.Generator | None = None) -> None:
         self.model = model
         self.rng = rng if rng is not None else np.random.default_rng(0)
+        self._home_yaw: dict[str, tuple[float, float]] | None = None
 
     # -- key poses ------------------------------------------------------------------------------
 
+    def _ik(self, arm: str, pose: Pose, seed: Config, restarts: int, lean_home: bool = False) -> IkSolution:
+        """IK from ``seed``; key poses (``lean_home``) lean toward the home posture, so plans stay on
+        one branch of the arm; points along a line do not (they must stay close to their neighbours)."""
+        return self.model.solve(arm, pose, seed=seed, rng=self.rng, restarts=restarts,
+                                rest=HOME_Q[arm] if lean_home else None)
+
     def solve(self, arm: str, pose: Pose, seed: Config, restarts: int = 2) -> IkSolution | None:
         """IK seeded from ``seed`` first (the nearest solution), then random restarts; None if unreached."""
-        sol = self.model.solve(arm, pose, seed=seed, restarts=0)
+        sol = self._ik(arm, pose, seed, 0)
         if not reached(sol) and restarts > 0:
-            sol = self.model.solve(arm, pose, seed=seed, rng=self.rng, restarts=restarts)
+            sol = self._ik(arm, pose, seed, restarts)
         return sol if reached(sol) else None
 
     def solve_down(self, arm: str, position: np.ndarray, yaws: Sequence[float], seed: Config,
-                   restarts: int = 2) -> list[tuple[float, IkSolution]]:
-        """Every yaw in ``yaws`` the arm reaches pointing down at ``position``, nearest to ``seed`` first."""
-        found = []
-        for yaw in yaws:
-            sol = self.solve(arm, down_pose(np.asarray(position, dtype=float), yaw), seed, restarts)
-            if sol is not None:
-                found.append((yaw, sol))
-        found.sort(key=lambda item: joint_distance(item[1].q, seed))
-        return found
+                   restarts: int = 2, first_only: bool = False,
+                   yaw_costs: Sequence[float] | None = None,
+                   restart_yaws: int | None = None) -> list[tuple[float, IkSolution]]:
+        """The yaws in ``yaws`` the arm reaches pointing down at ``position``, nearest to ``seed`` first.
+
+        Each yaw is solved from ``seed`` (the solution near the current configuration) and from the
+        home posture with the wrist turned to that yaw (the arm's usual branch, clear of the joint
+        limits); random restarts only when no yaw is reached that way. ``first_only``: stop at the
+        first yaw reached. ``yaw_costs`` (one per yaw, radians-equivalent) rank less wanted yaws later.
+        ``restart_yaws``: only the first this many yaws get random restarts (unreachable targets fail fast).
+        """
+        costs = dict(zip(yaws, yaw_costs)) if yaw_costs is not None else {}
+        position = np.asarray(position, dtype=float)
+        for tries in (0, restarts) if restarts > 0 else (0,):
+            found: list[tuple[float, IkSolution]] = []
+            for yaw in (yaws if tries == 0 or restart_yaws is None else yaws[:restart_yaws]):
+                pose = down_pose(position, yaw)
+                for start in (seed, self._home_turned(arm, yaw)):
+                    sol = self._ik(arm, pose, start, tries, lean_home=True)
+                    if reached(sol) and all(joint_distance(sol.q, other.q) > 0.05 for _, other in found):
+                        found.append((yaw, sol))
+                        if first_only:
+                            return found
+                    if tries > 0:
+                        break  # restarts already include home and random starts
+            if found:
+                found.sort(key=lambda item: joint_distance(item[1].q, seed) + self._limit_penalty(arm, item[1].q)
+                           + costs.get(item[0], 0.0))
+                return found
+        return []
+
+    def _home_turned(self, arm: str, yaw: float) -> Config:
+        """The home posture with the last (flange) joint turned so the tool's yaw is ``yaw``."""
+        if self._home_yaw is None:
+            self._home_yaw = {a: (yaw_of(self.model.forward(a, HOME_Q[a]).orientation),
+                                  yaw_of(self.model.forward(a, HOME_Q[a][:6] + (HOME_Q[a][6] + 0.1,)).orientation))
+                              for a in HOME_Q}
+        base, turned = self._home_yaw[arm]
+        sign = 1.0 if math.sin(turned - base) > 0 else -1.0
+        q = list(HOME_Q[arm])
+        lower, upper = self.model.parts.arms[arm].lower[6], self.model.parts.arms[arm].upper[6]
+        delta = math.atan2(math.sin(yaw - base), math.cos(yaw - base)) * sign
+        for candidate in (q[6] + delta, q[6] + delta + 2 * math.pi, q[6] + delta - 2 * math.pi):
+            if lower <= candidate <= upper:
+                q[6] = candidate
+                break
+        return tuple(q)
+
+    def _limit_penalty(self, arm: str, q: Config) -> float:
+        """Configurations within a tenth of a radian of a joint limit leave no room to move on."""
+        parts = self.model.parts.arms[arm]
+        margin = min(min(v - lo, hi - v) for v, lo, hi in zip(q, parts.lower, parts.upper))
+        return 0.0 if margin > 0.1 else 2.0
 
     # -- paths ----------------------------------------------------------------------------------
 
     def line(self, arm: str, q_start: Config, points: Sequence[np.ndarray],
              orientation: np.ndarray | None = None) -> list[Config]:
-        """Straight lines from the tool at ``q_start`` through ``points`` (orientation kept or slerped)."""
+        """Straight lines from the tool at ``q_start`` through ``points`` (orientation kept or slerped).
+
+        Tracked in steps of at most ``TOOL_STEP_M``, each solved by IK seeded from the previous
+        one (no random restarts: they would hop to another branch of the arm). A step whose joints
+        jump is halved down to a millimetre; a jump that remains is a wrist flip.
+        """
         start = self.model.forward(arm, q_start)
         target_o = start.orientation if orientation is None else np.asarray(orientation, dtype=float)
         q: Config = tuple(q_start)
@@ -124,28 +180,28 @@ class ArmPlanner:
             p = np.asarray(p, dtype=float)
             dist = float(np.linalg.norm(p - prev_p))
             turn = 2 * math.acos(min(1.0, abs(float(np.dot(prev_o, target_o)))))
-            n = max(1, int(math.ceil(max(dist / TOOL_STEP_M, turn / 0.15))))
-            for k in range(1, n + 1):
-                t = k / n
+            full = 1.0 / max(1, int(math.ceil(max(dist / TOOL_STEP_M, turn / 0.15))))
+            smallest = min(full, 0.001 / max(dist, 1e-9), 0.005 / max(turn, 1e-9))
+            done, step = 0.0, full
+            while done < 1.0 - 1e-9:
+                t = min(1.0, done + step)
                 pose = Pose(prev_p + (p - prev_p) * t, _slerp(prev_o, target_o, t))
-                sol = self.model.solve(arm, pose, seed=q, restarts=0)
-                final = k == n
-                ok = reached(sol) if final else _via_ok(sol)
-                if not ok:
-                    sol = self.model.solve(arm, pose, seed=q, rng=self.rng, restarts=2)
-                    ok = reached(sol) if final else _via_ok(sol)
-                if not ok:
-                    raise UnreachableError(
-                        f"the {arm} arm cannot reach ({pose.position[0]:.3f}, {pose.position[1]:.3f}, "
-                        f"{pose.position[2]:.3f}) (off by {sol.position_error_m * 1000:.0f} mm)"
-                    )
-                if float(np.max(np.abs(np.array(sol.q) - np.array(q)))) > FLIP_RAD:
-                    raise UnreachableError(
-                        f"the {arm} arm would flip its wrist on the straight line to "
-                        f"({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f})"
-                    )
+                sol = self._ik(arm, pose, q, 0)
+                ok = reached(sol) if t >= 1.0 else _via_ok(sol)
+                jump = float(np.max(np.abs(np.array(sol.q) - np.array(q))))
+                if not ok or jump > JUMP_PER_STEP_RAD:
+                    if step > smallest * 1.01:
+                        step = max(smallest, step / 2)
+                        continue
+                    where = f"({pose.position[0]:.3f}, {pose.position[1]:.3f}, {pose.position[2]:.3f})"
+                    if not ok:
+                        raise UnreachableError(f"the {arm} arm cannot reach {where} "
+                                               f"(off by {sol.position_error_m * 1000:.0f} mm)")
+                    raise UnreachableError(f"the {arm} arm would flip its wrist at {where} on the straight "
+                                           f"line to ({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f})")
                 q = sol.q
                 path.append(q)
+                done, step = t, min(full, step * 2)
             prev_p, prev_o = p, target_o
         return path
 
@@ -159,18 +215,22 @@ class ArmPlanner:
             return samples
         if _depth >= MAX_SUBDIVISIONS:
             pose = poses[bad[0]]
+            log.debug("joint path stuck: qa %s qb %s z %s tilt %s", np.round(a, 2), np.round(b, 2),
+                      [round(float(p.position[2]), 3) for p in poses[::max(1, len(poses) // 8)]],
+                      [round(tilt_of(p), 2) for p in poses[::max(1, len(poses) // 8)]])
             raise UnreachableError(
                 f"the {arm} arm finds no way above the table near ({pose.position[0]:.3f}, "
                 f"{pose.position[1]:.3f}) (the tool would dip to {pose.position[2]:.3f} m)"
             )
         pa, pb = self.model.forward(arm, qa), self.model.forward(arm, qb)
-        mid_z = max(corridor.min_tool_z_m + 0.03, (pa.position[2] + pb.position[2]) / 2)
+        # the via point half-way, higher with every split (the arm bows less when lifted)
+        mid_z = max(corridor.min_tool_z_m + 0.04 + 0.02 * _depth, (pa.position[2] + pb.position[2]) / 2)
         mid = Pose(np.array([(pa.position[0] + pb.position[0]) / 2, (pa.position[1] + pb.position[1]) / 2, mid_z]),
                    _slerp(pa.orientation, pb.orientation, 0.5))
         seed = tuple((a + b) / 2)
-        sol = self.model.solve(arm, mid, seed=seed, restarts=0)
+        sol = self._ik(arm, mid, seed, 0, lean_home=True)
         if not _via_ok(sol):
-            sol = self.model.solve(arm, mid, seed=seed, rng=self.rng, restarts=3)
+            sol = self._ik(arm, mid, seed, 3, lean_home=True)
         if not _via_ok(sol):
             raise UnreachableError(
                 f"the {arm} arm cannot pass over ({mid.position[0]:.3f}, {mid.position[1]:.3f}, "

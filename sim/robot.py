@@ -33,6 +33,7 @@ Fault injection: ``slip_probability`` (per transport, from the world's seeded ge
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import math
 from dataclasses import dataclass
@@ -43,7 +44,7 @@ from agent.clock import Clock
 from bt.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
 from sim.kinematics import HOME_Q
 from sim.objects import CATEGORIES, footprint_in_table
-from sim.planner import ArmPlanner, Config, Corridor
+from sim.planner import ArmPlanner, Config, Corridor, joint_distance
 from sim.reach import down_pose
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
@@ -59,6 +60,10 @@ HOLD_TOLERANCE_M = 0.04
 DROP_TURNS_RAD = tuple(k * math.pi / 4 for k in (0, 1, -1, 2, -2, 3, -3, 4))
 #: A place keeps the object's yaw; the symmetric gripper may still hold it turned by a half.
 PLACE_TURNS_RAD = (0.0, math.pi, -math.pi)
+#: A pick may turn the grasp this far off the requested yaw (fingers clear of a neighbour), with a
+#: ranking cost per radian of deviation; the grasp across the object stays a grasp across it.
+PICK_YAW_DEVIATIONS_RAD = (0.0, 0.2, -0.2, 0.4, -0.4)
+PICK_YAW_COST_PER_RAD = 4.0
 #: When the caller gives no release hint, how high above a container's frame the arm must reach.
 CONTAINER_REACH_HEIGHT_M = 0.13
 
@@ -87,7 +92,7 @@ class MotionSettings:
     waypoint_spacing_m: float = 0.02
     approach_height_m: float = 0.08  # above a grasp / release point the slow approach starts
     clearance_m: float = 0.10  # travel height of the tool above the tallest object
-    corridor_dip_m: float = 0.04  # a transport's tool may sag this far below the travel height
+    corridor_clearance_m: float = 0.04  # between transports' via points: lowest point over the tallest object
     drop_clearance_m: float = 0.02  # a dropped object's lowest point above the rims under it
     settle_timeout_s: float = 1.0
     gripper_time_s: float = 0.5
@@ -105,6 +110,7 @@ class SimRobot:
         self._next_arm = "right"
         self._force_slip = False
         self._planner: ArmPlanner | None = None
+        self._parking: asyncio.Task[None] | None = None
         self._planner_seed = int(world.rng.integers(1 << 31))
         self.last_arm: str | None = None
         #: The release point of the latest drop/place, after the rim adjustment (for tests, reports).
@@ -153,22 +159,32 @@ class SimRobot:
         the arm must reach it too, else :class:`UnreachableError` before anything moves.
         """
         self._require_physics()
+        await self._await_parking()
+        try:
+            await self._pick(grasp_in_base, release_hint)
+        except asyncio.CancelledError:
+            self._park_after_cancel()
+            raise
+
+    async def _pick(self, grasp_in_base: Pose, release_hint: Pose | None) -> None:
         if self.is_holding():
             raise SkillError("pick: a gripper already holds an object; drop or place it first")
         target = np.asarray(grasp_in_base.position, dtype=float)
         yaw = yaw_of(grasp_in_base.orientation)
         where = f"({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f})"
         candidates: list[tuple[int, str, list[Segment]]] = []
+        reasons = []
         for arm in self._arms_for(float(target[1])):
             try:
                 route = await self.world.kinematics.call(self._plan_pick, arm, target, yaw)
             except UnreachableError as exc:
                 log.debug("pick: %s arm: %s", arm, exc)
+                reasons.append(str(exc))
                 continue
             score = await self.world.kinematics.call(self._release_reach, arm, release_hint)
             candidates.append((score, arm, route))
         if not candidates:
-            raise UnreachableError(f"pick: no arm reaches {where} pointing down")
+            raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)})")
         if release_hint is not None and all(score == 0 for score, _, _ in candidates):
             r = release_hint.position
             raise UnreachableError(
@@ -180,6 +196,7 @@ class SimRobot:
         self._next_arm = arm
         self.last_arm = arm
         state = self.world.arms[arm]
+        await self._home_idle(except_arm=arm)
         if not state.gripper_open:
             await self.world.physics.call(self.world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
             await self.clock.sleep(self.settings.gripper_time_s)
@@ -214,8 +231,53 @@ class SimRobot:
     async def home(self) -> None:
         """Move every empty arm back to its home pose (out of the camera's way), up first."""
         self._require_physics()
+        await self._home_idle(except_arm=None)
+
+    def is_parking(self) -> bool:
+        """True while an arm left mid-way by a cancelled skill is still on its way home."""
+        return self._parking is not None and not self._parking.done()
+
+    async def wait_parked(self, timeout_s: float = 30.0) -> None:
+        """Wait until a cancelled skill's arm is home again (perception may look then)."""
+        await self._await_parking(timeout_s)
+
+    def _park_after_cancel(self) -> None:
+        """A skill was cancelled mid-way: take its empty arm home in the background.
+
+        Why: an arm left hovering over the table occludes the objects from the camera and is in
+        the other arm's way. An arm holding an object keeps it (the next drop carries it on).
+        The next skill waits for the parking first.
+        """
+        if self.is_parking() or not self.world.physics_running:
+            return
+        self._parking = self.clock.create_task(self._park(), "sim-robot-park")
+
+    async def _park(self) -> None:
+        try:
+            for arm, state in self.world.arms.items():
+                if state.held is None and not state.gripper_open:
+                    await self.world.physics.call(self.world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
+                    await self.clock.sleep(self.settings.gripper_time_s)
+                    state.gripper_open = True
+            await self._home_idle(except_arm=None)
+        except Exception as exc:  # noqa: BLE001 - parking is best effort; the next skill plans from where it is
+            log.warning("parking after a cancelled skill failed: %s", exc)
+
+    async def _await_parking(self, timeout_s: float = 30.0) -> None:
+        task = self._parking
+        if task is None:
+            return
+        if not task.done():
+            try:
+                await self.clock.wait_for(asyncio.shield(task), timeout_s)
+            except TimeoutError:
+                log.warning("an arm is still parking after %.0f s; planning from where it is", timeout_s)
+        self._parking = None
+
+    async def _home_idle(self, except_arm: str | None) -> None:
+        """Home every arm (but ``except_arm``) that holds nothing and is away from home."""
         for arm, state in self.world.arms.items():
-            if state.held is not None:
+            if state.held is not None or arm == except_arm:
                 continue
             if float(np.max(np.abs(np.array(HOME_Q[arm]) - np.array(state.q)))) < 1e-3:
                 continue
@@ -234,8 +296,11 @@ class SimRobot:
         model = self._planner_on_thread().model
         return Segment(waypoints, [model.forward(arm, q).position for q in waypoints], speed_m_s)
 
-    def _corridor(self, travel_z: float) -> Corridor:
-        return Corridor(min_tool_z_m=travel_z - self.settings.corridor_dip_m)
+    def _corridor(self, travel_z: float, hang_m: float = 0.0) -> Corridor:
+        """The tool stays above the tallest object by what hangs below it plus a margin."""
+        tallest = max((CATEGORIES[o.category].height_m for o in self.world.scene.objects), default=0.0)
+        floor = tallest + hang_m + self.settings.corridor_clearance_m
+        return Corridor(min_tool_z_m=min(floor, travel_z - 0.01))
 
     def _up_first(self, arm: str, travel_z: float) -> tuple[list[Segment], Config]:
         """A straight climb to ``travel_z`` when the tool is below it (e.g. after a missed grasp)."""
@@ -257,27 +322,60 @@ class SimRobot:
 
     def _plan_pick(self, arm: str, target: np.ndarray, yaw: float) -> list[Segment]:
         """Up, across in joint space to above the grasp, straight down; raises UnreachableError."""
-        return self._plan_descent(arm, target, [yaw + t for t in PLACE_TURNS_RAD], self._travel_z())
+        frames = self.world.object_frames()
+        near = [o for o, f in frames.items() if float(np.linalg.norm(f.position - target)) < 0.06]
+        yaws, costs = [], []
+        for dev in PICK_YAW_DEVIATIONS_RAD:  # the requested yaw (and its half turns) first
+            for turn in PLACE_TURNS_RAD:
+                yaws.append(yaw + turn + dev)
+                costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
+        return self._plan_descent(arm, target, yaws, self._travel_z(), touching=frozenset(near), yaw_costs=costs,
+                                  restart_yaws=len(PLACE_TURNS_RAD))
 
-    def _plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float) -> list[Segment]:
+    def _sync_obstacles(self) -> None:
+        """The kinematic client mirrors the objects and both arms, for collision checks."""
+        assert self.world.ik is not None
+        poses = self.world.object_poses()
+        self.world.ik.set_scene({o: (self.world.specs[o], p) for o, p in poses.items()},
+                                {a: s.q for a, s in self.world.arms.items()})
+
+    def _check_clear(self, arm: str, waypoints: list[Config], ignore: frozenset[str], where: str) -> None:
+        """Raise UnreachableError when the arm would touch an object (but ``ignore``) on ``waypoints``."""
+        assert self.world.ik is not None
+        for q in waypoints[::2] + waypoints[-1:]:
+            hits = self.world.ik.collisions(arm, q, ignore)
+            if hits:
+                names = ", ".join(sorted({self.world.specs[h].name for h in hits}))
+                raise UnreachableError(f"the {arm} arm would hit the {names} {where}")
+
+    def _plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
+                      hang_m: float = 0.0, touching: frozenset[str] = frozenset(),
+                      yaw_costs: list[float] | None = None, restart_yaws: int | None = None) -> list[Segment]:
+        """Up if needed, across to above ``target``, straight down to it.
+
+        ``touching``: objects the hand may touch at the bottom (what it grasps or carries); every
+        other object must stay clear of the whole arm on the way.
+        """
         planner = self._planner_on_thread()
+        self._sync_obstacles()
+        held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
         s = self.settings
         segments, q0 = self._up_first(arm, travel_z)
         top = max(travel_z, float(target[2]))
         approach_z = min(top, float(target[2]) + s.approach_height_m)
         above = np.array([target[0], target[1], top])
-        candidates = planner.solve_down(arm, above, yaws, q0)
+        # key configurations near the current one and near home (the latter keep clear of joint limits)
+        candidates = planner.solve_down(arm, above, yaws, q0, yaw_costs=yaw_costs, restart_yaws=restart_yaws)
         last = f"the {arm} arm cannot reach above ({target[0]:.3f}, {target[1]:.3f}) pointing down"
         for yaw, sol in candidates:
             try:
-                try:  # a straight line across when the IK follows it smoothly, else joint space
-                    across = planner.line(arm, q0, [above], orientation=down_pose(above, yaw).orientation)
-                except UnreachableError as exc:
-                    log.debug("%s arm: no straight line across (%s); planning in joint space", arm, exc)
-                    across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z))
-                fast = planner.line(arm, across[-1], [np.array([target[0], target[1], approach_z])])
+                fast = planner.line(arm, sol.q, [np.array([target[0], target[1], approach_z])])
                 slow = planner.line(arm, fast[-1], [target.copy()])
+                self._check_clear(arm, fast + slow, held | touching, f"going down to ({target[0]:.3f}, {target[1]:.3f})")
+                across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z, hang_m))
+                self._check_clear(arm, across, held, "on the way across")
             except UnreachableError as exc:
+                log.debug("%s arm, yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
                 last = str(exc)
                 continue
             return segments + [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
@@ -303,13 +401,13 @@ class SimRobot:
         if hint is not None:
             point = np.asarray(hint.position, dtype=float).copy()
             point[2] = max(point[2], CONTAINER_REACH_HEIGHT_M)
-            return int(bool(planner.solve_down(arm, point, yaws, seed, restarts=1)))
+            return int(bool(planner.solve_down(arm, point, yaws, seed, restarts=1, first_only=True)))
         count = 0
         for obj_id, frame in self.world.object_frames().items():
             if self.world.specs[obj_id].opening_radius_m <= 0:
                 continue
             point = frame.position + np.array([0.0, 0.0, CONTAINER_REACH_HEIGHT_M])
-            if planner.solve_down(arm, point, yaws, seed, restarts=1):
+            if planner.solve_down(arm, point, yaws, seed, restarts=1, first_only=True):
                 count += 1
         return count
 
@@ -344,6 +442,14 @@ class SimRobot:
 
     async def _release_at(self, pose: Pose, lower: bool) -> None:
         self._require_physics()
+        await self._await_parking()
+        try:
+            await self._release(pose, lower)
+        except asyncio.CancelledError:
+            self._park_after_cancel()
+            raise
+
+    async def _release(self, pose: Pose, lower: bool) -> None:
         holding = [a for a, s in self.world.arms.items() if s.held is not None]
         verb = "place" if lower else "drop"
         if not holding:
@@ -353,6 +459,7 @@ class SimRobot:
         obj_id = state.held
         assert obj_id is not None
         s = self.settings
+        await self._home_idle(except_arm=arm)
         target = np.asarray(pose.position, dtype=float).copy()
         hang, reach = await self.world.physics.call(self.world.held_extent, arm)
         if not lower:
@@ -370,7 +477,8 @@ class SimRobot:
         else:
             yaws = [tool_yaw + t for t in DROP_TURNS_RAD]
         try:
-            route = await self.world.kinematics.call(self._plan_descent, arm, target, yaws, travel_z)
+            route = await self.world.kinematics.call(self._plan_descent, arm, target, yaws, travel_z, hang,
+                                                     frozenset({obj_id}))
         except UnreachableError as exc:
             raise UnreachableError(f"{verb}: {exc}") from exc
         await self._run(arm, route, None, may_slip=True)

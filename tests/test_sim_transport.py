@@ -1,0 +1,185 @@
+"""Carrying across the table: object on one side, bowl on the other; drops end inside the bowl."""
+
+from __future__ import annotations
+
+import asyncio
+import math
+from collections.abc import Awaitable, Callable
+
+import numpy as np
+import pytest
+
+from agent.clock import SimClock
+from bt.robot import UnreachableError
+from sim.physics import run_physics
+from sim.robot import SimRobot
+from sim.scene import Scene, SceneError
+from sim.world import SimWorld
+from vision.geometry import Pose, quat_from_rpy
+
+
+def _run(world: SimWorld, body: Callable[[SimRobot, SimClock], Awaitable[None]]) -> None:
+    async def main() -> None:
+        clock = SimClock()
+        stop = asyncio.Event()
+        robot = SimRobot(world, clock)
+        physics = clock.create_task(run_physics(world, clock, stop), "sim")
+        try:
+            await clock.create_task(body(robot, clock), "skill")
+        finally:
+            stop.set()
+            await physics
+
+    asyncio.run(main())
+
+
+def _grasp(world: SimWorld, obj_id: str) -> Pose:
+    frame = world.object_frames()[obj_id]
+    return Pose(frame.position + np.array([0.0, 0.0, -0.01]), quat_from_rpy(math.pi, 0.0, frame.yaw_rad))
+
+
+def _release_over(world: SimWorld, obj_id: str, offset_m: tuple[float, float] = (0.02, 0.0)) -> Pose:
+    """The demonstrations' drop: 10 cm above the bowl's frame, a little off its centre."""
+    frame = world.object_frames()[obj_id]
+    return Pose(frame.transform_point(np.array([offset_m[0], offset_m[1], 0.10])), quat_from_rpy(math.pi, 0.0, 0.0))
+
+
+def inside_bowl(world: SimWorld, obj_id: str, bowl_id: str) -> bool:
+    """Ground truth: the object's centre of mass within the bowl's opening, resting in it.
+
+    Not "below the rim": a 17 cm banana does not fit flat in an 18 cm bowl (its wall slopes
+    in to 11 cm at the bottom), so it lies tilted with its centre up to a few centimetres above the rim.
+    """
+    pose, bowl = world.object_poses()[obj_id], world.object_poses()[bowl_id]
+    com = pose.transform_point(np.array(world.specs[obj_id].com_offset_m))
+    spec = world.specs[bowl_id]
+    return (float(np.linalg.norm(com[:2] - bowl.position[:2])) < spec.opening_radius_m
+            and com[2] < bowl.position[2] + spec.height_m + 0.03)
+
+
+def _opposite_sides(rng: np.random.Generator, side: float) -> Scene:
+    """A banana on one side of the table (y sign ``side``), the bowl on the other."""
+    while True:
+        data = {
+            "objects": [
+                {"category": "banana", "position": [float(rng.uniform(0.30, 0.55)), float(side * rng.uniform(0.04, 0.30))],
+                 "yaw": float(rng.uniform(-90, 90))},
+                {"category": "bowl", "position": [float(rng.uniform(0.32, 0.56)), float(-side * rng.uniform(0.10, 0.30))]},
+            ]
+        }
+        try:
+            return Scene.from_dict(data, check_reach=False)
+        except SceneError:
+            continue
+
+
+@pytest.fixture(scope="module")
+def world_factory():
+    worlds: list[SimWorld] = []
+
+    def make(scene: Scene, model: str = "primitive") -> SimWorld:
+        world = SimWorld.create(scene, robot_model=model)
+        worlds.append(world)
+        return world
+
+    yield make
+    for w in worlds:
+        w.close()
+
+
+def test_experiment_b_drop_lands_in_the_bowl_and_leaves_it_in_place(world_factory) -> None:
+    """The scene where the banana used to be flung out: across the table into the bowl, gently."""
+    scene = Scene.from_dict({"objects": [
+        {"category": "banana", "position": [0.40, -0.18], "yaw": 30},
+        {"category": "bowl", "position": [0.52, 0.25]},
+    ]}, check_reach=False)
+    world = world_factory(scene, "yumi")
+    seen: dict[str, object] = {}
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        await robot.pick(_grasp(world, "obj0"))
+        seen["arm"] = robot.last_arm
+        await robot.drop(_release_over(world, "obj1", (0.026, 0.007)))
+        seen["release"] = robot.last_release_m
+        await clock.sleep(1.0)
+
+    _run(world, body)
+    assert inside_bowl(world, "obj0", "obj1"), world.object_poses()["obj0"]
+    assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - np.array([0.52, 0.25])) < 0.005  # not knocked
+    assert seen["release"] is not None and float(seen["release"][2]) >= 0.10  # the banana cleared the rim
+
+
+def test_release_hint_nobody_reaches_fails_before_moving(world_factory) -> None:
+    scene = Scene.from_dict({"objects": [
+        {"category": "banana", "position": [0.40, -0.18], "yaw": 30},
+        {"category": "bowl", "position": [0.52, 0.25]},
+    ]}, check_reach=False)
+    world = world_factory(scene)
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        start = {a: s.q for a, s in world.arms.items()}
+        with pytest.raises(UnreachableError, match="both the grasp"):
+            await robot.pick(_grasp(world, "obj0"),
+                             release_hint=Pose(np.array([1.20, 0.9, 0.10]), quat_from_rpy(math.pi, 0.0, 0.0)))
+        assert {a: s.q for a, s in world.arms.items()} == start and not robot.is_holding()
+
+    _run(world, body)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model", ["primitive", "yumi"])
+def test_carrying_across_the_table_lands_in_the_bowl_98_percent(world_factory, model: str) -> None:
+    rng = np.random.default_rng(11)
+    world = world_factory(_opposite_sides(rng, 1.0), model)
+    successes, arms_used, failures = 0, set(), []
+    for trial in range(50):
+        side = 1.0 if trial % 2 == 0 else -1.0
+        scene = _opposite_sides(rng, side)
+        world.physics.call_sync(world.reset_scene, scene)
+        outcome: dict[str, object] = {}
+
+        async def body(robot: SimRobot, clock: SimClock) -> None:
+            try:
+                await robot.pick(_grasp(world, "obj0"), release_hint=_release_over(world, "obj1"))
+                outcome["arm"] = robot.last_arm
+                await robot.drop(_release_over(world, "obj1"))
+                await clock.sleep(1.0)
+            except Exception as exc:  # noqa: BLE001 - counted as a failure
+                outcome["error"] = repr(exc)
+
+        _run(world, body)
+        if "error" not in outcome and inside_bowl(world, "obj0", "obj1"):
+            successes += 1
+        else:
+            failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'not in the bowl')}")
+        arms_used.add(outcome.get("arm"))
+    assert {"right", "left"} <= arms_used
+    assert successes >= 49, f"{successes}/50 carried into the bowl; failures: {failures[:3]}"
+
+
+def test_cancelled_pick_parks_the_arm_and_the_next_pick_works(world_factory) -> None:
+    """A tree that preempts a pick (to ask about the bowl) must not leave the arm over the table."""
+    scene = Scene.from_dict({"objects": [
+        {"category": "banana", "position": [0.42, 0.0], "yaw": 90},
+        {"category": "bowl", "position": [0.55, -0.20]},
+    ]}, check_reach=False)
+    world = world_factory(scene)
+    seen: dict[str, object] = {}
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        task = clock.create_task(robot.pick(_grasp(world, "obj0")), "pick")
+        await clock.sleep(2.5)  # on the way down
+        task.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await task
+        seen["parking"] = robot.is_parking()
+        await robot.wait_parked()
+        seen["tools_z"] = {arm: float(t.position[2]) for arm, t in world.snapshot.tools.items()}
+        await robot.pick(_grasp(world, "obj0"))
+        await robot.drop(_release_over(world, "obj1"))
+        await clock.sleep(1.0)
+
+    _run(world, body)
+    assert seen["parking"] is True
+    assert min(seen["tools_z"].values()) > 0.28  # both hands back up at home
+    assert inside_bowl(world, "obj0", "obj1")
