@@ -33,6 +33,8 @@ log = logging.getLogger(__name__)
 
 RobotModel = Literal["yumi", "primitive"]
 ROBOT_MODELS: tuple[str, ...] = ("yumi", "primitive")
+#: How the yumi model looks to the camera: its fine visual meshes or its coarse collision meshes.
+ROBOT_VISUALS: tuple[str, ...] = ("full", "coarse")
 
 #: Tool point (between the fingertips) along the gripper base's z axis, metres. The fingers'
 #: joints sit at 0.0837 m and the finger pads reach 0.136 m.
@@ -109,7 +111,7 @@ def _bounding_box(mesh_file: Path) -> tuple[list[float], list[float]]:
     return centre, extents
 
 
-def _prepare(model: str) -> str:
+def _prepare(model: str, visual: str = "full") -> str:
     root = description_root()
     tree = ET.parse(root / "yumi_description" / "urdf" / "yumi.urdf")
     robot = tree.getroot()
@@ -127,6 +129,8 @@ def _prepare(model: str) -> str:
             ET.SubElement(inertial, "mass", value="0.001")
             ET.SubElement(inertial, "inertia", ixx="1e-7", ixy="0", ixz="0", iyy="1e-7", iyz="0", izz="1e-7")
     boxes: dict[str, tuple[list[float], list[float]]] = {}
+    if model == "yumi" and visual == "coarse":
+        _coarse_visuals(robot)
     for link in robot.findall("link"):
         for part in list(link.findall("visual")) + list(link.findall("collision")):
             geometry = part.find("geometry")
@@ -159,15 +163,41 @@ def _prepare(model: str) -> str:
     return ET.tostring(robot, encoding="unicode")
 
 
-def prepared_urdf(model: str) -> Path:
-    """Path of the prepared URDF for ``model`` ("yumi" or "primitive"), written once per content."""
+def _coarse_visuals(robot: ET.Element) -> None:
+    """Give every link the look of its collision mesh (the description's own coarse meshes).
+
+    Why: the fine visual meshes hold about 1.1 million triangles, and the TinyRenderer draws
+    every one of them in every camera frame (about 0.3 s at 320 x 240); the coarse meshes
+    (about 0.1 million) are the real YuMi's shape as the physics sees it.
+    """
+    for link in robot.findall("link"):
+        collision = link.find("collision/geometry/mesh")
+        visual = link.find("visual/geometry/mesh")
+        if collision is not None and visual is not None:
+            visual.set("filename", collision.get("filename", ""))
+            for attr in ("scale",):
+                if collision.get(attr) is not None:
+                    visual.set(attr, collision.get(attr, ""))
+
+
+def prepared_urdf(model: str, visual: str = "full") -> Path:
+    """Path of the prepared URDF for ``model`` ("yumi" or "primitive"), written once per content.
+
+    ``visual``: "full" (the fine visual meshes) or "coarse" (the collision meshes, also as the
+    look: renders about ten times faster); only the yumi model has a choice.
+    """
     if model not in ROBOT_MODELS:
         raise RobotModelError(f"unknown robot model {model!r} (use one of {', '.join(ROBOT_MODELS)})")
+    if visual not in ROBOT_VISUALS:
+        raise RobotModelError(f"unknown robot visual {visual!r} (use one of {', '.join(ROBOT_VISUALS)})")
+    if model != "yumi":
+        visual = "full"
     source = description_root() / "yumi_description" / "urdf" / "yumi.urdf"
     key = hashlib.sha1(source.read_bytes() + f"{_PREPARATION_VERSION}:{TOOL_OFFSET_M}:{source}".encode()).hexdigest()[:12]
-    path = Path(tempfile.gettempdir()) / "clarify-bt-sim" / f"yumi-{model}-{key}.urdf"
+    suffix = "" if visual == "full" else f"-{visual}"
+    path = Path(tempfile.gettempdir()) / "clarify-bt-sim" / f"yumi-{model}{suffix}-{key}.urdf"
     if not path.is_file():  # preparing the primitive model reads every mesh: do it once
-        atomic_write_text(path, _prepare(model))
+        atomic_write_text(path, _prepare(model, visual))
         log.debug("prepared %s model at %s", model, path)
     return path
 

@@ -33,6 +33,8 @@ PHYSICS_HZ = 240.0
 TABLE_CENTRE_M = (0.30, 0.0)
 TABLE_HALF_EXTENTS_M = (0.55, 0.70, 0.02)
 ROBOT_BASE_FRAME = "abb_yumi_base_link"
+#: The camera sees the YuMi's coarse (collision) meshes unless asked otherwise: see sim/robot_model.py.
+DEFAULT_ROBOT_VISUAL = "coarse"
 
 
 @dataclass
@@ -58,12 +60,13 @@ class SimWorld:
     """The simulated YuMi world; create with :meth:`create` (blocking) or :meth:`open` (async)."""
 
     def __init__(self, scene: Scene, robot_model: str, camera_size: tuple[int, int], seed: int,
-                 slip_probability: float) -> None:
+                 slip_probability: float, robot_visual: str = DEFAULT_ROBOT_VISUAL) -> None:
         import pybullet as pb
 
         self.pb = pb
         self.scene = scene
         self.robot_model = robot_model
+        self.robot_visual = robot_visual
         self.camera_size = camera_size
         self.rng = np.random.default_rng(seed)
         self.slip_probability = slip_probability
@@ -86,11 +89,15 @@ class SimWorld:
 
     @classmethod
     def create(cls, scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = (640, 480),
-               seed: int = 0, slip_probability: float = 0.0) -> SimWorld:
-        """Build the world (blocking: call outside the event loop, or use :meth:`open`)."""
+               seed: int = 0, slip_probability: float = 0.0, robot_visual: str = DEFAULT_ROBOT_VISUAL) -> SimWorld:
+        """Build the world (blocking: call outside the event loop, or use :meth:`open`).
+
+        ``robot_visual``: how the yumi model looks to the camera, "coarse" (its collision meshes:
+        renders about ten times faster) or "full" (the fine visual meshes, for a person watching).
+        """
         if not 0.0 <= slip_probability <= 1.0:
             raise SceneError(f"slip_probability must be in [0, 1], got {slip_probability}")
-        world = cls(scene, robot_model, camera_size, seed, slip_probability)
+        world = cls(scene, robot_model, camera_size, seed, slip_probability, robot_visual)
         try:
             world.kinematics.call_sync(world._build_kinematics)
             world.physics.call_sync(world._build_physics)
@@ -101,9 +108,11 @@ class SimWorld:
 
     @classmethod
     async def open(cls, scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = (640, 480),
-                   seed: int = 0, slip_probability: float = 0.0) -> SimWorld:
+                   seed: int = 0, slip_probability: float = 0.0,
+                   robot_visual: str = DEFAULT_ROBOT_VISUAL) -> SimWorld:
         """:meth:`create` from inside the event loop, without blocking it."""
-        return await asyncio.to_thread(cls.create, scene, robot_model, camera_size, seed, slip_probability)
+        return await asyncio.to_thread(cls.create, scene, robot_model, camera_size, seed, slip_probability,
+                                       robot_visual)
 
     def _build_kinematics(self) -> None:
         self.ik = KinematicModel()
@@ -123,7 +132,7 @@ class SimWorld:
                                    physicsClientId=cid)
         self.table = pb.createMultiBody(0, col, vis, [TABLE_CENTRE_M[0], TABLE_CENTRE_M[1], -hz], physicsClientId=cid)
         pb.changeDynamics(self.table, -1, lateralFriction=0.7, physicsClientId=cid)
-        self.robot = pb.loadURDF(str(prepared_urdf(self.robot_model)), [0, 0, 0], useFixedBase=True,
+        self.robot = pb.loadURDF(str(prepared_urdf(self.robot_model, self.robot_visual)), [0, 0, 0], useFixedBase=True,
                                  flags=pb.URDF_ENABLE_CACHED_GRAPHICS_SHAPES, physicsClientId=cid)
         self.parts = resolve_parts(cid, self.robot)
         for arm_name, arm in self.parts.arms.items():

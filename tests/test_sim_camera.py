@@ -48,3 +48,35 @@ def test_image_right_is_the_robots_minus_y(world: SimWorld) -> None:
     z_axis = frame.camera_in_base.orientation
     down = frame.camera_in_base.transform_point(np.array([0, 0, 1.0])) - frame.camera_in_base.position
     assert down[2] < -0.99 and z_axis.shape == (4,)
+
+
+def test_coarse_yumi_looks_like_its_collision_meshes() -> None:
+    """The cheap look is the description's own coarse meshes, the ones the physics collides with."""
+    import xml.etree.ElementTree as ET
+
+    from sim.robot_model import prepared_urdf
+
+    robot = ET.parse(prepared_urdf("yumi", "coarse")).getroot()
+    links = [link for link in robot.findall("link") if link.find("visual/geometry/mesh") is not None]
+    assert len(links) >= 15
+    for link in links:
+        visual = link.find("visual/geometry/mesh").get("filename")  # type: ignore[union-attr]
+        collision = link.find("collision/geometry/mesh").get("filename")  # type: ignore[union-attr]
+        assert visual == collision and "/coarse/" in visual
+
+
+@pytest.mark.slow
+def test_coarse_yumi_occludes_like_the_full_meshes() -> None:
+    """The camera sees the arm where it is: the coarse look covers the same pixels, within 5 %."""
+    counts = {}
+    for visual in ("full", "coarse"):
+        w = SimWorld.create(default_scene(), robot_model="yumi", camera_size=(320, 240), robot_visual=visual)
+        try:
+            frame = SimCamera(w, SimClock()).capture_sync()
+        finally:
+            w.close()
+        robot = (frame.segmentation == -1) & (frame.depth_m < 0.85)  # nearer than the table: the arms
+        counts[visual] = (int(robot.sum()), {k: int((frame.segmentation == k).sum()) for k in range(4)})
+    assert abs(counts["coarse"][0] - counts["full"][0]) <= 0.05 * counts["full"][0]
+    for k, n in counts["full"][1].items():
+        assert abs(counts["coarse"][1][k] - n) <= max(3, 0.02 * n)
