@@ -17,10 +17,11 @@ DATA = Path(__file__).parent / "data"
 BOWL_RADIUS_M = 0.09
 
 
-def clarify(*args: str, cwd: Path | None = None, timeout: float = 240) -> subprocess.CompletedProcess[str]:
+def clarify(*args: str, cwd: Path | None = None, timeout: float = 240,
+            stdin: str | None = None) -> subprocess.CompletedProcess[str]:
     env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONUNBUFFERED": "1"}
     return subprocess.run([sys.executable, "-m", "agent", *args], cwd=cwd or REPO, env=env, text=True,
-                          capture_output=True, timeout=timeout)
+                          capture_output=True, timeout=timeout, input=stdin)
 
 
 @pytest.fixture(scope="module")
@@ -120,3 +121,15 @@ def test_a_tree_for_objects_the_scene_lacks_is_exit_2(tmp_path):
     result = clarify("run", "--tree", str(tree), "--scene", str(DATA / "two_bananas_left.yaml"))
     assert result.returncode == 2
     assert "A, marker_61" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_keyboard_answers_are_the_headless_fallback(real_tree, tmp_path):
+    """--user text prints each question and reads the answer from standard input."""
+    report = tmp_path / "report.json"
+    result = clarify("run", "--tree", str(real_tree), "--scene", str(DATA / "two_bananas_left.yaml"),
+                     "--user", "text", "--report", str(report), stdin="no\nyes\nyes\n")
+    assert result.returncode == 0, result.stdout + result.stderr
+    body = json.loads(report.read_text())
+    assert body["questions"][0]["heard"] == "no" and body["questions"][0]["intent"] == "no"
+    assert body["picked"] == "objects[0] (banana)"
+    assert "Is the banana" in result.stdout
