@@ -133,3 +133,10 @@ def test_keyboard_answers_are_the_headless_fallback(real_tree, tmp_path):
     assert body["questions"][0]["heard"] == "no" and body["questions"][0]["intent"] == "no"
     assert body["picked"] == "objects[0] (banana)"
     assert "Is the banana" in result.stdout
+
+
+def test_a_repeated_category_without_an_intended_mark_is_exit_2_for_the_simulated_user(real_tree, tmp_path):
+    scene = tmp_path / "unmarked.yaml"
+    scene.write_text((DATA / "two_bananas_left.yaml").read_text().replace(", intended: true", ""))
+    result, _ = _run(real_tree, scene, tmp_path)
+    assert result.returncode == 2 and "banana appears 2 times" in result.stderr

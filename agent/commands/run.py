@@ -92,9 +92,21 @@ def check_tree_fits_scene(tree: NodeSpec, scene) -> None:
                             f"(scene: {', '.join(sorted(present)) or 'nothing'})")
 
 
+def check_intended_marks(scene) -> None:
+    """A simulated person answers from ``intended``: each repeated category needs exactly one mark."""
+    for category in sorted(set(scene.categories())):
+        objects = [o for o in scene.objects if o.category == category]
+        marked = sum(1 for o in objects if o.intended)
+        if len(objects) > 1 and marked != 1:
+            raise BadInputError(f"{scene.source}: {category} appears {len(objects)} times and {marked} of them are "
+                                "marked 'intended: true'; the simulated user needs exactly one")
+
+
 def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
     """Run, print the dialogue and the outcome, save the report; the exit status of a run."""
     check_tree_fits_scene(tree, scene)
+    if args.user in ("sim", "sim-voice") and not args.answers:
+        check_intended_marks(scene)
     from agent.runtime import run_task
     from speech.errors import SpeechError
 
