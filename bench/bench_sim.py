@@ -1,6 +1,12 @@
 """Simulator speed: wall time per pick-and-drop, physics steps per second, camera frame time.
 
-Run: ``.venv/bin/python bench/bench_sim.py [--rounds N]``; prints a table per robot model.
+Run: ``.venv/bin/python bench/bench_sim.py [--rounds N]``; prints a table per robot model and look.
+
+Rows: ``primitive`` (boxes; the IK client's model), ``yumi/full`` (the fine visual meshes) and
+``yumi/coarse`` (the description's coarse collision meshes as the look too: what the runtime uses).
+Pick-and-drop columns: ``same side`` (the default scene: banana and bowl on the left) and
+``across`` (experiment b: banana on the right, bowl on the left, carried across the table); wall
+seconds per pick-and-drop, and the simulated seconds it takes.
 """
 
 from __future__ import annotations
@@ -16,13 +22,18 @@ from agent.clock import SimClock
 from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
-from sim.scene import default_scene
+from sim.scene import Scene, default_scene
 from sim.world import SimWorld
 from vision.geometry import Pose, quat_from_rpy
 
+ACROSS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
+                      {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
+                      {"category": "bowl", "position": [0.52, 0.25]},
+                      {"category": "apple", "position": [0.30, 0.30]}]}
 
-def pick_and_drop(world: SimWorld) -> tuple[float, float]:
-    """One pick of the intended banana and drop in the bowl; (wall s, simulated s)."""
+
+def pick_and_drop(world: SimWorld, obj_id: str) -> tuple[float, float, bool]:
+    """Pick ``obj_id`` and drop it in the bowl (obj2); (wall s, simulated s, landed in the bowl)."""
 
     async def main() -> float:
         clock = SimClock()
@@ -31,10 +42,11 @@ def pick_and_drop(world: SimWorld) -> tuple[float, float]:
         physics = clock.create_task(run_physics(world, clock, stop), "sim")
 
         async def skill() -> None:
-            banana = world.object_frames()["obj1"]
+            banana = world.object_frames()[obj_id]
             await robot.pick(Pose(banana.position + np.array([0, 0, -0.01]), quat_from_rpy(math.pi, 0, banana.yaw_rad)))
             bowl = world.object_frames()["obj2"]
             await robot.drop(Pose(bowl.transform_point(np.array([0.02, 0, 0.10])), quat_from_rpy(math.pi, 0, 0)))
+            await clock.sleep(0.5)
 
         try:
             await clock.create_task(skill(), "skill")
@@ -45,7 +57,10 @@ def pick_and_drop(world: SimWorld) -> tuple[float, float]:
 
     start = time.perf_counter()
     sim_s = asyncio.run(main())
-    return time.perf_counter() - start, sim_s
+    wall = time.perf_counter() - start
+    ended = world.object_frames()
+    landed = float(np.linalg.norm(ended[obj_id].position[:2] - ended["obj2"].position[:2])) < 0.08
+    return wall, sim_s, landed
 
 
 def main() -> None:
@@ -53,17 +68,19 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     rows = []
-    for model in ("primitive", "yumi"):
+    across = Scene.from_dict(ACROSS, check_reach=False)
+    for model, visual in (("primitive", "full"), ("yumi", "full"), ("yumi", "coarse")):
         t0 = time.perf_counter()
-        world = SimWorld.create(default_scene(), robot_model=model)
+        world = SimWorld.create(default_scene(), robot_model=model, robot_visual=visual)
         create_s = time.perf_counter() - t0
         try:
-            walls, sims = [], []
+            results: dict[str, list[tuple[float, float, bool]]] = {"same": [], "across": []}
             for _ in range(args.rounds):
                 world.physics.call_sync(world.reset_scene, default_scene())
-                wall, sim = pick_and_drop(world)
-                walls.append(wall)
-                sims.append(sim)
+                results["same"].append(pick_and_drop(world, "obj1"))
+                world.physics.call_sync(world.reset_scene, across)
+                results["across"].append(pick_and_drop(world, "obj0"))
+            world.physics.call_sync(world.reset_scene, default_scene())
             t0 = time.perf_counter()
             world.physics.call_sync(world.step, 2400)
             steps_per_s = 2400 / (time.perf_counter() - t0)
@@ -77,12 +94,17 @@ def main() -> None:
                 frame_ms[size] = (time.perf_counter() - t0) / args.rounds * 1000
         finally:
             world.close()
-        rows.append((model, create_s, float(np.median(walls)), float(np.median(sims)), steps_per_s,
+        stats = {k: (float(np.median([r[0] for r in v])), float(np.median([r[1] for r in v])),
+                     sum(r[2] for r in v)) for k, v in results.items()}
+        rows.append((f"{model}/{visual}" if model == "yumi" else model, create_s, stats, steps_per_s,
                      frame_ms[(640, 480)], frame_ms[(320, 240)]))
-    print(f"{'model':<10} {'create s':>9} {'pick+drop wall s':>17} {'sim s':>7} {'steps/s':>9} "
-          f"{'frame 640x480 ms':>17} {'frame 320x240 ms':>17}")
-    for model, create_s, wall, sim, sps, f640, f320 in rows:
-        print(f"{model:<10} {create_s:>9.2f} {wall:>17.2f} {sim:>7.2f} {sps:>9.0f} {f640:>17.1f} {f320:>17.1f}")
+    n = args.rounds
+    print(f"{'model':<12} {'create s':>8} {'same side wall s':>16} {'sim s':>6} {'in bowl':>7} "
+          f"{'across wall s':>13} {'sim s':>6} {'in bowl':>7} {'steps/s':>8} {'640x480 ms':>10} {'320x240 ms':>10}")
+    for name, create_s, stats, sps, f640, f320 in rows:
+        (sw, ss, sk), (aw, as_, ak) = stats["same"], stats["across"]
+        print(f"{name:<12} {create_s:>8.2f} {sw:>16.2f} {ss:>6.1f} {f'{sk}/{n}':>7} "
+              f"{aw:>13.2f} {as_:>6.1f} {f'{ak}/{n}':>7} {sps:>8.0f} {f640:>10.1f} {f320:>10.1f}")
 
 
 if __name__ == "__main__":

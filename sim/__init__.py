@@ -8,7 +8,10 @@ API (what the runtime uses)::
 
     from sim.world import SimWorld
     world = SimWorld.create(scene, robot_model="yumi" | "primitive", camera_size=(640, 480),
-                            seed=0, slip_probability=0.0)          # blocking; or: await SimWorld.open(...)
+                            seed=0, slip_probability=0.0,
+                            robot_visual="coarse" | "full")     # blocking; or: await SimWorld.open(...)
+    # robot_visual: the camera sees the YuMi's coarse collision meshes (default, ~9x cheaper frames)
+    # or its fine visual meshes
     world.object_poses()      -> dict[str, Pose]   body frame, keyed "obj0", "obj1"... (scene order)
     world.object_frames()     -> dict[str, Pose]   grasp frames (sim/objects.py convention)
     world.object_categories() -> dict[str, str]
@@ -20,9 +23,13 @@ API (what the runtime uses)::
 
     from sim.robot import SimRobot                                # implements bt.robot.Robot
     robot = SimRobot(world, clock)
-    await robot.pick(grasp_in_base)        # UnreachableError / GraspMissedError / ObjectSlippedError
-    await robot.drop(release_in_base)      # tool pose above the target; then the arm goes home
+    await robot.pick(grasp_in_base, release_hint=None)   # UnreachableError / GraspMissedError / ObjectSlippedError
+        # release_hint: where the object goes next (tool pose), if known: the arm chosen reaches both,
+        # or UnreachableError before anything moves
+    await robot.drop(release_in_base)      # tool pose above the target (raised to clear the rims);
+                                           # stops, lets go, waits, retreats straight up, goes home
     await robot.place(place_in_base)
+    robot.is_parking(); await robot.wait_parked()   # a cancelled skill's empty arm goes home by itself
     await robot.open_gripper(); robot.gripper_is_open(); robot.is_holding()   # the last two: cached
     robot.force_slip(); robot.held_object() -> "obj1" | None
 
@@ -32,6 +39,10 @@ API (what the runtime uses)::
 
     from sim.demonstrator import record_demonstrations
     demo_set = record_demonstrations(scene, n=3, out_dir="demos", seed=0)   # -> DemonstrationSet
+
+Motion planning (sim/planner.py, on the kinematics worker): straight IK-tracked approaches,
+joint-space transports kept above the objects, key poses on the arm's home branch, collision checks
+against a mirror of the objects in the kinematic client.
 
 Every PyBullet call runs on a worker thread (sim/worker.py); the loop never blocks on PyBullet.
 The robot model: the YuMi URDF and meshes of rtb-data (Örebro University, BSD-3; see sim/NOTICE).

@@ -153,6 +153,7 @@ def test_carrying_across_the_table_lands_in_the_bowl_98_percent(world_factory, m
         else:
             failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'not in the bowl')}")
         arms_used.add(outcome.get("arm"))
+    print(f"\n{model}: {successes}/50 carried across into the bowl; arms used: {sorted(map(str, arms_used))}")
     assert {"right", "left"} <= arms_used
     assert successes >= 49, f"{successes}/50 carried into the bowl; failures: {failures[:3]}"
 
