@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from vision.geometry import Pose
-from vision.registry import AmbiguousFrameError, Detection, FrameRegistry, NameChange, UnknownFrameError
+from vision.registry import (AmbiguousFrameError, Detection, FrameRegistry, NameChange, PendingFrameError,
+                             UnknownFrameError)
 
 BANANAS = [("banana", 0.40, -0.10), ("banana", 0.45, 0.12)]
 BOWL = ("bowl", 0.50, 0.25)
@@ -15,8 +16,8 @@ def det(category: str, x: float, y: float, yaw: float = 0.0) -> Detection:
     return Detection(category, Pose.from_xyz_yaw(x, y, 0.02, yaw))
 
 
-def see(reg: FrameRegistry, objects: list[tuple[str, float, float]], start_s: float = 0.0, frames: int = 2) -> float:
-    """The same scene for ``frames`` frames at 1 Hz; returns the next stamp."""
+def see(reg: FrameRegistry, objects: list[tuple[str, float, float]], start_s: float = 0.0, frames: int = 5) -> float:
+    """The same scene for ``frames`` frames at 1 Hz (enough to settle a plain name); returns the next stamp."""
     for k in range(frames):
         reg.update([det(*o) for o in objects], start_s + k)
     return start_s + frames
@@ -57,7 +58,7 @@ def test_two_instances_are_numbered_and_plain_lookup_is_ambiguous():
 
 def test_names_are_stable_when_detections_come_in_another_order_and_jitter():
     reg = FrameRegistry()
-    see(reg, BANANAS)
+    see(reg, BANANAS, frames=2)
     first = reg.lookup("banana_1").instance_id
     reg.update([det("banana", 0.452, 0.118), det("banana", 0.401, -0.102)], 2.0)
     assert reg.lookup("banana_1").instance_id == first
@@ -152,8 +153,12 @@ def test_removing_a_candidate_during_a_dialogue_clears_the_scene_and_tells_liste
     for k in range(3):
         reg.update([det(*BANANAS[1]), det(*BOWL)], t + k)
     assert not reg.is_ambiguous("banana")
-    assert reg.lookup("banana").position[1] == pytest.approx(0.12)
     assert len(changes) == 1 and changes[0].removed == {"banana_1", "banana_2"} and changes[0].added == {"banana"}
+    # The vanished one may only be hiding: the plain name waits settle_frames frames without it.
+    with pytest.raises(PendingFrameError):
+        reg.lookup("banana")
+    see(reg, [BANANAS[1], BOWL], t + 3, frames=reg.settle_frames)
+    assert reg.lookup("banana").position[1] == pytest.approx(0.12)
 
 
 def test_paused_registry_ignores_detections_and_resume_rematches_the_moved_object():
@@ -204,3 +209,99 @@ def test_unknown_name_lists_what_is_known():
 def test_bad_settings_are_refused():
     with pytest.raises(ValueError, match="confirm_frames"):
         FrameRegistry(confirm_frames=0)
+
+
+def test_the_plain_name_waits_settle_frames_after_the_start():
+    reg = FrameRegistry(settle_frames=4)
+    see(reg, [BANANAS[0]], frames=3)
+    assert set(reg.name_map()) == {"banana"}  # named after confirm_frames
+    with pytest.raises(PendingFrameError, match="not settled"):
+        reg.lookup("banana")  # but a second banana might not have been seen yet
+    reg.update([det(*BANANAS[0])], 3.0)
+    assert reg.lookup("banana").position[0] == pytest.approx(0.40)
+
+
+def test_a_second_banana_seen_missed_and_seen_again_is_named_and_never_hands_out_the_plain_name():
+    # The start-up of seed 1009 of the never-wrong harness: banana 2 is seen, missed once, seen again.
+    reg = FrameRegistry()
+    frames = [BANANAS, [BANANAS[0]], BANANAS, [BANANAS[0]], [BANANAS[0]], BANANAS]
+    for t, objects in enumerate(frames):
+        reg.update([det(*o) for o in objects], float(t))
+        with pytest.raises((PendingFrameError, AmbiguousFrameError, UnknownFrameError)):
+            reg.lookup("banana")
+    assert set(reg.name_map()) == {"banana_1", "banana_2"}
+
+
+def test_a_tentative_track_survives_tentative_miss_limit_misses_then_is_dropped_and_rechecked():
+    reg = FrameRegistry(tentative_miss_limit=2, recheck_frames=3)
+    t = see(reg, [BANANAS[0]])
+    reg.update([det(*BANANAS[0]), det(*BANANAS[1])], t)  # a second banana, once
+    for k in range(1, 3):
+        reg.update([det(*BANANAS[0])], t + k)
+        assert reg.pending("banana")
+    reg.update([det(*BANANAS[0])], t + 3)
+    assert not reg.pending("banana")  # dropped after three misses in a row ...
+    for k in range(4, 7):
+        with pytest.raises(PendingFrameError):  # ... but looked for recheck_frames frames more
+            reg.lookup("banana")
+        reg.update([det(*BANANAS[0])], t + k)
+    assert reg.lookup("banana").position[1] == pytest.approx(-0.10)
+
+
+def test_a_mislabelled_sighting_of_a_named_object_never_feeds_a_tentative_track():
+    reg = FrameRegistry()
+    t = see(reg, [BANANAS[0], ("apple", 0.30, 0.30)])
+    for k in range(4):  # the apple is called a banana every frame: it stays the apple, no second banana
+        reg.update([det(*BANANAS[0]), det("banana", 0.30, 0.30)], t + k)
+        assert not reg.pending("banana")
+    assert set(reg.name_map()) == {"banana", "apple"}
+
+
+def test_the_resolved_instance_never_jumps_to_another_object():
+    reg = FrameRegistry()
+    t = see(reg, [*BANANAS, ("apple", 0.42, -0.06)])
+    chosen = reg.lookup("banana_1").instance_id
+    reg.resolve("banana", chosen)
+    # The chosen banana is missed; the apple next to it (4.5 cm) is called a banana.
+    reg.update([det(*BANANAS[1]), det("banana", 0.42, -0.06)], t)
+    assert reg.lookup("banana").instance_id == chosen
+    assert reg.lookup("banana").position[0] == pytest.approx(0.40)
+    assert reg.lookup("banana").position[1] == pytest.approx(-0.10)
+
+
+def test_the_moved_object_only_takes_a_detection_near_where_it_was_released():
+    reg = FrameRegistry()
+    t = see(reg, [*BANANAS, BOWL])
+    moved = reg.lookup("banana_1").instance_id
+    reg.resolve("banana", moved)
+    reg.pause()
+    reg.resume(moved_instance=moved, moved_to=[0.52, 0.25, 0.08])  # released over the bowl
+    with pytest.raises(PendingFrameError, match="moved"):
+        reg.locate("banana")  # who it is is known, where it is is not
+    assert reg.lookup("banana").instance_id == moved
+    # A banana appears elsewhere (a phantom, or another banana nobody had seen): not the moved one.
+    reg.update([det(*BANANAS[1]), det("banana", 0.30, -0.35), det(*BOWL)], t)
+    with pytest.raises(PendingFrameError):
+        reg.locate("banana")
+    reg.update([det(*BANANAS[1]), det("banana", 0.51, 0.24), det(*BOWL)], t + 1)
+    assert reg.locate("banana").instance_id == moved
+    assert reg.locate("banana").position[0] == pytest.approx(0.51)
+
+
+def test_a_second_resume_before_the_object_was_seen_keeps_both_places():
+    reg = FrameRegistry()
+    t = see(reg, [BANANAS[0], BOWL])
+    moved = reg.lookup("banana").instance_id
+    reg.pause()
+    reg.resume(moved_instance=moved, moved_to=[0.40, -0.10])  # a pick that failed: maybe still there
+    reg.pause()
+    reg.resume(moved_instance=moved, moved_to=[0.52, 0.25])  # then a drop
+    reg.update([det("banana", 0.41, -0.09), det(*BOWL)], t)
+    assert reg.locate("banana").position[0] == pytest.approx(0.40, abs=0.01)
+
+
+def test_new_settings_are_checked():
+    with pytest.raises(ValueError, match="settle_frames"):
+        FrameRegistry(settle_frames=-1)
+    with pytest.raises(ValueError, match="moved_radius_m"):
+        FrameRegistry(moved_radius_m=0.0)

@@ -10,9 +10,20 @@ a detection of nothing (or a banana labelled "apple" once) must not become a pha
 makes the scene look ambiguous — or, worse, makes a vanished banana look present. So
 
 * a new detection starts a *tentative* track, which gets a name only once it has been seen in
-  ``confirm_frames`` consecutive frames, with the same label, within ``confirm_radius_m`` (a
-  tentative track missed once is dropped);
+  ``confirm_frames`` frames, with the same label, within ``confirm_radius_m``; it survives up to
+  ``tentative_miss_limit`` consecutive misses (a detector that misses 15 % of the time would
+  otherwise drop a real second banana before it is ever named, and the first banana would take
+  the plain name: the wrong pick this registry exists to prevent);
 * a named track is forgotten only after more than ``miss_limit`` consecutive missed frames;
+* a plain category name is handed out only once the category has been *settled*: at least
+  ``settle_frames`` frames merged since the start and since a named track of it vanished,
+  ``recheck_frames`` since a tentative one did, and no tentative track of it now
+  (:class:`PendingFrameError` until then). Why: absence of a second
+  banana is only known after enough looks; asking is safe, acting on one of two is not;
+* confirmed tracks are matched first, tentative ones only to what is left (a mislabelled sighting
+  of a known apple never feeds a tentative "banana" there); the instance the person chose keeps
+  to detections of its own category within ``resolved_radius_m``: a resolved identity never
+  jumps to another object;
 * detections are matched to tracks by position across categories (a wrong label costs
   ``mismatch_cost_m`` extra), and a track's category is the majority vote of its last labels,
   so a label that is wrong now and then changes nothing;
@@ -20,15 +31,18 @@ makes the scene look ambiguous — or, worse, makes a vanished banana look prese
   averages out; an object that moved follows at once).
 
 During manipulation detection is paused; on resume the one object that may have moved
-(``moved_instance``) takes the leftover detection of its category, and keeps that privilege until
-it has been seen ``confirm_frames`` times at its new place. Listeners (:meth:`subscribe`) hear of
+(``moved_instance``) takes the leftover detection of its category nearest to where it was put
+(``moved_to``: the grasp or release point; within ``moved_radius_m``, horizontally), and keeps that
+privilege until it has been seen ``confirm_frames`` times at its new place. Until it is seen there,
+:meth:`FrameRegistry.locate` (a look-up that needs the pose) raises :class:`PendingFrameError`;
+:meth:`FrameRegistry.lookup` still answers who it is (``in gripper banana?``). Listeners (:meth:`subscribe`) hear of
 every change of names, so a dialogue about a banana that was taken away can stop.
 
 Errors::
 
     FrameError
     ├── UnknownFrameError      no object of that name or category is known
-    ├── PendingFrameError      the category may have another instance not confirmed yet: wait
+    ├── PendingFrameError      not settled yet (another instance may appear, or it moved unseen): wait
     └── AmbiguousFrameError    several instances of the category, none resolved
 """
 
@@ -62,10 +76,10 @@ class UnknownFrameError(FrameError):
 
 
 class PendingFrameError(FrameError):
-    """A plain category name while another instance of it is still tentative: it may become ambiguous."""
+    """Not settled yet: another instance of the category may appear, or the object moved and is unseen."""
 
-    def __init__(self, category: str) -> None:
-        super().__init__(f"{category!r} is not settled yet: another one may be there (wait for the next frames)")
+    def __init__(self, category: str, reason: str = "another one may be there") -> None:
+        super().__init__(f"{category!r} is not settled yet: {reason} (wait for the next frames)")
         self.category = category
 
 
@@ -103,7 +117,7 @@ class TrackedObject:
     last_seen_s: float
     ordinal: int  # order of appearance within its category: the k of banana_k (0 while tentative)
     misses: int = 0  # consecutive frames without a detection
-    hits: int = 1  # consecutive frames with one
+    hits: int = 1  # frames with one: consecutive once confirmed, all of them while tentative
     confirmed: bool = False
     history: list[tuple[float, Pose]] = field(default_factory=list)  # observations of its own category
     labels: deque[str] = field(default_factory=deque)  # the categories it was detected as, newest last
@@ -134,11 +148,16 @@ class FrameRegistry:
 
     def __init__(self, match_radius_m: float = 0.06, miss_limit: int = 6, history_len: int = 20,
                  confirm_frames: int = 2, mismatch_cost_m: float = 0.03, still_radius_m: float = 0.015,
-                 smooth_frames: int = 5, confirm_radius_m: float = 0.025) -> None:
+                 smooth_frames: int = 5, confirm_radius_m: float = 0.025, tentative_miss_limit: int = 2,
+                 settle_frames: int = 5, recheck_frames: int = 3, resolved_radius_m: float = 0.03, moved_radius_m: float = 0.15) -> None:
         if confirm_frames < 1 or miss_limit < 0 or history_len < 1 or smooth_frames < 1:
             raise ValueError("confirm_frames, history_len and smooth_frames must be at least 1, miss_limit at least 0")
-        if match_radius_m <= 0:
-            raise ValueError(f"match_radius_m must be positive, got {match_radius_m}")
+        if tentative_miss_limit < 0 or settle_frames < 0 or recheck_frames < 0:
+            raise ValueError("tentative_miss_limit, settle_frames and recheck_frames must not be negative")
+        for name, value in (("match_radius_m", match_radius_m), ("resolved_radius_m", resolved_radius_m),
+                            ("moved_radius_m", moved_radius_m), ("confirm_radius_m", confirm_radius_m)):
+            if value <= 0:
+                raise ValueError(f"{name} must be positive, got {value}")
         self.match_radius_m = match_radius_m
         self.miss_limit = miss_limit
         self.history_len = history_len
@@ -147,6 +166,14 @@ class FrameRegistry:
         self.still_radius_m = still_radius_m
         self.smooth_frames = smooth_frames
         self.confirm_radius_m = confirm_radius_m
+        self.tentative_miss_limit = tentative_miss_limit
+        self.settle_frames = settle_frames
+        self.recheck_frames = recheck_frames
+        self.resolved_radius_m = resolved_radius_m
+        self.moved_radius_m = moved_radius_m
+        self._unsettled_until: dict[str, int] = {}  # category -> update_count before which its plain name waits
+        self._moved_to: list[np.ndarray] = []  # where the moved object may be (x, y in the base frame)
+        self._moved_seen = False  # has the moved object been seen since the resume?
         self._objects: dict[int, TrackedObject] = {}
         self._next_id = 1
         self._next_ordinal: dict[str, int] = {}
@@ -168,11 +195,22 @@ class FrameRegistry:
         self._paused = True
         self.epoch += 1
 
-    def resume(self, moved_instance: int | None = None) -> None:
-        """Accept detections again; ``moved_instance`` is the one object that may have moved."""
+    def resume(self, moved_instance: int | None = None, moved_to: Sequence[float] | np.ndarray | None = None) -> None:
+        """Accept detections again; ``moved_instance`` is the one object that may have moved.
+
+        ``moved_to`` (base frame, metres; only x and y count) is where the skill took it: the grasp
+        point of a pick (the object is lifted above it), the release point of a drop. A detection
+        farther than ``moved_radius_m`` from it is never taken for the moved object. Resuming
+        again before it was seen (a failed skill) keeps the earlier places as candidates too.
+        """
         self._paused = False
         if moved_instance is not None and moved_instance in self._objects:
+            if self._moved_hint != moved_instance or self._moved_seen:
+                self._moved_to = []
+            if moved_to is not None:
+                self._moved_to.append(np.asarray(moved_to, dtype=float)[:2].copy())
             self._moved_hint = moved_instance
+            self._moved_seen = False
             self._objects[moved_instance].hits = 0
         self.epoch += 1
 
@@ -187,35 +225,58 @@ class FrameRegistry:
         self.update_count += 1
         before = self.name_map()
         hint = self._objects.get(self._moved_hint) if self._moved_hint is not None else None
-        tracks = [o for o in self._objects.values() if o is not hint]
-        pairs, leftover = self._associate(list(detections), tracks)
+        confirmed = [o for o in self._objects.values() if o.confirmed and o is not hint]
+        tentative = [o for o in self._objects.values() if not o.confirmed and o is not hint]
+        # Named tracks first: what they explain never starts or feeds a tentative track.
+        pairs, leftover = self._associate(list(detections), confirmed)
         matched: set[int] = set()
         for det, obj in pairs:
             self._observe(obj, det, stamp_s)
             matched.add(obj.instance_id)
         if hint is not None:
-            # The manipulated object may be anywhere: near its last pose, else the best leftover of its category.
-            own = [d for d in leftover if d.category == hint.category]
-            if own:
-                det = min(own, key=lambda d: (float(np.linalg.norm(d.pose_in_base.position - hint.position)) > self.match_radius_m,
-                                              -d.score))
+            det = self._moved_detection(hint, leftover)
+            if det is not None:
                 leftover.remove(det)
                 if float(np.linalg.norm(det.pose_in_base.position - hint.position)) > self.match_radius_m:
                     hint.history.clear()  # a new place: the old observations say nothing about it
                 self._observe(hint, det, stamp_s)
                 matched.add(hint.instance_id)
+                self._moved_seen = True
                 if hint.hits >= self.confirm_frames:
                     self._moved_hint = None
+                    self._moved_to = []
+        pairs, leftover = self._associate(leftover, tentative)
+        for det, obj in pairs:
+            self._observe(obj, det, stamp_s)
+            matched.add(obj.instance_id)
         for obj in list(self._objects.values()):
             if obj.instance_id in matched:
                 continue
             obj.misses += 1
-            obj.hits = 0
-            if not obj.confirmed or obj.misses > self.miss_limit:
+            if obj.confirmed:
+                obj.hits = 0
+                if obj.misses > self.miss_limit:
+                    self._forget(obj)
+            elif obj.misses > self.tentative_miss_limit:
                 self._forget(obj)
         for det in leftover:
             self._add(det, stamp_s)
         return self._announce(before)
+
+    def _moved_detection(self, hint: TrackedObject, leftover: list[Detection]) -> Detection | None:
+        """The leftover detection of the moved object's category nearest to where it was put, if any."""
+        own = [d for d in leftover if d.category == hint.category]
+        if not own:
+            return None
+        if self._moved_to:
+            def away(d: Detection) -> float:
+                xy = d.pose_in_base.position[:2]
+                return min(float(np.linalg.norm(xy - p)) for p in self._moved_to)
+            near = [d for d in own if away(d) <= self.moved_radius_m]
+            return min(near, key=away) if near else None
+        # No place given: near its last pose, else the best leftover of its category.
+        return min(own, key=lambda d: (float(np.linalg.norm(d.pose_in_base.position - hint.position)) > self.match_radius_m,
+                                       -d.score))
 
     def _announce(self, before: dict[str, int]) -> bool:
         after = self.name_map()
@@ -239,8 +300,12 @@ class FrameRegistry:
                 c = float(np.linalg.norm(d.pose_in_base.position - t.position))
                 if not t.confirmed:
                     # A tentative track must be seen again at the same place with the same label:
-                    # two phantoms in a row rarely agree on both.
+                    # two phantoms rarely agree on both.
                     if d.category != t.category or c > self.confirm_radius_m:
+                        continue
+                elif self._resolved.get(t.category) == t.instance_id:
+                    # The chosen instance does not move by itself: only its own kind, close by.
+                    if d.category != t.category or c > self.resolved_radius_m:
                         continue
                 elif d.category != t.category:
                     c += self.mismatch_cost_m
@@ -283,6 +348,8 @@ class FrameRegistry:
         log.info("instance %d is a %s after all (was %s)", obj.instance_id, category, obj.category)
         if self._resolved.get(obj.category) == obj.instance_id:
             del self._resolved[obj.category]
+        if obj.confirmed:
+            self._unsettle(obj.category, self.settle_frames)  # one fewer of the old kind: hiding, or gone?
         obj.category = category
         obj.history.clear()
         if obj.confirmed:
@@ -312,6 +379,10 @@ class FrameRegistry:
         obj.confirmed = True
         log.debug("instance %d confirmed as %s #%d", obj.instance_id, obj.category, obj.ordinal)
 
+    def _unsettle(self, category: str, frames: int) -> None:
+        until = self.update_count + frames
+        self._unsettled_until[category] = max(self._unsettled_until.get(category, 0), until)
+
     def _add(self, det: Detection, stamp_s: float) -> None:
         obj = TrackedObject(self._next_id, det.category, det.pose_in_base, det.score, stamp_s, stamp_s, 0)
         obj.history.append((stamp_s, det.pose_in_base))
@@ -323,12 +394,16 @@ class FrameRegistry:
 
     def _forget(self, obj: TrackedObject) -> None:
         del self._objects[obj.instance_id]
+        # A vanished instance, or a candidate that stopped being seen, may only be hiding: the plain
+        # name waits for a few more frames without it.
+        self._unsettle(obj.category, self.settle_frames if obj.confirmed else self.recheck_frames)
         if obj.confirmed:
             log.info("instance %d (%s) is gone", obj.instance_id, obj.category)
         if self._resolved.get(obj.category) == obj.instance_id:
             del self._resolved[obj.category]
         if self._moved_hint == obj.instance_id:
             self._moved_hint = None
+            self._moved_to = []
 
     # -- naming and lookup -------------------------------------------------------------------------
 
@@ -361,9 +436,22 @@ class FrameRegistry:
         """Is a tentative track of ``category`` being watched (a second banana that may be real)?
 
         Why: acting on the plain name while a second instance is about to be confirmed would pick
-        one of two bananas without asking. Tentative tracks live ``confirm_frames`` frames at most.
+        one of two bananas without asking. A tentative track lives until it is confirmed or has
+        been missed more than ``tentative_miss_limit`` frames in a row.
         """
         return any(not o.confirmed and o.category == category for o in self._objects.values())
+
+    def settled(self, category: str) -> bool:
+        """May the plain name ``category`` be trusted to mean its one instance?
+
+        Only after ``settle_frames`` frames since the start and since a named track of it was last
+        forgotten, ``recheck_frames`` since a tentative one was dropped (a real object missed a few
+        times in a row must not be given up on at once), and with no tentative track of it now.
+        Why these counts: with a detector that misses one frame in five, an object unseen in
+        five frames is still there with odds of about 1 in 2000.
+        """
+        until = max(self.settle_frames, self._unsettled_until.get(category, 0))
+        return self.update_count >= until and not self.pending(category)
 
     def is_ambiguous(self, category: str) -> bool:
         return len(self.candidates(category)) > 1 and category not in self._resolved
@@ -372,12 +460,24 @@ class FrameRegistry:
         """The object called ``name``: a plain category, or an instance name such as ``banana_2``."""
         for obj in self.objects():
             if self.name_of(obj) == name:
-                if name == obj.category and obj.category not in self._resolved and self.pending(name):
-                    raise PendingFrameError(name)
+                if name == obj.category and obj.category not in self._resolved and not self.settled(name):
+                    raise PendingFrameError(name, "another one may be there" if self.pending(name)
+                                            else "too few frames since the start or since one vanished")
                 return obj
         if self.is_ambiguous(name):
             raise AmbiguousFrameError(name, [n for n, _ in self.candidates(name)])
         raise UnknownFrameError(name, sorted(self.name_map()))
+
+    def locate(self, name: str) -> TrackedObject:
+        """Like :meth:`lookup`, for a use that needs the pose (a grasp, "is it in the bowl?").
+
+        Why separate: the moved object keeps its identity while it is in the gripper (``lookup``
+        answers ``in gripper banana?``), but its pose is unknown until it is seen at its new place.
+        """
+        obj = self.lookup(name)
+        if obj.instance_id == self._moved_hint and not self._moved_seen:
+            raise PendingFrameError(obj.category, "it was moved and is not seen at its new place yet")
+        return obj
 
     def get(self, instance_id: int) -> TrackedObject | None:
         obj = self._objects.get(instance_id)
