@@ -39,8 +39,11 @@ Config = tuple[float, ...]
 JOINT_STEP_RAD = 0.04
 #: ... and the tool moves at most this far between waypoints, metres (the skills' waypoint spacing).
 TOOL_STEP_M = 0.02
-#: A transport keeps the gripper within this angle of straight down, radians.
+#: A transport keeps the gripper within this angle of straight down near its floor, radians ...
 MAX_TILT_RAD = 0.35
+#: ... and may tilt this much more per metre above the floor, up to MAX_TILT_HIGH_RAD.
+TILT_PER_M = 6.0
+MAX_TILT_HIGH_RAD = 0.8
 #: Along a straight line, one tracking step (at most ``TOOL_STEP_M``) may move a joint this far, radians.
 JUMP_PER_STEP_RAD = 0.35
 #: Via-point subdivisions of one joint segment before giving up.
@@ -49,10 +52,21 @@ MAX_SUBDIVISIONS = 5
 
 @dataclass(frozen=True)
 class Corridor:
-    """Where the tool may go during a transport: at or above ``min_tool_z_m``, pointing down."""
+    """Where the tool may go during a transport: at or above ``min_tool_z_m``, pointing down.
+
+    Near the floor the gripper may tilt ``max_tilt_rad``; higher up it may tilt more (what it
+    carries swings lower when it tilts, and there is room for that up there).
+    """
 
     min_tool_z_m: float
     max_tilt_rad: float = MAX_TILT_RAD
+
+    def allows(self, pose: Pose) -> bool:
+        z = float(pose.position[2])
+        if z < self.min_tool_z_m:
+            return False
+        room = max(0.0, z - self.min_tool_z_m - 0.02)
+        return tilt_of(pose) <= min(MAX_TILT_HIGH_RAD, self.max_tilt_rad + TILT_PER_M * room)
 
 
 def tilt_of(pose: Pose) -> float:
@@ -209,8 +223,7 @@ class ArmPlanner:
         """Waypoints from ``qa`` (excluded) to ``qb`` in joint space, inside ``corridor``."""
         a, b = np.asarray(qa, dtype=float), np.asarray(qb, dtype=float)
         samples, poses = self._sample(arm, a, b)
-        bad = [k for k, pose in enumerate(poses[:-1])
-               if pose.position[2] < corridor.min_tool_z_m or tilt_of(pose) > corridor.max_tilt_rad]
+        bad = [k for k, pose in enumerate(poses[:-1]) if not corridor.allows(pose)]
         if not bad:
             return samples
         if _depth >= MAX_SUBDIVISIONS:
@@ -220,7 +233,8 @@ class ArmPlanner:
                       [round(tilt_of(p), 2) for p in poses[::max(1, len(poses) // 8)]])
             raise UnreachableError(
                 f"the {arm} arm finds no way above the table near ({pose.position[0]:.3f}, "
-                f"{pose.position[1]:.3f}) (the tool would dip to {pose.position[2]:.3f} m)"
+                f"{pose.position[1]:.3f}) (the tool would dip to {pose.position[2]:.3f} m "
+                f"or tilt {math.degrees(tilt_of(pose)):.0f} degrees)"
             )
         pa, pb = self.model.forward(arm, qa), self.model.forward(arm, qb)
         # the via point half-way, higher with every split (the arm bows less when lifted)

@@ -372,7 +372,15 @@ class SimRobot:
                 fast = planner.line(arm, sol.q, [np.array([target[0], target[1], approach_z])])
                 slow = planner.line(arm, fast[-1], [target.copy()])
                 self._check_clear(arm, fast + slow, held | touching, f"going down to ({target[0]:.3f}, {target[1]:.3f})")
-                across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z, hang_m))
+                try:
+                    across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z, hang_m))
+                except UnreachableError as exc:  # a straight line across, and down from where it ends
+                    log.debug("%s arm, yaw %.0f deg: %s; trying a straight line", arm, math.degrees(yaw), exc)
+                    across = planner.line(arm, q0, [above], orientation=down_pose(above, yaw).orientation)
+                    fast = planner.line(arm, across[-1], [np.array([target[0], target[1], approach_z])])
+                    slow = planner.line(arm, fast[-1], [target.copy()])
+                    self._check_clear(arm, fast + slow, held | touching,
+                                      f"going down to ({target[0]:.3f}, {target[1]:.3f})")
                 self._check_clear(arm, across, held, "on the way across")
             except UnreachableError as exc:
                 log.debug("%s arm, yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
@@ -427,18 +435,23 @@ class SimRobot:
         tallest = max((CATEGORIES[o.category].height_m for o in self.world.scene.objects), default=0.0)
         return max(0.20, tallest + self.settings.clearance_m, tallest + hang_m + self.settings.clearance_m / 2)
 
-    def _rim_under(self, xy: np.ndarray, radius_m: float, exclude: str) -> float:
-        """Top of the tallest object whose footprint comes within ``radius_m`` of ``xy`` (0: the table)."""
-        top = 0.0
+    def _objects_under(self, xy: np.ndarray, radius_m: float, exclude: str) -> list[str]:
+        """Objects whose footprint comes within ``radius_m`` of ``xy``."""
+        under = []
         for obj_id, pose in self.world.object_poses().items():
             if obj_id == exclude:
                 continue
-            spec = self.world.specs[obj_id]
-            circles = footprint_in_table(spec, float(pose.position[0]), float(pose.position[1]),
+            circles = footprint_in_table(self.world.specs[obj_id], float(pose.position[0]), float(pose.position[1]),
                                          yaw_of(pose.orientation))
             if any(math.hypot(x - xy[0], y - xy[1]) < r + radius_m for x, y, r in circles):
-                top = max(top, float(pose.position[2]) + spec.height_m)
-        return top
+                under.append(obj_id)
+        return under
+
+    def _rim_under(self, xy: np.ndarray, radius_m: float, exclude: str) -> float:
+        """Top of the tallest object whose footprint comes within ``radius_m`` of ``xy`` (0: the table)."""
+        poses = self.world.object_poses()
+        return max((float(poses[o].position[2]) + self.world.specs[o].height_m
+                    for o in self._objects_under(xy, radius_m, exclude)), default=0.0)
 
     async def _release_at(self, pose: Pose, lower: bool) -> None:
         self._require_physics()
@@ -477,8 +490,10 @@ class SimRobot:
         else:
             yaws = [tool_yaw + t for t in DROP_TURNS_RAD]
         try:
+            # a place may touch what it puts the object on; a drop stays clear of everything but what it holds
+            touching = {obj_id} | (set(self._objects_under(target[:2], reach, obj_id)) if lower else set())
             route = await self.world.kinematics.call(self._plan_descent, arm, target, yaws, travel_z, hang,
-                                                     frozenset({obj_id}))
+                                                     frozenset(touching))
         except UnreachableError as exc:
             raise UnreachableError(f"{verb}: {exc}") from exc
         await self._run(arm, route, None, may_slip=True)
