@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from vision.geometry import Pose
-from vision.registry import (AmbiguousFrameError, Detection, FrameRegistry, NameChange, PendingFrameError,
+from vision.registry import (AmbiguousFrameError, Detection, FrameRegistry, LostFrameError, NameChange, PendingFrameError,
                              UnknownFrameError)
 
 BANANAS = [("banana", 0.40, -0.10), ("banana", 0.45, 0.12)]
@@ -305,3 +305,21 @@ def test_new_settings_are_checked():
         FrameRegistry(settle_frames=-1)
     with pytest.raises(ValueError, match="moved_radius_m"):
         FrameRegistry(moved_radius_m=0.0)
+
+
+def test_when_the_chosen_instance_vanishes_the_other_never_takes_its_name_until_it_is_seen_again():
+    # Seed 1099 of the never-wrong harness: the chosen banana dropped in a bowl the camera cannot see
+    # into is forgotten; the other banana must not become "banana".
+    reg = FrameRegistry(miss_limit=2)
+    t = see(reg, [*BANANAS, BOWL])
+    chosen = reg.lookup("banana_1").instance_id
+    reg.resolve("banana", chosen)
+    reg.pause()
+    reg.resume(moved_instance=chosen, moved_to=[0.50, 0.25])
+    t = see(reg, [BANANAS[1], BOWL], t, frames=8)
+    with pytest.raises(LostFrameError, match="chosen earlier"):
+        reg.lookup("banana")
+    assert "banana" not in reg.name_map() and not reg.is_ambiguous("banana")
+    see(reg, [BANANAS[1], BOWL, ("banana", 0.51, 0.24)], t)  # seen again in the bowl
+    assert reg.lookup("banana").position[0] == pytest.approx(0.51)
+    assert reg.lookup("banana").instance_id != reg.lookup("banana_2").instance_id

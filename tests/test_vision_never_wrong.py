@@ -34,8 +34,8 @@ from sim.scene import Scene, SceneError
 from sim.world import SimWorld
 from vision.detectors import SegmentationDetector
 from vision.noise import DetectionNoise, apply_noise
-from vision.registry import (AmbiguousFrameError, FrameError, FrameRegistry, PendingFrameError, TrackedObject,
-                             UnknownFrameError)
+from vision.registry import (AmbiguousFrameError, FrameError, FrameRegistry, LostFrameError, PendingFrameError,
+                             TrackedObject, UnknownFrameError)
 
 NOISE = DetectionNoise(miss_p=0.15, position_sigma_m=0.005, yaw_sigma_deg=4.0, wrong_category_p=0.08,
                        spurious_per_frame=0.2)
@@ -71,7 +71,9 @@ class WrongObject(AssertionError):
 @dataclass
 class _Harness:
     seed: int
-    pose_lookup: str  # "locate" (pose-needing look-ups wait for a moved object) or "lookup"
+    #: "proposed": pose-needing look-ups use ``locate`` and resume says where the object went;
+    #: "current": what bt/behaviours does today (``lookup`` everywhere, ``resume`` without a place)
+    mode: str
     rng: np.random.Generator = field(init=False)
     scene: Scene = field(init=False)
     world: SimWorld = field(init=False)
@@ -80,16 +82,22 @@ class _Harness:
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.seed)
-        self.scene = _scene(self.rng)
+        self.detector = SegmentationDetector()
+        while True:
+            # Only scenes the camera sees whole: an object hidden behind the arm at home (far side of
+            # the table, y < -0.3 m) is not there for any detector, noisy or not.
+            self.scene = _scene(self.rng)
+            self.world = SimWorld.create(self.scene, robot_model="primitive", camera_size=(320, 240), seed=self.seed)
+            self.camera = SimCamera(self.world, SimClock())
+            self._render()
+            if len(self.clean) == len(self.scene.objects):
+                break
+            self.world.close()
         self.intended = next(o.id for o in self.scene.objects if o.intended)
         self.bowl = next(o.id for o in self.scene.objects if o.category == "bowl")
         bananas = [o.id for o in self.scene.objects if o.category == "banana"]
         self.remove = next(b for b in bananas if b != self.intended) if len(bananas) == 2 and self.rng.random() < 0.3 else None
-        self.world = SimWorld.create(self.scene, robot_model="primitive", camera_size=(320, 240), seed=self.seed)
-        self.camera = SimCamera(self.world, SimClock())
-        self.detector = SegmentationDetector()
         self.reg = FrameRegistry()
-        self._render()
 
     # -- the world ---------------------------------------------------------------------------------
 
@@ -134,7 +142,10 @@ class _Harness:
         self.reg.update(apply_noise(self.clean, NOISE, self.rng), t)
 
     def pose_of(self, name: str) -> TrackedObject:
-        return self.reg.locate(name) if self.pose_lookup == "locate" else self.reg.lookup(name)
+        return self.reg.locate(name) if self.mode == "proposed" else self.reg.lookup(name)
+
+    def resume(self, instance_id: int, moved_to: np.ndarray) -> None:
+        self.reg.resume(moved_instance=instance_id, moved_to=moved_to if self.mode == "proposed" else None)
 
     def run(self) -> str:
         frames = [0.0, 1.0] + [float(t) for t in range(1, int(MAX_TIME_S) + 1)]
@@ -160,7 +171,7 @@ class _Harness:
                 if state == "pick":  # the pick ends; the drop starts in the same tick
                     self.world.physics.call_sync(self._lift, self._picked)
                     self._render()
-                    self.reg.resume(moved_instance=target.instance_id, moved_to=target.position.copy())
+                    self.resume(target.instance_id, target.position.copy())
                     state = "holding"
                 if state == "holding":
                     try:
@@ -178,7 +189,7 @@ class _Harness:
                     self._drop_release = release
                     state, resume_at = "drop", k + DROP_TICKS
                     continue
-                self.reg.resume(moved_instance=target.instance_id, moved_to=self._drop_release)
+                self.resume(target.instance_id, self._drop_release)
                 state, awaiting_from = "dropped", self.reg.update_count
                 continue
             if state == "dropped" and self.reg.update_count == awaiting_from:
@@ -187,7 +198,7 @@ class _Harness:
                 if k < resume_at:
                     continue
                 assert target is not None
-                self.reg.resume(moved_instance=target.instance_id, moved_to=self._missed_at)
+                self.resume(target.instance_id, self._missed_at)
                 state = self._after_miss
                 continue
             # Fallback [scene clear?, disambiguate]
@@ -218,6 +229,8 @@ class _Harness:
             try:
                 bowl = self.pose_of("bowl")
                 banana = self.pose_of("banana")
+            except LostFrameError as exc:
+                return f"failed safely: {exc}"
             except AmbiguousFrameError as exc:
                 if state == "dropped":
                     return f"failed safely: after the drop {exc}"
@@ -254,6 +267,8 @@ class _Harness:
             # pick banana
             try:
                 target = self.pose_of("banana")
+            except LostFrameError as exc:
+                return f"failed safely: {exc}"
             except AmbiguousFrameError as exc:
                 ambiguous = exc.category
                 continue
@@ -282,9 +297,11 @@ class _Harness:
             raise WrongObject(f"the drop's bowl at {bowl.position.round(3)} is no bowl")
 
 
-def run_once(seed: int, pose_lookup: str = "locate", trace: Callable[[str], None] | None = None) -> str:
+def run_once(seed: int, mode: str = "proposed", trace: Callable[[str], None] | None = None) -> str:
     """One run; returns "success", "failed safely: …", or "WRONG: …"."""
-    harness = _Harness(seed, pose_lookup)
+    if mode not in ("proposed", "current"):
+        raise ValueError(f"mode must be 'proposed' or 'current', got {mode!r}")
+    harness = _Harness(seed, mode)
     try:
         outcome = harness.run()
     except WrongObject as exc:

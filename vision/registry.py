@@ -33,7 +33,10 @@ makes the scene look ambiguous — or, worse, makes a vanished banana look prese
 During manipulation detection is paused; on resume the one object that may have moved
 (``moved_instance``) takes the leftover detection of its category nearest to where it was put
 (``moved_to``: the grasp or release point; within ``moved_radius_m``, horizontally), and keeps that
-privilege until it has been seen ``confirm_frames`` times at its new place. Until it is seen there,
+privilege until it has been seen ``confirm_frames`` times at its new place. If the chosen instance
+vanishes (a banana dropped where the camera cannot see it), its plain name passes to no other
+instance (:class:`LostFrameError`); a new track confirmed where it was last, or where it was put,
+is the chosen one again. Until it is seen there,
 :meth:`FrameRegistry.locate` (a look-up that needs the pose) raises :class:`PendingFrameError`;
 :meth:`FrameRegistry.lookup` still answers who it is (``in gripper banana?``). Listeners (:meth:`subscribe`) hear of
 every change of names, so a dialogue about a banana that was taken away can stop.
@@ -43,6 +46,7 @@ Errors::
     FrameError
     ├── UnknownFrameError      no object of that name or category is known
     ├── PendingFrameError      not settled yet (another instance may appear, or it moved unseen): wait
+    ├── LostFrameError         the instance the person chose is no longer seen: never another in its place
     └── AmbiguousFrameError    several instances of the category, none resolved
 """
 
@@ -80,6 +84,15 @@ class PendingFrameError(FrameError):
 
     def __init__(self, category: str, reason: str = "another one may be there") -> None:
         super().__init__(f"{category!r} is not settled yet: {reason} (wait for the next frames)")
+        self.category = category
+
+
+class LostFrameError(FrameError):
+    """The instance the person chose vanished; the plain name must not pass to another instance."""
+
+    def __init__(self, category: str, where: np.ndarray) -> None:
+        super().__init__(f"the {category} chosen earlier is no longer seen (last near x {where[0]:.2f} m, "
+                         f"y {where[1]:.2f} m); no other {category} takes its place without asking")
         self.category = category
 
 
@@ -178,6 +191,8 @@ class FrameRegistry:
         self._next_id = 1
         self._next_ordinal: dict[str, int] = {}
         self._resolved: dict[str, int] = {}  # category -> instance id chosen by the person
+        #: category -> places (x, y, radius) where its chosen instance, now vanished, may turn up again
+        self._lost: dict[str, list[tuple[np.ndarray, float]]] = {}
         self._paused = False
         self._moved_hint: int | None = None
         self._listeners: list[Callable[[NameChange], None]] = []
@@ -377,6 +392,12 @@ class FrameRegistry:
     def _confirm(self, obj: TrackedObject) -> None:
         obj.ordinal = self._take_ordinal(obj.category)
         obj.confirmed = True
+        places = self._lost.get(obj.category)
+        if places and any(float(np.linalg.norm(obj.position[:2] - p)) <= r for p, r in places):
+            # The chosen one seen again where it was last (the banana in the bowl, hidden a while).
+            del self._lost[obj.category]
+            self._resolved[obj.category] = obj.instance_id
+            log.info("instance %d is the chosen %s again", obj.instance_id, obj.category)
         log.debug("instance %d confirmed as %s #%d", obj.instance_id, obj.category, obj.ordinal)
 
     def _unsettle(self, category: str, frames: int) -> None:
@@ -401,6 +422,11 @@ class FrameRegistry:
             log.info("instance %d (%s) is gone", obj.instance_id, obj.category)
         if self._resolved.get(obj.category) == obj.instance_id:
             del self._resolved[obj.category]
+            places = [(obj.position[:2].copy(), self.match_radius_m)]
+            if self._moved_hint == obj.instance_id and not self._moved_seen:
+                places = [(p, self.moved_radius_m) for p in self._moved_to] or places
+            self._lost[obj.category] = places
+            log.info("the chosen %s (instance %d) is no longer seen", obj.category, obj.instance_id)
         if self._moved_hint == obj.instance_id:
             self._moved_hint = None
             self._moved_to = []
@@ -419,7 +445,7 @@ class FrameRegistry:
         if not obj.confirmed:
             raise UnknownFrameError(f"#{obj.instance_id} (not confirmed yet)", sorted(self.name_map()))
         same = [o for o in self._objects.values() if o.confirmed and o.category == obj.category]
-        if len(same) == 1 or self._resolved.get(obj.category) == obj.instance_id:
+        if (len(same) == 1 and obj.category not in self._lost) or self._resolved.get(obj.category) == obj.instance_id:
             return obj.category
         # The ordinal is fixed at first sight, so an instance keeps its name while others come and go.
         return f"{obj.category}_{obj.ordinal}"
@@ -446,15 +472,20 @@ class FrameRegistry:
 
         Only after ``settle_frames`` frames since the start and since a named track of it was last
         forgotten, ``recheck_frames`` since a tentative one was dropped (a real object missed a few
-        times in a row must not be given up on at once), and with no tentative track of it now.
+        times in a row must not be given up on at once), with no tentative track of it now, and
+        no named track of another category with fewer than ``settle_frames`` labels yet.
         Why these counts: with a detector that misses one frame in five, an object unseen in
         five frames is still there with odds of about 1 in 2000.
         """
         until = max(self.settle_frames, self._unsettled_until.get(category, 0))
-        return self.update_count >= until and not self.pending(category)
+        if self.update_count < until or self.pending(category):
+            return False
+        # A young named track may still turn out to be one of these (a banana called "carrot" twice).
+        return not any(o.confirmed and o.category != category and len(o.labels) < self.settle_frames
+                       for o in self._objects.values())
 
     def is_ambiguous(self, category: str) -> bool:
-        return len(self.candidates(category)) > 1 and category not in self._resolved
+        return len(self.candidates(category)) > 1 and category not in self._resolved and category not in self._lost
 
     def lookup(self, name: str) -> TrackedObject:
         """The object called ``name``: a plain category, or an instance name such as ``banana_2``."""
@@ -464,6 +495,8 @@ class FrameRegistry:
                     raise PendingFrameError(name, "another one may be there" if self.pending(name)
                                             else "too few frames since the start or since one vanished")
                 return obj
+        if name in self._lost:
+            raise LostFrameError(name, self._lost[name][-1][0])
         if self.is_ambiguous(name):
             raise AmbiguousFrameError(name, [n for n, _ in self.candidates(name)])
         raise UnknownFrameError(name, sorted(self.name_map()))
@@ -490,6 +523,7 @@ class FrameRegistry:
             raise UnknownFrameError(f"{category}#{instance_id}", sorted(self.name_map()))
         before = self.name_map()
         self._resolved[category] = instance_id
+        self._lost.pop(category, None)
         self._announce(before)
 
     def resolved(self) -> dict[str, int]:
