@@ -81,14 +81,29 @@ def test_vosk_noisy_speech_intent_accuracy() -> None:
 
 @pytest.mark.slow
 def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
-    # Goal 95% NOT reached: measured 27-28/36 (75-78%) on the espeak-ng voices. Its bundled en-us
-    # acoustic model hears these synthetic voices badly (free decoding: "the left one" -> "liliana
-    # to one"), and the filler words that keep human non-answers from being heard as yes/no win over
-    # misheard answers (31/36 without fillers, but then 44/100 human non-answers become yes/no).
-    # A phone-loop garbage model and lw/wip/beam/dither/cmn/trimming were tried and did worse; see
-    # bench/bench_speech.py for the per-voice table. Kept at the level reached so it cannot regress.
+    # Goal 95% NOT reached on the espeak-ng clips: 33/36 (92%) since the -60 dBFS noise floor
+    # (27-28/36 before: the clips' digital silence threw the front end off). Left: en-029 "correct"
+    # heard "repeat" and "say that again" heard as a side, en-gb-x-rp "nope" lost to a filler.
+    # Kept at the level reached so it cannot regress; per voice: bench/bench_speech.py.
     accuracy, wrong = _accuracy("pocketsphinx", "clean")
-    assert accuracy >= 0.72, wrong
+    assert accuracy >= 0.9, wrong
+
+
+def test_noise_floor_is_faint_and_the_same_however_the_audio_is_chunked() -> None:
+    import numpy as np
+
+    from speech.recognizers.noise_floor import NoiseFloor
+
+    audio = read_wav(ROOT / "recordings" / "clean" / "yes__gmw-en-us-160.wav")
+    whole = NoiseFloor(-60.0)(audio)
+    floor = NoiseFloor(-60.0)
+    pieces = np.concatenate([floor(audio[i:i + 1000]) for i in range(0, len(audio), 1000)])
+    assert np.array_equal(whole, pieces)
+    added = whole.astype(float) - audio
+    assert 20 < np.sqrt(np.mean(added**2)) < 45  # -60 dBFS is an RMS of about 33 (full scale 32768)
+    assert whole.dtype == np.int16 and not np.array_equal(whole, audio)
+    with pytest.raises(ValueError, match="outside"):
+        NoiseFloor(0.0)
 
 
 @pytest.mark.parametrize("engine", [pytest.param("vosk", marks=needs_vosk), "pocketsphinx"])

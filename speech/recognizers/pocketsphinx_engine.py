@@ -7,6 +7,9 @@ every sound into the nearest answer ("go" → "no"); the grammar therefore also 
 alternatives (:data:`speech.recognizers.base.FILLER_WORDS`, frequent English words that answer
 nothing). Speech that matches a filler better than any answer is rejected.
 
+Before decoding, a faint synthetic noise floor is mixed in (:mod:`speech.recognizers.noise_floor`):
+the digital silence of synthesised and zero-padded clips otherwise throws the front end off.
+
 Decoding runs on the engine's worker thread; the decoder is created there once and reused.
 """
 
@@ -22,6 +25,7 @@ import numpy as np
 
 from speech.errors import RecognizerError
 from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, EngineThread, Recognition, as_pcm16, grammar_phrases
+from speech.recognizers.noise_floor import DEFAULT_NOISE_FLOOR_DBFS, NoiseFloor
 from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
@@ -45,6 +49,8 @@ class PocketSphinxStream:
     def __init__(self, engine: "PocketSphinxRecognizer", answers: set[str]) -> None:
         self._engine = engine
         self._answers = answers
+        level = engine._noise_floor_dbfs
+        self._floor = NoiseFloor(level) if level is not None else (lambda chunk: chunk)
         self._samples = 0
         self._last_partial = ""
 
@@ -68,7 +74,7 @@ class PocketSphinxStream:
         if len(chunk) == 0:
             return None
         self._samples += len(chunk)
-        self._engine._decoder.process_raw(as_pcm16(chunk), False, False)
+        self._engine._decoder.process_raw(as_pcm16(self._floor(chunk)), False, False)
         partial = self._result(partial=True)
         if partial.text == self._last_partial:
             return None
@@ -80,8 +86,9 @@ class PocketSphinxStream:
         # interpreter between them (one 2 s call stalled the loop for 0.2 s). Batch mode
         # (``full_utt``) measured no better on our recordings, so live mode it is.
         for start in range(0, len(audio), CHUNK_SAMPLES):
-            self._samples += len(audio[start:start + CHUNK_SAMPLES])
-            self._engine._decoder.process_raw(as_pcm16(audio[start:start + CHUNK_SAMPLES]), False, False)
+            piece = audio[start:start + CHUNK_SAMPLES]
+            self._samples += len(piece)
+            self._engine._decoder.process_raw(as_pcm16(self._floor(piece)), False, False)
             time.sleep(0)  # yield the GIL to the event loop between pieces
         return self._finish_blocking()
 
@@ -101,11 +108,14 @@ class PocketSphinxRecognizer:
     """PocketSphinx with the wheel's en-us model and a per-utterance JSGF grammar.
 
     ``fillers`` is the rejection branch; pass ``()`` to measure the bare answer grammar.
+    ``noise_floor_dbfs`` is the level of the synthetic noise floor mixed in before decoding
+    (``None``: decode the audio as it is).
     """
 
     name = "pocketsphinx"
 
-    def __init__(self, fillers: Sequence[str] = FILLER_WORDS, **config: Any) -> None:
+    def __init__(self, fillers: Sequence[str] = FILLER_WORDS,
+                 noise_floor_dbfs: float | None = DEFAULT_NOISE_FLOOR_DBFS, **config: Any) -> None:
         # bestpath off: the lattice rescoring pass picked an empty, all-silence path through our
         # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
         # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
@@ -113,6 +123,9 @@ class PocketSphinxRecognizer:
         self._thread = EngineThread("pocketsphinx")
         self._decoder: Any | None = None
         self._fillers = tuple(fillers)
+        if noise_floor_dbfs is not None:
+            NoiseFloor(noise_floor_dbfs)  # validates the level here, not at the first utterance
+        self._noise_floor_dbfs = noise_floor_dbfs
         self._grammars: dict[tuple[str, ...], str] = {}
         self._answer_sets: dict[str, set[str]] = {}
 
