@@ -4,8 +4,13 @@
 Why generated: the clips must be reproducible (same espeak-ng, same seed → same files) and small.
 Every answer intent is spoken in several phrasings, by several espeak-ng voices and speeds
 (through pyttsx3, the synthesiser the product uses); some are mixed with white noise at 20 and
-10 dB SNR; and there are clips of silence and of noise alone, which must be heard as nothing.
-All clips are 16 kHz mono 16-bit with 0.3 s of lead-in and 0.4 s of trailing room tone.
+10 dB SNR; and there are clips of silence and of noise alone, which must be heard as nothing. Then every
+phrase once more from the other offline synthesisers Debian ships, whose voices are built from
+recorded human speech and so sound unlike espeak-ng's formant synthesis: flite 2.2 (voices kal,
+slt, rms, awb in rotation; a few of them with noise too) and, for every other phrase, festival 2.5
+(``text2wave``, its kal_diphone voice). Both only make the clips (``apt-get install flite
+festival``); the tests replay the committed WAVs. All clips are 16 kHz mono 16-bit (flite's 8 kHz
+kal resampled) with 0.3 s of lead-in and 0.4 s of trailing digital silence.
 
     .venv/bin/python scripts/make_recordings.py [--out recordings] [--seed 7]
 """
@@ -16,8 +21,12 @@ import argparse
 import asyncio
 import csv
 import io
+import shutil
+import subprocess
 import sys
+import tempfile
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -25,7 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bt.atomic_io import atomic_write_text  # noqa: E402
 from speech.tts import Pyttsx3Speaker  # noqa: E402
-from speech.wav import SAMPLE_RATE_HZ, write_wav  # noqa: E402
+from speech.wav import SAMPLE_RATE_HZ, read_wav_info, to_mono16k, write_wav  # noqa: E402
 
 #: (text, intent) — the answers a person gives to "Is the banana to the left of the bowl?"
 PHRASES: tuple[tuple[str, str], ...] = (
@@ -60,6 +69,12 @@ VOICES: tuple[tuple[str, int], ...] = (
     ("en-029", 165),
     ("en-us+f5", 130),
 )
+
+#: flite voices, one per phrase in rotation (kal is flite's 8 kHz diphone voice, the others
+#: clustergen voices of the CMU ARCTIC speakers).
+FLITE_VOICES: tuple[str, ...] = ("kal", "slt", "rms", "awb")
+#: festival's voice (the one the Debian package festvox-kallpc16k installs).
+FESTIVAL_VOICE = "kal_diphone"
 
 NOISY_SNR_DB = (20.0, 10.0)
 LEAD_S, TAIL_S = 0.3, 0.4
@@ -122,7 +137,42 @@ async def make(out: Path, seed: int) -> list[dict[str, str]]:
              f"white noise {level_dbfs:g} dBFS seed {seed}")
     for speaker in speakers.values():
         await speaker.close()
+    other_synthesisers(keep, seed + 1)
     return rows
+
+
+def _synthesised(command: list[str], text: str | None = None) -> np.ndarray:
+    """Run a synthesiser that writes a WAV file (its path replaces ``{out}``), as 16 kHz int16."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "say.wav"
+        args = [str(path) if a == "{out}" else a for a in command]
+        subprocess.run(args, input=text.encode() if text is not None else None, check=True,
+                       capture_output=True, timeout=60)
+        samples, rate, _ = read_wav_info(path)
+        return pad(to_mono16k(samples, rate))
+
+
+def other_synthesisers(keep: Callable[..., None], seed: int) -> None:
+    """flite and festival clips, handed to ``keep`` (after the espeak-ng ones, with their own noise
+    generator, so that the espeak-ng files stay byte for byte what they were)."""
+    missing = [tool for tool in ("flite", "text2wave") if shutil.which(tool) is None]
+    if missing:
+        raise SystemExit(f"make_recordings: {', '.join(missing)} not found; apt-get install -y flite festival")
+    rng = np.random.default_rng(seed)
+    for i, (text, intent) in enumerate(PHRASES):
+        voice = FLITE_VOICES[i % len(FLITE_VOICES)]
+        audio = _synthesised(["flite", "-voice", voice, "-t", text, "-o", "{out}"])
+        how = f"flite 2.2 -voice {voice}, resampled to 16 kHz"
+        name = f"clean/{slug(text)}__flite-{voice}.wav"
+        keep(name, audio, text, intent, f"flite/{voice}", "", "clean", "", how)
+        if i % 3 == 0:
+            for snr in NOISY_SNR_DB:
+                keep(f"noisy/{slug(text)}__flite-{voice}__snr{int(snr)}.wav", mix_at_snr(audio, snr, rng), text,
+                     intent, f"flite/{voice}", "", "noisy", f"{snr:g}", f"{how} + white noise seed {seed}")
+        if i % 2 == 1:
+            audio = _synthesised(["text2wave", "-eval", f"(voice_{FESTIVAL_VOICE})", "-o", "{out}"], text)
+            keep(f"clean/{slug(text)}__festival-{slug(FESTIVAL_VOICE)}.wav", audio, text, intent,
+                 f"festival/{FESTIVAL_VOICE}", "", "clean", "", f"festival 2.5 text2wave voice {FESTIVAL_VOICE}")
 
 
 def main() -> int:
