@@ -124,11 +124,17 @@ class TaskRun:
         poses = self.world.object_poses()
         return {i: poses[o.id].position.copy() for i, o in enumerate(self.scene.objects)}
 
+    #: How far a registry instance may be from a scene object to stand for it (the sim user's oracle).
+    SAME_OBJECT_RADIUS_M = 0.10
+
     def is_intended(self, instance_name: str) -> bool:
         """Does the registry instance ``instance_name`` stand for the scene object marked ``intended``?"""
         obj = self.registry.lookup(instance_name)
-        index = self._scene_index_at(obj.position, obj.category)
-        return index is not None and bool(self.scene.objects[index].intended)
+        positions = self._object_positions()
+        index = self._scene_index_at(obj.position, obj.category, poses=positions)
+        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > self.SAME_OBJECT_RADIUS_M:
+            return False  # e.g. the object was taken away: nobody means what is no longer there
+        return bool(self.scene.objects[index].intended)
 
     async def _take_away(self, index: int) -> None:
         assert self.world is not None
@@ -175,6 +181,7 @@ class TaskRun:
         assert ctx is not None
         try:
             while True:
+                ctx.begin_tick()
                 tree.tick()
                 self.state.ticks += 1
                 status = tree.root.status
@@ -253,12 +260,14 @@ class TaskRun:
         assert self.context is not None and self.dialogue is not None
         events = self.context.events
         picked = placed_in = None
-        for event in events:
-            if event.kind == "pick_started":
-                picked = self._scene_index_at(np.asarray(event.detail["grasp_in_base"]), poses=start)
-            elif event.kind in ("dropped_started", "placed_started"):
+        for event in events:  # the first pick and the first release; a re-pick takes the same object
+            if event.kind == "pick_started" and picked is None:
+                picked = self._scene_index_at(np.asarray(event.detail["grasp_in_base"]), event.detail["object"],
+                                              poses=start)
+            elif event.kind in ("dropped_started", "placed_started") and placed_in is None:
                 poses = {i: p for i, p in start.items() if i != picked}
-                placed_in = self._scene_index_at(np.asarray(event.detail["release_in_base"]), poses=poses)
+                placed_in = self._scene_index_at(np.asarray(event.detail["release_in_base"]), event.detail["frame"],
+                                                 poses=poses)
         resolved = {e.detail["category"]: e.detail["instance_name"] for e in events if e.kind == "resolved"}
         return RunReport(
             success=error is None,

@@ -36,6 +36,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self._task: asyncio.Task[Any] | None = None
         self._failed: str | None = None
         self._moved_instance: int | None = None
+        self._moved_to: np.ndarray | None = None  # where the skill takes the object (base frame)
         self._await_perception_from: int | None = None
         self._pending = False  # the frame is not settled yet (a second instance may be appearing)
 
@@ -53,6 +54,9 @@ class AsyncAction(py_trees.behaviour.Behaviour):
 
     def _try_start(self) -> None:
         self._pending = False
+        if self.context.pending_frames:
+            self._pending = True  # a condition found a frame not settled yet: do not act on a guess
+            return
         try:
             coro = self.start()
         except PendingFrameError:
@@ -96,7 +100,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self.context.skill_ended()
         error = task.exception() if not task.cancelled() else asyncio.CancelledError()
         if self.pauses_perception:
-            self.context.registry.resume(moved_instance=self._moved_instance)
+            self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to)
         if error is not None:
             reason = str(error) if isinstance(error, SkillError) else f"{error.__class__.__name__}: {error}"
             self.feedback_message = reason
@@ -123,7 +127,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         else:
             task.cancel()
         if self.pauses_perception:
-            self.context.registry.resume(moved_instance=self._moved_instance)
+            self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to)
 
 
 def _pose(position: list[float], orientation: list[float]) -> Pose:
@@ -148,9 +152,10 @@ class Pick(AsyncAction):
         self._instance: int | None = None
 
     def start(self) -> Coroutine[Any, Any, Any]:
-        target = self.context.registry.lookup(self.obj)
+        target = self.context.registry.locate(self.obj)
         self._instance = self._moved_instance = target.instance_id
         grasp = target.pose_in_base.compose(self.grasp_in_object)
+        self._moved_to = grasp.position
         self.context.record("pick_started", object=self.obj, instance=target.instance_id,
                             grasp_in_base=grasp.as_lists()[0])
         return self.context.robot.pick(grasp)
@@ -184,10 +189,11 @@ class _Release(AsyncAction):
         if held is None or not self.context.is_holding():
             self._failed = f"nothing in the gripper to {self.verb}"
             return None
-        reference = self.context.registry.lookup(self.frame)
+        reference = self.context.registry.locate(self.frame)
         self._reference = reference.instance_id
         self._moved_instance = held
         pose = reference.pose_in_base.compose(self.release_in_frame)
+        self._moved_to = pose.position
         self.context.record(f"{self.event}_started", object=self.obj, frame=self.frame,
                             instance=reference.instance_id, release_in_base=pose.as_lists()[0])
         return self.skill(pose)

@@ -9,7 +9,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt.behaviours.context import ExecutionContext
-from vision.registry import AmbiguousFrameError, FrameError, TrackedObject
+from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError, TrackedObject
 
 log = logging.getLogger(__name__)
 
@@ -19,12 +19,20 @@ class Condition(py_trees.behaviour.Behaviour):
         super().__init__(name)
         self.context = context
 
-    def lookup(self, frame: str) -> TrackedObject:
-        """Look up ``frame``; an ambiguous one is written to the blackboard, then re-raised."""
+    def lookup(self, frame: str, *, located: bool = False) -> TrackedObject:
+        """Look up ``frame`` (``located``: its pose must be current, see FrameRegistry.locate).
+
+        An ambiguous frame is written to the blackboard; a frame not settled yet is noted so that
+        actions wait this tick instead of acting on a guess; both are re-raised.
+        """
+        registry = self.context.registry
         try:
-            return self.context.registry.lookup(frame)
+            return registry.locate(frame) if located else registry.lookup(frame)
         except AmbiguousFrameError as exc:
             self.context.report_ambiguity(exc.category)
+            raise
+        except PendingFrameError:
+            self.context.pending_frames.add(frame)
             raise
 
 
@@ -86,8 +94,8 @@ class ObjectRoughlyAt(Condition):
 
     def update(self) -> Status:
         try:
-            reference = self.lookup(self.frame)
-            target = self.lookup(self.obj)
+            reference = self.lookup(self.frame, located=True)
+            target = self.lookup(self.obj, located=True)
         except FrameError as exc:
             self.feedback_message = str(exc)
             return Status.FAILURE

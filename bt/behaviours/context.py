@@ -47,6 +47,8 @@ class ExecutionContext:
     last_failure: str | None = None  # the latest reason a behaviour failed, for the report
     blackboard: py_trees.blackboard.Client = field(init=False)
     running_skills: int = 0
+    #: Frames a condition found not settled in this tick; actions wait rather than act meanwhile.
+    pending_frames: set[str] = field(default_factory=set)
     _frozen_state: tuple[bool, bool] | None = None  # (gripper open, holding) as a running skill began
 
     def __post_init__(self) -> None:
@@ -79,6 +81,9 @@ class ExecutionContext:
         self.running_skills = max(0, self.running_skills - 1)
         if self.running_skills == 0:
             self._frozen_state = None
+
+    def begin_tick(self) -> None:
+        self.pending_frames.clear()
 
     def spawn(self, coro: Coroutine[Any, Any, Any], name: str) -> asyncio.Task[Any]:
         return self.clock.create_task(coro, name=name)
