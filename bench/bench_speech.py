@@ -9,8 +9,12 @@ Prints tables (markdown):
    ``understand``; goal under 0.3 s), and the event loop's worst lag while recognising (a ticker
    coroutine sleeping 5 ms, its worst overshoot during the decoding of a 10 s answer);
 2. intent accuracy per engine and condition (clean, noisy, silence/noise) on ``recordings/``;
-3. intent accuracy per engine and voice: every answer phrase of ``scripts/make_recordings.py``
-   synthesised now in every voice (``--no-voices`` skips it).
+3. intent accuracy per engine and voice on the committed recordings (espeak-ng, flite and
+   festival voices; clean and noisy);
+4. the human Speech Commands words (``../shared/datasets/speech-commands-sample``, when present):
+   answers understood (yes/no/left/right; "right" may be a yes) and non-answers heard as yes/no;
+5. intent accuracy per engine and voice: every answer phrase of ``scripts/make_recordings.py``
+   synthesised now in every espeak-ng voice (``--no-voices`` skips it).
 
 Latency excludes the listener's end-of-utterance wait (``end_silence_s``, 0.7 s by default): that
 is a policy, not computation. Every clip is decoded against the grammar of the question it answers.
@@ -41,6 +45,9 @@ from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText  # noqa: E402
 from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
 
 DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
+COMMANDS = ROOT.parent / "shared" / "datasets" / "speech-commands-sample"
+ANSWER_WORDS = ("yes", "no", "left", "right")
+NON_ANSWER_WORDS = ("go", "on", "off", "up", "down", "stop", "bed", "bird", "wow", "tree")
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")
 LATENCY_GOAL_S = 0.3
@@ -138,8 +145,12 @@ async def main_async(args: argparse.Namespace) -> int:
     long_clip = np.concatenate([rec[r["file"]] for r in clean[:6]])
     long_clip = long_clip[: int(10 * SAMPLE_RATE_HZ)]
     voices = await voice_clips() if args.voices else []
+    human = [(w, read_wav(f)) for w in (*ANSWER_WORDS, *NON_ANSWER_WORDS)
+             for f in sorted((COMMANDS / w).glob("*.wav"))] if COMMANDS.is_dir() else []
 
     speed_rows, acc_rows, voice_acc = [], [], {}
+    rec_voice: dict[tuple[str, str], dict[str, list[int]]] = {}
+    human_rows = []
     for engine in engines:
         stt = make(engine, args.vosk_model)
         try:
@@ -156,6 +167,18 @@ async def main_async(args: argparse.Namespace) -> int:
                 got = await intents_of(stt, [rec[r["file"]] for r in sel])
                 ok = sum(g == r["intent"] for g, r in zip(got, sel))
                 acc_rows.append([engine, label, f"{ok}/{len(sel)}", f"{ok / len(sel):.0%}"])
+                if label != "silence+noise":
+                    for r, g in zip(sel, got):
+                        hit = rec_voice.setdefault((r["voice"], label), {}).setdefault(engine, [0, 0])
+                        hit[0] += g == r["intent"]
+                        hit[1] += 1
+            if human:
+                got = await intents_of(stt, [a for _, a in human])
+                answers = [(w, g) for (w, _), g in zip(human, got) if w in ANSWER_WORDS]
+                ok = sum(g == w or (w == "right" and g == "yes") for w, g in answers)
+                false = [w for (w, _), g in zip(human, got) if w in NON_ANSWER_WORDS and g in ("yes", "no")]
+                human_rows.append([engine, f"{ok}/{len(answers)}", f"{len(false)}/{len(human) - len(answers)}",
+                                   ", ".join(false) or "-"])
             if voices:
                 got = await intents_of(stt, [v[3] for v in voices])
                 for (voice, _, intent, _), g in zip(voices, got):
@@ -170,6 +193,14 @@ async def main_async(args: argparse.Namespace) -> int:
                  f"under {LATENCY_GOAL_S} s", "worst loop lag ms (5 ms ticker, 10 s clip)", "ticks"], speed_rows))
     print("\n## Intent accuracy on recordings/\n")
     print(table(["engine", "condition", "correct", "accuracy"], acc_rows))
+    print("\n## Intent accuracy per voice on recordings/ (committed clips)\n")
+    body = []
+    for (voice, label), per in sorted(rec_voice.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+        body.append([voice, label, *(f"{per[e][0]}/{per[e][1]}" for e in engines)])
+    print(table(["voice", "condition", *engines], body))
+    if human_rows:
+        print("\n## Human words (Speech Commands sample)\n")
+        print(table(["engine", "yes/no/left/right understood", "non-answers heard as yes/no", "which"], human_rows))
     if voices:
         print(f"\n## Intent accuracy per espeak-ng voice ({len(voices) // len(voice_acc)} phrases each, "
               "synthesised now)\n")
