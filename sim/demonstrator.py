@@ -68,7 +68,7 @@ def _randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask)
             validate(candidate, check_reach=False)
         except SceneError:
             continue
-        if not _grasp_clear(candidate, task):
+        if not gripper_fits(candidate, task.object_category):
             continue
         return candidate
     raise SceneError(f"{scene.source}: could not find a valid random placement of the objects")
@@ -79,9 +79,9 @@ def _randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask)
 GRIPPER_CLEARANCE_M = 0.05
 
 
-def _grasp_clear(scene: Scene, task: DemonstrationTask) -> bool:
-    """The object to pick has room for the gripper around its grasp point (no rim in the way)."""
-    picked = [o for o in scene.objects if o.category == task.object_category]
+def gripper_fits(scene: Scene, category: str) -> bool:
+    """Every object of ``category`` has room for the gripper around its grasp point (no rim in the way)."""
+    picked = [o for o in scene.objects if o.category == category]
     for obj in picked:
         spec = CATEGORIES[obj.category]
         gx, gy, _ = spec.grasp_offset_m

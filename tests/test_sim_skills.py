@@ -11,6 +11,7 @@ import pytest
 
 from agent.clock import SimClock
 from bt.robot import GraspMissedError, ObjectSlippedError, UnreachableError
+from sim.demonstrator import gripper_fits
 from sim.physics import run_physics
 from sim.robot import PhysicsNotRunningError, SimRobot
 from sim.scene import Scene, SceneError, default_scene
@@ -140,9 +141,11 @@ def _random_single_banana(rng: np.random.Generator, side: float) -> Scene:
             ]
         }
         try:
-            return Scene.from_dict(data, check_reach=False)
+            scene = Scene.from_dict(data, check_reach=False)
         except SceneError:
             continue
+        if gripper_fits(scene, "banana"):  # a bowl rim inside the gripper's housing is a refused pick
+            return scene
 
 
 @pytest.mark.slow
@@ -173,5 +176,22 @@ def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory
         else:
             failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'missed the bowl')}")
         arms_used.add(outcome.get("arm"))
+    print(f"\n{arm} side: {successes}/50 pick-and-drops into the bowl")
     assert arm in arms_used
     assert successes >= 49, f"{successes}/50 pick-and-drops succeeded; failures: {failures[:3]}"
+
+
+def test_banana_against_the_bowl_rim_is_refused_not_shoved(world_factory) -> None:
+    """The gripper's housing would land on the rim: UnreachableError names the bowl; nothing moves."""
+    scene = Scene.from_dict({"objects": [
+        {"category": "banana", "position": [0.3441, -0.1161], "yaw": -89.33},
+        {"category": "bowl", "position": [0.4694, -0.1309]},
+    ]}, check_reach=False)
+    world = world_factory(scene)
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        with pytest.raises(UnreachableError, match="hit the bowl"):
+            await robot.pick(_grasp(world, "obj0"))
+
+    _run(world, body)
+    assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - np.array([0.4694, -0.1309])) < 0.002
