@@ -91,16 +91,33 @@ def test_vosk_noisy_speech_intent_accuracy() -> None:
 
 @pytest.mark.slow
 def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
-    # Goal 95% NOT reached: 57/63 (90%) over all clean clips, decoded in manifest order on one
-    # decoder (its live cepstral mean carries over from clip to clip, as in a dialogue): espeak-ng
-    # 32/36 (89%; 27-28/36 before the -60 dBFS noise floor, the clips' digital silence threw the
-    # front end off), flite 16/18, festival 9/9. Left: en-029 "correct" heard "repeat" and "say
-    # that again" heard as a side, en-gb-x-rp "yeah"/"nope" and flite kal "yes", awb "correct" lost
-    # to fillers. Kept at the level reached so it cannot regress; per voice: bench/bench_speech.py.
+    # Goal 95% NOT reached: 58/63 (92%) over all clean clips, espeak-ng 33/36 (92%), flite 16/18,
+    # festival 9/9, each utterance from the same cepstral mean (CMN_PRIOR, so independent of clip
+    # order; 57/63 and 32/36 with the mean carried over in manifest order). Left: en-029 "correct"
+    # heard "repeat" and "say that again" heard as a side, en-gb-x-rp "yeah"/"nope" and flite kal
+    # "yes", awb "correct" lost to fillers. Kept at the level reached so it cannot regress; per
+    # voice: bench/bench_speech.py.
     accuracy, wrong = _accuracy("pocketsphinx", "clean")
-    assert accuracy >= 0.88, wrong
+    assert accuracy >= 0.90, wrong
     accuracy, wrong = _accuracy("pocketsphinx", "clean", "espeak-ng")
-    assert accuracy >= 0.86, wrong
+    assert accuracy >= 0.90, wrong
+
+
+def test_pocketsphinx_result_does_not_depend_on_what_was_decoded_before() -> None:
+    # One decoder serves every utterance; its live cepstral mean used to carry over, and 5 of these
+    # clips came out differently decoded in reverse order. Each utterance now starts from CMN_PRIOR.
+    files = [ROOT / "recordings" / r["file"] for r in _manifest("clean")[:24]]
+    forward = _intents("pocketsphinx", files)
+    backward = _intents("pocketsphinx", files[::-1])[::-1]
+    assert forward == backward
+
+
+def test_pocketsphinx_rejects_a_malformed_cepstral_mean_prior() -> None:
+    from speech.errors import RecognizerError
+    from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
+
+    with pytest.raises(RecognizerError, match="13 comma-separated"):
+        PocketSphinxRecognizer(cmn_prior="40,3,-1")
 
 
 def test_noise_floor_is_faint_and_the_same_however_the_audio_is_chunked() -> None:
@@ -145,7 +162,8 @@ def test_human_non_answers_never_come_out_as_yes_or_no(engine: str) -> None:
         assert not false  # measured 0/100
     else:
         # Goal 0 NOT reached: pocketsphinx hears one "down" (563aa4e6_nohash_2) as "no" although
-        # "down" is among its filler words; kept at the level reached (1/100).
+        # "down" is among its filler words (its free LM decoding and a phone loop hear "no"/"N OW"
+        # too); kept at the level reached (1/100).
         assert len(false) <= 1, false
 
 

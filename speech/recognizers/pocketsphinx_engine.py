@@ -10,6 +10,12 @@ nothing). Speech that matches a filler better than any answer is rejected.
 Before decoding, a faint synthetic noise floor is mixed in (:mod:`speech.recognizers.noise_floor`):
 the digital silence of synthesised and zero-padded clips otherwise throws the front end off.
 
+Each utterance starts from the same cepstral mean (:data:`CMN_PRIOR`): the decoder is created
+once and reused, and its live cepstral-mean normalisation otherwise carries the mean of the previous
+clip into the next, so a clip's result depended on what was decoded before it (five of the 40
+first clean recordings came out differently decoded in reverse order). Resetting the mean at
+``start_utt`` keeps chunked live decoding, costs nothing, and makes every result reproducible.
+
 Decoding runs on the engine's worker thread; the decoder is created there once and reused.
 """
 
@@ -30,6 +36,11 @@ from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
 
+#: Cepstral mean every utterance starts from: a typical en-us mean (the ``cmninit`` upstream
+#: pocketsphinx gives this model; the wheel's ``feat.params`` lacks it and starts from 40,3,-1,0…),
+#: not a value fitted to our recordings. Means estimated on our tuning clips (six espeak-ng voices,
+#: half the Speech Commands words) measured no better.
+CMN_PRIOR = "41.00,-5.29,-0.12,5.09,2.48,-4.07,-1.37,-1.78,-5.08,-2.05,-6.45,-1.42,1.17"
 
 
 def jsgf(phrases: Sequence[str], fillers: Sequence[str]) -> str:
@@ -109,13 +120,16 @@ class PocketSphinxRecognizer:
 
     ``fillers`` is the rejection branch; pass ``()`` to measure the bare answer grammar.
     ``noise_floor_dbfs`` is the level of the synthetic noise floor mixed in before decoding
-    (``None``: decode the audio as it is).
+    (``None``: decode the audio as it is). ``cmn_prior`` is the cepstral mean each utterance starts
+    from (13 comma-separated numbers; ``None``: carry the running mean over from the previous
+    utterance, so results depend on the order of utterances).
     """
 
     name = "pocketsphinx"
 
     def __init__(self, fillers: Sequence[str] = FILLER_WORDS,
-                 noise_floor_dbfs: float | None = DEFAULT_NOISE_FLOOR_DBFS, **config: Any) -> None:
+                 noise_floor_dbfs: float | None = DEFAULT_NOISE_FLOOR_DBFS, cmn_prior: str | None = CMN_PRIOR,
+                 **config: Any) -> None:
         # bestpath off: the lattice rescoring pass picked an empty, all-silence path through our
         # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
         # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
@@ -126,6 +140,9 @@ class PocketSphinxRecognizer:
         if noise_floor_dbfs is not None:
             NoiseFloor(noise_floor_dbfs)  # validates the level here, not at the first utterance
         self._noise_floor_dbfs = noise_floor_dbfs
+        if cmn_prior is not None and len(cmn_prior.split(",")) != 13:
+            raise RecognizerError(f"pocketsphinx: cmn_prior needs 13 comma-separated numbers, got {cmn_prior!r}")
+        self._cmn_prior = cmn_prior
         self._grammars: dict[tuple[str, ...], str] = {}
         self._answer_sets: dict[str, set[str]] = {}
 
@@ -166,6 +183,8 @@ class PocketSphinxRecognizer:
             self._grammars[key] = name
             self._answer_sets[name] = answers
         decoder.activate_search(name)
+        if self._cmn_prior is not None:
+            decoder.set_cmn(self._cmn_prior)  # the same start for every utterance: order-independent
         decoder.start_utt()
         return PocketSphinxStream(self, self._answer_sets[name])
 
