@@ -91,21 +91,20 @@ def test_vosk_noisy_speech_intent_accuracy() -> None:
 
 @pytest.mark.slow
 def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
-    # Goal 95% NOT reached: 58/63 (92%) over all clean clips, espeak-ng 33/36 (92%), flite 16/18,
-    # festival 9/9, each utterance from the same cepstral mean (CMN_PRIOR, so independent of clip
-    # order; 57/63 and 32/36 with the mean carried over in manifest order). Left: en-029 "correct"
-    # heard "repeat" and "say that again" heard as a side, en-gb-x-rp "yeah"/"nope" and flite kal
-    # "yes", awb "correct" lost to fillers. Kept at the level reached so it cannot regress; per
-    # voice: bench/bench_speech.py.
+    # 60/63 (95%) over all clean clips: espeak-ng 34/36 (94%, goal 95% not quite), flite 17/18,
+    # festival 9/9, each utterance from a fresh front end and one cepstral mean (CMN_PRIOR, so
+    # independent of clip order; 57/63 and 32/36 with the mean carried over in manifest order).
+    # Left: en-029 "correct" heard "repeat", en-gb-x-rp "nope" and flite awb "correct" lost to
+    # fillers. Per voice: bench/bench_speech.py.
     accuracy, wrong = _accuracy("pocketsphinx", "clean")
-    assert accuracy >= 0.90, wrong
+    assert accuracy >= 0.95, wrong
     accuracy, wrong = _accuracy("pocketsphinx", "clean", "espeak-ng")
-    assert accuracy >= 0.90, wrong
+    assert accuracy >= 0.94, wrong
 
 
 def test_pocketsphinx_result_does_not_depend_on_what_was_decoded_before() -> None:
     # One decoder serves every utterance; its live cepstral mean used to carry over, and 5 of these
-    # clips came out differently decoded in reverse order. Each utterance now starts from CMN_PRIOR.
+    # clips came out differently decoded in reverse order. Each utterance now starts afresh.
     files = [ROOT / "recordings" / r["file"] for r in _manifest("clean")[:24]]
     forward = _intents("pocketsphinx", files)
     backward = _intents("pocketsphinx", files[::-1])[::-1]
@@ -158,13 +157,10 @@ def test_human_non_answers_never_come_out_as_yes_or_no(engine: str) -> None:
     items = _commands(NON_ANSWERS)
     got = _intents(engine, [f for _, f in items])
     false = [(w, f.name, g) for (w, f), g in zip(items, got) if g[1] in ("yes", "no")]
-    if engine == "vosk":
-        assert not false  # measured 0/100
-    else:
-        # Goal 0 NOT reached: pocketsphinx hears one "down" (563aa4e6_nohash_2) as "no" although
-        # "down" is among its filler words (its free LM decoding and a phone loop hear "no"/"N OW"
-        # too); kept at the level reached (1/100).
-        assert len(false) <= 1, false
+    # measured 0/100 for both. pocketsphinx heard one "down" (563aa4e6_nohash_2) as "no" while its
+    # cepstral mean carried over from clip to clip; from CMN_PRIOR it is rejected (a close call:
+    # its free LM decoding and a phone loop hear "no"/"N OW" too).
+    assert not false
 
 
 @needs_commands

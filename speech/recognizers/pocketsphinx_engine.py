@@ -10,11 +10,11 @@ nothing). Speech that matches a filler better than any answer is rejected.
 Before decoding, a faint synthetic noise floor is mixed in (:mod:`speech.recognizers.noise_floor`):
 the digital silence of synthesised and zero-padded clips otherwise throws the front end off.
 
-Each utterance starts from the same cepstral mean (:data:`CMN_PRIOR`): the decoder is created
-once and reused, and its live cepstral-mean normalisation otherwise carries the mean of the previous
-clip into the next, so a clip's result depended on what was decoded before it (five of the 40
-first clean recordings came out differently decoded in reverse order). Resetting the mean at
-``start_utt`` keeps chunked live decoding, costs nothing, and makes every result reproducible.
+Each utterance starts from a fresh front end and the same cepstral mean (:data:`CMN_PRIOR`): the
+decoder is created once and reused, and its live cepstral-mean normalisation otherwise carried the
+previous clip's mean into the next, so a clip's result depended on what was decoded before it (five
+of the first 40 clean recordings came out differently decoded in reverse order). Resetting at
+``start_utt`` keeps chunked live decoding, costs about 0.03 ms, and makes every result reproducible.
 
 Decoding runs on the engine's worker thread; the decoder is created there once and reused.
 """
@@ -36,11 +36,13 @@ from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
 
-#: Cepstral mean every utterance starts from: a typical en-us mean (the ``cmninit`` upstream
-#: pocketsphinx gives this model; the wheel's ``feat.params`` lacks it and starts from 40,3,-1,0…),
-#: not a value fitted to our recordings. Means estimated on our tuning clips (six espeak-ng voices,
-#: half the Speech Commands words) measured no better.
-CMN_PRIOR = "41.00,-5.29,-0.12,5.09,2.48,-4.07,-1.37,-1.78,-5.08,-2.05,-6.45,-1.42,1.17"
+#: Cepstral mean every utterance starts from: the median cepstral mean of the tuning clips (the
+#: answer phrases in six of the eight espeak-ng voices of ``scripts/make_recordings.py``, all but
+#: en-029 and en-gb-x-rp), each decoded from upstream's en-us ``cmninit``
+#: (41.00,-5.29,-0.12,5.09,2.48,-4.07,-1.37,-1.78,-5.08,-2.05,-6.45,-1.42,1.17). On the tuning clips
+#: plus half the Speech Commands words it was as good as a mean of those words and better than
+#: upstream's value (111 against 109 right, none false); the wheel's own 40,3,-1,0… was worst.
+CMN_PRIOR = "42.41,-5.81,-1.35,4.98,-0.60,-4.10,-2.56,-3.13,-4.47,-2.17,-4.32,-1.60,0.58"
 
 
 def jsgf(phrases: Sequence[str], fillers: Sequence[str]) -> str:
@@ -134,6 +136,8 @@ class PocketSphinxRecognizer:
         # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
         # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
         self._config = {"bestpath": False, **config}  # extra pocketsphinx.Config options
+        if cmn_prior is not None:
+            self._config.setdefault("cmninit", cmn_prior)
         self._thread = EngineThread("pocketsphinx")
         self._decoder: Any | None = None
         self._fillers = tuple(fillers)
@@ -184,7 +188,10 @@ class PocketSphinxRecognizer:
             self._answer_sets[name] = answers
         decoder.activate_search(name)
         if self._cmn_prior is not None:
-            decoder.set_cmn(self._cmn_prior)  # the same start for every utterance: order-independent
+            # A fresh front end (cepstral mean from ``cmninit``, noise and pre-emphasis state) for
+            # every utterance: set_cmn alone left some state behind (noisy clips still decoded
+            # differently after a clean one). Cheap: about 0.03 ms.
+            decoder.reinit_feat()
         decoder.start_utt()
         return PocketSphinxStream(self, self._answer_sets[name])
 
