@@ -171,7 +171,9 @@ class TaskRun:
     async def _perception_task(self, stop: asyncio.Event) -> None:
         period = 1.0 / self.settings.perception_hz
         while not stop.is_set():
-            if not self.registry.paused:
+            # Not while the arm occludes the scene: a skill runs, or an arm is still going home.
+            assert self.robot is not None
+            if not self.registry.paused and not self.robot.is_parking():
                 await self._perceive_once()
             await self.clock.sleep(period)
 

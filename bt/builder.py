@@ -15,12 +15,22 @@ from bt.behaviours.disambiguate import Disambiguate
 from bt.tree_spec import NodeSpec
 
 
+def _release_after(root: NodeSpec | None, pick: NodeSpec) -> tuple[str, list[float], list[float]] | None:
+    """The drop or place of the same object in the tree: where the picked object goes next."""
+    for node in (root or pick).walk():
+        if node.kind in ("drop", "place") and node.params["object"] == pick.params["object"]:
+            return node.params["frame"], node.params["position"], node.params["orientation"]
+    return None
+
+
 def build_behaviour(spec: NodeSpec, context: ExecutionContext, path: str = "0",
-                    index: dict[str, py_trees.behaviour.Behaviour] | None = None) -> py_trees.behaviour.Behaviour:
+                    index: dict[str, py_trees.behaviour.Behaviour] | None = None,
+                    root: NodeSpec | None = None) -> py_trees.behaviour.Behaviour:
+    root = root or spec
     p, name = spec.params, spec.label()
     node: py_trees.behaviour.Behaviour
     if spec.kind in ("sequence", "fallback"):
-        children = [build_behaviour(c, context, f"{path}.{i}", index) for i, c in enumerate(spec.children)]
+        children = [build_behaviour(c, context, f"{path}.{i}", index, root) for i, c in enumerate(spec.children)]
         composite = py_trees.composites.Sequence if spec.kind == "sequence" else py_trees.composites.Selector
         node = composite(name=name, memory=False, children=children)  # reactive, as in the paper
     elif spec.kind == "scene_clear":
@@ -36,7 +46,7 @@ def build_behaviour(spec: NodeSpec, context: ExecutionContext, path: str = "0",
     elif spec.kind == "object_roughly_at":
         node = ObjectRoughlyAt(name, context, p["object"], p["frame"], p["position"], p["tolerance_m"], p["shape"])
     elif spec.kind == "pick":
-        node = Pick(name, context, p["object"], p["position"], p["orientation"])
+        node = Pick(name, context, p["object"], p["position"], p["orientation"], release=_release_after(root, spec))
     elif spec.kind == "drop":
         node = Drop(name, context, p["object"], p["frame"], p["position"], p["orientation"])
     elif spec.kind == "place":

@@ -36,7 +36,11 @@ class ObjectSlippedError(SkillError):
 
 
 class Robot(Protocol):
-    """A manipulator with a parallel gripper, acting in the robot base frame (metres)."""
+    """A manipulator with a parallel gripper, acting in the robot base frame (metres).
+
+    Poses are of the tool point between the fingertips: its z axis points out of the gripper and
+    its y axis is the direction in which the fingers close.
+    """
 
     def gripper_is_open(self) -> bool:
         """True when the gripper of the arm that acts next is open."""
@@ -47,8 +51,12 @@ class Robot(Protocol):
     async def open_gripper(self) -> None:
         """Open every gripper that holds nothing."""
 
-    async def pick(self, grasp_in_base: Pose) -> None:
-        """Approach from above, grasp at ``grasp_in_base`` (gripper pointing down), lift, verify."""
+    async def pick(self, grasp_in_base: Pose, release_hint: Pose | None = None) -> None:
+        """Approach from above, grasp at ``grasp_in_base`` (gripper pointing down), lift, verify.
+
+        ``release_hint`` is where the object will be put next, when known: a robot with several arms
+        picks with one that reaches both, and says so before moving if none does.
+        """
 
     async def place(self, place_in_base: Pose) -> None:
         """Lower the held object so the gripper reaches ``place_in_base``, release, retreat."""

@@ -64,6 +64,9 @@ PLACE_TURNS_RAD = (0.0, math.pi, -math.pi)
 #: ranking cost per radian of deviation; the grasp across the object stays a grasp across it.
 PICK_YAW_DEVIATIONS_RAD = (0.0, 0.2, -0.2, 0.4, -0.4)
 PICK_YAW_COST_PER_RAD = 4.0
+#: How far a drop may move its release point toward the robot when the point is just out of reach
+#: (the container's opening is wider than this; the drop tolerance is 10 cm).
+DROP_SHIFTS_M = (0.0, 0.015, 0.03)
 #: When the caller gives no release hint, how high above a container's frame the arm must reach.
 CONTAINER_REACH_HEIGHT_M = 0.13
 
@@ -489,13 +492,29 @@ class SimRobot:
             yaws = [yaw_of(pose.orientation) + t for t in PLACE_TURNS_RAD]
         else:
             yaws = [tool_yaw + t for t in DROP_TURNS_RAD]
-        try:
-            # a place may touch what it puts the object on; a drop stays clear of everything but what it holds
-            touching = {obj_id} | (set(self._objects_under(target[:2], reach, obj_id)) if lower else set())
-            route = await self.world.kinematics.call(self._plan_descent, arm, target, yaws, travel_z, hang,
-                                                     frozenset(touching))
-        except UnreachableError as exc:
-            raise UnreachableError(f"{verb}: {exc}") from exc
+        # a place may touch what it puts the object on; a drop stays clear of everything but what it holds
+        touching = {obj_id} | (set(self._objects_under(target[:2], reach, obj_id)) if lower else set())
+        # A drop lands anywhere in the container: at the edge of the arm's reach, release a little
+        # closer to the robot rather than not at all (a place keeps its pose).
+        shifts = (0.0,) if lower else DROP_SHIFTS_M
+        toward_base = -target[:2] / max(float(np.linalg.norm(target[:2])), 1e-9)
+        first_error: UnreachableError | None = None
+        for shift in shifts:
+            shifted = target.copy()
+            shifted[:2] += shift * toward_base
+            try:
+                route = await self.world.kinematics.call(self._plan_descent, arm, shifted, yaws, travel_z, hang,
+                                                         frozenset(touching))
+            except UnreachableError as exc:
+                first_error = first_error or exc
+                continue
+            if shift:
+                log.info("drop: released %.0f mm closer to the robot to stay in reach", shift * 1000)
+            self.last_release_m = shifted.copy()
+            break
+        else:
+            assert first_error is not None
+            raise UnreachableError(f"{verb}: {first_error}") from first_error
         await self._run(arm, route, None, may_slip=True)
         await self._verify_hold(arm, obj_id, min_rise_m=None, start_z=None)
         await self._settle_tool(arm)

@@ -17,7 +17,7 @@ from py_trees.common import Status
 
 from bt.behaviours.context import ExecutionContext
 from bt.robot import SkillError
-from vision.geometry import Pose
+from vision.geometry import Pose, rotate
 from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError
 
 log = logging.getLogger(__name__)
@@ -139,17 +139,43 @@ class OpenGripper(AsyncAction):
         return self.context.robot.open_gripper()
 
 
+def centred_across_fingers(grasp_in_object: Pose) -> Pose:
+    """The learned grasp with its offset along the fingers' closing axis (tool y) removed.
+
+    Why: a parallel gripper centres what it closes on, so across the fingers a demonstrated offset
+    is demonstration noise, not intent — and with a 3.6 cm banana in a 5 cm opening, the 8 mm the
+    paper's real demonstrations carry is enough to land a finger on the banana. Along the object
+    and in height the learned offset is kept.
+    """
+    closing = rotate(grasp_in_object.orientation, np.array([0.0, 1.0, 0.0]))
+    position = grasp_in_object.position - float(grasp_in_object.position @ closing) * closing
+    return Pose(position, grasp_in_object.orientation)
+
+
 class Pick(AsyncAction):
-    """Grasp ``obj`` at the learned end-effector pose in the object's frame."""
+    """Grasp ``obj`` at the learned end-effector pose in the object's frame (centred across the fingers)."""
 
     pauses_perception = True
 
     def __init__(self, name: str, context: ExecutionContext, obj: str, position: list[float],
-                 orientation: list[float]) -> None:
+                 orientation: list[float], release: tuple[str, list[float], list[float]] | None = None) -> None:
         super().__init__(name, context)
         self.obj = obj
-        self.grasp_in_object = _pose(position, orientation)
+        self.grasp_in_object = centred_across_fingers(_pose(position, orientation))
+        # Where the tree puts the object next (frame, position, orientation), so the robot picks with
+        # an arm that also reaches there.
+        self.release = release
         self._instance: int | None = None
+
+    def _release_hint(self) -> Pose | None:
+        if self.release is None:
+            return None
+        frame, position, orientation = self.release
+        try:
+            reference = self.context.registry.lookup(frame)
+        except FrameError:
+            return None  # not known yet (e.g. still ambiguous): the robot chooses without it
+        return reference.pose_in_base.compose(_pose(position, orientation))
 
     def start(self) -> Coroutine[Any, Any, Any]:
         target = self.context.registry.locate(self.obj)
@@ -158,7 +184,7 @@ class Pick(AsyncAction):
         self._moved_to = grasp.position
         self.context.record("pick_started", object=self.obj, instance=target.instance_id,
                             grasp_in_base=grasp.as_lists()[0])
-        return self.context.robot.pick(grasp)
+        return self.context.robot.pick(grasp, release_hint=self._release_hint())
 
     def on_success(self) -> None:
         self.context.blackboard.held = self._instance

@@ -33,6 +33,7 @@ import numpy as np
 from sklearn.cluster import DBSCAN
 
 from bt.demonstrations import DemonstrationError, DemonstrationSet
+from vision.geometry import quat_from_yaw, quat_multiply, rotate
 
 log = logging.getLogger(__name__)
 
@@ -107,6 +108,27 @@ def mean_quaternion(quats: np.ndarray) -> np.ndarray:
     if float(mean @ q[0]) < 0:
         mean = -mean
     return mean / np.linalg.norm(mean)
+
+
+def mean_gripper_orientation(quats: np.ndarray) -> np.ndarray:
+    """The mean tool orientation, knowing that a parallel gripper is the same turned half a turn.
+
+    Why: a grasp at yaw θ and at θ + 180° is one grasp. Markley's mean of such a pair is off by 90°
+    (the paper's real banana demonstrations grasp at 8°, -159° and -82° in the banana frame, and
+    their plain mean closes the fingers along the banana). When every tool points down (z axis
+    below -0.9), the yaw is averaged on the doubled circle and the result points straight down;
+    otherwise the plain mean is returned.
+    """
+    q = np.asarray(quats, dtype=float)
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    tool_z = np.array([rotate(row, np.array([0.0, 0.0, 1.0])) for row in q])
+    if not np.all(tool_z[:, 2] < -0.9):
+        return mean_quaternion(q)
+    tool_x = np.array([rotate(row, np.array([1.0, 0.0, 0.0])) for row in q])
+    doubled = 2.0 * np.arctan2(tool_x[:, 1], tool_x[:, 0])
+    yaw = 0.5 * float(np.arctan2(np.sin(doubled).sum(), np.cos(doubled).sum()))
+    # Pointing down with that yaw: a yaw turn after a half turn about x (the tool's z to -z).
+    return quat_multiply(quat_from_yaw(yaw), np.array([1.0, 0.0, 0.0, 0.0]))
 
 
 def _score(points: np.ndarray) -> tuple[float, float]:
@@ -227,7 +249,7 @@ def _make(demo_set: DemonstrationSet, action_type: str, obj: str, frame: str, me
     points = np.array([p.position for p in poses])
     mean = points.mean(axis=0)
     spread = float(np.max(np.linalg.norm(points - mean, axis=1)))
-    quat = mean_quaternion(np.array([p.orientation for p in poses]))
+    quat = mean_gripper_orientation(np.array([p.orientation for p in poses]))
     if action_type == "pick":
         tolerance, shape = 0.0, ""
     elif options.tolerance == "spread":
