@@ -117,11 +117,16 @@ class SimWorld:
     def _build_kinematics(self) -> None:
         self.ik = KinematicModel()
 
+    def _connect(self) -> int:
+        """Open the physics client (worker thread). Why a method: the GUI lead-through
+        (sim/leadthrough.py) overrides it to open PyBullet's window instead of a DIRECT client."""
+        return self.pb.connect(self.pb.DIRECT)
+
     def _build_physics(self) -> None:
         from sim.kinematics import HOME_Q
 
         pb = self.pb
-        self.client = pb.connect(pb.DIRECT)
+        self.client = self._connect()
         cid = self.client
         pb.setGravity(0, 0, -9.81, physicsClientId=cid)
         pb.setTimeStep(1.0 / PHYSICS_HZ, physicsClientId=cid)
