@@ -91,15 +91,14 @@ def test_vosk_noisy_speech_intent_accuracy() -> None:
 
 @pytest.mark.slow
 def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
-    # 60/63 (95%) over all clean clips: espeak-ng 34/36 (94%, goal 95% not quite), flite 17/18,
-    # festival 9/9, each utterance from a fresh front end and one cepstral mean (CMN_PRIOR, so
-    # independent of clip order; 57/63 and 32/36 with the mean carried over in manifest order).
-    # Left: en-029 "correct" heard "repeat", en-gb-x-rp "nope" and flite awb "correct" lost to
-    # fillers. Per voice: bench/bench_speech.py.
+    # Goal 95% reached: 61/63 (97%) over all clean clips, espeak-ng 35/36 (97%), flite 17/18,
+    # festival 9/9 (57/63 and 32/36 before: cepstral mean carried over from clip to clip, phone
+    # insertion neutral). Left: en-gb-x-rp "nope" and flite awb "correct" lost to fillers. The
+    # broader per-voice sweep (tests/test_speech_voices.py) is at 129/144.
     accuracy, wrong = _accuracy("pocketsphinx", "clean")
     assert accuracy >= 0.95, wrong
     accuracy, wrong = _accuracy("pocketsphinx", "clean", "espeak-ng")
-    assert accuracy >= 0.94, wrong
+    assert accuracy >= 0.95, wrong
 
 
 def test_pocketsphinx_result_does_not_depend_on_what_was_decoded_before() -> None:

@@ -64,11 +64,11 @@ def test_vosk_understands_every_voice() -> None:
 
 @pytest.mark.slow
 def test_pocketsphinx_per_voice_at_the_level_reached() -> None:
-    # Goal 95% NOT reached: measured 123/144 (85%; also 123/144 with the cepstral mean carried over
-    # from clip to clip, 103/144 before the -60 dBFS noise floor); en-029 12/18, en-gb-scotland
-    # 13/18 (short "yeah"/"no" lost to fillers, "correct" heard "repeat"); held out of the CMN_PRIOR
-    # fit: en-029 and en-gb-x-rp, 26/36. See tests/test_speech_recognition.py.
+    # Goal 95% NOT reached: measured 129/144 (90%; 123/144 with the cepstral mean carried over
+    # from clip to clip and no phone insertion bonus, 103/144 before the -60 dBFS noise floor).
+    # Tuned (CMN_PRIOR, PHONE_INSERTION) on six voices: 102/108; held out, en-029 12/18 and
+    # en-gb-x-rp 15/18 (short "yeah"/"no"/"nope" lost to fillers, "correct" heard "repeat").
     result = _per_voice("pocketsphinx")
     total = sum(ok for ok, _, _ in result.values()) / sum(n for _, n, _ in result.values())
-    assert total >= 0.83, result
-    assert all(ok / n >= 0.6 for ok, n, _ in result.values()), result
+    assert total >= 0.89, result
+    assert all(ok / n >= 0.65 for ok, n, _ in result.values()), result

@@ -42,6 +42,9 @@ log = logging.getLogger(__name__)
 #: (41.00,-5.29,-0.12,5.09,2.48,-4.07,-1.37,-1.78,-5.08,-2.05,-6.45,-1.42,1.17). On the tuning clips
 #: plus half the Speech Commands words it was as good as a mean of those words and better than
 #: upstream's value (111 against 109 right, none false); the wheel's own 40,3,-1,0… was worst.
+#: Phone insertion weight (pocketsphinx ``-pip``); see :class:`PocketSphinxRecognizer`.
+PHONE_INSERTION = 5.0
+
 CMN_PRIOR = "42.41,-5.81,-1.35,4.98,-0.60,-4.10,-2.56,-3.13,-4.47,-2.17,-4.32,-1.60,0.58"
 
 
@@ -135,7 +138,12 @@ class PocketSphinxRecognizer:
         # bestpath off: the lattice rescoring pass picked an empty, all-silence path through our
         # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
         # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
-        self._config = {"bestpath": False, **config}  # extra pocketsphinx.Config options
+        # pip 5: a phone insertion *bonus* (the default is 1, neutral). Short filler words ("you",
+        # "new", "oh") otherwise beat the longer answer they sound like ("yeah", "nope", "no"):
+        # on the tuning clips (six espeak-ng voices, half the Speech Commands words) 97/108 and
+        # 14/20 right became 102/108 and 14/20, still no non-answer heard as an answer; 4 to 6.5
+        # measured the same, 10 heard loud white noise as an answer.
+        self._config = {"bestpath": False, "pip": PHONE_INSERTION, **config}  # extra pocketsphinx.Config options
         if cmn_prior is not None:
             self._config.setdefault("cmninit", cmn_prior)
         self._thread = EngineThread("pocketsphinx")
