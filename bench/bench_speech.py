@@ -51,6 +51,8 @@ NON_ANSWER_WORDS = ("go", "on", "off", "up", "down", "stop", "bed", "bird", "wow
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")
 LATENCY_GOAL_S = 0.3
+#: espeak-ng voices left out when pocketsphinx's front-end settings were tuned (held-out figures).
+POCKETSPHINX_HELD_OUT = ("en-029", "en-gb-x-rp")
 TICK_S = 0.005
 
 
@@ -216,6 +218,8 @@ async def main_async(args: argparse.Namespace) -> int:
             body.append([voice, *cells])
         body.append(["all", *(f"{ok}/{n} ({ok / n:.0%})" for ok, n in totals.values())])
         print(table(["voice", *engines], body))
+        print(f"\npocketsphinx's CMN_PRIOR and PHONE_INSERTION were tuned on the other voices; "
+              f"{' and '.join(POCKETSPHINX_HELD_OUT)} are held out.")
     return 0
 
 
