@@ -63,6 +63,8 @@ class RunSettings:
     answer_error_rate: float = 0.0
     #: Noise on the simulated detector (missed detections, jitter, wrong labels); None: clean.
     detection_noise: DetectionNoise | None = None
+    #: Fault injection: the chance that a carried object slips out of the gripper on the way.
+    slip_probability: float = 0.0
     max_sim_time_s: float = 900.0
     max_failed_ticks: int = 4  # ticks that fail for a reason other than ambiguity before giving up
     seed: int = 0
@@ -212,7 +214,8 @@ class TaskRun:
     async def run(self) -> RunReport:
         wall_start = time.perf_counter()
         self.world = await SimWorld.open(self.scene, robot_model=self.settings.robot_model,
-                                         camera_size=self.settings.camera_size, seed=self.settings.seed)
+                                         camera_size=self.settings.camera_size, seed=self.settings.seed,
+                                         slip_probability=self.settings.slip_probability)
         self.robot = SimRobot(self.world, self.clock)
         self.camera = SimCamera(self.world, self.clock, size=self.settings.camera_size)
         error: str | None = None

@@ -326,7 +326,12 @@ class SimRobot:
     def _plan_pick(self, arm: str, target: np.ndarray, yaw: float) -> list[Segment]:
         """Up, across in joint space to above the grasp, straight down; raises UnreachableError."""
         frames = self.world.object_frames()
-        near = [o for o, f in frames.items() if float(np.linalg.norm(f.position - target)) < 0.06]
+        # The object to grasp may touch the fingers: the ones whose frame is under the grasp. Horizontal
+        # distance only: a banana that fell and rolled has its frame's height off, not its place.
+        dist = {o: float(np.linalg.norm(f.position[:2] - target[:2])) for o, f in frames.items()}
+        near = [o for o, d in dist.items() if d < 0.06]
+        if not near and dist and min(dist.values()) < 0.10:
+            near = [min(dist, key=dist.__getitem__)]
         yaws, costs = [], []
         for dev in PICK_YAW_DEVIATIONS_RAD:  # the requested yaw (and its half turns) first
             for turn in PLACE_TURNS_RAD:

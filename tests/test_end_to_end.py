@@ -140,3 +140,19 @@ def test_a_repeated_category_without_an_intended_mark_is_exit_2_for_the_simulate
     scene.write_text((DATA / "two_bananas_left.yaml").read_text().replace(", intended: true", ""))
     result, _ = _run(real_tree, scene, tmp_path)
     assert result.returncode == 2 and "banana appears 2 times" in result.stderr
+
+
+@pytest.mark.slow
+def test_a_slipped_banana_is_picked_again_by_the_tree(real_tree, tmp_path):
+    """Fault injection: the banana falls out of the gripper on the way; the reactive tree notices
+    (not in the bowl, not in the gripper), finds it again and picks it again."""
+    result, report = _run(real_tree, DATA / "two_bananas_left.yaml", tmp_path, "--slip-probability", "0.5",
+                          "--seed", "1")
+    slips = [e for e in report["events"] if e["kind"] == "skill_failed" and "lost" in e["reason"]]
+    assert slips, "seed 1 slips at least once; if the simulator changed, pick another seed"
+    assert result.returncode == 0, result.stdout + result.stderr
+    picks = [e for e in report["events"] if e["kind"] == "pick_started"]
+    assert len(picks) >= 2  # picked again after the first slip
+    bowl = np.array(report["objects"][2]["start"][:2])
+    assert np.linalg.norm(np.array(report["objects"][0]["end"][:2]) - bowl) < BOWL_RADIUS_M
+    assert np.allclose(report["objects"][1]["end"], report["objects"][1]["start"], atol=0.01)

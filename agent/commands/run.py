@@ -37,6 +37,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--listen-timeout", type=float, default=8.0, metavar="S", help="seconds to wait for an answer")
     parser.add_argument("--detection-noise", action="store_true",
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
+    parser.add_argument("--slip-probability", type=float, default=0.0, metavar="P",
+                        help="fault injection: a carried object slips out of the gripper with probability P")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
     parser.add_argument("--render", metavar="F.svg", help="draw the tree with each node's last status in colour")
 
@@ -51,6 +53,8 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         if not os.environ.get("DISPLAY"):
             raise BadInputError("--gui needs a display (DISPLAY is not set); run without --gui for headless")
         raise BadInputError("--gui is not available in this version; run headless and use --render/--report")
+    if not 0.0 <= args.slip_probability < 1.0:
+        raise BadInputError(f"--slip-probability must be in [0, 1), got {args.slip_probability}")
     if args.tick_hz <= 0:
         raise BadInputError(f"--tick-hz must be positive, got {args.tick_hz}")
     if args.listen_timeout <= 0:
@@ -62,7 +66,8 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     run = RunSettings(tick_hz=args.tick_hz, realtime=args.realtime or args.gui, gui=args.gui, policy=args.policy,
                       robot_model=args.robot_model, listen_timeout_s=args.listen_timeout, seed=args.seed,
                       answer_error_rate=error_rate,
-                      detection_noise=DetectionNoise.typical() if args.detection_noise else None)
+                      detection_noise=DetectionNoise.typical() if args.detection_noise else None,
+                      slip_probability=args.slip_probability)
     user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
                         engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user

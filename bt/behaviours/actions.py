@@ -16,7 +16,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt.behaviours.context import ExecutionContext
-from bt.robot import SkillError
+from bt.robot import ObjectSlippedError, SkillError
 from vision.geometry import Pose, rotate
 from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError
 
@@ -100,7 +100,8 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self.context.skill_ended()
         error = task.exception() if not task.cancelled() else asyncio.CancelledError()
         if self.pauses_perception:
-            self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to)
+            for place in self._places_after(error):
+                self.context.registry.resume(moved_instance=self._moved_instance, moved_to=place)
         if error is not None:
             reason = str(error) if isinstance(error, SkillError) else f"{error.__class__.__name__}: {error}"
             self.feedback_message = reason
@@ -114,6 +115,15 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             self._await_perception_from = self.context.registry.update_count
             return Status.RUNNING
         return Status.SUCCESS
+
+    def _places_after(self, error: BaseException | None) -> list[np.ndarray | None]:
+        """Where the moved object may be once the skill ended: where it was taken, or — when it
+        slipped on the way — anywhere under the path it was carried along (every 10 cm)."""
+        if isinstance(error, ObjectSlippedError) and self._moved_to is not None and self.context.held_from is not None:
+            start, end = self.context.held_from[:2], np.asarray(self._moved_to, dtype=float)[:2]
+            steps = max(1, int(np.ceil(np.linalg.norm(end - start) / 0.10)))
+            return [start + (end - start) * k / steps for k in range(steps + 1)]
+        return [self._moved_to]
 
     def terminate(self, new_status: Status) -> None:
         """Preempted (or the run ends): cancel the skill and let perception look again."""
@@ -188,6 +198,7 @@ class Pick(AsyncAction):
 
     def on_success(self) -> None:
         self.context.blackboard.held = self._instance
+        self.context.held_from = self._moved_to
         self.context.record("picked", object=self.obj, instance=self._instance)
 
 

@@ -49,6 +49,7 @@ class ExecutionContext:
     running_skills: int = 0
     #: Frames a condition found not settled in this tick; actions wait rather than act meanwhile.
     pending_frames: set[str] = field(default_factory=set)
+    held_from: Any = None  # where the held object was picked (base frame), to find it if it slips
     _frozen_state: tuple[bool, bool] | None = None  # (gripper open, holding) as a running skill began
 
     def __post_init__(self) -> None:
