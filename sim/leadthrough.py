@@ -1,0 +1,416 @@
+"""Lead-through teaching in PyBullet's window: the person moves the gripper, keys record the actions.
+
+Why an event source: the window's mouse and keyboard (:class:`GuiEventSource`) and a test's script
+(:class:`ScriptedEventSource`) feed the same :class:`LeadThrough` session, so the recording logic is
+tested exactly as a person uses it. The source is polled on the physics worker once per control
+step (PyBullet's events belong to the physics client's thread).
+
+Keys: ``p`` pick (close on what is between the fingers and hold it), ``d`` drop, ``l`` place,
+``n`` next demonstration (writes the ones so far), ``q`` finish. The gripper follows a small
+yellow handle (drag it with the mouse; its yaw is a slider). Each pick/drop/place records the end
+effector's pose in every candidate frame exactly as the scripted demonstrator does
+(:mod:`sim.demonstrator`).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import math
+import os
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Protocol, Union
+
+import numpy as np
+
+from agent.clock import Clock
+from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
+from sim.demonstrator import DemonstrationTask, _all_frames, _pose_in_frames, _randomised, candidate_frames
+from sim.kinematics import HOME_Q, reached
+from sim.physics import run_physics
+from sim.robot_model import FINGER_TRAVEL_M
+from sim.scene import Scene, SceneError
+from sim.world import ROBOT_BASE_FRAME, SimWorld
+from vision.geometry import Pose, quat_from_rpy, yaw_of
+
+log = logging.getLogger(__name__)
+
+KEYS: dict[str, str] = {"p": "pick", "d": "drop", "l": "place", "n": "next demonstration", "q": "finish"}
+CONTROL_HZ = 30.0
+#: How fast the gripper follows the handle: a person's hand, not a jump.
+TOOL_SPEED_M_S = 0.25
+YAW_SPEED_RAD_S = 2.0
+GRIPPER_TIME_S = 0.5
+#: The handle is within this of the tool when the tool "is there" (scripted moves wait for it).
+SETTLED_M = 0.004
+MIN_TOOL_Z_M = 0.005
+
+
+@dataclass(frozen=True)
+class MoveTo:
+    """Where the person wants the tool (base frame, metres) and its yaw, pointing down."""
+
+    position: tuple[float, float, float]
+    yaw_rad: float = 0.0
+
+
+@dataclass(frozen=True)
+class KeyPress:
+    key: str
+
+
+LeadEvent = Union[MoveTo, KeyPress]
+
+
+@dataclass(frozen=True)
+class LeadView:
+    """What a source may look at when polled: the world and whether the tool reached its goal."""
+
+    world: SimWorld
+    tool_settled: bool
+    tool: Pose
+
+
+class EventSource(Protocol):
+    """Mouse/keyboard (or a script) behind the lead-through; every method runs on the physics worker."""
+
+    def setup(self, world: SimWorld) -> None: ...
+
+    def poll(self, view: LeadView) -> list[LeadEvent]: ...
+
+    def reset(self, world: SimWorld, tool: Pose) -> None: ...
+
+    def show(self, world: SimWorld, text: str) -> None: ...
+
+
+class LeadThroughError(SceneError):
+    """The lead-through cannot start (bad scene or task)."""
+
+
+class GuiEventSource:
+    """PyBullet's window: a draggable handle the tool follows, a yaw slider, the keys, a status text."""
+
+    def __init__(self) -> None:
+        self._handle = -1
+        self._hold = -1
+        self._yaw_slider = -1
+        self._text = -1
+
+    def setup(self, world: SimWorld) -> None:
+        pb, cid = world.pb, world.client
+        pb.configureDebugVisualizer(pb.COV_ENABLE_KEYBOARD_SHORTCUTS, 0, physicsClientId=cid)
+        pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 1, physicsClientId=cid)
+        pb.resetDebugVisualizerCamera(1.1, 90.0, -45.0, [0.35, 0.0, 0.05], physicsClientId=cid)
+        tool = world.tool_pose("right")
+        col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.015, physicsClientId=cid)
+        vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.015, rgbaColor=[1.0, 0.85, 0.1, 0.8], physicsClientId=cid)
+        self._handle = pb.createMultiBody(0.05, col, vis, list(tool.position), physicsClientId=cid)
+        pb.changeDynamics(self._handle, -1, linearDamping=10.0, angularDamping=10.0, physicsClientId=cid)
+        # the handle touches nothing, but stays pickable by the mouse (its own collision group is kept)
+        others = [world.table, *world.bodies.values()]
+        for body in others:
+            pb.setCollisionFilterPair(self._handle, body, -1, -1, 0, physicsClientId=cid)
+        for link in range(-1, pb.getNumJoints(world.robot, physicsClientId=cid)):
+            pb.setCollisionFilterPair(self._handle, world.robot, -1, link, 0, physicsClientId=cid)
+        # a soft hold against gravity: where the mouse leaves the handle, it stays
+        self._hold = pb.createConstraint(self._handle, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
+                                         list(tool.position), physicsClientId=cid)
+        pb.changeConstraint(self._hold, maxForce=2.0, physicsClientId=cid)
+        self._yaw_slider = pb.addUserDebugParameter("gripper yaw (deg)", -180.0, 180.0, 0.0, physicsClientId=cid)
+
+    def poll(self, view: LeadView) -> list[LeadEvent]:
+        world = view.world
+        pb, cid = world.pb, world.client
+        pos, _ = pb.getBasePositionAndOrientation(self._handle, physicsClientId=cid)
+        pb.changeConstraint(self._hold, jointChildPivot=list(pos), maxForce=2.0, physicsClientId=cid)
+        yaw = math.radians(pb.readUserDebugParameter(self._yaw_slider, physicsClientId=cid))
+        events: list[LeadEvent] = [MoveTo((float(pos[0]), float(pos[1]), float(pos[2])), yaw)]
+        for code, state in pb.getKeyboardEvents(physicsClientId=cid).items():
+            if state & pb.KEY_WAS_TRIGGERED and 0 <= code < 256 and chr(code) in KEYS:
+                events.append(KeyPress(chr(code)))
+        return events
+
+    def reset(self, world: SimWorld, tool: Pose) -> None:
+        pb, cid = world.pb, world.client
+        pb.resetBasePositionAndOrientation(self._handle, list(tool.position), [0, 0, 0, 1], physicsClientId=cid)
+        pb.resetBaseVelocity(self._handle, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+        pb.changeConstraint(self._hold, jointChildPivot=list(tool.position), maxForce=2.0, physicsClientId=cid)
+
+    def show(self, world: SimWorld, text: str) -> None:
+        pb, cid = world.pb, world.client
+        kwargs = {"replaceItemUniqueId": self._text} if self._text >= 0 else {}
+        self._text = pb.addUserDebugText(text, [0.15, 0.55, 0.35], textColorRGB=[0.1, 0.1, 0.1], textSize=1.3,
+                                         physicsClientId=cid, **kwargs)
+
+
+ScriptStep = Union[LeadEvent, Callable[[SimWorld], LeadEvent]]
+
+
+class ScriptedEventSource:
+    """A script of moves and keys (for tests): one step per poll, each move held until the tool is there.
+
+    A step may be a callable of the world (evaluated when its turn comes), so a script can say
+    "over the banana" wherever this demonstration's placement put it.
+    """
+
+    def __init__(self, steps: Sequence[ScriptStep]) -> None:
+        self._steps = list(steps)
+        self._waiting = False
+        self.shown: list[str] = []
+
+    def setup(self, world: SimWorld) -> None:
+        pass
+
+    def poll(self, view: LeadView) -> list[LeadEvent]:
+        if self._waiting and not view.tool_settled:
+            return []
+        self._waiting = False
+        if not self._steps:
+            return [KeyPress("q")]
+        step = self._steps.pop(0)
+        event = step(view.world) if callable(step) else step
+        self._waiting = isinstance(event, MoveTo)
+        return [event]
+
+    def reset(self, world: SimWorld, tool: Pose) -> None:
+        pass
+
+    def show(self, world: SimWorld, text: str) -> None:
+        if not self.shown or self.shown[-1] != text:
+            self.shown.append(text)
+
+
+class LeadThrough:
+    """One lead-through session: the tool follows the source's moves, keys record the demonstrations."""
+
+    def __init__(self, world: SimWorld, clock: Clock, source: EventSource, n: int,
+                 out_dir: str | os.PathLike[str] | None, task: DemonstrationTask | None = None,
+                 seed: int = 0) -> None:
+        self.world = world
+        self.clock = clock
+        self.source = source
+        self.n = n
+        self.out_dir = out_dir
+        self.task = task or DemonstrationTask()
+        scene = world.scene
+        counts = Counter(scene.categories())
+        for category in (self.task.object_category, self.task.target_category):
+            if counts[category] != 1:
+                raise LeadThroughError(
+                    f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]})"
+                )
+        self.scene: Scene = scene
+        self.frames = candidate_frames(scene)
+        self.frame_ids = {c: scene.first_of(c).id for c in self.frames if c != ROBOT_BASE_FRAME}
+        self.rng = np.random.default_rng(seed)
+        self.demos: list[Demonstration] = []
+        self.actions: list[DemonstratedAction] = []
+        self.arm = "right"
+        self.goal: MoveTo | None = None
+        self.cmd = np.zeros(3)
+        self.cmd_yaw = 0.0
+        self.message = ""
+        self.finished = False
+        self._at_goal_since: float | None = None
+
+    # -- the session ------------------------------------------------------------------------------
+
+    async def run(self) -> DemonstrationSet:
+        """Run until ``n`` demonstrations are recorded or ``q``; returns (and has written) them."""
+        stop = asyncio.Event()
+        physics = self.clock.create_task(run_physics(self.world, self.clock, stop), "sim-leadthrough")
+        try:
+            await self.world.physics.call(self.source.setup, self.world)
+            await self._new_scene()
+            await self.clock.create_task(self._control(), "leadthrough-control")
+        finally:
+            stop.set()
+            await physics
+        return self._demo_set()
+
+    async def _control(self) -> None:
+        dt = 1.0 / CONTROL_HZ
+        while not self.finished:
+            tool = self.world.snapshot.tools[self.arm]
+            at_goal = self.goal is None or float(np.linalg.norm(self.cmd - np.array(self.goal.position))) < 1e-6
+            if not at_goal:
+                self._at_goal_since = None
+            elif self._at_goal_since is None:
+                self._at_goal_since = self.clock.now()
+            # there, or as near as it gets (blocked by an object, out of reach) for a second
+            settled = self.goal is None or (
+                float(np.linalg.norm(tool.position - np.array(self.goal.position))) < SETTLED_M
+                or (self._at_goal_since is not None and self.clock.now() - self._at_goal_since > 1.0)
+                or self.message == "out of reach")
+            view = LeadView(self.world, settled, tool)
+            events = await self.world.physics.call(self.source.poll, view)
+            for event in events:
+                if isinstance(event, MoveTo):
+                    self.goal = event
+                else:
+                    await self._key(event.key)
+                if self.finished:
+                    return
+            await self._follow(dt)
+            await self.world.physics.call(self.source.show, self.world, self._status())
+            await self.clock.sleep(dt)
+
+    def _status(self) -> str:
+        keys = "  ".join(f"{k}: {v}" for k, v in KEYS.items())
+        held = self.world.arms[self.arm].held
+        holding = f"holding {self.world.specs[held].name}" if held else "gripper open"
+        return (f"demonstrations {len(self.demos)}/{self.n}, actions {len(self.actions)}, {holding}. "
+                f"{self.message}\n{keys}")
+
+    async def _follow(self, dt: float) -> None:
+        """Move the commanded tool pose toward the goal at a hand's speed and hold the arm there by IK."""
+        if self.goal is None:
+            return
+        world = self.world
+        goal = np.array(self.goal.position, dtype=float)
+        goal[2] = max(goal[2], MIN_TOOL_Z_M)
+        if world.arms[self.arm].held is None:
+            side = "left" if goal[1] > 0.02 else "right" if goal[1] < -0.02 else self.arm
+            if side != self.arm:
+                await world.physics.call(world._hold_arm, self.arm, HOME_Q[self.arm], FINGER_TRAVEL_M)
+                world.arms[self.arm].q = tuple(HOME_Q[self.arm])
+                self.arm = side
+                self.cmd = world.snapshot.tools[side].position.copy()
+                self.cmd_yaw = yaw_of(world.snapshot.tools[side].orientation)
+        step = goal - self.cmd
+        dist = float(np.linalg.norm(step))
+        max_step = TOOL_SPEED_M_S * dt
+        new_cmd = goal if dist <= max_step else self.cmd + step / dist * max_step
+        dyaw = math.remainder(self.goal.yaw_rad - self.cmd_yaw, 2 * math.pi)
+        new_yaw = self.cmd_yaw + max(-YAW_SPEED_RAD_S * dt, min(YAW_SPEED_RAD_S * dt, dyaw))
+        state = world.arms[self.arm]
+        assert world.ik is not None
+        sol = await world.kinematics.call(world.ik.solve, self.arm, Pose(new_cmd, quat_from_rpy(math.pi, 0.0, new_yaw)),
+                                          state.q, self.rng, 0)
+        if not reached(sol):
+            self.message = "out of reach"
+            return
+        if self.message == "out of reach":
+            self.message = ""
+        self.cmd, self.cmd_yaw = new_cmd, new_yaw
+        finger = FINGER_TRAVEL_M if state.gripper_open else 0.0
+        await world.physics.call(world._hold_arm, self.arm, sol.q, finger, 40.0 if finger else 25.0)
+        state.q = sol.q
+
+    # -- keys ---------------------------------------------------------------------------------------
+
+    async def _key(self, key: str) -> None:
+        if key == "p":
+            await self._pick()
+        elif key in ("d", "l"):
+            await self._release("drop" if key == "d" else "place")
+        elif key == "n":
+            await self._next()
+        elif key == "q":
+            self.finished = True
+
+    async def _pick(self) -> None:
+        world, arm = self.world, self.arm
+        state = world.arms[arm]
+        if state.held is not None:
+            self.message = "already holding: drop (d) or place (l) first"
+            return
+        frames_at_grasp = _all_frames(world, self.frame_ids)
+        tool = world.snapshot.tools[arm]
+        await world.physics.call(world._hold_arm, arm, state.q, 0.0, 25.0)
+        await self.clock.sleep(GRIPPER_TIME_S)
+        contacts = await world.physics.call(world.finger_contacts, arm)
+        gripped = [obj for obj, count in contacts.items() if count == 2]
+        if not gripped:
+            await world.physics.call(world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
+            await self.clock.sleep(GRIPPER_TIME_S)
+            self.message = "nothing between the fingers: not recorded"
+            return
+        await world.physics.call(world.attach, arm, gripped[0])
+        state.gripper_open = False
+        self.actions.append(DemonstratedAction("pick", _pose_in_frames(tool, frames_at_grasp), self._name()))
+        self.message = f"picked {world.specs[gripped[0]].name}"
+        log.info("lead-through: pick of %s recorded", gripped[0])
+
+    async def _release(self, kind: str) -> None:
+        world, arm = self.world, self.arm
+        state = world.arms[arm]
+        if state.held is None:
+            self.message = f"{kind}: nothing in the gripper"
+            return
+        frames_then = _all_frames(world, self.frame_ids)
+        tool = world.snapshot.tools[arm]
+        held = await world.physics.call(world.release, arm)
+        await world.physics.call(world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
+        await self.clock.sleep(GRIPPER_TIME_S)
+        state.gripper_open = True
+        self.actions.append(DemonstratedAction(kind, _pose_in_frames(tool, frames_then), self._name()))
+        self.message = f"{kind} of {held} recorded"
+        log.info("lead-through: %s of %s recorded", kind, held)
+
+    async def _next(self) -> None:
+        if self.world.arms[self.arm].held is not None:
+            self.message = "drop (d) or place (l) the object before the next demonstration"
+            return
+        if not self.actions:
+            self.message = "nothing recorded in this demonstration yet"
+            return
+        self.demos.append(Demonstration(self._name(), tuple(self.actions)))
+        self.actions = []
+        if self.out_dir is not None:
+            await asyncio.to_thread(write_demonstrations, self._demo_set(), self.out_dir)
+        log.info("lead-through: demonstration %d/%d written", len(self.demos), self.n)
+        self.message = f"demonstration {len(self.demos)} written"
+        if len(self.demos) >= self.n:
+            self.finished = True
+            return
+        await self._new_scene()
+
+    async def _new_scene(self) -> None:
+        """Objects to a fresh random placement (as the scripted demonstrator does), arms home."""
+        placed = _randomised(self.scene, self.rng, self.task)
+        await self.world.physics.call(self.world.reset_scene, placed)
+        tool = self.world.snapshot.tools[self.arm]
+        self.cmd = tool.position.copy()
+        self.cmd_yaw = yaw_of(tool.orientation)
+        self.goal = None
+        await self.world.physics.call(self.source.reset, self.world, self.world.snapshot.tools[self.arm])
+
+    def _name(self) -> str:
+        return f"demo{len(self.demos) + 1}"
+
+    def _demo_set(self) -> DemonstrationSet:
+        return DemonstrationSet(self.frames, ROBOT_BASE_FRAME, tuple(self.demos), str(self.out_dir or ""))
+
+
+class GuiSimWorld(SimWorld):
+    """The simulated world in PyBullet's window (only one per process: PyBullet allows one GUI)."""
+
+    def _connect(self) -> int:
+        return self.pb.connect(self.pb.GUI)
+
+
+def has_display() -> bool:
+    return bool(os.environ.get("DISPLAY"))
+
+
+async def lead_through_async(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, clock: Clock,
+                             source: EventSource | None = None, task: DemonstrationTask | None = None,
+                             seed: int = 0, robot_model: str = "primitive", gui: bool = True,
+                             robot_visual: str = "full") -> DemonstrationSet:
+    """Open the world (in the window when ``gui``) and record by lead-through; the window closes after."""
+    if n < 1:
+        raise LeadThroughError(f"need at least one demonstration, got {n}")
+    cls = GuiSimWorld if gui else SimWorld
+    world = await cls.open(scene, robot_model=robot_model, seed=seed, robot_visual=robot_visual)
+    try:
+        session = LeadThrough(world, clock, source or GuiEventSource(), n, out_dir, task, seed)
+        return await session.run()
+    finally:
+        await asyncio.to_thread(world.close)
+
+
+__all__ = ["LeadThrough", "EventSource", "GuiEventSource", "ScriptedEventSource", "MoveTo", "KeyPress",
+           "LeadView", "GuiSimWorld", "LeadThroughError", "lead_through_async", "has_display", "KEYS"]

@@ -1,0 +1,94 @@
+"""Lead-through teaching: a scripted person drives the GUI session; the demos teach pick banana, drop in bowl."""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import os
+import shutil
+import socket
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agent.clock import SimClock
+from bt.demonstrations import load_demonstrations
+from sim.leadthrough import KeyPress, MoveTo, ScriptedEventSource, lead_through_async
+from sim.scene import demonstration_scene
+from sim.world import SimWorld
+from vision.geometry import yaw_of
+
+
+def _over(category: str, height_m: float, world_offset: float = 0.0):
+    """A script step: the tool at ``height_m`` above the (only) ``category`` object's grasp frame."""
+
+    def step(world: SimWorld) -> MoveTo:
+        obj = next(o.id for o in world.scene.objects if o.category == category)
+        frame = world.object_frames()[obj]
+        x, y, z = frame.position
+        return MoveTo((float(x), float(y), float(z) + height_m), yaw_of(frame.orientation))
+
+    return step
+
+
+def _script(n: int) -> list:
+    one = [_over("banana", 0.08), _over("banana", -0.01), KeyPress("p"), _over("banana", 0.12),
+           _over("bowl", 0.14), _over("bowl", 0.10), KeyPress("d"), KeyPress("n")]
+    return one * n + [KeyPress("q")]
+
+
+def _free_display() -> int:
+    for number in range(90, 140):
+        if not Path(f"/tmp/.X11-unix/X{number}").exists() and not Path(f"/tmp/.X{number}-lock").exists():
+            return number
+    raise RuntimeError("no free X display number")
+
+
+@pytest.fixture
+def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb is not installed (apt-get install xvfb): the GUI lead-through needs a display")
+    number = _free_display()
+    proc = subprocess.Popen(["Xvfb", f":{number}", "-screen", "0", "800x600x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(100):
+            if Path(f"/tmp/.X11-unix/X{number}").exists():
+                break
+            if proc.poll() is not None:
+                pytest.skip(f"Xvfb :{number} did not start")
+            asyncio.run(asyncio.sleep(0.05))
+        monkeypatch.setenv("DISPLAY", f":{number}")
+        yield f":{number}"
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+def _run(tmp_path: Path, gui: bool) -> tuple[Path, ScriptedEventSource]:
+    source = ScriptedEventSource(_script(3))
+    out = tmp_path / "demos"
+    asyncio.run(lead_through_async(demonstration_scene(), 3, out, SimClock(), source=source, seed=2,
+                                   gui=gui, robot_visual="coarse"))
+    return out, source
+
+
+def _check_learned(out: Path) -> None:
+    learning = pytest.importorskip("bt.learning")
+    loaded = load_demonstrations(out)
+    assert len(loaded.demonstrations) == 3
+    assert all([a.type for a in d.actions] == ["pick", "drop"] for d in loaded.demonstrations)
+    picks = np.array([d.actions[0].position("banana") for d in loaded.demonstrations])
+    assert np.ptp(picks, axis=0).max() < 0.02
+    text = learning.learn_tree(loaded).describe()
+    assert "pick  banana     in banana" in text and "in bowl" in text, text
+
+
+def test_gui_lead_through_records_three_demonstrations(tmp_path: Path, xvfb: str) -> None:
+    out, source = _run(tmp_path, gui=True)
+    assert (out / "info.yaml").is_file() and (out / "demo3" / "data_2.yaml").is_file()
+    assert any("demonstrations 2/3" in line for line in source.shown)
+    _check_learned(out)
