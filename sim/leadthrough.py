@@ -234,7 +234,8 @@ class LeadThrough:
         dt = 1.0 / CONTROL_HZ
         while not self.finished:
             tool = self.world.snapshot.tools[self.arm]
-            at_goal = self.goal is None or float(np.linalg.norm(self.cmd - np.array(self.goal.position))) < 1e-6
+            goal_m = None if self.goal is None else np.maximum(np.array(self.goal.position), [-9, -9, MIN_TOOL_Z_M])
+            at_goal = goal_m is None or float(np.linalg.norm(self.cmd - goal_m)) < 1e-6
             if not at_goal:
                 self._at_goal_since = None
             elif self._at_goal_since is None:
