@@ -24,13 +24,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
+import numpy as np
+
 from agent import intents
 from agent.channel import ChannelClosedError, Heard, Question, UserChannel
 from agent.clock import Clock
 from speech.errors import AudioFileError
 from speech.recognizers.base import SpeechToText
 from speech.tts import TextToSpeech
-from speech.wav import duration_s, read_wav, read_wav_info
+from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
 
 log = logging.getLogger(__name__)
 
@@ -50,7 +52,7 @@ class SpeechSettings:
     voice: str | None = None  #: espeak-ng voice of the robot (None: gmw/en-us)
     rate: int | None = None  #: robot's speech rate, words per minute
     listen_timeout_s: float = 8.0  #: how long to wait for the person to start answering
-    user_voice: str = "en-gb"  #: voice of the simulated user in sim-voice runs
+    user_voice: str = "en-us+f3"  #: voice of the simulated user in sim-voice runs (en-gb's "no" is often lost by pocketsphinx)
     answers_file: str | None = None  #: ``--answers FILE`` for the "answers" kind
 
 
@@ -65,6 +67,15 @@ def expected_phrases(question: Question) -> tuple[str, ...]:
     Taken from :func:`agent.intents.expected_phrases`, the one place that knows what answers mean.
     """
     return tuple(intents.expected_phrases(question))
+
+
+#: Seconds of quiet a microphone records around an answer in the simulated person's voice.
+ROOM_SILENCE_S = 0.3
+
+
+def _with_room_silence(audio: np.ndarray) -> np.ndarray:
+    pad = np.zeros(int(ROOM_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)
+    return np.concatenate([pad, np.asarray(audio, dtype=np.int16), pad])
 
 
 class SimVoiceChannel:
@@ -94,7 +105,9 @@ class SimVoiceChannel:
             await self._clock.sleep(listen_timeout_s)
             return Heard(text="", confidence=0.0, source="sim-voice")
         synthesis = await self._tts.synthesize(answer.text)
-        recognition = await self._stt.transcribe(synthesis.audio, expected_phrases(question))
+        # Heard as a microphone would hear it: with the room's quiet before and after the words
+        # (a synthesised clip starts and ends on them; short words are then often lost).
+        recognition = await self._stt.transcribe(_with_room_silence(synthesis.audio), expected_phrases(question))
         await self._clock.sleep(synthesis.duration_s)
         log.info("sim-voice: user said %r, heard %r (%.2f)", answer.text, recognition.text, recognition.confidence)
         return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=synthesis.duration_s,
