@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import asyncio
 import math
-from collections.abc import Awaitable, Callable
 
 import numpy as np
 import pytest
@@ -12,50 +11,17 @@ import pytest
 from agent.clock import SimClock
 from bt.robot import GraspMissedError, ObjectSlippedError, UnreachableError
 from sim.demonstrator import gripper_fits
-from sim.physics import run_physics
 from sim.robot import PhysicsNotRunningError, SimRobot
 from sim.scene import Scene, SceneError, default_scene
 from sim.world import SimWorld
+from tests.sim_harness import grasp_of, release_over, run_skills, world_factory_closing_all
 from vision.geometry import Pose, quat_from_rpy
-
-
-def _run(world: SimWorld, body: Callable[[SimRobot, SimClock], Awaitable[None]]) -> None:
-    async def main() -> None:
-        clock = SimClock()
-        stop = asyncio.Event()
-        robot = SimRobot(world, clock)
-        physics = clock.create_task(run_physics(world, clock, stop), "sim")
-        try:
-            await clock.create_task(body(robot, clock), "skill")
-        finally:
-            stop.set()
-            await physics
-
-    asyncio.run(main())
-
-
-def _grasp(world: SimWorld, obj_id: str) -> Pose:
-    frame = world.object_frames()[obj_id]
-    return Pose(frame.position + np.array([0.0, 0.0, -0.01]), quat_from_rpy(math.pi, 0.0, frame.yaw_rad))
-
-
-def _release_over(world: SimWorld, obj_id: str) -> Pose:
-    frame = world.object_frames()[obj_id]
-    return Pose(frame.transform_point(np.array([0.02, 0.0, 0.10])), quat_from_rpy(math.pi, 0.0, 0.0))
 
 
 @pytest.fixture(scope="module")
 def world_factory():
-    worlds: list[SimWorld] = []
-
-    def make(scene: Scene | None = None, **kw: object) -> SimWorld:
-        world = SimWorld.create(scene or default_scene(), robot_model="primitive", **kw)  # type: ignore[arg-type]
-        worlds.append(world)
-        return world
-
-    yield make
-    for w in worlds:
-        w.close()
+    yield from world_factory_closing_all(
+        lambda scene=None, **kw: SimWorld.create(scene or default_scene(), robot_model="primitive", **kw))
 
 
 def test_pick_banana_and_drop_it_in_the_bowl(world_factory) -> None:
@@ -64,15 +30,15 @@ def test_pick_banana_and_drop_it_in_the_bowl(world_factory) -> None:
 
     async def body(robot: SimRobot, clock: SimClock) -> None:
         assert robot.gripper_is_open() and not robot.is_holding()
-        await robot.pick(_grasp(world, "obj1"))
+        await robot.pick(grasp_of(world, "obj1"))
         log["held"] = robot.held_object()
         log["holding"] = robot.is_holding()
         log["open_while_holding"] = robot.gripper_is_open()
-        await robot.drop(_release_over(world, "obj2"))
+        await robot.drop(release_over(world, "obj2"))
         await clock.sleep(0.5)
         log["sim_s"] = clock.now()
 
-    _run(world, body)
+    run_skills(world, body)
     assert log["held"] == "obj1" and log["holding"] is True and log["open_while_holding"] is False
     banana, bowl = world.object_frames()["obj1"], world.object_frames()["obj2"]
     assert np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.10  # the paper's drop cylinder
@@ -89,7 +55,7 @@ def test_unreachable_target_raises_unreachable(world_factory) -> None:
             await robot.pick(Pose(np.array([0.95, 0.0, 0.03]), quat_from_rpy(math.pi, 0.0, 0.0)))
         assert not robot.is_holding() and robot.gripper_is_open()
 
-    _run(world, body)
+    run_skills(world, body)
 
 
 def test_closing_on_empty_table_raises_grasp_missed(world_factory) -> None:
@@ -102,7 +68,7 @@ def test_closing_on_empty_table_raises_grasp_missed(world_factory) -> None:
         await robot.open_gripper()
         assert robot.gripper_is_open()
 
-    _run(world, body)
+    run_skills(world, body)
 
 
 def test_injected_slip_raises_object_slipped_and_the_object_falls(world_factory) -> None:
@@ -111,11 +77,11 @@ def test_injected_slip_raises_object_slipped_and_the_object_falls(world_factory)
     async def body(robot: SimRobot, clock: SimClock) -> None:
         robot.force_slip()
         with pytest.raises(ObjectSlippedError, match="obj0"):
-            await robot.pick(_grasp(world, "obj0"))
+            await robot.pick(grasp_of(world, "obj0"))
         assert not robot.is_holding()
         await clock.sleep(1.0)
 
-    _run(world, body)
+    run_skills(world, body)
     assert world.object_frames()["obj0"].position[2] < 0.06  # back on the table
 
 
@@ -125,7 +91,7 @@ def test_skill_without_physics_task_fails_clearly(world_factory) -> None:
     async def main() -> None:
         robot = SimRobot(world, SimClock())
         with pytest.raises(PhysicsNotRunningError, match="run_physics"):
-            await robot.pick(_grasp(world, "obj0"))
+            await robot.pick(grasp_of(world, "obj0"))
 
     asyncio.run(main())
 
@@ -162,14 +128,14 @@ def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory
 
         async def body(robot: SimRobot, clock: SimClock) -> None:
             try:
-                await robot.pick(_grasp(world, "obj0"))
+                await robot.pick(grasp_of(world, "obj0"))
                 outcome["arm"] = robot.last_arm
-                await robot.drop(_release_over(world, "obj1"))
+                await robot.drop(release_over(world, "obj1"))
                 await clock.sleep(0.5)
             except Exception as exc:  # noqa: BLE001 - counted as a failure
                 outcome["error"] = repr(exc)
 
-        _run(world, body)
+        run_skills(world, body)
         banana, bowl = world.object_frames()["obj0"], world.object_frames()["obj1"]
         if "error" not in outcome and np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.10:
             successes += 1
@@ -191,7 +157,7 @@ def test_banana_against_the_bowl_rim_is_refused_not_shoved(world_factory) -> Non
 
     async def body(robot: SimRobot, clock: SimClock) -> None:
         with pytest.raises(UnreachableError, match="hit the bowl"):
-            await robot.pick(_grasp(world, "obj0"))
+            await robot.pick(grasp_of(world, "obj0"))
 
-    _run(world, body)
+    run_skills(world, body)
     assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - np.array([0.4694, -0.1309])) < 0.002

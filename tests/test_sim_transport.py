@@ -4,44 +4,17 @@ from __future__ import annotations
 
 import asyncio
 import math
-from collections.abc import Awaitable, Callable
 
 import numpy as np
 import pytest
 
 from agent.clock import SimClock
 from bt.robot import UnreachableError
-from sim.physics import run_physics
 from sim.robot import SimRobot
 from sim.scene import Scene, SceneError
 from sim.world import SimWorld
+from tests.sim_harness import grasp_of, release_over, run_skills, world_factory_closing_all
 from vision.geometry import Pose, quat_from_rpy
-
-
-def _run(world: SimWorld, body: Callable[[SimRobot, SimClock], Awaitable[None]]) -> None:
-    async def main() -> None:
-        clock = SimClock()
-        stop = asyncio.Event()
-        robot = SimRobot(world, clock)
-        physics = clock.create_task(run_physics(world, clock, stop), "sim")
-        try:
-            await clock.create_task(body(robot, clock), "skill")
-        finally:
-            stop.set()
-            await physics
-
-    asyncio.run(main())
-
-
-def _grasp(world: SimWorld, obj_id: str) -> Pose:
-    frame = world.object_frames()[obj_id]
-    return Pose(frame.position + np.array([0.0, 0.0, -0.01]), quat_from_rpy(math.pi, 0.0, frame.yaw_rad))
-
-
-def _release_over(world: SimWorld, obj_id: str, offset_m: tuple[float, float] = (0.02, 0.0)) -> Pose:
-    """The demonstrations' drop: 10 cm above the bowl's frame, a little off its centre."""
-    frame = world.object_frames()[obj_id]
-    return Pose(frame.transform_point(np.array([offset_m[0], offset_m[1], 0.10])), quat_from_rpy(math.pi, 0.0, 0.0))
 
 
 def inside_bowl(world: SimWorld, obj_id: str, bowl_id: str) -> bool:
@@ -75,16 +48,7 @@ def _opposite_sides(rng: np.random.Generator, side: float) -> Scene:
 
 @pytest.fixture(scope="module")
 def world_factory():
-    worlds: list[SimWorld] = []
-
-    def make(scene: Scene, model: str = "primitive") -> SimWorld:
-        world = SimWorld.create(scene, robot_model=model)
-        worlds.append(world)
-        return world
-
-    yield make
-    for w in worlds:
-        w.close()
+    yield from world_factory_closing_all(lambda scene, model="primitive": SimWorld.create(scene, robot_model=model))
 
 
 def test_experiment_b_drop_lands_in_the_bowl_and_leaves_it_in_place(world_factory) -> None:
@@ -97,13 +61,13 @@ def test_experiment_b_drop_lands_in_the_bowl_and_leaves_it_in_place(world_factor
     seen: dict[str, object] = {}
 
     async def body(robot: SimRobot, clock: SimClock) -> None:
-        await robot.pick(_grasp(world, "obj0"))
+        await robot.pick(grasp_of(world, "obj0"))
         seen["arm"] = robot.last_arm
-        await robot.drop(_release_over(world, "obj1", (0.026, 0.007)))
+        await robot.drop(release_over(world, "obj1", (0.026, 0.007)))
         seen["release"] = robot.last_release_m
         await clock.sleep(1.0)
 
-    _run(world, body)
+    run_skills(world, body)
     assert inside_bowl(world, "obj0", "obj1"), world.object_poses()["obj0"]
     assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - np.array([0.52, 0.25])) < 0.005  # not knocked
     assert seen["release"] is not None and float(seen["release"][2]) >= 0.10  # the banana cleared the rim
@@ -119,11 +83,11 @@ def test_release_hint_nobody_reaches_fails_before_moving(world_factory) -> None:
     async def body(robot: SimRobot, clock: SimClock) -> None:
         start = {a: s.q for a, s in world.arms.items()}
         with pytest.raises(UnreachableError, match="both the grasp"):
-            await robot.pick(_grasp(world, "obj0"),
+            await robot.pick(grasp_of(world, "obj0"),
                              release_hint=Pose(np.array([1.20, 0.9, 0.10]), quat_from_rpy(math.pi, 0.0, 0.0)))
         assert {a: s.q for a, s in world.arms.items()} == start and not robot.is_holding()
 
-    _run(world, body)
+    run_skills(world, body)
 
 
 @pytest.mark.slow
@@ -140,14 +104,14 @@ def test_carrying_across_the_table_lands_in_the_bowl_98_percent(world_factory, m
 
         async def body(robot: SimRobot, clock: SimClock) -> None:
             try:
-                await robot.pick(_grasp(world, "obj0"), release_hint=_release_over(world, "obj1"))
+                await robot.pick(grasp_of(world, "obj0"), release_hint=release_over(world, "obj1"))
                 outcome["arm"] = robot.last_arm
-                await robot.drop(_release_over(world, "obj1"))
+                await robot.drop(release_over(world, "obj1"))
                 await clock.sleep(1.0)
             except Exception as exc:  # noqa: BLE001 - counted as a failure
                 outcome["error"] = repr(exc)
 
-        _run(world, body)
+        run_skills(world, body)
         if "error" not in outcome and inside_bowl(world, "obj0", "obj1"):
             successes += 1
         else:
@@ -168,7 +132,7 @@ def test_cancelled_pick_parks_the_arm_and_the_next_pick_works(world_factory) -> 
     seen: dict[str, object] = {}
 
     async def body(robot: SimRobot, clock: SimClock) -> None:
-        task = clock.create_task(robot.pick(_grasp(world, "obj0")), "pick")
+        task = clock.create_task(robot.pick(grasp_of(world, "obj0")), "pick")
         await clock.sleep(2.5)  # on the way down
         task.cancel()
         with pytest.raises(asyncio.CancelledError):
@@ -176,11 +140,11 @@ def test_cancelled_pick_parks_the_arm_and_the_next_pick_works(world_factory) -> 
         seen["parking"] = robot.is_parking()
         await robot.wait_parked()
         seen["tools_z"] = {arm: float(t.position[2]) for arm, t in world.snapshot.tools.items()}
-        await robot.pick(_grasp(world, "obj0"))
-        await robot.drop(_release_over(world, "obj1"))
+        await robot.pick(grasp_of(world, "obj0"))
+        await robot.drop(release_over(world, "obj1"))
         await clock.sleep(1.0)
 
-    _run(world, body)
+    run_skills(world, body)
     assert seen["parking"] is True
     assert min(seen["tools_z"].values()) > 0.28  # both hands back up at home
     assert inside_bowl(world, "obj0", "obj1")
