@@ -37,6 +37,18 @@ def mask_bbox(mask: np.ndarray) -> tuple[int, int, int, int]:
     return int(us.min()), int(vs.min()), int(us.max()), int(vs.max())
 
 
+def detection_from_mask(frame: CameraFrame, category: str, mask: np.ndarray, score: float,
+                        box: tuple[int, int, int, int], grasp: GraspSettings) -> Detection | None:
+    """One detector output turned into a Detection with its grasp frame; None when no grasp fits."""
+    points, _ = mask_points_in_base(frame, mask)
+    try:
+        pose = grasp_frame(category, points, grasp)
+    except GraspError as exc:
+        log.debug("%s at %s skipped: %s", category, box, exc)
+        return None
+    return Detection(category, pose, score=score, mask=mask, box=box)
+
+
 class SegmentationDetector:
     """Categories and masks from the simulator's segmentation; positions from depth, as a real detector would.
 
@@ -65,13 +77,9 @@ class SegmentationDetector:
             mask = frame.segmentation == seg_id
             if int(mask.sum()) < self.min_pixels:
                 continue
-            points, _ = mask_points_in_base(frame, mask)
-            try:
-                pose = grasp_frame(category, points, self.grasp)
-            except GraspError as exc:
-                log.debug("segment %d skipped: %s", seg_id, exc)
-                continue
-            detections.append(Detection(category, pose, score=1.0, mask=mask, box=mask_bbox(mask)))
+            detection = detection_from_mask(frame, category, mask, 1.0, mask_bbox(mask), self.grasp)
+            if detection is not None:
+                detections.append(detection)
         if self.noise is not None and self.noise.enabled:
             assert self.rng is not None  # checked in __init__
             detections = apply_noise(detections, self.noise, self.rng)

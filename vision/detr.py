@@ -32,7 +32,8 @@ from scipy import ndimage
 
 from vision.camera import CameraFrame
 from vision.coco import COCO_ID2LABEL
-from vision.grasp import GraspError, GraspSettings, grasp_frame, mask_points_in_base
+from vision.detectors import detection_from_mask
+from vision.grasp import GraspSettings, mask_points_in_base
 from vision.registry import Detection
 
 log = logging.getLogger(__name__)
@@ -232,14 +233,10 @@ class DetrDetector:
                 mask = mask_from_box_and_depth(frame, box)
             if int(mask.sum()) < self.min_pixels:
                 continue
-            points, _ = mask_points_in_base(frame, mask)
-            try:
-                pose = grasp_frame(category, points, self.grasp)
-            except GraspError as exc:
-                log.debug("%s at %s skipped: %s", category, box, exc)
-                continue
-            detections.append(Detection(category, pose, score, mask=mask,
-                                        box=tuple(int(round(v)) for v in box)))  # type: ignore[arg-type]
+            pixel_box = tuple(int(round(v)) for v in box)
+            detection = detection_from_mask(frame, category, mask, score, pixel_box, self.grasp)  # type: ignore[arg-type]
+            if detection is not None:
+                detections.append(detection)
         return detections
 
 
