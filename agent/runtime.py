@@ -77,7 +77,6 @@ ChannelFactory = Callable[[Callable[[str], bool], Clock], UserChannel]
 @dataclass
 class _RunState:
     ticks: int = 0
-    status: Status = Status.INVALID
     outcome: str | None = None  # None while running; "success" or a failure reason
     failed_ticks: int = 0
     statuses: dict[str, str] = field(default_factory=dict)
@@ -189,7 +188,6 @@ class TaskRun:
                 tree.tick()
                 self.state.ticks += 1
                 status = tree.root.status
-                self.state.status = status
                 log.debug("tick %d at %.1f s: %s", self.state.ticks, self.clock.now(), status)
                 if status == Status.SUCCESS:
                     self.state.outcome = "success"
