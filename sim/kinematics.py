@@ -146,7 +146,8 @@ class KinematicModel:
             q = np.clip(q + dq, lower, upper)
         return IkSolution(arm.arm, tuple(float(v) for v in q), pos_err, ang_err)
 
-    def _polish(self, arm: ArmParts, target: Pose, sol: IkSolution, rest: np.ndarray) -> IkSolution:
+    def _polish(self, arm: ArmParts, target: Pose, sol: IkSolution, rest: np.ndarray,
+                iterations: int = POSTURE_ITERATIONS) -> IkSolution:
         """Move a reached solution toward ``rest`` in the null space while the tool stays on target."""
         pb = self._pb
         lower, upper = np.array(arm.lower), np.array(arm.upper)
@@ -154,7 +155,7 @@ class KinematicModel:
         zeros = [0.0] * self._n
         q = np.array(sol.q)
         best = sol
-        for _ in range(POSTURE_ITERATIONS):
+        for _ in range(iterations):
             self._set(arm, q)
             state = pb.getLinkState(self.body, arm.tool_link, computeForwardKinematics=True,
                                     physicsClientId=self.client)
@@ -178,12 +179,15 @@ class KinematicModel:
 
     def solve(self, arm_name: str, target: Pose, seed: tuple[float, ...] | None = None,
               rng: np.random.Generator | None = None, restarts: int = 4,
-              rest: tuple[float, ...] | None = None) -> IkSolution:
+              rest: tuple[float, ...] | None = None,
+              rest_iterations: int = POSTURE_ITERATIONS) -> IkSolution:
         """Best joint solution for the tool at ``target``; check ``reached`` on the result.
 
         ``rest``: a posture a reached solution is then moved toward in the arm's null space (the
         seventh joint's freedom), so solutions across the workspace stay on one branch, away from
-        the joint limits, and joint-space moves between them stay short.
+        the joint limits, and joint-space moves between them stay short. ``rest_iterations``: how
+        far toward it in one call; a few per call drift the posture gently when a caller solves
+        at a high rate along a path (the lead-through), instead of swinging the elbow at once.
         """
         arm = self.parts.arms[arm_name]
         rng = rng if rng is not None else np.random.default_rng(0)
@@ -204,7 +208,7 @@ class KinematicModel:
                 break
         assert best is not None
         if rest is not None and reached(best):
-            best = self._polish(arm, target, best, np.array(rest, dtype=float))
+            best = self._polish(arm, target, best, np.array(rest, dtype=float), rest_iterations)
         return best
 
 

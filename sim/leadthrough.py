@@ -46,6 +46,13 @@ GRIPPER_TIME_S = 0.5
 #: The handle is within this of the tool when the tool "is there" (scripted moves wait for it).
 SETTLED_M = 0.004
 MIN_TOOL_Z_M = 0.005
+#: The most any joint may turn in one control step. Why: the IK may find the same tool pose on
+#: another branch of the arm (e.g. once a joint sits at its limit); a real arm in lead-through
+#: cannot jump there, and the swing would sweep through the scene, so the move is refused.
+MAX_JOINT_STEP_RAD = 0.35
+#: Null-space steps toward the home posture per control step: keeps the arm off its joint limits
+#: (and so on one IK branch) without swinging the elbow.
+POSTURE_STEPS = 2
 
 
 @dataclass(frozen=True)
@@ -213,7 +220,8 @@ class LeadThrough:
         self.cmd_yaw = 0.0
         self.message = ""
         self.finished = False
-        self._at_goal_since: float | None = None
+        #: when the commanded tool pose last changed (a move that makes no progress ends)
+        self._moved_at = 0.0
 
     # -- the session ------------------------------------------------------------------------------
 
@@ -234,21 +242,17 @@ class LeadThrough:
         dt = 1.0 / CONTROL_HZ
         while not self.finished:
             tool = self.world.snapshot.tools[self.arm]
-            goal_m = None if self.goal is None else np.maximum(np.array(self.goal.position), [-9, -9, MIN_TOOL_Z_M])
-            at_goal = goal_m is None or float(np.linalg.norm(self.cmd - goal_m)) < 1e-6
-            if not at_goal:
-                self._at_goal_since = None
-            elif self._at_goal_since is None:
-                self._at_goal_since = self.clock.now()
-            # there, or as near as it gets (blocked by an object, out of reach) for a second
+            # there (position and yaw), or as near as it gets (blocked, out of reach) for a second
             settled = self.goal is None or (
-                float(np.linalg.norm(tool.position - np.array(self.goal.position))) < SETTLED_M
-                or (self._at_goal_since is not None and self.clock.now() - self._at_goal_since > 1.0)
-                or self.message == "out of reach")
+                (float(np.linalg.norm(tool.position - self._goal_position())) < SETTLED_M
+                 and abs(math.remainder(self.goal.yaw_rad - self.cmd_yaw, math.pi)) < 1e-3)
+                or self.clock.now() - self._moved_at > 1.0)
             view = LeadView(self.world, settled, tool)
             events = await self.world.physics.call(self.source.poll, view)
             for event in events:
                 if isinstance(event, MoveTo):
+                    if event != self.goal:
+                        self._moved_at = self.clock.now()
                     self.goal = event
                 else:
                     await self._key(event.key)
@@ -265,13 +269,18 @@ class LeadThrough:
         return (f"demonstrations {len(self.demos)}/{self.n}, actions {len(self.actions)}, {holding}. "
                 f"{self.message}\n{keys}")
 
+    def _goal_position(self) -> np.ndarray:
+        assert self.goal is not None
+        goal = np.array(self.goal.position, dtype=float)
+        goal[2] = max(goal[2], MIN_TOOL_Z_M)
+        return goal
+
     async def _follow(self, dt: float) -> None:
         """Move the commanded tool pose toward the goal at a hand's speed and hold the arm there by IK."""
         if self.goal is None:
             return
         world = self.world
-        goal = np.array(self.goal.position, dtype=float)
-        goal[2] = max(goal[2], MIN_TOOL_Z_M)
+        goal = self._goal_position()
         if world.arms[self.arm].held is None:
             side = "left" if goal[1] > 0.02 else "right" if goal[1] < -0.02 else self.arm
             if side != self.arm:
@@ -284,17 +293,21 @@ class LeadThrough:
         dist = float(np.linalg.norm(step))
         max_step = TOOL_SPEED_M_S * dt
         new_cmd = goal if dist <= max_step else self.cmd + step / dist * max_step
-        dyaw = math.remainder(self.goal.yaw_rad - self.cmd_yaw, 2 * math.pi)
-        new_yaw = self.cmd_yaw + max(-YAW_SPEED_RAD_S * dt, min(YAW_SPEED_RAD_S * dt, dyaw))
+        # a parallel gripper is the same grasp turned half a turn: turn to the nearer of the two
+        dyaw = math.remainder(self.goal.yaw_rad - self.cmd_yaw, math.pi)
+        new_yaw = math.remainder(self.cmd_yaw + max(-YAW_SPEED_RAD_S * dt, min(YAW_SPEED_RAD_S * dt, dyaw)),
+                                 2 * math.pi)
         state = world.arms[self.arm]
         assert world.ik is not None
         sol = await world.kinematics.call(world.ik.solve, self.arm, Pose(new_cmd, quat_from_rpy(math.pi, 0.0, new_yaw)),
-                                          state.q, self.rng, 0)
-        if not reached(sol):
+                                          state.q, self.rng, 0, HOME_Q[self.arm], POSTURE_STEPS)
+        if not reached(sol) or float(np.max(np.abs(np.subtract(sol.q, state.q)))) > MAX_JOINT_STEP_RAD:
             self.message = "out of reach"
             return
         if self.message == "out of reach":
             self.message = ""
+        if float(np.linalg.norm(new_cmd - self.cmd)) > 1e-6 or abs(new_yaw - self.cmd_yaw) > 1e-6:
+            self._moved_at = self.clock.now()
         self.cmd, self.cmd_yaw = new_cmd, new_yaw
         finger = FINGER_TRAVEL_M if state.gripper_open else 0.0
         await world.physics.call(world._hold_arm, self.arm, sol.q, finger, 40.0 if finger else 25.0)
@@ -348,7 +361,7 @@ class LeadThrough:
         await self.clock.sleep(GRIPPER_TIME_S)
         state.gripper_open = True
         self.actions.append(DemonstratedAction(kind, _pose_in_frames(tool, frames_then), self._name()))
-        self.message = f"{kind} of {held} recorded"
+        self.message = f"{kind} of {world.specs[held].name if held else 'the object'} recorded"
         log.info("lead-through: %s of %s recorded", kind, held)
 
     async def _next(self) -> None:

@@ -88,9 +88,30 @@ def _check_learned(out: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(reason="known broken: demonstrations 2 and 3 record no pick/drop yet", strict=False)
 def test_gui_lead_through_records_three_demonstrations(tmp_path: Path, xvfb: str) -> None:
     out, source = _run(tmp_path, gui=True)
     assert (out / "info.yaml").is_file() and (out / "demo3" / "data_2.yaml").is_file()
     assert any("demonstrations 2/3" in line for line in source.shown)
     _check_learned(out)
+
+
+def test_lead_through_records_three_demonstrations_without_a_window(tmp_path: Path) -> None:
+    """The same session headless: every demonstration after a re-placement records its pick and drop
+    (the arm once swung to another IK branch at a joint limit and knocked the banana away)."""
+    out, source = _run(tmp_path, gui=False)
+    assert any(line.startswith("demonstrations 2/3, actions 2, gripper open") for line in source.shown)
+    _check_learned(out)
+
+
+def test_keys_out_of_turn_record_nothing_and_say_why(tmp_path: Path) -> None:
+    # pick in the air, drop with an empty gripper, next with nothing recorded: each refused on screen
+    script = [MoveTo((0.35, 0.15, 0.20)), KeyPress("p"), KeyPress("d"), KeyPress("n"), KeyPress("q")]
+    source = ScriptedEventSource(script)
+    demo_set = asyncio.run(lead_through_async(demonstration_scene(), 2, tmp_path / "demos", SimClock(),
+                                              source=source, gui=False, robot_visual="coarse"))
+    assert demo_set.demonstrations == ()
+    assert not (tmp_path / "demos").exists()
+    said = "\n".join(source.shown)
+    for reason in ("nothing between the fingers: not recorded", "drop: nothing in the gripper",
+                   "nothing recorded in this demonstration yet"):
+        assert reason in said
