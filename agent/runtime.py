@@ -211,9 +211,15 @@ class TaskRun:
 
     async def run(self) -> RunReport:
         wall_start = time.perf_counter()
-        self.world = await SimWorld.open(self.scene, robot_model=self.settings.robot_model,
-                                         camera_size=self.settings.camera_size, seed=self.settings.seed,
-                                         slip_probability=self.settings.slip_probability)
+        world_type = SimWorld
+        extra = {}
+        if self.settings.gui:  # PyBullet's window, with the robot's fine meshes for the person watching
+            from sim.gui import GuiSimWorld
+
+            world_type, extra = GuiSimWorld, {"robot_visual": "full"}
+        self.world = await world_type.open(self.scene, robot_model=self.settings.robot_model,
+                                           camera_size=self.settings.camera_size, seed=self.settings.seed,
+                                           slip_probability=self.settings.slip_probability, **extra)
         self.robot = SimRobot(self.world, self.clock)
         self.camera = SimCamera(self.world, self.clock, size=self.settings.camera_size)
         error: str | None = None

@@ -10,6 +10,8 @@ cd "$here"
 venv="${CLARIFY_BT_VENV:-$here/.venv}"
 python="${PYTHON:-python3}"
 apt_packages=(espeak-ng libespeak-ng1 libportaudio2 graphviz)
+# The tests also open PyBullet's window on a virtual display and play a person's mouse and keys.
+test_apt_packages=(xvfb xdotool libgl1-mesa-dri libglx-mesa0)
 
 say() { printf 'quickstart: %s\n' "$*" >&2; }
 
@@ -56,6 +58,7 @@ case "$cmd" in
   *) echo "usage: scripts/quickstart.sh demo|test [ARGS...]" >&2; exit 2 ;;
 esac
 
+[ "$cmd" = test ] && apt_packages+=("${test_apt_packages[@]}")
 install_apt
 install_venv
 export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1

@@ -1,15 +1,14 @@
 """Lead-through teaching in PyBullet's window: the person moves the gripper, keys record the actions.
 
-Why an event source: the window's mouse and keyboard (:class:`GuiEventSource`) and a test's script
+Why an event source: the window's mouse and keyboard (``sim.leadthrough_window.GuiEventSource``) and a test's script
 (:class:`ScriptedEventSource`) feed the same :class:`LeadThrough` session, so the recording logic is
 tested exactly as a person uses it. The source is polled on the physics worker once per control
 step (PyBullet's events belong to the physics client's thread).
 
 Keys: ``p`` pick (close on what is between the fingers and hold it), ``d`` drop, ``l`` place,
-``n`` next demonstration (writes the ones so far), ``q`` finish. The gripper follows a small
-yellow handle (drag it with the mouse; its yaw is a slider). Each pick/drop/place records the end
-effector's pose in every candidate frame exactly as the scripted demonstrator does
-(:mod:`sim.demonstrator`).
+``n`` next demonstration (writes the ones so far), ``q`` finish. In the window the gripper follows
+a magenta handle (sim/leadthrough_window.py). Each pick/drop/place records the end effector's
+pose in every candidate frame exactly as the scripted demonstrator does (:mod:`sim.demonstrator`).
 """
 
 from __future__ import annotations
@@ -32,6 +31,7 @@ from sim.kinematics import HOME_Q, reached
 from sim.physics import run_physics
 from sim.robot_model import FINGER_TRAVEL_M
 from sim.scene import Scene, SceneError
+from sim.gui import GuiSimWorld
 from sim.world import ROBOT_BASE_FRAME, SimWorld
 from vision.geometry import Pose, quat_from_rpy, yaw_of
 
@@ -46,10 +46,15 @@ GRIPPER_TIME_S = 0.5
 #: The handle is within this of the tool when the tool "is there" (scripted moves wait for it).
 SETTLED_M = 0.004
 MIN_TOOL_Z_M = 0.005
+#: Where each demonstration starts: the gripper over the table on its arm's side, in view of the
+#: window's camera (at home it hides under the arm), pointing down.
+READY_TOOL_M: dict[str, tuple[float, float, float]] = {"right": (0.36, -0.12, 0.22), "left": (0.36, 0.12, 0.22)}
 #: The most any joint may turn in one control step. Why: the IK may find the same tool pose on
 #: another branch of the arm (e.g. once a joint sits at its limit); a real arm in lead-through
 #: cannot jump there, and the swing would sweep through the scene, so the move is refused.
 MAX_JOINT_STEP_RAD = 0.35
+OUT_OF_REACH = "out of reach"
+NO_SMOOTH_PATH = "the arm would have to swing round to go on: move the handle back"
 #: Null-space steps toward the home posture per control step: keeps the arm off its joint limits
 #: (and so on one IK branch) without swinging the elbow.
 POSTURE_STEPS = 2
@@ -78,6 +83,7 @@ class LeadView:
     world: SimWorld
     tool_settled: bool
     tool: Pose
+    now_s: float = 0.0  # the session's clock, for sources that move things at a rate
 
 
 class EventSource(Protocol):
@@ -87,69 +93,15 @@ class EventSource(Protocol):
 
     def poll(self, view: LeadView) -> list[LeadEvent]: ...
 
-    def reset(self, world: SimWorld, tool: Pose) -> None: ...
+    def reset(self, world: SimWorld, goal: Pose) -> None:
+        """A new demonstration: the tool is sent to ``goal`` (the ready pose)."""
+        ...
 
     def show(self, world: SimWorld, text: str) -> None: ...
 
 
 class LeadThroughError(SceneError):
     """The lead-through cannot start (bad scene or task)."""
-
-
-class GuiEventSource:
-    """PyBullet's window: a draggable handle the tool follows, a yaw slider, the keys, a status text."""
-
-    def __init__(self) -> None:
-        self._handle = -1
-        self._hold = -1
-        self._yaw_slider = -1
-        self._text = -1
-
-    def setup(self, world: SimWorld) -> None:
-        pb, cid = world.pb, world.client
-        pb.configureDebugVisualizer(pb.COV_ENABLE_KEYBOARD_SHORTCUTS, 0, physicsClientId=cid)
-        pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 1, physicsClientId=cid)
-        pb.resetDebugVisualizerCamera(1.1, 90.0, -45.0, [0.35, 0.0, 0.05], physicsClientId=cid)
-        tool = world.tool_pose("right")
-        col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.015, physicsClientId=cid)
-        vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.015, rgbaColor=[1.0, 0.85, 0.1, 0.8], physicsClientId=cid)
-        self._handle = pb.createMultiBody(0.05, col, vis, list(tool.position), physicsClientId=cid)
-        pb.changeDynamics(self._handle, -1, linearDamping=10.0, angularDamping=10.0, physicsClientId=cid)
-        # the handle touches nothing, but stays pickable by the mouse (its own collision group is kept)
-        others = [world.table, *world.bodies.values()]
-        for body in others:
-            pb.setCollisionFilterPair(self._handle, body, -1, -1, 0, physicsClientId=cid)
-        for link in range(-1, pb.getNumJoints(world.robot, physicsClientId=cid)):
-            pb.setCollisionFilterPair(self._handle, world.robot, -1, link, 0, physicsClientId=cid)
-        # a soft hold against gravity: where the mouse leaves the handle, it stays
-        self._hold = pb.createConstraint(self._handle, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
-                                         list(tool.position), physicsClientId=cid)
-        pb.changeConstraint(self._hold, maxForce=2.0, physicsClientId=cid)
-        self._yaw_slider = pb.addUserDebugParameter("gripper yaw (deg)", -180.0, 180.0, 0.0, physicsClientId=cid)
-
-    def poll(self, view: LeadView) -> list[LeadEvent]:
-        world = view.world
-        pb, cid = world.pb, world.client
-        pos, _ = pb.getBasePositionAndOrientation(self._handle, physicsClientId=cid)
-        pb.changeConstraint(self._hold, jointChildPivot=list(pos), maxForce=2.0, physicsClientId=cid)
-        yaw = math.radians(pb.readUserDebugParameter(self._yaw_slider, physicsClientId=cid))
-        events: list[LeadEvent] = [MoveTo((float(pos[0]), float(pos[1]), float(pos[2])), yaw)]
-        for code, state in pb.getKeyboardEvents(physicsClientId=cid).items():
-            if state & pb.KEY_WAS_TRIGGERED and 0 <= code < 256 and chr(code) in KEYS:
-                events.append(KeyPress(chr(code)))
-        return events
-
-    def reset(self, world: SimWorld, tool: Pose) -> None:
-        pb, cid = world.pb, world.client
-        pb.resetBasePositionAndOrientation(self._handle, list(tool.position), [0, 0, 0, 1], physicsClientId=cid)
-        pb.resetBaseVelocity(self._handle, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
-        pb.changeConstraint(self._hold, jointChildPivot=list(tool.position), maxForce=2.0, physicsClientId=cid)
-
-    def show(self, world: SimWorld, text: str) -> None:
-        pb, cid = world.pb, world.client
-        kwargs = {"replaceItemUniqueId": self._text} if self._text >= 0 else {}
-        self._text = pb.addUserDebugText(text, [0.15, 0.55, 0.35], textColorRGB=[0.1, 0.1, 0.1], textSize=1.3,
-                                         physicsClientId=cid, **kwargs)
 
 
 ScriptStep = Union[LeadEvent, Callable[[SimWorld], LeadEvent]]
@@ -181,7 +133,7 @@ class ScriptedEventSource:
         self._waiting = isinstance(event, MoveTo)
         return [event]
 
-    def reset(self, world: SimWorld, tool: Pose) -> None:
+    def reset(self, world: SimWorld, goal: Pose) -> None:
         pass
 
     def show(self, world: SimWorld, text: str) -> None:
@@ -220,6 +172,7 @@ class LeadThrough:
         self.cmd_yaw = 0.0
         self.message = ""
         self.finished = False
+        self.window_closed = False
         #: when the commanded tool pose last changed (a move that makes no progress ends)
         self._moved_at = 0.0
 
@@ -229,17 +182,32 @@ class LeadThrough:
         """Run until ``n`` demonstrations are recorded or ``q``; returns (and has written) them."""
         stop = asyncio.Event()
         physics = self.clock.create_task(run_physics(self.world, self.clock, stop), "sim-leadthrough")
+        pb_error = self.world.pb.error
         try:
             await self.world.physics.call(self.source.setup, self.world)
             await self._new_scene()
             await self.clock.create_task(self._control(), "leadthrough-control")
+        except pb_error:
+            if await self.world.physics.call(self._connected):
+                raise
+            self.window_closed = True  # the person closed the window: what was written is kept
+            log.warning("lead-through: the window was closed after %d demonstration(s)", len(self.demos))
         finally:
             stop.set()
-            await physics
+            try:
+                await physics
+            except pb_error:
+                if not self.window_closed:
+                    raise
         return self._demo_set()
+
+    def _connected(self) -> bool:
+        return bool(self.world.pb.isConnected(physicsClientId=self.world.client))
 
     async def _control(self) -> None:
         dt = 1.0 / CONTROL_HZ
+        last_s = self.clock.now()
+        shown = ""
         while not self.finished:
             tool = self.world.snapshot.tools[self.arm]
             # there (position and yaw), or as near as it gets (blocked, out of reach) for a second
@@ -247,7 +215,7 @@ class LeadThrough:
                 (float(np.linalg.norm(tool.position - self._goal_position())) < SETTLED_M
                  and abs(math.remainder(self.goal.yaw_rad - self.cmd_yaw, math.pi)) < 1e-3)
                 or self.clock.now() - self._moved_at > 1.0)
-            view = LeadView(self.world, settled, tool)
+            view = LeadView(self.world, settled, tool, self.clock.now())
             events = await self.world.physics.call(self.source.poll, view)
             for event in events:
                 if isinstance(event, MoveTo):
@@ -258,8 +226,14 @@ class LeadThrough:
                     await self._key(event.key)
                 if self.finished:
                     return
-            await self._follow(dt)
-            await self.world.physics.call(self.source.show, self.world, self._status())
+            now = self.clock.now()
+            # a hand's speed in wall time even when a step takes longer than planned (a slow window)
+            await self._follow(min(max(now - last_s, dt), 0.1))
+            last_s = now
+            status = self._status()
+            if status != shown:  # redrawing the text waits for the window's next frame: only on change
+                await self.world.physics.call(self.source.show, self.world, status)
+                shown = status
             await self.clock.sleep(dt)
 
     def _status(self) -> str:
@@ -299,12 +273,19 @@ class LeadThrough:
                                  2 * math.pi)
         state = world.arms[self.arm]
         assert world.ik is not None
-        sol = await world.kinematics.call(world.ik.solve, self.arm, Pose(new_cmd, quat_from_rpy(math.pi, 0.0, new_yaw)),
-                                          state.q, self.rng, 0, HOME_Q[self.arm], POSTURE_STEPS)
-        if not reached(sol) or float(np.max(np.abs(np.subtract(sol.q, state.q)))) > MAX_JOINT_STEP_RAD:
-            self.message = "out of reach"
+        target = Pose(new_cmd, quat_from_rpy(math.pi, 0.0, new_yaw))
+        sol = await world.kinematics.call(world.ik.solve, self.arm, target, state.q, self.rng, 0,
+                                          HOME_Q[self.arm], POSTURE_STEPS)
+        if reached(sol) and _joint_step(sol.q, state.q) > MAX_JOINT_STEP_RAD:
+            # far from home the posture pull alone can be a big step: then just the nearest solution
+            sol = await world.kinematics.call(world.ik.solve, self.arm, target, state.q, self.rng, 0)
+        if not reached(sol):
+            self.message = OUT_OF_REACH
             return
-        if self.message == "out of reach":
+        if _joint_step(sol.q, state.q) > MAX_JOINT_STEP_RAD:
+            self.message = NO_SMOOTH_PATH
+            return
+        if self.message in (OUT_OF_REACH, NO_SMOOTH_PATH):
             self.message = ""
         if float(np.linalg.norm(new_cmd - self.cmd)) > 1e-6 or abs(new_yaw - self.cmd_yaw) > 1e-6:
             self._moved_at = self.clock.now()
@@ -389,8 +370,9 @@ class LeadThrough:
         tool = self.world.snapshot.tools[self.arm]
         self.cmd = tool.position.copy()
         self.cmd_yaw = yaw_of(tool.orientation)
-        self.goal = None
-        await self.world.physics.call(self.source.reset, self.world, self.world.snapshot.tools[self.arm])
+        self.goal = MoveTo(READY_TOOL_M[self.arm], self.cmd_yaw)
+        self._moved_at = self.clock.now()
+        await self.world.physics.call(self.source.reset, self.world, Pose(np.array(self.goal.position)))
 
     def _name(self) -> str:
         return f"demo{len(self.demos) + 1}"
@@ -399,15 +381,8 @@ class LeadThrough:
         return DemonstrationSet(self.frames, ROBOT_BASE_FRAME, tuple(self.demos), str(self.out_dir or ""))
 
 
-class GuiSimWorld(SimWorld):
-    """The simulated world in PyBullet's window (only one per process: PyBullet allows one GUI)."""
-
-    def _connect(self) -> int:
-        return self.pb.connect(self.pb.GUI)
-
-
-def has_display() -> bool:
-    return bool(os.environ.get("DISPLAY"))
+def _joint_step(q: tuple[float, ...], from_q: tuple[float, ...]) -> float:
+    return float(np.max(np.abs(np.subtract(q, from_q))))
 
 
 async def lead_through_async(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, clock: Clock,
@@ -420,11 +395,15 @@ async def lead_through_async(scene: Scene, n: int, out_dir: str | os.PathLike[st
     cls = GuiSimWorld if gui else SimWorld
     world = await cls.open(scene, robot_model=robot_model, seed=seed, robot_visual=robot_visual)
     try:
-        session = LeadThrough(world, clock, source or GuiEventSource(), n, out_dir, task, seed)
+        if source is None:
+            from sim.leadthrough_window import GuiEventSource
+
+            source = GuiEventSource()
+        session = LeadThrough(world, clock, source, n, out_dir, task, seed)
         return await session.run()
     finally:
         await asyncio.to_thread(world.close)
 
 
-__all__ = ["LeadThrough", "EventSource", "GuiEventSource", "ScriptedEventSource", "MoveTo", "KeyPress",
-           "LeadView", "GuiSimWorld", "LeadThroughError", "lead_through_async", "has_display", "KEYS"]
+__all__ = ["LeadThrough", "EventSource", "ScriptedEventSource", "MoveTo", "KeyPress",
+           "LeadView", "LeadThroughError", "lead_through_async", "KEYS"]

@@ -99,8 +99,10 @@ class SimWorld:
             raise SceneError(f"slip_probability must be in [0, 1], got {slip_probability}")
         world = cls(scene, robot_model, camera_size, seed, slip_probability, robot_visual)
         try:
-            world.kinematics.call_sync(world._build_kinematics)
+            # physics first: a GUI client must be PyBullet's client 0, or getDebugVisualizerCamera
+            # answers zeros (pybullet 3.2.7) and the window's mouse cannot be turned into rays
             world.physics.call_sync(world._build_physics)
+            world.kinematics.call_sync(world._build_kinematics)
         except BaseException:
             world.close()
             raise

@@ -3,12 +3,6 @@
 from __future__ import annotations
 
 import asyncio
-import math
-import os
-import shutil
-import socket
-import subprocess
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +16,7 @@ from sim.world import SimWorld
 from vision.geometry import yaw_of
 
 
-def _over(category: str, height_m: float, world_offset: float = 0.0):
+def _over(category: str, height_m: float):
     """A script step: the tool at ``height_m`` above the (only) ``category`` object's grasp frame."""
 
     def step(world: SimWorld) -> MoveTo:
@@ -38,34 +32,6 @@ def _script(n: int) -> list:
     one = [_over("banana", 0.08), _over("banana", -0.01), KeyPress("p"), _over("banana", 0.12),
            _over("bowl", 0.14), _over("bowl", 0.10), KeyPress("d"), KeyPress("n")]
     return one * n + [KeyPress("q")]
-
-
-def _free_display() -> int:
-    for number in range(90, 140):
-        if not Path(f"/tmp/.X11-unix/X{number}").exists() and not Path(f"/tmp/.X{number}-lock").exists():
-            return number
-    raise RuntimeError("no free X display number")
-
-
-@pytest.fixture
-def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
-    if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb is not installed (apt-get install xvfb): the GUI lead-through needs a display")
-    number = _free_display()
-    proc = subprocess.Popen(["Xvfb", f":{number}", "-screen", "0", "800x600x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
-        for _ in range(100):
-            if Path(f"/tmp/.X11-unix/X{number}").exists():
-                break
-            if proc.poll() is not None:
-                pytest.skip(f"Xvfb :{number} did not start")
-            asyncio.run(asyncio.sleep(0.05))
-        monkeypatch.setenv("DISPLAY", f":{number}")
-        yield f":{number}"
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
 
 
 def _run(tmp_path: Path, gui: bool) -> tuple[Path, ScriptedEventSource]:

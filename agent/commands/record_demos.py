@@ -2,12 +2,14 @@
 
 A scripted demonstrator (sim/demonstrator.py) moves the simulated YuMi's gripper as a person would
 in lead-through mode and records the end effector in every candidate frame, in the paper's format.
+With ``--gui`` the person does it in PyBullet's window (sim/leadthrough.py): drag the yellow
+handle, keys p/d/l record pick/drop/place, n starts the next demonstration, q finishes.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
+import asyncio
 
 from agent.errors import BadInputError, TaskFailedError
 from bt.robot import SkillError
@@ -26,8 +28,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--object", default="banana", help="category to pick (default: banana)")
     parser.add_argument("--target", default="bowl", help="category to drop it in (default: bowl)")
     parser.add_argument("--action", choices=("drop", "place"), default="drop")
-    parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="primitive",
-                        help="robot collision model (same kinematics; default: primitive, fast)")
+    parser.add_argument("--robot-model", choices=("yumi", "primitive"),
+                        help="robot model (same kinematics; default: primitive, fast; yumi with --gui)")
     parser.add_argument("--gui", action="store_true", help="lead-through in PyBullet's GUI window")
     parser.set_defaults(handler=run)
 
@@ -38,22 +40,43 @@ def run(args: argparse.Namespace) -> int:
 
     if args.n < 1:
         raise BadInputError(f"-n must be at least 1, got {args.n}")
-    if args.gui:
-        if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
-            raise BadInputError("--gui needs a display (DISPLAY is not set); record without --gui")
-        raise BadInputError("--gui lead-through is not available in this version; record without --gui")
+    args.robot_model = args.robot_model or ("yumi" if args.gui else "primitive")
     try:
         scene = load_scene(args.scene) if args.scene else demonstration_scene()
         task = DemonstrationTask(object_category=args.object.replace("_", " "),
                                  target_category=args.target.replace("_", " "), action=args.action)
-        demo_set = record_demonstrations(scene, args.n, args.output, seed=args.seed,
-                                         robot_model=args.robot_model, task=task)
+        if args.gui:
+            demo_set = _lead_through(scene, task, args)
+        else:
+            demo_set = record_demonstrations(scene, args.n, args.output, seed=args.seed,
+                                             robot_model=args.robot_model, task=task)
     except SceneError as exc:
         raise BadInputError(str(exc)) from exc
     except SkillError as exc:
         raise TaskFailedError(f"the demonstrator failed: {exc}") from exc
     except OSError as exc:
         raise BadInputError(f"cannot write {args.output}: {exc.strerror or exc}") from exc
+    recorded = len(demo_set.demonstrations)
+    if recorded == 0:
+        raise TaskFailedError(f"no demonstration was recorded; nothing written to {args.output}")
+    if recorded < args.n:
+        print(f"recorded {recorded} of the {args.n} demonstrations asked for in {args.output} "
+              f"(frames: {', '.join(demo_set.frames)})")
+        return 0
     print(f"recorded {len(demo_set.demonstrations)} demonstrations in {args.output} "
           f"(frames: {', '.join(demo_set.frames)})")
     return 0
+
+
+def _lead_through(scene, task, args: argparse.Namespace):
+    """The person teaches in PyBullet's window, paced by the wall clock."""
+    from agent.clock import RealtimeClock
+    from sim.gui import require_display
+    from sim.leadthrough import KEYS, lead_through_async
+
+    require_display()
+    keys = ", ".join(f"{k} {v}" for k, v in KEYS.items())
+    print(f"lead-through: drag the yellow handle with the mouse (the gripper follows), set the yaw with the "
+          f"slider; keys: {keys}. Each demonstration is written to {args.output} when you press n.", flush=True)
+    return asyncio.run(lead_through_async(scene, args.n, args.output, RealtimeClock(), task=task, seed=args.seed,
+                                          robot_model=args.robot_model, gui=True, robot_visual="full"))

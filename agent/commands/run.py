@@ -28,7 +28,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=float, default=0.4, help="tree ticks per second (paper: 0.4)")
     parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time")
-    parser.add_argument("--gui", action="store_true", help="show PyBullet's window (needs a display; not available yet)")
+    parser.add_argument("--gui", action="store_true", help="watch the run in PyBullet's window, paced to the wall clock (needs a display)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi",
                         help="YuMi meshes, or primitive shapes with the same kinematics (faster)")
     parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
@@ -48,11 +48,12 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     from vision.noise import DetectionNoise
 
     if args.gui:
-        import os
+        from sim.gui import DisplayError, require_display
 
-        if not os.environ.get("DISPLAY"):
-            raise BadInputError("--gui needs a display (DISPLAY is not set); run without --gui for headless")
-        raise BadInputError("--gui is not available in this version; run headless and use --render/--report")
+        try:
+            require_display()
+        except DisplayError as exc:
+            raise BadInputError(str(exc)) from exc
     if not 0.0 <= args.slip_probability < 1.0:
         raise BadInputError(f"--slip-probability must be in [0, 1), got {args.slip_probability}")
     if args.tick_hz <= 0:

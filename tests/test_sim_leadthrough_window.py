@@ -1,0 +1,247 @@
+"""The lead-through in PyBullet's real window, driven as a person drives it: mouse and keys (xdotool).
+
+The window runs on a virtual display (Xvfb); xdotool moves the X pointer and presses keys, so the
+events reach PyBullet exactly as a person's would. The window's camera math is checked without a
+display.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from agent.clock import RealtimeClock
+from bt.demonstrations import load_demonstrations
+from sim.gui import WindowCamera, ray_at_height, ray_hits_sphere
+from sim.leadthrough import LeadView, lead_through_async
+from sim.leadthrough_window import GuiEventSource
+from sim.scene import demonstration_scene
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _pinhole(eye, target, width=1024, height=768, fov_deg=60.0) -> WindowCamera:
+    """A camera built the way PyBullet's window reports its own (far-plane vectors at 10 km)."""
+    eye, target = np.array(eye, float), np.array(target, float)
+    forward = (target - eye) / np.linalg.norm(target - eye)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    half = 10000.0 * math.tan(math.radians(fov_deg) / 2)
+    view = pb.computeViewMatrix(list(eye), list(target), [0, 0, 1])
+    projection = pb.computeProjectionMatrixFOV(fov_deg, width / height, 0.01, 100.0)
+    return WindowCamera(width, height, eye, forward, right * 2 * half * width / height, up * 2 * half,
+                        tuple(view), tuple(projection))
+
+
+def test_window_camera_ray_through_a_points_pixel_passes_through_the_point() -> None:
+    camera = _pinhole((1.2, 0.1, 0.9), (0.38, 0.0, 0.05))
+    rng = np.random.default_rng(0)
+    for point in rng.uniform([0.1, -0.4, 0.0], [0.7, 0.4, 0.4], size=(50, 3)):
+        x, y = camera.pixel(point)
+        origin, direction = camera.ray(x, y)
+        along = (point - origin) @ direction
+        assert np.linalg.norm(point - origin - along * direction) < 1e-6
+        assert ray_hits_sphere(origin, direction, point, 0.001)
+        crossing = ray_at_height(origin, direction, float(point[2]))
+        assert crossing is not None and np.linalg.norm(crossing - point) < 1e-6
+    # the centre pixel looks at the target; a ray never crosses a plane behind its origin
+    origin, direction = camera.ray(512, 384)
+    assert np.allclose(direction, camera.forward, atol=1e-9)
+    assert ray_at_height(origin, direction, 2.0) is None
+    assert not ray_hits_sphere(origin, direction, origin - direction, 0.5)
+
+
+# -- the real window ---------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def xdotool(xvfb: str) -> Callable[..., str]:
+    if shutil.which("xdotool") is None:
+        pytest.skip("xdotool is not installed (apt-get install xdotool): it plays the person's mouse and keys")
+
+    def run(*args: object) -> str:
+        return subprocess.run(["xdotool", *map(str, args)], capture_output=True, text=True, timeout=10).stdout
+
+    return run
+
+
+class WatchedWindow(GuiEventSource):
+    """The real window source; the test also keeps what each poll saw (tool, camera)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.tool = np.zeros(3)
+        self.camera: WindowCamera | None = None
+        self.polls = 0
+        self.world = None
+        self.status = ""
+
+    def show(self, world, text: str) -> None:
+        super().show(world, text)
+        self.status = text.splitlines()[0]
+
+    def poll(self, view: LeadView):
+        events = super().poll(view)
+        self.world = view.world
+        self.tool = view.tool.position.copy()
+        self.camera = WindowCamera.read(view.world.pb, view.world.client)
+        self.polls += 1
+        return events
+
+
+class Person:
+    """Moves the X pointer and presses keys, watching the handle as a person watches the screen."""
+
+    def __init__(self, source: WatchedWindow, xdo: Callable[..., str]) -> None:
+        self.source = source
+        self.xdo = xdo
+        self.window = ""
+
+    def wait(self, condition: Callable[[], bool], timeout_s: float = 60.0, what: str = "") -> None:
+        deadline = time.monotonic() + timeout_s
+        while not condition():
+            if time.monotonic() > deadline:
+                raise AssertionError(f"timed out waiting for {what}: tool {np.round(self.source.tool, 3)}, "
+                                     f"handle {np.round(self.source.position, 3)}, status {self.source.status!r}")
+            time.sleep(0.05)
+
+    def tool_at_handle(self) -> bool:
+        return float(np.linalg.norm(self.source.tool - self.source.position)) < 0.006
+
+    def start(self) -> None:
+        self.wait(lambda: self.source.camera is not None and self.tool_at_handle(), what="the window and the tool")
+        self.window = self.xdo("search", "--name", "Bullet Physics").split()[0]
+
+    def drag_handle_over(self, point_xy) -> None:
+        """Press on the handle, move the pointer to where ``point_xy`` is at the handle's height, release."""
+        camera = self.source.camera
+        assert camera is not None
+        x0, y0 = camera.pixel(self.source.position)
+        x1, y1 = camera.pixel((point_xy[0], point_xy[1], self.source.position[2]))
+        self.xdo("mousemove", round(x0), round(y0))
+        time.sleep(0.3)
+        self.xdo("mousedown", 1)
+        time.sleep(0.3)
+        for k in range(1, 16):
+            self.xdo("mousemove", round(x0 + (x1 - x0) * k / 15), round(y0 + (y1 - y0) * k / 15))
+            time.sleep(0.06)
+        time.sleep(0.4)
+        self.xdo("mouseup", 1)
+        self.wait(self.tool_at_handle, what="the tool to follow the dragged handle")
+
+    def height_to(self, z: float, tolerance_m: float = 0.006) -> None:
+        """Hold an arrow key until the handle is near ``z``, then tap it there (correcting an overshoot)."""
+        def gap() -> float:
+            return z - float(self.source.position[2])
+
+        key = "Up" if gap() > 0 else "Down"
+        if abs(gap()) > 0.03:
+            self.xdo("keydown", "--window", self.window, key)
+            try:
+                self.wait(lambda: abs(gap()) < 0.03 or (gap() > 0) != (key == "Up"), timeout_s=20,
+                          what=f"the handle to come near z={z}")
+            finally:
+                self.xdo("keyup", "--window", self.window, key)
+        for _ in range(30):
+            time.sleep(0.3)
+            if abs(gap()) <= tolerance_m:
+                break
+            self.xdo("key", "--window", self.window, "Up" if gap() > 0 else "Down")
+        assert abs(gap()) <= tolerance_m, f"the handle is at z={self.source.position[2]:.3f}, not {z:.3f}"
+        self.wait(self.tool_at_handle, what="the tool to follow the handle's height")
+
+    def key(self, name: str) -> None:
+        self.xdo("key", "--window", self.window, name)
+        time.sleep(1.2)  # a gripper closes or opens in 0.5 s
+
+
+def _lead_through_by_hand(tmp_path: Path, xdo: Callable[..., str], act: Callable[[Person], None]):
+    source = WatchedWindow()
+    person = Person(source, xdo)
+    failure: list[BaseException] = []
+
+    def drive() -> None:
+        try:
+            person.start()
+            act(person)
+        except BaseException as exc:  # noqa: BLE001 - reported by the test below
+            failure.append(exc)
+            person.xdo("key", "--window", person.window, "q") if person.window else None
+
+    threading.Thread(target=drive, daemon=True).start()
+    demo_set = asyncio.run(lead_through_async(demonstration_scene(), 1, tmp_path / "demos", RealtimeClock(),
+                                              source=source, seed=2, gui=True, robot_model="yumi",
+                                              robot_visual="coarse"))
+    if failure:
+        raise failure[0]
+    return demo_set, source
+
+
+@pytest.mark.slow
+def test_a_person_demonstrates_with_the_mouse_and_keys(tmp_path: Path, xdotool) -> None:
+    """Drag the handle over the banana, lower it, p; raise, drag over the bowl, d; n writes the demo."""
+    seen: dict[str, object] = {}
+
+    def act(person: Person) -> None:
+        world = person.source.world
+        ids = {o.category: o.id for o in world.scene.objects}
+        start = person.source.position.copy()
+        banana = world.object_frames()[ids["banana"]].position
+        person.drag_handle_over(banana[:2])
+        seen["dragged"] = (start, person.source.position.copy())
+        person.height_to(banana[2] - 0.005)
+        person.key("p")
+        person.height_to(0.22)
+        bowl = world.object_frames()[ids["bowl"]].position
+        person.drag_handle_over(bowl[:2])
+        person.height_to(bowl[2] + 0.12)
+        person.key("d")
+        person.key("n")
+
+    demo_set, source = _lead_through_by_hand(tmp_path, xdotool, act)
+    start, dragged = seen["dragged"]
+    # the drag moved the handle across the table at the height it had
+    assert np.linalg.norm(dragged[:2] - start[:2]) > 0.05 and abs(dragged[2] - start[2]) < 1e-9
+    loaded = load_demonstrations(tmp_path / "demos")
+    assert [a.type for a in loaded.demonstrations[0].actions] == ["pick", "drop"]
+    pick, drop = loaded.demonstrations[0].actions
+    assert np.linalg.norm(pick.position("banana")[:2]) < 0.02  # the grasp was on the banana
+    assert np.linalg.norm(drop.position("bowl")[:2]) < 0.05 and 0.05 < drop.position("bowl")[2] < 0.2
+    assert source.polls > 50
+
+
+@pytest.mark.slow
+def test_record_demos_gui_quit_at_once_records_nothing_and_says_so(tmp_path: Path, xdotool) -> None:
+    out = tmp_path / "demos"
+    proc = subprocess.Popen([sys.executable, "-m", "agent.cli", "record-demos", "--gui", "-n", "2", "-o", str(out),
+                             "--robot-model", "primitive"], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    try:
+        window = ""
+        deadline = time.monotonic() + 60
+        while not window and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.5)
+            window = (xdotool("search", "--name", "Bullet Physics").split() or [""])[0]
+        assert window, "the window did not open"
+        time.sleep(3)  # the session polls its keys once the scene is placed
+        xdotool("key", "--window", window, "q")
+        stdout, stderr = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 1, stderr
+    assert "drag the" in stdout
+    assert stderr.strip().splitlines()[-1] == (
+        f"clarify-bt record-demos: no demonstration was recorded; nothing written to {out}")
+    assert not out.exists()
