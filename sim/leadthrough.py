@@ -27,11 +27,11 @@ import numpy as np
 from agent.clock import Clock
 from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
 from sim.demonstrator import DemonstrationTask, _all_frames, _pose_in_frames, _randomised, candidate_frames
+from sim.gui import GuiSimWorld
 from sim.kinematics import HOME_Q, reached
 from sim.physics import run_physics
 from sim.robot_model import FINGER_TRAVEL_M
 from sim.scene import Scene, SceneError
-from sim.gui import GuiSimWorld
 from sim.world import ROBOT_BASE_FRAME, SimWorld
 from vision.geometry import Pose, quat_from_rpy, yaw_of
 

@@ -81,3 +81,33 @@ def test_keys_out_of_turn_record_nothing_and_say_why(tmp_path: Path) -> None:
     for reason in ("nothing between the fingers: not recorded", "drop: nothing in the gripper",
                    "nothing recorded in this demonstration yet"):
         assert reason in said
+
+
+def _beside(category: str, dy_m: float, height_m: float):
+    """A script step: the tool ``dy_m`` along the (only) ``category`` object's y axis, ``height_m`` above the table.
+
+    Along the object's own axis, as the scripted demonstrator places: a bowl's yaw means nothing to
+    a person, but the learner's bowl frame turns with it (see the closing note of issue 4).
+    """
+
+    def step(world: SimWorld) -> MoveTo:
+        obj = next(o.id for o in world.scene.objects if o.category == category)
+        x, y, _ = world.object_frames()[obj].transform_point(np.array([0.0, dy_m, 0.0]))
+        return MoveTo((float(x), float(y), height_m), 0.0)
+
+    return step
+
+
+def test_place_key_records_a_place_the_learner_puts_beside_the_bowl(tmp_path: Path) -> None:
+    learning = pytest.importorskip("bt.learning")
+    one = [_over("banana", 0.08), _over("banana", -0.01), KeyPress("p"), _over("banana", 0.12),
+           _beside("bowl", -0.15, 0.12), _beside("bowl", -0.15, 0.03), KeyPress("l"), KeyPress("n")]
+    out = tmp_path / "demos"
+    asyncio.run(lead_through_async(demonstration_scene(), 3, out, SimClock(), source=ScriptedEventSource(one * 3),
+                                   seed=4, gui=False, robot_visual="coarse"))
+    loaded = load_demonstrations(out)
+    assert [[a.type for a in d.actions] for d in loaded.demonstrations] == [["pick", "place"]] * 3
+    places = np.array([d.actions[1].position("bowl") for d in loaded.demonstrations])
+    assert np.allclose(places[:, :2], [0.0, -0.15], atol=0.01)  # beside the bowl, in the bowl's frame
+    text = learning.learn_tree(loaded).describe()
+    assert "place banana" in text and "in bowl" in text, text

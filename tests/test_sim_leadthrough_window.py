@@ -210,7 +210,7 @@ def test_a_person_demonstrates_with_the_mouse_and_keys(tmp_path: Path, xdotool) 
         person.key("d")
         person.key("n")
 
-    demo_set, source = _lead_through_by_hand(tmp_path, xdotool, act)
+    _, source = _lead_through_by_hand(tmp_path, xdotool, act)
     start, dragged = seen["dragged"]
     # the drag moved the handle across the table at the height it had
     assert np.linalg.norm(dragged[:2] - start[:2]) > 0.05 and abs(dragged[2] - start[2]) < 1e-9
