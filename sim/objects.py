@@ -49,6 +49,14 @@ class CategorySpec:
     def graspable(self) -> bool:
         return self.grasp_width_m is not None
 
+    @property
+    def rotationally_symmetric(self) -> bool:
+        """Turned about its vertical axis it looks the same (one centred footprint circle: bowl, cup,
+        apple, bottle). Its frame then has no yaw of its own: vision gives it yaw 0 (vision/grasp.py),
+        and so must the ground truth, or a pose learned in its frame turns with a yaw nobody sees."""
+        return (len(self.footprint) == 1 and self.footprint[0][:2] == (0.0, 0.0)
+                and self.grasp_offset_m[:2] == (0.0, 0.0))
+
 
 # --- banana ------------------------------------------------------------------------------------
 _BANANA_LENGTH = 0.17  # along the arc

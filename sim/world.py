@@ -322,11 +322,16 @@ class SimWorld:
         return {o.id: o.category for o in self.scene.objects}
 
     def object_frames(self) -> dict[str, Pose]:
-        """Each object's grasp frame (see sim/objects.py): origin at the grasp point, z up, x = yaw."""
+        """Each object's grasp frame (see sim/objects.py): origin at the grasp point, z up, x = yaw.
+
+        A rotationally symmetric object's frame is aligned with the base (yaw 0), as vision sees it.
+        """
         frames = {}
         for obj_id, pose in self.snapshot.poses.items():
-            point = pose.transform_point(np.array(self.specs[obj_id].grasp_offset_m))
-            frames[obj_id] = Pose(point, quat_from_yaw(yaw_of(pose.orientation)))
+            spec = self.specs[obj_id]
+            point = pose.transform_point(np.array(spec.grasp_offset_m))
+            yaw = 0.0 if spec.rotationally_symmetric else yaw_of(pose.orientation)
+            frames[obj_id] = Pose(point, quat_from_yaw(yaw))
         return frames
 
     def held_object(self) -> str | None:

@@ -84,16 +84,12 @@ def test_keys_out_of_turn_record_nothing_and_say_why(tmp_path: Path) -> None:
 
 
 def _beside(category: str, dy_m: float, height_m: float):
-    """A script step: the tool ``dy_m`` along the (only) ``category`` object's y axis, ``height_m`` above the table.
-
-    Along the object's own axis, as the scripted demonstrator places: a bowl's yaw means nothing to
-    a person, but the learner's bowl frame turns with it (see the closing note of issue 4).
-    """
+    """A script step: the tool ``dy_m`` beside the (only) ``category`` object (base frame), ``height_m`` up."""
 
     def step(world: SimWorld) -> MoveTo:
         obj = next(o.id for o in world.scene.objects if o.category == category)
-        x, y, _ = world.object_frames()[obj].transform_point(np.array([0.0, dy_m, 0.0]))
-        return MoveTo((float(x), float(y), height_m), 0.0)
+        x, y, _ = world.object_frames()[obj].position
+        return MoveTo((float(x), float(y) + dy_m, height_m), 0.0)
 
     return step
 
@@ -108,6 +104,8 @@ def test_place_key_records_a_place_the_learner_puts_beside_the_bowl(tmp_path: Pa
     loaded = load_demonstrations(out)
     assert [[a.type for a in d.actions] for d in loaded.demonstrations] == [["pick", "place"]] * 3
     places = np.array([d.actions[1].position("bowl") for d in loaded.demonstrations])
-    assert np.allclose(places[:, :2], [0.0, -0.15], atol=0.01)  # beside the bowl, in the bowl's frame
+    # beside the bowl in the bowl's frame, whatever yaw each placement gave the bowl: a bowl's
+    # frame has no yaw of its own (as vision sees it), so it does not turn the offset
+    assert np.allclose(places[:, :2], [0.0, -0.15], atol=0.01)
     text = learning.learn_tree(loaded).describe()
     assert "place banana" in text and "in bowl" in text, text

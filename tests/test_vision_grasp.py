@@ -17,10 +17,10 @@ from vision.grasp import GraspError, GraspSettings, fit_circle, grasp_frame, mas
 #: One of each category the simulator builds (the book stays out: the right arm hides part of it there).
 OBJECTS = [
     {"category": "banana", "position": [0.40, -0.20], "yaw": 30},
-    {"category": "bottle", "position": [0.45, 0.10]},
-    {"category": "bowl", "position": [0.55, 0.30]},
+    {"category": "bottle", "position": [0.45, 0.10], "yaw": 55},
+    {"category": "bowl", "position": [0.55, 0.30], "yaw": 40},
     {"category": "apple", "position": [0.30, 0.05]},
-    {"category": "cup", "position": [0.60, -0.05]},
+    {"category": "cup", "position": [0.60, -0.05], "yaw": 70},
     {"category": "carrot", "position": [0.30, -0.35], "yaw": -60},
     {"category": "banana", "position": [0.30, 0.30], "yaw": 150},
     {"category": "orange", "position": [0.62, 0.12]},
@@ -56,6 +56,8 @@ def test_grasp_points_are_within_a_centimetre_of_the_true_grasp_frames(world: Si
             assert _yaw_error_deg(det.pose_in_base.yaw_rad, true.yaw_rad, 2 * math.pi) < 5
         elif det.category in ("carrot", "cell phone"):  # symmetric: up to a half turn
             assert _yaw_error_deg(det.pose_in_base.yaw_rad, true.yaw_rad, math.pi) < 5
+        else:  # round (bowl turned 40°, cup 70°, bottle 55°): no yaw of its own, truth and vision say 0
+            assert abs(true.yaw_rad) < 1e-9 and abs(det.pose_in_base.yaw_rad) < 1e-9, det.category
         assert det.mask is not None and det.mask.shape == frame.depth_m.shape and det.box is not None
 
 
