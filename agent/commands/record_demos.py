@@ -27,10 +27,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed of the placements (default: 0)")
     parser.add_argument("--object", default="banana", help="category to pick (default: banana)")
     parser.add_argument("--target", default="bowl", help="category to drop it in (default: bowl)")
-    parser.add_argument("--action", choices=("drop", "place"), default="drop")
+    parser.add_argument("--action", choices=("drop", "place"), default="drop",
+                        help="what the scripted demonstrator does over the target (with --gui: your keys d and l)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"),
                         help="robot model (same kinematics; default: primitive, fast; yumi with --gui)")
-    parser.add_argument("--gui", action="store_true", help="lead-through in PyBullet's GUI window")
+    parser.add_argument("--gui", action="store_true",
+                        help="teach it yourself in PyBullet's window: drag the magenta handle, up/down arrows for "
+                        "height; keys p pick, d drop, l place, n next demonstration, q quit (needs a display)")
     parser.set_defaults(handler=run)
 
 
