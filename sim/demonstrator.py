@@ -54,7 +54,7 @@ def candidate_frames(scene: Scene) -> tuple[str, ...]:
     return tuple(unique) + (ROBOT_BASE_FRAME,)
 
 
-def _randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask) -> Scene:
+def randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask) -> Scene:
     """The scene with every object moved a little, re-drawn until the placement is valid."""
     for _ in range(200):
         placements = {
@@ -96,8 +96,25 @@ def gripper_fits(scene: Scene, category: str) -> bool:
     return True
 
 
-def _pose_in_frames(tool: Pose, frames: dict[str, Pose]) -> dict[str, Pose]:
+def pose_in_frames(tool: Pose, frames: dict[str, Pose]) -> dict[str, Pose]:
+    """The end effector's pose in each frame: what a demonstration records at an action."""
     return {name: tool.relative_to(frame) for name, frame in frames.items()}
+
+
+def demonstration_frames(scene: Scene, task: DemonstrationTask) -> tuple[tuple[str, ...], dict[str, str]]:
+    """The candidate frames of ``scene`` and the object id behind each (all but the robot base).
+
+    Raises :class:`SceneError` unless the object to move and the target each appear exactly once:
+    a demonstration in a scene with two bananas would not say which one it meant.
+    """
+    counts = Counter(scene.categories())
+    for category in (task.object_category, task.target_category):
+        if counts[category] != 1:
+            raise SceneError(
+                f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]})"
+            )
+    frames = candidate_frames(scene)
+    return frames, {c: scene.first_of(c).id for c in frames if c != ROBOT_BASE_FRAME}
 
 
 async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, seed: int = 0,
@@ -109,14 +126,7 @@ async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.Pa
         raise SceneError(f"need at least one demonstration, got {n}")
     if task.action not in ("drop", "place"):
         raise SceneError(f"demonstrated action must be drop or place, got {task.action!r}")
-    counts = Counter(scene.categories())
-    for category in (task.object_category, task.target_category):
-        if counts[category] != 1:
-            raise SceneError(
-                f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]})"
-            )
-    frames = candidate_frames(scene)
-    frame_ids = {c: scene.first_of(c).id for c in frames if c != ROBOT_BASE_FRAME}
+    frames, frame_ids = demonstration_frames(scene, task)
     obj_id = frame_ids[task.object_category]
     target_id = frame_ids[task.target_category]
     rng = np.random.default_rng(seed)
@@ -125,7 +135,7 @@ async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.Pa
     demos: list[Demonstration] = []
     try:
         for k in range(n):
-            placed = _randomised(scene, rng, task)
+            placed = randomised(scene, rng, task)
             await world.physics.call(world.reset_scene, placed)
             demos.append(await _one(world, clock, task, frames, frame_ids, obj_id, target_id, rng, f"demo{k + 1}"))
             log.info("recorded demonstration %d/%d", k + 1, n)
@@ -137,7 +147,8 @@ async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.Pa
     return demo_set
 
 
-def _all_frames(world: SimWorld, frame_ids: dict[str, str]) -> dict[str, Pose]:
+def frames_now(world: SimWorld, frame_ids: dict[str, str]) -> dict[str, Pose]:
+    """Every candidate frame as it is now (ground truth), the robot base included."""
     truth = world.object_frames()
     frames = {name: truth[obj] for name, obj in frame_ids.items()}
     frames[ROBOT_BASE_FRAME] = Pose()
@@ -159,21 +170,21 @@ async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: t
         grasp = Pose(obj_frame.position + np.array([noise[0], noise[1], -0.01 + 0.3 * noise[2]]),
                      quat_from_rpy(math.pi, 0.0, yaw))
         # the pose the person holds the gripper at when it closes, in the frames of that moment
-        frames_at_grasp = _all_frames(world, frame_ids)
+        frames_at_grasp = frames_now(world, frame_ids)
         await robot.pick(grasp)
-        actions.append(DemonstratedAction("pick", _pose_in_frames(grasp, frames_at_grasp), name))
+        actions.append(DemonstratedAction("pick", pose_in_frames(grasp, frames_at_grasp), name))
         target_frame = world.object_frames()[target_id]
         offset = np.array(task.release_offset_m) + rng.normal(0.0, task.position_noise_m, 3)
         if task.action == "place":
             offset[2] = 0.0
         release = Pose(target_frame.transform_point(offset),
                        quat_from_rpy(math.pi, 0.0, target_frame.yaw_rad + math.radians(rng.normal(0, task.yaw_noise_deg))))
-        frames_then = _all_frames(world, frame_ids)
+        frames_then = frames_now(world, frame_ids)
         if task.action == "drop":
             await robot.drop(release)
         else:
             await robot.place(release)
-        actions.append(DemonstratedAction(task.action, _pose_in_frames(release, frames_then), name))
+        actions.append(DemonstratedAction(task.action, pose_in_frames(release, frames_then), name))
 
     try:
         await clock.create_task(guide(), f"demonstrator-{name}")

@@ -41,17 +41,11 @@ class GuiSimWorld(SimWorld):
         return client
 
 
-def has_display() -> bool:
-    return bool(os.environ.get("DISPLAY"))
-
-
 def require_display(option: str = "--gui") -> None:
     """Raise :class:`DisplayError` with what to do instead when no X display is set."""
-    if not has_display():
+    if not os.environ.get("DISPLAY"):
         raise DisplayError(f"{option} needs a display (DISPLAY is not set); run without {option} for headless, "
                            "or start one with xvfb-run")
-
-
 
 
 @dataclass(frozen=True)
@@ -118,5 +112,5 @@ def ray_at_height(origin: np.ndarray, direction: np.ndarray, z: float) -> np.nda
     return None if t <= 0 else origin + t * direction
 
 
-__all__ = ["GuiSimWorld", "DisplayError", "WindowCamera", "has_display", "require_display", "ray_hits_sphere",
+__all__ = ["GuiSimWorld", "DisplayError", "WindowCamera", "require_display", "ray_hits_sphere",
            "ray_at_height"]

@@ -17,7 +17,6 @@ import asyncio
 import logging
 import math
 import os
-from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol, Union
@@ -26,7 +25,7 @@ import numpy as np
 
 from agent.clock import Clock
 from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
-from sim.demonstrator import DemonstrationTask, _all_frames, _pose_in_frames, _randomised, candidate_frames
+from sim.demonstrator import DemonstrationTask, demonstration_frames, frames_now, pose_in_frames, randomised
 from sim.gui import GuiSimWorld
 from sim.kinematics import HOME_Q, reached
 from sim.physics import run_physics
@@ -153,16 +152,11 @@ class LeadThrough:
         self.n = n
         self.out_dir = out_dir
         self.task = task or DemonstrationTask()
-        scene = world.scene
-        counts = Counter(scene.categories())
-        for category in (self.task.object_category, self.task.target_category):
-            if counts[category] != 1:
-                raise LeadThroughError(
-                    f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]})"
-                )
-        self.scene: Scene = scene
-        self.frames = candidate_frames(scene)
-        self.frame_ids = {c: scene.first_of(c).id for c in self.frames if c != ROBOT_BASE_FRAME}
+        self.scene: Scene = world.scene
+        try:
+            self.frames, self.frame_ids = demonstration_frames(self.scene, self.task)
+        except SceneError as exc:
+            raise LeadThroughError(str(exc)) from exc
         self.rng = np.random.default_rng(seed)
         self.demos: list[Demonstration] = []
         self.actions: list[DemonstratedAction] = []
@@ -312,7 +306,7 @@ class LeadThrough:
         if state.held is not None:
             self.message = "already holding: drop (d) or place (l) first"
             return
-        frames_at_grasp = _all_frames(world, self.frame_ids)
+        frames_at_grasp = frames_now(world, self.frame_ids)
         tool = world.snapshot.tools[arm]
         await world.physics.call(world._hold_arm, arm, state.q, 0.0, 25.0)
         await self.clock.sleep(GRIPPER_TIME_S)
@@ -325,7 +319,7 @@ class LeadThrough:
             return
         await world.physics.call(world.attach, arm, gripped[0])
         state.gripper_open = False
-        self.actions.append(DemonstratedAction("pick", _pose_in_frames(tool, frames_at_grasp), self._name()))
+        self.actions.append(DemonstratedAction("pick", pose_in_frames(tool, frames_at_grasp), self._name()))
         self.message = f"picked {world.specs[gripped[0]].name}"
         log.info("lead-through: pick of %s recorded", gripped[0])
 
@@ -335,13 +329,13 @@ class LeadThrough:
         if state.held is None:
             self.message = f"{kind}: nothing in the gripper"
             return
-        frames_then = _all_frames(world, self.frame_ids)
+        frames_then = frames_now(world, self.frame_ids)
         tool = world.snapshot.tools[arm]
         held = await world.physics.call(world.release, arm)
         await world.physics.call(world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
         await self.clock.sleep(GRIPPER_TIME_S)
         state.gripper_open = True
-        self.actions.append(DemonstratedAction(kind, _pose_in_frames(tool, frames_then), self._name()))
+        self.actions.append(DemonstratedAction(kind, pose_in_frames(tool, frames_then), self._name()))
         self.message = f"{kind} of {world.specs[held].name if held else 'the object'} recorded"
         log.info("lead-through: %s of %s recorded", kind, held)
 
@@ -365,7 +359,7 @@ class LeadThrough:
 
     async def _new_scene(self) -> None:
         """Objects to a fresh random placement (as the scripted demonstrator does), arms home."""
-        placed = _randomised(self.scene, self.rng, self.task)
+        placed = randomised(self.scene, self.rng, self.task)
         await self.world.physics.call(self.world.reset_scene, placed)
         tool = self.world.snapshot.tools[self.arm]
         self.cmd = tool.position.copy()

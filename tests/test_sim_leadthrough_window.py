@@ -178,7 +178,8 @@ def _lead_through_by_hand(tmp_path: Path, xdo: Callable[..., str], act: Callable
             act(person)
         except BaseException as exc:  # noqa: BLE001 - reported by the test below
             failure.append(exc)
-            person.xdo("key", "--window", person.window, "q") if person.window else None
+            if person.window:  # end the session, so the failure is reported rather than waited out
+                person.xdo("key", "--window", person.window, "q")
 
     threading.Thread(target=drive, daemon=True).start()
     demo_set = asyncio.run(lead_through_async(demonstration_scene(), 1, tmp_path / "demos", RealtimeClock(),

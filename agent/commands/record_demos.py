@@ -2,7 +2,7 @@
 
 A scripted demonstrator (sim/demonstrator.py) moves the simulated YuMi's gripper as a person would
 in lead-through mode and records the end effector in every candidate frame, in the paper's format.
-With ``--gui`` the person does it in PyBullet's window (sim/leadthrough.py): drag the yellow
+With ``--gui`` the person does it in PyBullet's window (sim/leadthrough.py): drag the magenta
 handle, keys p/d/l record pick/drop/place, n starts the next demonstration, q finishes.
 """
 
@@ -62,12 +62,8 @@ def run(args: argparse.Namespace) -> int:
     recorded = len(demo_set.demonstrations)
     if recorded == 0:
         raise TaskFailedError(f"no demonstration was recorded; nothing written to {args.output}")
-    if recorded < args.n:
-        print(f"recorded {recorded} of the {args.n} demonstrations asked for in {args.output} "
-              f"(frames: {', '.join(demo_set.frames)})")
-        return 0
-    print(f"recorded {len(demo_set.demonstrations)} demonstrations in {args.output} "
-          f"(frames: {', '.join(demo_set.frames)})")
+    count = f"{recorded} of the {args.n} demonstrations asked for" if recorded < args.n else f"{recorded} demonstrations"
+    print(f"recorded {count} in {args.output} (frames: {', '.join(demo_set.frames)})")
     return 0
 
 
@@ -79,7 +75,7 @@ def _lead_through(scene, task, args: argparse.Namespace):
 
     require_display()
     keys = ", ".join(f"{k} {v}" for k, v in KEYS.items())
-    print(f"lead-through: drag the yellow handle with the mouse (the gripper follows), set the yaw with the "
-          f"slider; keys: {keys}. Each demonstration is written to {args.output} when you press n.", flush=True)
+    print(f"lead-through: drag the magenta handle with the mouse (the gripper follows), up/down "
+          f"arrows for height, the slider for yaw; keys: {keys}. Each demonstration is written to {args.output} when you press n.", flush=True)
     return asyncio.run(lead_through_async(scene, args.n, args.output, RealtimeClock(), task=task, seed=args.seed,
                                           robot_model=args.robot_model, gui=True, robot_visual="full"))
