@@ -14,7 +14,7 @@ import sys
 from collections.abc import Sequence
 
 from agent.commands import COMMAND_MODULES
-from agent.errors import CommandError
+from core.errors import EXIT_INTERNAL_ERROR, exit_status_of
 
 log = logging.getLogger("clarify_bt")
 
@@ -51,18 +51,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         status = int(args.handler(args) or 0)
-    except CommandError as exc:
-        print(f"clarify-bt {args.command}: {exc}", file=sys.stderr)
-        status = exc.exit_status
     except KeyboardInterrupt:
         print(f"clarify-bt {args.command}: interrupted", file=sys.stderr)
         status = 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, not a traceback
-        if args.debug:
+        status = exit_status_of(exc)
+        if status != EXIT_INTERNAL_ERROR:
+            print(f"clarify-bt {args.command}: {exc}", file=sys.stderr)
+        elif args.debug:
             raise
-        print(f"clarify-bt {args.command}: internal error: {exc.__class__.__name__}: {exc} (rerun with --debug)",
-              file=sys.stderr)
-        status = 3
+        else:
+            print(f"clarify-bt {args.command}: internal error: {exc.__class__.__name__}: {exc} (rerun with --debug)",
+                  file=sys.stderr)
     return status
 
 

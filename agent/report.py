@@ -11,7 +11,7 @@ import os
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from bt.atomic_io import atomic_write_text
+from core.atomic_io import atomic_write_text
 
 
 @dataclass(frozen=True)

@@ -9,8 +9,8 @@ Tasks (all participants of the injected Clock):
                  run is over;
 * ``dialogue``   and the skills are started by behaviours as they need them.
 
-With :class:`~agent.clock.SimClock` a run of minutes of simulated time takes seconds; with
-:class:`~agent.clock.RealtimeClock` it paces to the wall clock (``--realtime``, ``--gui``).
+With :class:`~core.clock.SimClock` a run of minutes of simulated time takes seconds; with
+:class:`~core.clock.RealtimeClock` it paces to the wall clock (``--realtime``, ``--gui``).
 """
 
 from __future__ import annotations
@@ -25,10 +25,10 @@ from typing import Any
 import numpy as np
 from py_trees.common import Status
 
-from agent.channel import Transcript, UserChannel
-from agent.clock import Clock, RealtimeClock, SimClock
-from agent.dialogue import DialogueManager, SceneObject
-from agent.questions import QuestionGenerator
+from agent.disambiguation.channel import Transcript, UserChannel
+from core.clock import Clock, RealtimeClock, SimClock
+from agent.disambiguation.dialogue import DialogueManager, SceneObject
+from agent.disambiguation.questions import QuestionGenerator
 from agent.report import ObjectEntry, QuestionEntry, RunReport
 from agent.scenario import ScriptedPerson, parse_events
 from bt.behaviours.context import ExecutionContext

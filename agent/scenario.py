@@ -10,15 +10,16 @@ without another question. A scene declares it as::
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 from collections.abc import Awaitable, Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from agent.channel import Heard, Question, UserChannel
-from agent.clock import Clock
+from agent.disambiguation.channel import Heard, Question, UserChannel
+from core.clock import Clock
 
 
-class ScenarioError(ValueError):
+class ScenarioError(BadInputError, ValueError):
     """A scene's ``events`` entry that cannot be carried out."""
 
 

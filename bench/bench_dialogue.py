@@ -25,10 +25,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agent.clock import SimClock  # noqa: E402
-from agent.dialogue import DialogueManager, DisambiguationFailedError, SceneObject  # noqa: E402
-from agent.questions import QuestionGenerator  # noqa: E402
-from agent.sim_users import SimulatedUser  # noqa: E402
+from core.clock import SimClock  # noqa: E402
+from agent.disambiguation.dialogue import DialogueManager, DisambiguationFailedError, SceneObject  # noqa: E402
+from agent.disambiguation.questions import QuestionGenerator  # noqa: E402
+from agent.users.simulated import SimulatedUser  # noqa: E402
 
 USER = (1.2, 0.0)
 LANDMARKS = ("bowl", "cup", "apple", "box", "plate", "mug", "can", "lemon", "pear", "sponge", "spoon", "orange")
@@ -136,7 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--models", choices=("analytic", "torch"), default="analytic")
     args = parser.parse_args(argv)
     if args.models == "torch":
-        from agent.models import load_informativeness, load_presence
+        from agent.disambiguation.models import load_informativeness, load_presence
 
         generator = QuestionGenerator(load_presence(), load_informativeness())
     else:

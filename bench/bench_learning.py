@@ -20,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from bt.demonstrations import DemonstrationError  # noqa: E402
+from core.demonstrations import DemonstrationError  # noqa: E402
 from bt.learning import PlanningError, learn_tree  # noqa: E402
 from bt.learning.synthetic import generate, random_task  # noqa: E402
 

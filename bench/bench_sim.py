@@ -18,13 +18,13 @@ import time
 
 import numpy as np
 
-from agent.clock import SimClock
+from core.clock import SimClock
 from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
 from sim.scene import Scene, default_scene
 from sim.world import SimWorld
-from vision.geometry import Pose, quat_from_rpy
+from core.pose import Pose, quat_from_rpy
 
 ACROSS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
                       {"category": "banana", "position": [0.45, 0.05], "yaw": -20},

@@ -38,8 +38,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from agent.channel import Question  # noqa: E402
-from agent.intents import expected_phrases, understand  # noqa: E402
+from agent.disambiguation.channel import Question  # noqa: E402
+from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
 from speech.recognizers import make_recognizer  # noqa: E402
 from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText  # noqa: E402
 from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402

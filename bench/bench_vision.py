@@ -26,7 +26,7 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=30)
     args = parser.parse_args()
 
-    from agent.clock import SimClock
+    from core.clock import SimClock
     from sim.camera import SimCamera
     from sim.scene import default_scene
     from sim.world import SimWorld

@@ -11,12 +11,13 @@ INVALID grey, no status: white).
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import os
 import shutil
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
-from bt.atomic_io import atomic_write_bytes, atomic_write_text
+from core.atomic_io import atomic_write_bytes, atomic_write_text
 from bt.tree_spec import ACTIONS, NodeSpec
 
 STATUSES = ("SUCCESS", "FAILURE", "RUNNING", "INVALID")
@@ -25,7 +26,7 @@ ANSI = {"SUCCESS": "\033[32m", "FAILURE": "\033[31m", "RUNNING": "\033[33m", "IN
 FORMATS = ("svg", "png", "pdf", "dot")
 
 
-class RenderError(ValueError):
+class RenderError(BadInputError, ValueError):
     """A rendering that cannot be made: unknown format, bad status, graphviz missing."""
 
 

@@ -18,6 +18,7 @@ YAML (one mapping per node; ``children`` only on composites)::
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import os
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -25,7 +26,7 @@ from typing import Any
 
 import yaml
 
-from bt.atomic_io import atomic_write_text
+from core.atomic_io import atomic_write_text
 
 FORMAT = "clarify-bt-tree/1"
 
@@ -47,7 +48,7 @@ COMPOSITES = ("sequence", "fallback")
 ACTIONS = ("disambiguate", "open_gripper", "pick", "place", "drop")
 
 
-class TreeFileError(ValueError):
+class TreeFileError(BadInputError, ValueError):
     """A tree file that cannot be read as a clarify-bt tree; the message names the node."""
 
 

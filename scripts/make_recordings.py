@@ -32,7 +32,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from bt.atomic_io import atomic_write_text  # noqa: E402
+from core.atomic_io import atomic_write_text  # noqa: E402
 from speech.tts import Pyttsx3Speaker  # noqa: E402
 from speech.wav import SAMPLE_RATE_HZ, read_wav_info, to_mono16k, write_wav  # noqa: E402
 

@@ -44,7 +44,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--demos", default=str(REPO.parent / "shared/datasets/paper-demonstrations/banana_in_bowl_hri"))
     args = parser.parse_args()
-    from bt.demonstrations import load_demonstrations
+    from core.demonstrations import load_demonstrations
     from bt.learning import learn_tree
     from bt.render import render
 

@@ -21,7 +21,7 @@ API (what the runtime uses)::
     stop = asyncio.Event()
     clock.create_task(run_physics(world, clock, stop), "sim")    # 240 Hz in 1/60 s chunks
 
-    from sim.robot import SimRobot                                # implements bt.robot.Robot
+    from sim.robot import SimRobot                                # implements core.robot.Robot
     robot = SimRobot(world, clock)
     await robot.pick(grasp_in_base, release_hint=None)   # UnreachableError / GraspMissedError / ObjectSlippedError
         # release_hint: where the object goes next (tool pose), if known: the arm chosen reaches both,
@@ -44,6 +44,6 @@ Motion planning (sim/planner.py, on the kinematics worker): straight IK-tracked 
 joint-space transports kept above the objects, key poses on the arm's home branch, collision checks
 against a mirror of the objects in the kinematic client.
 
-Every PyBullet call runs on a worker thread (sim/worker.py); the loop never blocks on PyBullet.
+Every PyBullet call runs on a worker thread (core/worker.py); the loop never blocks on PyBullet.
 The robot model: the YuMi URDF and meshes of rtb-data (Örebro University, BSD-3; see sim/NOTICE).
 """

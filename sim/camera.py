@@ -18,10 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.clock import Clock
+from core.clock import Clock
 from sim.world import SimWorld
 from vision.camera import CameraFrame, CameraIntrinsics
-from vision.geometry import Pose
+from core.pose import Pose
 
 #: Azure Kinect colour camera, 4:3 modes: about 90 x 74 degrees; fx is about 0.48 x width.
 FX_PER_WIDTH = 0.48

@@ -4,7 +4,7 @@ For each demonstration it randomises the objects' initial placements, guides the
 object (a hand is not precise: a few millimetres and degrees of noise), closes it, carries the
 object over the target and lets go (or places it), and records the end effector's pose in every
 candidate frame at the pick and at the drop/place, in the paper's format
-(:func:`bt.demonstrations.write_demonstrations`).
+(:func:`core.demonstrations.write_demonstrations`).
 
 Candidate frames: every category that appears exactly once in the scene, plus
 ``abb_yumi_base_link`` (the default frame). The object and target categories must be unique in the
@@ -22,14 +22,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.clock import Clock, SimClock
-from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
+from core.clock import Clock, SimClock
+from core.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.physics import run_physics
 from sim.robot import SimRobot
 from sim.scene import Scene, SceneError, validate
 from sim.world import ROBOT_BASE_FRAME, SimWorld
-from vision.geometry import Pose, quat_from_rpy
+from core.pose import Pose, quat_from_rpy
 
 log = logging.getLogger(__name__)
 

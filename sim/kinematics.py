@@ -20,7 +20,7 @@ import numpy as np
 
 from sim.objects import CategorySpec, build
 from sim.robot_model import ArmParts, RobotParts, prepared_urdf, resolve_parts
-from vision.geometry import Pose, quat_conjugate, quat_multiply
+from core.pose import Pose, quat_conjugate, quat_multiply
 
 log = logging.getLogger(__name__)
 

@@ -23,8 +23,8 @@ from typing import Protocol, Union
 
 import numpy as np
 
-from agent.clock import Clock
-from bt.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
+from core.clock import Clock
+from core.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
 from sim.demonstrator import DemonstrationTask, demonstration_frames, frames_now, pose_in_frames, randomised
 from sim.gui import GuiSimWorld
 from sim.kinematics import HOME_Q, reached
@@ -32,7 +32,7 @@ from sim.physics import run_physics
 from sim.robot_model import FINGER_TRAVEL_M
 from sim.scene import Scene, SceneError
 from sim.world import ROBOT_BASE_FRAME, SimWorld
-from vision.geometry import Pose, quat_from_rpy, yaw_of
+from core.pose import Pose, quat_from_rpy, yaw_of
 
 log = logging.getLogger(__name__)
 

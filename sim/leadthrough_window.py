@@ -24,7 +24,7 @@ import numpy as np
 from sim.gui import WindowCamera, ray_at_height, ray_hits_sphere
 from sim.leadthrough import KEYS, MIN_TOOL_Z_M, KeyPress, LeadEvent, LeadView, MoveTo
 from sim.world import SimWorld
-from vision.geometry import Pose
+from core.pose import Pose
 
 #: The handle: a translucent magenta bubble around the fingertips (no object is magenta).
 HANDLE_RGBA = (0.95, 0.1, 0.85, 0.6)

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vision.geometry import quat_from_rpy
+from core.pose import quat_from_rpy
 
 RGBA = tuple[float, float, float, float]
 

@@ -2,9 +2,9 @@
 
 Why chunks: one worker call per 1/240 s step would cost more in thread hand-offs than the step
 itself; four steps per chunk (1/60 s) keep motor targets fresh enough for the skills, which
-update them at the same rate. Under :class:`~agent.clock.SimClock` simulated time advances by
+update them at the same rate. Under :class:`~core.clock.SimClock` simulated time advances by
 ``chunk_dt`` per chunk no matter how long the step takes on the CPU; under
-:class:`~agent.clock.RealtimeClock` the task keeps to the wall clock (and logs when it falls behind).
+:class:`~core.clock.RealtimeClock` the task keeps to the wall clock (and logs when it falls behind).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from __future__ import annotations
 import asyncio
 import logging
 
-from agent.clock import Clock
+from core.clock import Clock
 from sim.world import PHYSICS_HZ, SimWorld
 
 log = logging.getLogger(__name__)

@@ -14,7 +14,7 @@ the current configuration, and keeps the one closest in joint space.
 Approaches and retreats (the last centimetres down to a grasp or a release, and back up) stay
 straight vertical lines solved every ``TOOL_STEP_M``, so the hand never sweeps sideways near the
 objects. Everything here runs on the kinematics worker (it sets joint states of the kinematic
-client); raise :class:`~bt.robot.UnreachableError` when no plan exists.
+client); raise :class:`~core.robot.UnreachableError` when no plan exists.
 """
 
 from __future__ import annotations
@@ -26,10 +26,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bt.robot import UnreachableError
+from core.robot import UnreachableError
 from sim.kinematics import HOME_Q, IkSolution, KinematicModel, reached
 from sim.reach import down_pose
-from vision.geometry import Pose, rotate, yaw_of
+from core.pose import Pose, rotate, yaw_of
 
 log = logging.getLogger(__name__)
 

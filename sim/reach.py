@@ -15,7 +15,7 @@ from sim.kinematics import KinematicModel, reached
 from sim.objects import CATEGORIES
 from sim.robot_model import ARMS
 from sim.scene import SceneObject
-from vision.geometry import Pose, quat_from_rpy
+from core.pose import Pose, quat_from_rpy
 
 #: Containers are reached when the tool gets this high above their grasp frame (where it drops).
 CONTAINER_DROP_HEIGHT_M = 0.10

@@ -1,4 +1,4 @@
-"""SimRobot: the :class:`bt.robot.Robot` interface on the simulated YuMi.
+"""SimRobot: the :class:`core.robot.Robot` interface on the simulated YuMi.
 
 A skill is planned on the kinematics worker (:mod:`sim.planner`), then streamed as joint targets to
 the physics client at ``control_hz``, sleeping on the injected Clock between control steps; the
@@ -14,7 +14,7 @@ The arm is chosen by reachability: every arm that reaches the grasp is a candida
 also reaches where the object will go wins (``release_hint`` when the caller knows it, otherwise
 the containers in the scene), the arm on the object's side on a tie. When the caller gives a
 ``release_hint`` that no arm reaches together with the grasp, the pick fails with
-:class:`~bt.robot.UnreachableError` before anything moves.
+:class:`~core.robot.UnreachableError` before anything moves.
 
 Grasping closes both fingers (PyBullet ignores ``<mimic>``), requires both to touch the same
 object, then fixes it to the tool (friction grasps are flaky in PyBullet) and verifies the hold
@@ -28,11 +28,12 @@ being pushed through a wall.
 
 Fault injection: ``slip_probability`` (per transport, from the world's seeded generator) or
 :meth:`SimRobot.force_slip` lets the next transport drop the object, which the skill reports as
-:class:`~bt.robot.ObjectSlippedError`.
+:class:`~core.robot.ObjectSlippedError`.
 """
 
 from __future__ import annotations
 
+from core.errors import ClarifyError
 import asyncio
 import logging
 import math
@@ -40,15 +41,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.clock import Clock
-from bt.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
+from core.clock import Clock
+from core.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
 from sim.kinematics import HOME_Q
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.planner import ArmPlanner, Config, Corridor, joint_distance
 from sim.reach import down_pose
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
-from vision.geometry import Pose, yaw_of
+from core.pose import Pose, yaw_of
 
 log = logging.getLogger(__name__)
 
@@ -81,7 +82,7 @@ class Segment:
     speed_m_s: float
 
 
-class PhysicsNotRunningError(RuntimeError):
+class PhysicsNotRunningError(ClarifyError, RuntimeError):
     """A skill was started with no physics task stepping the world."""
 
 
@@ -104,7 +105,7 @@ class MotionSettings:
 
 
 class SimRobot:
-    """The YuMi in :class:`SimWorld` behind the :class:`bt.robot.Robot` protocol."""
+    """The YuMi in :class:`SimWorld` behind the :class:`core.robot.Robot` protocol."""
 
     def __init__(self, world: SimWorld, clock: Clock, settings: MotionSettings | None = None) -> None:
         self.world = world

@@ -18,6 +18,7 @@ sim/ uses a numeric index it did not get from here.
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import hashlib
 import importlib.util
 import logging
@@ -27,7 +28,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-from bt.atomic_io import atomic_write_text
+from core.atomic_io import atomic_write_text
 
 log = logging.getLogger(__name__)
 
@@ -51,7 +52,7 @@ _ARM_JOINT_ORDER = (1, 2, 7, 3, 4, 5, 6)
 _PREPARATION_VERSION = 1
 
 
-class RobotModelError(RuntimeError):
+class RobotModelError(BadInputError, RuntimeError):
     """The robot description cannot be found or prepared."""
 
 

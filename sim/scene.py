@@ -16,6 +16,7 @@ the table or out of both arms' reach.
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import math
 import os
 from collections.abc import Callable
@@ -33,7 +34,7 @@ TABLE_Y_RANGE_M = (-0.60, 0.60)
 DEFAULT_USER_POSITION_M = (1.2, 0.0)
 
 
-class SceneError(ValueError):
+class SceneError(BadInputError, ValueError):
     """A scene that cannot be used; the message says which file, which object and why."""
 
 

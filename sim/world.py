@@ -2,7 +2,7 @@
 
 Why one class: the physics client, the kinematic (IK) client, the objects' ids and the cached
 robot state belong together and are created and torn down together. Every PyBullet call runs on
-the world's workers (:mod:`sim.worker`): ``physics`` owns the physics client, ``kinematics`` the
+the world's workers (:mod:`core.worker`): ``physics`` owns the physics client, ``kinematics`` the
 IK client, so the event loop never blocks and IK can run while physics steps.
 
 Ground truth for tests and reports is served from a snapshot refreshed after every physics chunk,
@@ -23,8 +23,8 @@ from sim.kinematics import KinematicModel
 from sim.objects import CATEGORIES, CategorySpec, build
 from sim.robot_model import ARMS, FINGER_TRAVEL_M, RobotParts, prepared_urdf, resolve_parts
 from sim.scene import Scene, SceneError
-from sim.worker import PyBulletWorker
-from vision.geometry import Pose, quat_from_yaw, yaw_of
+from core.worker import SingleThreadWorker
+from core.pose import Pose, quat_from_yaw, yaw_of
 
 log = logging.getLogger(__name__)
 
@@ -70,8 +70,8 @@ class SimWorld:
         self.camera_size = camera_size
         self.rng = np.random.default_rng(seed)
         self.slip_probability = slip_probability
-        self.physics = PyBulletWorker("sim-physics")
-        self.kinematics = PyBulletWorker("sim-kinematics")
+        self.physics = SingleThreadWorker("sim-physics")
+        self.kinematics = SingleThreadWorker("sim-kinematics")
         self.client: int = -1
         self.robot: int = -1
         self.table: int = -1

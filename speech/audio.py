@@ -14,7 +14,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from agent.clock import Clock
+from core.clock import Clock
 from speech.errors import AudioDeviceError
 from speech.wav import SAMPLE_RATE_HZ
 

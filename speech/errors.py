@@ -18,8 +18,9 @@ must read as one clear sentence with a hint, never as a traceback from scipy, vo
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 
-class SpeechError(RuntimeError):
+class SpeechError(BadInputError, RuntimeError):
     """Base of every error the speech package raises on purpose."""
 
 

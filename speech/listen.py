@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.clock import Clock
+from core.clock import Clock
 from speech.recognizers.base import Recognition, SpeechToText
 from speech.wav import SAMPLE_RATE_HZ
 

@@ -19,13 +19,13 @@ import logging
 import sys
 import tempfile
 import threading
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol, TextIO
 
 import numpy as np
 
+from core.worker import SingleThreadWorker
 from speech.errors import AudioFileError, SynthesisError
 from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, write_wav
 
@@ -117,7 +117,7 @@ class Pyttsx3Speaker:
         if not 40 <= self.rate_wpm <= 600:
             raise SynthesisError(f"speech rate {self.rate_wpm} words/min is outside 40..600")
         self._sink = sink
-        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="tts")
+        self._worker = SingleThreadWorker("tts")
         self._engine: Any | None = None
         self._tmpdir = tempfile.TemporaryDirectory(prefix="clarify-bt-tts-")
         self._count = 0
@@ -186,8 +186,7 @@ class Pyttsx3Speaker:
         """Speech for ``text`` as 16 kHz mono int16 (runs on the TTS thread; the loop keeps going)."""
         if not text.strip():
             raise SynthesisError("nothing to say: empty text")
-        loop = asyncio.get_running_loop()
-        audio = await loop.run_in_executor(self._executor, self._synthesize_blocking, text)
+        audio = await self._worker.call(self._synthesize_blocking, text)
         return Synthesis(audio=audio, duration_s=duration_s(audio), text=text, voice=self.voice)
 
     async def save(self, text: str, path: str | Path) -> Synthesis:
@@ -207,7 +206,7 @@ class Pyttsx3Speaker:
         return synthesis.duration_s
 
     async def close(self) -> None:
-        self._executor.shutdown(wait=False, cancel_futures=True)
+        self._worker.close(wait=False)
         self._tmpdir.cleanup()
 
 

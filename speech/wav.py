@@ -23,7 +23,7 @@ import numpy as np
 from scipy.io import wavfile
 from scipy.signal import resample_poly
 
-from bt.atomic_io import atomic_write_bytes
+from core.atomic_io import atomic_write_bytes
 from speech.errors import CorruptWavError, EmptyAudioError, NotWavError
 
 log = logging.getLogger(__name__)

@@ -8,11 +8,11 @@ from collections.abc import Awaitable, Callable, Iterator
 
 import numpy as np
 
-from agent.clock import SimClock
+from core.clock import SimClock
 from sim.physics import run_physics
 from sim.robot import SimRobot
 from sim.world import SimWorld
-from vision.geometry import Pose, quat_from_rpy
+from core.pose import Pose, quat_from_rpy
 
 
 def run_skills(world: SimWorld, body: Callable[[SimRobot, SimClock], Awaitable[None]]) -> None:

@@ -7,7 +7,7 @@ import stat
 
 import pytest
 
-from bt.atomic_io import atomic_write_text
+from core.atomic_io import atomic_write_text
 
 
 def test_replaces_the_file_and_leaves_no_temporary_behind(tmp_path):

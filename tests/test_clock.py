@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from agent.clock import ClockDeadlockError, RealtimeClock, SimClock
+from core.clock import ClockDeadlockError, RealtimeClock, SimClock
 
 
 def run(coro):

@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from agent.channel import ChannelClosedError, Heard, Question, Transcript
-from agent.clock import RealtimeClock, SimClock
-from agent.dialogue import DialogueManager, DisambiguationFailedError, SceneObject
-from agent.sim_users import SimulatedUser, truthful_user
+from agent.disambiguation.channel import ChannelClosedError, Heard, Question, Transcript
+from core.clock import RealtimeClock, SimClock
+from agent.disambiguation.dialogue import DialogueManager, DisambiguationFailedError, SceneObject
+from agent.users.simulated import SimulatedUser, truthful_user
 
 USER = (1.2, 0.0)
 

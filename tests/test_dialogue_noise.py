@@ -7,10 +7,10 @@ import asyncio
 import numpy as np
 import pytest
 
-from agent.clock import SimClock
-from agent.dialogue import DialogueManager, DisambiguationFailedError, SceneObject
-from agent.questions import QuestionGenerator
-from agent.sim_users import SimulatedUser
+from core.clock import SimClock
+from agent.disambiguation.dialogue import DialogueManager, DisambiguationFailedError, SceneObject
+from agent.disambiguation.questions import QuestionGenerator
+from agent.users.simulated import SimulatedUser
 
 USER = (1.2, 0.0)
 

@@ -43,7 +43,7 @@ def test_paper_export_on_the_real_hri_data_matches_the_papers_tree() -> None:
     data = Path(__file__).parents[1].parent / "shared" / "datasets" / "paper-demonstrations" / "banana_in_bowl_hri"
     if not data.is_dir():
         pytest.skip(f"real demonstrations not found at {data}")
-    from bt.demonstrations import load_demonstrations
+    from core.demonstrations import load_demonstrations
     from bt.learning import FrameOptions, LearningOptions
 
     learned = learn_tree(load_demonstrations(data), options=LearningOptions(FrameOptions(tolerance="spread")))

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from agent.channel import Question
-from agent.intents import EXPECTED_PHRASES, INTENTS, understand
+from agent.disambiguation.channel import Question
+from agent.disambiguation.intents import EXPECTED_PHRASES, INTENTS, understand
 
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"), "left_of", "bowl")
 CLOSE_Q = Question("Is the banana close to the cup?", "banana", ("banana_1",), ("banana_1", "banana_2"), "close_to", "cup")
@@ -84,7 +84,7 @@ def test_recognisers_recombinations_keep_their_meaning(text: str, intent: str) -
 
 
 def test_the_question_grammar_is_small_and_every_phrase_means_its_intent() -> None:
-    from agent.intents import expected_phrases
+    from agent.disambiguation.intents import expected_phrases
 
     phrases = expected_phrases(Q)
     assert len(phrases) <= 30 and len(set(phrases)) == len(phrases)

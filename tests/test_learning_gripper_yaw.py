@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from bt.learning.frame_inference import mean_gripper_orientation
-from vision.geometry import quat_from_yaw, quat_multiply, rotate
+from core.pose import quat_from_yaw, quat_multiply, rotate
 
 
 def down(yaw_deg: float) -> np.ndarray:
@@ -28,7 +28,7 @@ def test_half_turned_grasps_average_to_one_grasp_pointing_down(yaws, expected):
 
 
 def test_the_real_banana_grasp_closes_across_the_banana(paper_demos):
-    from bt.demonstrations import load_demonstrations
+    from core.demonstrations import load_demonstrations
     from bt.learning import learn_tree
 
     learned = learn_tree(load_demonstrations(paper_demos / "banana_in_bowl_hri"))

@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bt.demonstrations import load_demonstrations
+from core.demonstrations import load_demonstrations
 from bt.learning import learn_tree
 from bt.tree_spec import NodeSpec, ascii_tree, dump_tree, load_tree, save_tree
-from vision.geometry import rotate
+from core.pose import rotate
 
 DATA = Path(__file__).parents[1].parent / "shared" / "datasets" / "paper-demonstrations"
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason=f"real demonstrations not found at {DATA}")

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from agent.cli import main
-from bt.demonstrations import DemonstrationError, load_demonstrations, write_demonstrations
+from core.demonstrations import DemonstrationError, load_demonstrations, write_demonstrations
 from bt.learning import learn_tree
 from bt.learning.synthetic import BANANA_IN_BOWL, generate
 

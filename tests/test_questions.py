@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from agent.questions import QuestionGenerator, plural, usable_landmarks
-from agent.relations import PAIR_RELATIONS, SceneObject, Viewpoint, analytic_presence, view_boxes
+from agent.disambiguation.questions import QuestionGenerator, plural, usable_landmarks
+from agent.disambiguation.relations import PAIR_RELATIONS, SceneObject, Viewpoint, analytic_presence, view_boxes
 
 USER = (1.2, 0.0)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from vision.geometry import Pose
+from core.pose import Pose
 from vision.registry import (AmbiguousFrameError, Detection, FrameRegistry, LostFrameError, NameChange, PendingFrameError,
                              UnknownFrameError)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from agent.relations import (
+from agent.disambiguation.relations import (
     PAIR_RELATIONS,
     RelationError,
     SceneObject,

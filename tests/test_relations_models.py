@@ -9,10 +9,10 @@ import pytest
 
 pytest.importorskip("torch")
 
-from agent.models import INFORMATIVENESS_WEIGHTS, PRESENCE_WEIGHTS, load_informativeness, load_presence  # noqa: E402
-from agent.models.training import TrainingOptions, agreement, generated_pairs  # noqa: E402
-from agent.questions import QuestionGenerator, usable_landmarks  # noqa: E402
-from agent.relations import PAIR_RELATIONS, RelationError, SceneObject, Viewpoint, analytic_presence, view_boxes  # noqa: E402
+from agent.disambiguation.models import INFORMATIVENESS_WEIGHTS, PRESENCE_WEIGHTS, load_informativeness, load_presence  # noqa: E402
+from agent.disambiguation.models.training import TrainingOptions, agreement, generated_pairs  # noqa: E402
+from agent.disambiguation.questions import QuestionGenerator, usable_landmarks  # noqa: E402
+from agent.disambiguation.relations import PAIR_RELATIONS, RelationError, SceneObject, Viewpoint, analytic_presence, view_boxes  # noqa: E402
 
 USER = (1.2, 0.0)
 
@@ -82,7 +82,7 @@ def test_missing_or_wrong_weights_raise_relation_errors(tmp_path) -> None:
 
 def test_train_command_writes_loadable_weights(tmp_path, capsys) -> None:
     from agent.commands import train_relations
-    from agent.errors import TaskFailedError
+    from core.errors import TaskFailedError
 
     parser = argparse.ArgumentParser()
     train_relations.register(parser.add_subparsers())
@@ -106,8 +106,8 @@ def test_generated_pairs_are_reproducible() -> None:
 
 @pytest.mark.slow
 def test_full_training_reaches_95_percent_agreement() -> None:
-    from agent.models.networks import NumpyInformativeness, NumpyPresence
-    from agent.models.training import numpy_state, train_informativeness, train_presence
+    from agent.disambiguation.models.networks import NumpyInformativeness, NumpyPresence
+    from agent.disambiguation.models.training import numpy_state, train_informativeness, train_presence
 
     options = TrainingOptions(seed=3)
     agree = agreement(NumpyPresence(numpy_state(train_presence(options))),

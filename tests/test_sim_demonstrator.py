@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from agent.cli import main
-from bt.demonstrations import load_demonstrations
+from core.demonstrations import load_demonstrations
 from sim.demonstrator import record_demonstrations
 from sim.scene import SceneError, default_scene, demonstration_scene
 

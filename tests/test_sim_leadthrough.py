@@ -8,12 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agent.clock import SimClock
-from bt.demonstrations import load_demonstrations
+from core.clock import SimClock
+from core.demonstrations import load_demonstrations
 from sim.leadthrough import KeyPress, MoveTo, ScriptedEventSource, lead_through_async
 from sim.scene import demonstration_scene
 from sim.world import SimWorld
-from vision.geometry import yaw_of
+from core.pose import yaw_of
 
 
 def _over(category: str, height_m: float):

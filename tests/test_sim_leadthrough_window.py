@@ -21,8 +21,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from agent.clock import RealtimeClock
-from bt.demonstrations import load_demonstrations
+from core.clock import RealtimeClock
+from core.demonstrations import load_demonstrations
 from sim.gui import WindowCamera, ray_at_height, ray_hits_sphere
 from sim.leadthrough import LeadView, lead_through_async
 from sim.leadthrough_window import GuiEventSource

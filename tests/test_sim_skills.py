@@ -8,14 +8,14 @@ import math
 import numpy as np
 import pytest
 
-from agent.clock import SimClock
-from bt.robot import GraspMissedError, ObjectSlippedError, UnreachableError
+from core.clock import SimClock
+from core.robot import GraspMissedError, ObjectSlippedError, UnreachableError
 from sim.demonstrator import gripper_fits
 from sim.robot import PhysicsNotRunningError, SimRobot
 from sim.scene import Scene, SceneError, default_scene
 from sim.world import SimWorld
 from tests.sim_harness import grasp_of, release_over, run_skills, world_factory_closing_all
-from vision.geometry import Pose, quat_from_rpy
+from core.pose import Pose, quat_from_rpy
 
 
 @pytest.fixture(scope="module")

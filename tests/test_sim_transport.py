@@ -8,13 +8,13 @@ import math
 import numpy as np
 import pytest
 
-from agent.clock import SimClock
-from bt.robot import UnreachableError
+from core.clock import SimClock
+from core.robot import UnreachableError
 from sim.robot import SimRobot
 from sim.scene import Scene, SceneError
 from sim.world import SimWorld
 from tests.sim_harness import grasp_of, release_over, run_skills, world_factory_closing_all
-from vision.geometry import Pose, quat_from_rpy
+from core.pose import Pose, quat_from_rpy
 
 
 def inside_bowl(world: SimWorld, obj_id: str, bowl_id: str) -> bool:

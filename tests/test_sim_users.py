@@ -7,10 +7,10 @@ import asyncio
 import numpy as np
 import pytest
 
-from agent.channel import ChannelClosedError, Question
-from agent.clock import SimClock
-from agent.intents import understand
-from agent.sim_users import SimulatedUser, truthful_user
+from agent.disambiguation.channel import ChannelClosedError, Question
+from core.clock import SimClock
+from agent.disambiguation.intents import understand
+from agent.users.simulated import SimulatedUser, truthful_user
 
 Q1 = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"), "left_of", "bowl")
 Q2 = Question("Is it one of the two bananas on your right?", "banana", ("banana_2", "banana_3"), ("banana_1", "banana_2", "banana_3"))

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agent.channel import ChannelClosedError, Heard, Question
-from agent.clock import SimClock
-from agent.voice_channels import ChannelSetupError, ReplayChannel, SimVoiceChannel
+from agent.disambiguation.channel import ChannelClosedError, Heard, Question
+from core.clock import SimClock
+from agent.users.voice import ChannelSetupError, ReplayChannel, SimVoiceChannel
 from speech.audio import ArraySource
 from speech.listen import listen
 from speech.recognizers import make_recognizer

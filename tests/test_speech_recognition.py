@@ -1,6 +1,6 @@
 """Recognisers on the committed recordings and on real human words (Speech Commands sample).
 
-Accuracy is of the *intent* (agent.intents.understand of the recognised text), per engine, with
+Accuracy is of the *intent* (agent.disambiguation.intents.understand of the recognised text), per engine, with
 each clip decoded the way the dialogue decodes an answer: against the grammar of the question it
 answers (``expected_phrases(Q)``; the recordings answer "Is the banana to the left of the bowl?").
 Per-voice figures over every espeak-ng voice: ``bench/bench_speech.py`` and the slow sweep in
@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pytest
 
-from agent.channel import Question
-from agent.intents import expected_phrases
+from agent.disambiguation.channel import Question
+from agent.disambiguation.intents import expected_phrases
 from speech.recognizers import make_recognizer
 from speech.wav import read_wav
 
@@ -28,7 +28,7 @@ COMMANDS = SHARED / "datasets" / "speech-commands-sample"
 needs_vosk = pytest.mark.skipif(not VOSK_MODEL.is_dir(), reason=f"vosk model not at {VOSK_MODEL}")
 needs_commands = pytest.mark.skipif(not COMMANDS.is_dir(), reason=f"speech commands sample not at {COMMANDS}")
 
-understand = pytest.importorskip("agent.intents").understand
+understand = pytest.importorskip("agent.disambiguation.intents").understand
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")
 

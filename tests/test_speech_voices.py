@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from agent.channel import Question
-from agent.intents import expected_phrases, understand
+from agent.disambiguation.channel import Question
+from agent.disambiguation.intents import expected_phrases, understand
 from speech.recognizers import make_recognizer
 from speech.tts import Pyttsx3Speaker
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from agent.clock import SimClock
+from core.clock import SimClock
 from sim.camera import SimCamera
 from sim.scene import Scene
 from sim.world import SimWorld

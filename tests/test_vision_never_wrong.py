@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pytest
 
-from agent.clock import SimClock
+from core.clock import SimClock
 from sim.camera import SimCamera
 from sim.scene import Scene, SceneError
 from sim.world import SimWorld

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vision.geometry import Pose
+from core.pose import Pose
 from vision.noise import DetectionNoise, NoisyDetector, apply_noise
 from vision.registry import Detection, FrameRegistry
 from vision.detectors import SegmentationDetector

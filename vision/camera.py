@@ -8,7 +8,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from vision.geometry import Pose
+from core.pose import Pose
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ Inference blocks (torch): call :meth:`DetrDetector.detect` from a worker thread.
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import json
 import logging
 from collections.abc import Mapping, Sequence
@@ -43,7 +44,7 @@ IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
 
 
-class DetectorError(RuntimeError):
+class DetectorError(BadInputError, RuntimeError):
     """A detector that cannot be built or run (no checkpoint there, a broken one)."""
 
 

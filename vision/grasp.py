@@ -20,6 +20,7 @@ matrix at its metric depth, then moved to the base frame with the camera's pose.
 
 from __future__ import annotations
 
+from core.errors import TaskFailedError
 import math
 from dataclasses import dataclass
 
@@ -27,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vision.camera import CameraFrame
-from vision.geometry import Pose
+from core.pose import Pose
 
 ELONGATED = frozenset({"banana", "carrot", "knife", "spoon", "fork", "toothbrush", "hot dog"})
 BENT = frozenset({"banana"})
@@ -36,7 +37,7 @@ BOWLS = frozenset({"bowl"})
 BOTTLES = frozenset({"bottle"})
 
 
-class GraspError(ValueError):
+class GraspError(TaskFailedError, ValueError):
     """Too few points to place a grasp frame (an object almost hidden)."""
 
 

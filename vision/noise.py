@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from vision.camera import CameraFrame
-from vision.geometry import Pose, quat_from_yaw, quat_multiply
+from core.pose import Pose, quat_from_yaw, quat_multiply
 from vision.registry import Detection
 
 #: Categories a wrong label is drawn from (table-top COCO classes the simulator knows).

@@ -52,6 +52,7 @@ Errors::
 
 from __future__ import annotations
 
+from core.errors import TaskFailedError
 import logging
 import math
 from collections import Counter, deque
@@ -62,14 +63,14 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
-from vision.geometry import Pose, quat_from_yaw
+from core.pose import Pose, quat_from_yaw
 
 log = logging.getLogger(__name__)
 
 _FAR = 1e6  # assignment cost of a pair outside the gate
 
 
-class FrameError(LookupError):
+class FrameError(TaskFailedError, LookupError):
     """A frame name that cannot be resolved to one object."""
 
 

@@ -1,6 +1,6 @@
 """One module per subcommand, each with ``register(subparsers)``; the parser calls ``args.handler(args)``.
 
-A handler returns the exit status (0 success) or raises :class:`agent.errors.CommandError`.
+A handler returns the exit status (0 success) or raises a :class:`core.errors.ClarifyError` (its kind decides the exit status).
 """
 
 COMMAND_MODULES = (

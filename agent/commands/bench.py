@@ -19,8 +19,8 @@ from typing import Any
 
 import numpy as np
 
-from agent.errors import BadInputError
-from bt.atomic_io import atomic_write_text
+from core.errors import BadInputError
+from core.atomic_io import atomic_write_text
 
 
 def random_scene(rng: np.random.Generator) -> dict[str, Any]:
@@ -114,7 +114,7 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=110)
     plt.close(fig)
-    from bt.atomic_io import atomic_write_bytes
+    from core.atomic_io import atomic_write_bytes
 
     atomic_write_bytes(path, buffer.getvalue())
 

@@ -13,9 +13,9 @@ import tempfile
 from pathlib import Path
 
 from agent.commands.run import add_run_options, print_dialogue, print_outcome, settings_from
-from agent.errors import BadInputError, TaskFailedError
+from core.errors import BadInputError, TaskFailedError
 from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS
-from bt.atomic_io import atomic_write_text
+from core.atomic_io import atomic_write_text
 from bt.tree_spec import ascii_tree
 
 
@@ -23,7 +23,7 @@ def handle(args: argparse.Namespace) -> int:
     from agent.runtime import run_task
     from agent.scenario import ScenarioError
     from agent.users import channel_factory
-    from bt.demonstrations import load_demonstrations
+    from core.demonstrations import load_demonstrations
     from bt.learning import learn_tree
     from sim.demonstrator import record_demonstrations
     from sim.scene import Scene, SceneError, demonstration_scene

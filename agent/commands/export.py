@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from agent.errors import BadInputError
-from bt.atomic_io import atomic_write_text
+from core.errors import BadInputError
+from core.atomic_io import atomic_write_text
 from bt.export import EXPORT_FORMATS, export_tree
 from bt.tree_spec import TreeFileError, load_tree
 

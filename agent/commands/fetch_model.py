@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from agent.errors import BadInputError
+from core.errors import BadInputError
 from speech.errors import ModelFetchError
 from speech.recognizers.factory import VOSK_MODEL_NAME
 

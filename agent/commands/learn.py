@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import argparse
 
-from agent.errors import BadInputError
-from bt.demonstrations import DemonstrationError, load_demonstrations
+from core.errors import BadInputError
+from core.demonstrations import DemonstrationError, load_demonstrations
 from bt.learning import FrameOptions, LearningOptions, PlanningError, learn_tree
 from bt.tree_spec import ascii_tree, save_tree
 

@@ -11,8 +11,8 @@ from __future__ import annotations
 import argparse
 import asyncio
 
-from agent.errors import BadInputError, TaskFailedError
-from bt.robot import SkillError
+from core.errors import BadInputError, TaskFailedError
+from core.robot import SkillError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -69,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _lead_through(scene, task, args: argparse.Namespace):
     """The person teaches in PyBullet's window, paced by the wall clock."""
-    from agent.clock import RealtimeClock
+    from core.clock import RealtimeClock
     from sim.gui import require_display
     from sim.leadthrough import KEYS, lead_through_async
 

@@ -7,7 +7,7 @@ import sys
 
 from typing import TYPE_CHECKING
 
-from agent.errors import BadInputError, TaskFailedError
+from core.errors import BadInputError, TaskFailedError
 from agent.report import RunReport
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, TreeFileError, load_tree
@@ -119,7 +119,7 @@ def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
     run_settings, user_settings = settings_from(args)
     factory = channel_factory(user_settings)
     from agent.scenario import ScenarioError
-    from agent.voice_channels import ChannelSetupError
+    from agent.users.voice import ChannelSetupError
 
     try:
         report = run_task(tree, scene, run_settings, factory)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 
-from agent.errors import BadInputError
+from core.errors import BadInputError
 from speech.errors import AudioError, SpeechError
 
 

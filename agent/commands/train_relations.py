@@ -12,12 +12,12 @@ import argparse
 import time
 from pathlib import Path
 
-from agent.errors import BadInputError, TaskFailedError
+from core.errors import BadInputError, TaskFailedError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    from agent.models import WEIGHTS_DIR
-    from agent.models.training import TrainingOptions
+    from agent.disambiguation.models import WEIGHTS_DIR
+    from agent.disambiguation.models.training import TrainingOptions
 
     d = TrainingOptions()
     parser = subparsers.add_parser(
@@ -36,8 +36,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from agent.models.networks import NumpyInformativeness, NumpyPresence
-    from agent.models.training import TrainingOptions, agreement, numpy_state, save_state, train_informativeness, train_presence
+    from agent.disambiguation.models.networks import NumpyInformativeness, NumpyPresence
+    from agent.disambiguation.models.training import TrainingOptions, agreement, numpy_state, save_state, train_informativeness, train_presence
 
     if min(args.presence_pairs, args.informativeness_pairs, args.epochs) < 1:
         raise BadInputError("--presence-pairs, --informativeness-pairs and --epochs must be at least 1")

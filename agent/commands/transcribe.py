@@ -1,7 +1,7 @@
 """``clarify-bt transcribe WAV... [--engine vosk|pocketsphinx] [--vosk-model DIR] [--json]``.
 
 Loads the recogniser once, decodes each file against the answer grammar, and understands it with
-:func:`agent.intents.understand` (the one place answers are understood). ``--json`` prints one
+:func:`agent.disambiguation.intents.understand` (the one place answers are understood). ``--json`` prints one
 object per file per line: ``{"file", "text", "intent", "confidence"}``. A bad WAV stops with one line
 and exit status 2 before anything is decoded.
 """
@@ -13,7 +13,7 @@ import asyncio
 import json
 import os
 
-from agent.errors import BadInputError
+from core.errors import BadInputError
 from speech.errors import AudioFileError, SpeechError
 
 
@@ -29,8 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
-    from agent.intents import understand
-    from agent.voice_channels import expected_phrases_default
+    from agent.disambiguation.intents import understand
+    from agent.users.voice import expected_phrases_default
     from speech.recognizers import make_recognizer
 
     stt = make_recognizer(args.engine, args.vosk_model)

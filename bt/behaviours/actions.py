@@ -16,8 +16,8 @@ import py_trees
 from py_trees.common import Status
 
 from bt.behaviours.context import ExecutionContext
-from bt.robot import ObjectSlippedError, SkillError
-from vision.geometry import Pose, rotate
+from core.robot import ObjectSlippedError, SkillError
+from core.pose import Pose, rotate
 from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError
 
 log = logging.getLogger(__name__)

@@ -15,8 +15,8 @@ from typing import Any
 
 import py_trees
 
-from agent.clock import Clock
-from bt.robot import Robot
+from core.clock import Clock
+from core.robot import Robot
 from vision.registry import FrameRegistry
 
 log = logging.getLogger(__name__)

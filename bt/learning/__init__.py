@@ -4,7 +4,7 @@
     infer_frames(demo_set, FrameOptions())    -> FrameInference (frame_inference.py)
     Planner(actions).plan(goal, states)       -> NodeSpec       (planner.py)
 
-Errors: DemonstrationError (bad or too few demonstrations, from bt.demonstrations) and
+Errors: DemonstrationError (bad or too few demonstrations, from core.demonstrations) and
 PlanningError (the demonstrated actions cannot reach the goal).
 """
 

@@ -32,8 +32,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from sklearn.cluster import DBSCAN
 
-from bt.demonstrations import DemonstrationError, DemonstrationSet
-from vision.geometry import quat_from_yaw, quat_multiply, rotate
+from core.demonstrations import DemonstrationError, DemonstrationSet
+from core.pose import quat_from_yaw, quat_multiply, rotate
 
 log = logging.getLogger(__name__)
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass, field
 
-from bt.demonstrations import DemonstrationError, DemonstrationSet
+from core.demonstrations import DemonstrationError, DemonstrationSet
 from bt.learning.conditions import (
     Action,
     Condition,

@@ -17,6 +17,7 @@ expanding, and raises :class:`PlanningError` if one does not reach SUCCESS withi
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import logging
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -46,7 +47,7 @@ MAX_TICKS = 500
 MAX_PASSES = 10
 
 
-class PlanningError(RuntimeError):
+class PlanningError(BadInputError, RuntimeError):
     """The demonstrated actions cannot reach the goal, or the grown tree does not converge."""
 
 

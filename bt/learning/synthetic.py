@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from bt.demonstrations import Demonstration, DemonstratedAction, DemonstrationSet
-from vision.geometry import Pose, quat_from_yaw, quat_multiply
+from core.demonstrations import Demonstration, DemonstratedAction, DemonstrationSet
+from core.pose import Pose, quat_from_yaw, quat_multiply
 
 DEFAULT_FRAME = "abb_yumi_base_link"
 GRIPPER_DOWN = np.array([1.0, 0.0, 0.0, 0.0])  # half turn about x: (x, y, z, w)

@@ -116,18 +116,6 @@ def as_pcm16(chunk: np.ndarray) -> bytes:
     return pcm.astype("<i2", copy=False).tobytes()
 
 
-class EngineThread:
-    """One worker thread per engine: decoders are not thread-safe and must not run on the loop."""
-
-    def __init__(self, name: str) -> None:
-        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix=name)
-
-    async def run(self, fn: Callable[..., T], *args: Any) -> T:
-        return await asyncio.get_running_loop().run_in_executor(self._executor, fn, *args)
-
-    def shutdown(self) -> None:
-        self._executor.shutdown(wait=False, cancel_futures=True)
-
 
 async def transcribe_by_stream(stt: SpeechToText, audio: np.ndarray, expected_phrases: Sequence[str]) -> Recognition:
     """Whole-recording decoding through the streaming interface (the generic ``transcribe``)."""

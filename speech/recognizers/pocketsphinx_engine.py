@@ -29,8 +29,9 @@ from typing import Any
 
 import numpy as np
 
+from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
-from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, EngineThread, Recognition, as_pcm16, grammar_phrases
+from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, Recognition, as_pcm16, grammar_phrases
 from speech.recognizers.noise_floor import DEFAULT_NOISE_FLOOR_DBFS, NoiseFloor
 from speech.wav import SAMPLE_RATE_HZ
 
@@ -114,10 +115,10 @@ class PocketSphinxStream:
 
     async def feed(self, chunk: np.ndarray) -> Recognition | None:
         as_pcm16(chunk[:1])
-        return await self._engine._thread.run(self._feed_blocking, chunk)
+        return await self._engine._thread.call(self._feed_blocking, chunk)
 
     async def finish(self) -> Recognition:
-        return await self._engine._thread.run(self._finish_blocking)
+        return await self._engine._thread.call(self._finish_blocking)
 
 
 class PocketSphinxRecognizer:
@@ -146,7 +147,7 @@ class PocketSphinxRecognizer:
         self._config = {"bestpath": False, "pip": PHONE_INSERTION, **config}  # extra pocketsphinx.Config options
         if cmn_prior is not None:
             self._config.setdefault("cmninit", cmn_prior)
-        self._thread = EngineThread("pocketsphinx")
+        self._thread = SingleThreadWorker("pocketsphinx")
         self._decoder: Any | None = None
         self._fillers = tuple(fillers)
         if noise_floor_dbfs is not None:
@@ -169,7 +170,7 @@ class PocketSphinxRecognizer:
         return self._decoder
 
     async def load(self) -> None:
-        await self._thread.run(self._decoder_blocking)
+        await self._thread.call(self._decoder_blocking)
 
     def _known(self, phrase: str) -> bool:
         return all(self._decoder_blocking().lookup_word(w) is not None for w in phrase.split())
@@ -204,14 +205,14 @@ class PocketSphinxRecognizer:
         return PocketSphinxStream(self, self._answer_sets[name])
 
     async def open_stream(self, expected_phrases: Sequence[str] = ()) -> PocketSphinxStream:
-        return await self._thread.run(self._open_blocking, tuple(expected_phrases))
+        return await self._thread.call(self._open_blocking, tuple(expected_phrases))
 
     async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
         stream = await self.open_stream(expected_phrases)
-        return await self._thread.run(stream._whole_blocking, audio)
+        return await self._thread.call(stream._whole_blocking, audio)
 
     async def close(self) -> None:
-        self._thread.shutdown()
+        self._thread.close(wait=False)
         self._decoder = None
 
 

@@ -23,11 +23,11 @@ from typing import Any
 
 import numpy as np
 
+from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
 from speech.recognizers.base import (
     CHUNK_SAMPLES,
     FILLER_WORDS,
-    EngineThread,
     Recognition,
     as_pcm16,
     grammar_phrases,
@@ -147,10 +147,10 @@ class VoskStream:
 
     async def feed(self, chunk: np.ndarray) -> Recognition | None:
         as_pcm16(chunk[:1])  # validate on the caller's side, before the thread
-        return await self._engine._thread.run(self._feed_blocking, chunk)
+        return await self._engine._thread.call(self._feed_blocking, chunk)
 
     async def finish(self) -> Recognition:
-        return await self._engine._thread.run(self._finish_blocking)
+        return await self._engine._thread.call(self._finish_blocking)
 
 
 class VoskRecognizer:
@@ -164,7 +164,7 @@ class VoskRecognizer:
         self.free_vocabulary = free_vocabulary
         self._fillers = tuple(fillers)
         self._grammars: dict[tuple[str, ...], Grammar] = {}
-        self._thread = EngineThread("vosk")
+        self._thread = SingleThreadWorker("vosk")
         self._model: Any | None = None
 
     def _model_blocking(self) -> Any:
@@ -181,7 +181,7 @@ class VoskRecognizer:
 
     async def load(self) -> None:
         """Load the model now (otherwise the first utterance does)."""
-        await self._thread.run(self._model_blocking)
+        await self._thread.call(self._model_blocking)
 
     def grammar(self, expected_phrases: Sequence[str]) -> Grammar:
         """The grammar vosk gets: known-word phrases, fillers and ``[unk]`` (needs the model loaded)."""
@@ -217,11 +217,11 @@ class VoskRecognizer:
         return VoskStream(self, rec, grammar)
 
     async def open_stream(self, expected_phrases: Sequence[str] = ()) -> VoskStream:
-        return await self._thread.run(self._open_blocking, tuple(expected_phrases))
+        return await self._thread.call(self._open_blocking, tuple(expected_phrases))
 
     async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
         return await transcribe_by_stream(self, audio, expected_phrases)
 
     async def close(self) -> None:
-        self._thread.shutdown()
+        self._thread.close(wait=False)
         self._model = None

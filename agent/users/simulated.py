@@ -1,4 +1,4 @@
-"""Simulated users: the person as a :class:`agent.channel.UserChannel` in pure logic (no audio).
+"""Simulated users: the person as a :class:`agent.disambiguation.channel.UserChannel` in pure logic (no audio).
 
 Why: tests and benchmarks run hundreds of rounds in simulated time. A simulated user knows which
 instance is meant (``is_intended``, asked by registry name, from the runtime or the scene's
@@ -15,8 +15,8 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from agent.channel import ChannelClosedError, Heard, Question
-from agent.clock import Clock
+from agent.disambiguation.channel import ChannelClosedError, Heard, Question
+from core.clock import Clock
 
 log = logging.getLogger(__name__)
 

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.channel import Question
-from agent.relations import (
+from agent.disambiguation.channel import Question
+from agent.disambiguation.relations import (
     PAIR_RELATIONS,
     TABLE_RELATIONS,
     AnalyticInformativeness,
@@ -158,7 +158,7 @@ class QuestionGenerator:
         landmark_categories: Sequence[str],
         landmark_boxes: np.ndarray,
     ) -> dict[str, list[Description]]:
-        """:meth:`describe` for image-only input: view boxes (see :mod:`agent.relations`), one per object.
+        """:meth:`describe` for image-only input: view boxes (see :mod:`agent.disambiguation.relations`), one per object.
 
         The boxes are in the person's view, normalised (x to the person's right, y toward them,
         the table centre at 0.5); each landmark category must appear once.

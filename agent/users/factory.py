@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.channel import UserChannel
-from agent.clock import Clock
-from agent.errors import BadInputError
+from agent.disambiguation.channel import UserChannel
+from core.clock import Clock
+from core.errors import BadInputError
 
 USER_KINDS = ("sim", "sim-voice", "text", "voice")
 
@@ -43,7 +43,7 @@ def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], 
         raise BadInputError(f"--user-noise must be a probability in [0, 1], got {settings.noise_p}")
 
     def make(is_intended: Callable[[str], bool], clock: Clock) -> UserChannel:
-        from agent.sim_users import SimulatedUser
+        from agent.users.simulated import SimulatedUser
 
         def sim_user() -> UserChannel:
             return SimulatedUser(is_intended, clock=clock, noise_p=settings.noise_p,
@@ -51,7 +51,7 @@ def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], 
 
         if settings.kind == "sim" and settings.answers_file is None:
             return sim_user()
-        from agent.voice_channels import SpeechSettings, make_channel
+        from agent.users.voice import SpeechSettings, make_channel
 
         speech = SpeechSettings(engine=settings.engine, vosk_model=settings.vosk_model, voice=settings.voice,
                                 rate=settings.rate_wpm, listen_timeout_s=settings.listen_timeout_s,

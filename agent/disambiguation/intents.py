@@ -25,7 +25,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from agent.channel import Question
+from agent.disambiguation.channel import Question
 
 INTENTS: tuple[str, ...] = ("yes", "no", "other", "left", "right", "unknown", "repeat", "none")
 

@@ -1,6 +1,6 @@
 """User channels that go through speech or text: sim-voice, recorded answers, keyboard, microphone.
 
-Why: the dialogue manager talks to one :class:`agent.channel.UserChannel`; these implementations
+Why: the dialogue manager talks to one :class:`agent.disambiguation.channel.UserChannel`; these implementations
 put real TTS and STT (or the keyboard) between it and the person, so the same dialogue is tested
 with synthetic voices in simulated time and used with a real person in real time.
 
@@ -15,6 +15,7 @@ Every ``ask`` decodes against the phrases that answer the question (:func:`expec
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import asyncio
 import logging
 import sys
@@ -26,9 +27,9 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from agent import intents
-from agent.channel import ChannelClosedError, Heard, Question, UserChannel
-from agent.clock import Clock
+from agent.disambiguation import intents
+from agent.disambiguation.channel import ChannelClosedError, Heard, Question, UserChannel
+from core.clock import Clock
 from speech.errors import AudioFileError
 from speech.recognizers.base import SpeechToText
 from speech.tts import TextToSpeech
@@ -39,7 +40,7 @@ log = logging.getLogger(__name__)
 CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
 
-class ChannelSetupError(ValueError):
+class ChannelSetupError(BadInputError, ValueError):
     """A channel cannot be built from what the user gave (an answers file, a device, a voice)."""
 
 
@@ -64,7 +65,7 @@ def expected_phrases_default() -> tuple[str, ...]:
 def expected_phrases(question: Question) -> tuple[str, ...]:
     """The phrases that answer ``question``: the recogniser's grammar for this turn.
 
-    Taken from :func:`agent.intents.expected_phrases`, the one place that knows what answers mean.
+    Taken from :func:`agent.disambiguation.intents.expected_phrases`, the one place that knows what answers mean.
     """
     return tuple(intents.expected_phrases(question))
 

@@ -5,7 +5,7 @@ microseconds, so the question generator can call it inside the event loop withou
 thread, and ``torch`` is needed only to train and to read the shipped ``.pt`` files.
 
 * :class:`PresenceNet` — input the normalised box pair (8 numbers), hidden 32-16 (ReLU), a
-  softmax over :data:`agent.relations.DIRECTION_CLASSES` (the four exclusive directions or none)
+  softmax over :data:`agent.disambiguation.relations.DIRECTION_CLASSES` (the four exclusive directions or none)
   and a sigmoid for ``close_to``, which can hold together with a direction.
 * :class:`InformativenessNet` — input the box pair plus a one-hot relation (13 numbers), hidden
   64-16-8 (ReLU), one sigmoid output.
@@ -17,7 +17,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from agent.relations import DIRECTION_CLASSES, PAIR_RELATIONS, RelationError
+from agent.disambiguation.relations import DIRECTION_CLASSES, PAIR_RELATIONS, RelationError
 
 PRESENCE_HIDDEN = (32, 16)
 INFORMATIVENESS_HIDDEN = (64, 16, 8)
@@ -99,7 +99,7 @@ def _sigmoid(x: np.ndarray) -> np.ndarray:
 
 
 class NumpyPresence:
-    """:class:`agent.relations.PresenceModel` from a trained PresenceNet's weights."""
+    """:class:`agent.disambiguation.relations.PresenceModel` from a trained PresenceNet's weights."""
 
     def __init__(self, state: Mapping[str, np.ndarray]) -> None:
         try:
@@ -122,7 +122,7 @@ class NumpyPresence:
 
 
 class NumpyInformativeness:
-    """:class:`agent.relations.InformativenessModel` from a trained InformativenessNet's weights."""
+    """:class:`agent.disambiguation.relations.InformativenessModel` from a trained InformativenessNet's weights."""
 
     def __init__(self, state: Mapping[str, np.ndarray]) -> None:
         try:

@@ -14,12 +14,13 @@ Errors::
 
 from __future__ import annotations
 
+from core.errors import TaskFailedError
 from typing import Protocol
 
-from vision.geometry import Pose
+from core.pose import Pose
 
 
-class SkillError(RuntimeError):
+class SkillError(TaskFailedError, RuntimeError):
     """A skill failed; the tree sees FAILURE and may retry."""
 
 

@@ -10,7 +10,7 @@ right, ``y`` grows toward the person (image "down" is near), the table centre si
 and one unit is :data:`SPAN_M` metres. 3-D positions become view boxes with
 :func:`view_boxes`; image-only input (a detector's boxes in a picture taken from the person's
 side) is used as it is, normalised by the image size. One representation means one analytic
-model, and the torch networks of :mod:`agent.models` take the same input (the paper's box pair).
+model, and the torch networks of :mod:`agent.disambiguation.models` take the same input (the paper's box pair).
 
 Relations between a target ``a`` and a landmark ``b`` (:data:`PAIR_RELATIONS`)::
 
@@ -23,12 +23,13 @@ and, when no pair relation singles a candidate out, the paper's backup by table 
 Models (swappable, see :class:`PresenceModel` and :class:`InformativenessModel`):
 *presence* — the probability that relation r holds between a and b; *informativeness* — how
 clearly "a r b" describes a (a clear, nearby relation is better than a borderline one). Whether a
-description singles a out among its look-alikes is decided by :mod:`agent.questions` from
+description singles a out among its look-alikes is decided by :mod:`agent.disambiguation.questions` from
 presence over every candidate.
 """
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -54,7 +55,7 @@ TABLE_RELATIONS: tuple[str, ...] = (
 )
 
 
-class RelationError(ValueError):
+class RelationError(BadInputError, ValueError):
     """Positions or boxes that cannot be related (wrong shape, person standing on the robot)."""
 
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.relations import (
+from agent.disambiguation.relations import (
     PAIR_RELATIONS,
     SceneObject,
     Viewpoint,
@@ -28,7 +28,7 @@ from agent.relations import (
     direction_class,
     view_boxes,
 )
-from bt.atomic_io import atomic_write_bytes
+from core.atomic_io import atomic_write_bytes
 
 log = logging.getLogger(__name__)
 
@@ -111,7 +111,7 @@ def train_presence(options: TrainingOptions = TrainingOptions()):
     import torch
     from torch.nn import functional as F
 
-    from agent.models.networks import build_presence_net, pair_input
+    from agent.disambiguation.models.networks import build_presence_net, pair_input
 
     rng = np.random.default_rng(options.seed)
     a, b = generated_pairs(rng, options.presence_pairs)
@@ -131,7 +131,7 @@ def train_informativeness(options: TrainingOptions = TrainingOptions()):
     """An InformativenessNet trained on analytic informativeness (soft targets), all relations."""
     from torch.nn import functional as F
 
-    from agent.models.networks import build_informativeness_net, info_input
+    from agent.disambiguation.models.networks import build_informativeness_net, info_input
 
     rng = np.random.default_rng(options.seed + 1)
     a, b = generated_pairs(rng, options.informativeness_pairs)

@@ -1,9 +1,10 @@
-"""One worker thread per PyBullet client.
+"""One single-thread worker for every blocking engine: PyBullet clients, recognisers, TTS.
 
 Why: PyBullet calls block (a physics step, a camera render) and a client is not safe to use from
-several threads. Every call on a client goes through its :class:`PyBulletWorker`, a single-thread
-executor: the event loop awaits :meth:`PyBulletWorker.call` and never blocks; setup code outside a
-loop uses :meth:`PyBulletWorker.call_sync`.
+several threads; vosk, pocketsphinx and espeak-ng decode or synthesise on the calling thread and
+are not thread-safe either. Each engine owns one :class:`SingleThreadWorker`: the event loop awaits
+:meth:`SingleThreadWorker.call` and never blocks; setup code outside a loop uses
+:meth:`SingleThreadWorker.call_sync`.
 """
 
 from __future__ import annotations
@@ -16,18 +17,20 @@ import threading
 from collections.abc import Callable
 from typing import Any, TypeVar
 
+from core.errors import ClarifyError
+
 T = TypeVar("T")
 log = logging.getLogger(__name__)
 
 
-class WorkerClosedError(RuntimeError):
+class WorkerClosedError(ClarifyError):
     """A call on a worker that was already shut down."""
 
 
-class PyBulletWorker:
-    """A single thread that owns one PyBullet client (or several that are always used together)."""
+class SingleThreadWorker:
+    """A single thread that owns one engine (or several that are always used together)."""
 
-    def __init__(self, name: str = "pybullet") -> None:
+    def __init__(self, name: str) -> None:
         self.name = name
         self._executor = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix=name)
         self._closed = False
@@ -36,6 +39,10 @@ class PyBulletWorker:
 
     def _remember_thread(self) -> None:
         self._thread_id = threading.get_ident()
+
+    @property
+    def closed(self) -> bool:
+        return self._closed
 
     @property
     def on_worker_thread(self) -> bool:
@@ -56,7 +63,8 @@ class PyBulletWorker:
             return fn(*args, **kwargs)
         return self._executor.submit(fn, *args, **kwargs).result()
 
-    def close(self) -> None:
+    def close(self, wait: bool = True) -> None:
+        """Stop the thread; ``wait=False`` drops queued calls and returns at once."""
         if not self._closed:
             self._closed = True
-            self._executor.shutdown(wait=True)
+            self._executor.shutdown(wait=wait, cancel_futures=not wait)

@@ -2,13 +2,13 @@
 
 Why: the Disambiguate behaviour starts :meth:`DialogueManager.disambiguate` as a task and polls
 it. The round asks questions (a policy chooses them), listens with a timeout, understands the
-answer (:mod:`agent.intents`), updates its belief in each candidate, and ends when one candidate
+answer (:mod:`agent.disambiguation.intents`), updates its belief in each candidate, and ends when one candidate
 is likely enough. It never guesses: when answers stay unclear, contradict each other beyond
 repair, or the questions run out, it raises :class:`DisambiguationFailedError` with a one-line
 reason, after telling the person why the robot will not move.
 
 It blocks only on the channel, awaited in its own task (the channel keeps its listen timeout
-in clock time), so under :class:`agent.clock.SimClock` a round with a simulated user takes
+in clock time), so under :class:`core.clock.SimClock` a round with a simulated user takes
 simulated seconds and a recogniser's thread work takes none. Cancelling
 the task (the scene became unambiguous) cancels the question in flight and leaves nothing
 running; the transcript notes it.
@@ -16,6 +16,7 @@ running; the transcript notes it.
 
 from __future__ import annotations
 
+from core.errors import TaskFailedError
 import asyncio
 import logging
 from collections.abc import Sequence
@@ -23,19 +24,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.channel import ChannelClosedError, Heard, Question, Transcript, UserChannel
-from agent.clock import Clock
-from agent.intents import Understanding, understand
-from agent.policies import LIVE_BELIEF, DialogueState, Policy, make_policy, order_by_informativeness
-from agent.questions import QuestionGenerator, usable_landmarks
-from agent.relations import SceneObject, Viewpoint, depth_order, lateral_order, view_boxes
+from agent.disambiguation.channel import ChannelClosedError, Heard, Question, Transcript, UserChannel
+from core.clock import Clock
+from agent.disambiguation.intents import Understanding, understand
+from agent.disambiguation.policies import LIVE_BELIEF, DialogueState, Policy, make_policy, order_by_informativeness
+from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
+from agent.disambiguation.relations import SceneObject, Viewpoint, depth_order, lateral_order, view_boxes
 
 __all__ = ["DialogueManager", "DisambiguationFailedError", "QuestionRecord", "SceneObject"]
 
 log = logging.getLogger(__name__)
 
 
-class DisambiguationFailedError(RuntimeError):
+class DisambiguationFailedError(TaskFailedError, RuntimeError):
     """The round ended without a candidate the robot may act on; ``reason`` is one line."""
 
     def __init__(self, reason: str) -> None:

@@ -20,9 +20,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
-from agent.channel import Question
-from agent.questions import Description, QuestionGenerator, number_word, plural
-from agent.relations import SceneObject
+from agent.disambiguation.channel import Question
+from agent.disambiguation.questions import Description, QuestionGenerator, number_word, plural
+from agent.disambiguation.relations import SceneObject
 
 #: Candidates less likely than this take no further part in questions.
 LIVE_BELIEF = 1e-4

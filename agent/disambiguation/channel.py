@@ -7,6 +7,7 @@ and a microphone and speaker (``voice``). Each is a :class:`UserChannel`.
 
 from __future__ import annotations
 
+from core.errors import ClarifyError
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -37,7 +38,7 @@ class Heard:
     source: str = ""  # e.g. a WAV path when replaying
 
 
-class ChannelClosedError(RuntimeError):
+class ChannelClosedError(ClarifyError, RuntimeError):
     """The person's side is gone (end of the answers file, closed keyboard)."""
 
 

@@ -19,6 +19,7 @@ wrap thread work in it: time would run on to the deadline).
 
 from __future__ import annotations
 
+from core.errors import ClarifyError
 import asyncio
 import heapq
 import itertools
@@ -28,7 +29,7 @@ from typing import Any, Protocol, TypeVar
 T = TypeVar("T")
 
 
-class ClockDeadlockError(RuntimeError):
+class ClockDeadlockError(ClarifyError, RuntimeError):
     """Every participant waits on the clock with no deadline: simulated time cannot move."""
 
 

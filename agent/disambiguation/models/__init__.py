@@ -1,9 +1,9 @@
 """Trained relation networks shipped with the package, and how to load them.
 
 Why: the paper scores relations with two small networks (presence, informativeness). The analytic
-models in :mod:`agent.relations` are the default; these networks are a drop-in replacement
+models in :mod:`agent.disambiguation.relations` are the default; these networks are a drop-in replacement
 (``QuestionGenerator(load_presence(), load_informativeness())``) trained on analytically labelled
-generated scenes (:mod:`agent.models.training`, ``clarify-bt train-relations``). Weights are local
+generated scenes (:mod:`agent.disambiguation.models.training`, ``clarify-bt train-relations``). Weights are local
 ``.pt`` files next to this module (a few KB); nothing is downloaded.
 """
 
@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.models.networks import NumpyInformativeness, NumpyPresence
-from agent.relations import RelationError
+from agent.disambiguation.models.networks import NumpyInformativeness, NumpyPresence
+from agent.disambiguation.relations import RelationError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent
 PRESENCE_WEIGHTS = WEIGHTS_DIR / "presence.pt"

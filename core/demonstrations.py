@@ -12,6 +12,7 @@ pointing down is a half turn about x, ``[1, 0, 0, 0]`` up to yaw.
 
 from __future__ import annotations
 
+from core.errors import BadInputError
 import os
 import re
 from collections.abc import Iterable
@@ -21,15 +22,15 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from bt.atomic_io import atomic_write_text
-from vision.geometry import Pose
+from core.atomic_io import atomic_write_text
+from core.pose import Pose
 
 ACTION_TYPES = ("pick", "place", "drop")
 _DEMO_DIR = re.compile(r"^demo(\d+)$")
 _DATA_FILE = re.compile(r"^data_(\d+)\.yaml$")
 
 
-class DemonstrationError(ValueError):
+class DemonstrationError(BadInputError, ValueError):
     """A demonstration folder or file that does not follow the format; the message names it."""
 
 

@@ -1,0 +1,13 @@
+"""Who answers the robot's questions, all behind :class:`agent.disambiguation.channel.UserChannel`.
+
+==============  ==============================================================================
+``simulated``   a simulated person who answers from the scene's ``intended`` marks (in text)
+``voice``       speech: the simulated person through TTS → WAV → STT, replayed answers, the
+                keyboard (the headless fallback) and the microphone with the speaker
+``factory``     builds the channel a run talks to from :class:`UserSettings` (one place)
+==============  ==============================================================================
+"""
+
+from agent.users.factory import USER_KINDS, UserSettings, channel_factory
+
+__all__ = ["USER_KINDS", "UserSettings", "channel_factory"]
