@@ -49,6 +49,10 @@ class Robot(Protocol):
     def is_holding(self) -> bool:
         """True when a gripper holds an object."""
 
+    def occludes_camera(self) -> bool:
+        """True while an arm moves where the camera looks, outside a skill (e.g. an empty arm going
+        home after a cancelled skill): perception waits, as the registry would see a half-hidden scene."""
+
     async def open_gripper(self) -> None:
         """Open every gripper that holds nothing."""
 

@@ -237,6 +237,10 @@ class SimRobot:
         self._require_physics()
         await self._home_idle(except_arm=None)
 
+    def occludes_camera(self) -> bool:
+        """An arm is still on its way home (core.robot.Robot): it hides part of the table."""
+        return self.is_parking()
+
     def is_parking(self) -> bool:
         """True while an arm left mid-way by a cancelled skill is still on its way home."""
         return self._parking is not None and not self._parking.done()

@@ -47,7 +47,8 @@ def random_scene(rng: np.random.Generator) -> dict[str, Any]:
 
 
 def handle(args: argparse.Namespace) -> int:
-    from agent.runtime import RunSettings, run_task
+    from agent.runtime import RuntimeSettings
+    from agent.simulation import RunSettings, run_task
     from agent.users import UserSettings, channel_factory
     from bt.learning import learn_tree
     from sim.demonstrator import record_demonstrations
@@ -64,7 +65,8 @@ def handle(args: argparse.Namespace) -> int:
     for k in range(args.rounds):
         body = random_scene(rng)
         scene = Scene.from_dict(body, f"<bench round {k}>")
-        settings = RunSettings(policy=args.policy, robot_model=args.robot_model, seed=args.seed + k)
+        settings = RunSettings(runtime=RuntimeSettings(policy=args.policy), robot_model=args.robot_model,
+                               seed=args.seed + k)
         report = run_task(tree, scene, settings, channel_factory(UserSettings(kind="sim", seed=args.seed + k)))
         intended = next(i for i, o in enumerate(body["objects"]) if o.get("intended"))
         picked_ok = report.picked == f"objects[{intended}] (banana)"

@@ -20,7 +20,7 @@ from bt.tree_spec import ascii_tree
 
 
 def handle(args: argparse.Namespace) -> int:
-    from agent.runtime import run_task
+    from agent.simulation import run_task
     from agent.scenario import ScenarioError
     from agent.users import channel_factory
     from core.demonstrations import load_demonstrations

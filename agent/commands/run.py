@@ -12,8 +12,8 @@ from agent.report import RunReport
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, TreeFileError, load_tree
 
-if TYPE_CHECKING:  # the runtime pulls in PyBullet; load it only when a run starts
-    from agent.runtime import RunSettings
+if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when a run starts
+    from agent.simulation import RunSettings
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -35,6 +35,10 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
     parser.add_argument("--listen-timeout", type=float, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
+                        help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
+    parser.add_argument("--detector-checkpoint", metavar="DIR",
+                        help="local transformers object-detection checkpoint for --detector detr (nothing is downloaded)")
     parser.add_argument("--detection-noise", action="store_true",
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
     parser.add_argument("--slip-probability", type=float, default=0.0, metavar="P",
@@ -44,7 +48,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 
 
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
-    from agent.runtime import RunSettings
+    from agent.runtime import RuntimeSettings
+    from agent.simulation import RunSettings
     from vision.noise import DetectionNoise
 
     if args.gui:
@@ -64,9 +69,10 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         raise BadInputError(f"--user-noise must be a probability in [0, 0.5), got {args.user_noise}")
     # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
-    run = RunSettings(tick_hz=args.tick_hz, realtime=args.realtime or args.gui, gui=args.gui, policy=args.policy,
-                      robot_model=args.robot_model, listen_timeout_s=args.listen_timeout, seed=args.seed,
-                      answer_error_rate=error_rate,
+    runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
+                              answer_error_rate=error_rate)
+    run = RunSettings(runtime=runtime, realtime=args.realtime or args.gui, gui=args.gui, robot_model=args.robot_model,
+                      seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
                       slip_probability=args.slip_probability)
     user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
@@ -113,7 +119,7 @@ def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
     check_tree_fits_scene(tree, scene)
     if args.user in ("sim", "sim-voice") and not args.answers:
         check_intended_marks(scene)
-    from agent.runtime import run_task
+    from agent.simulation import run_task
     from speech.errors import SpeechError
 
     run_settings, user_settings = settings_from(args)

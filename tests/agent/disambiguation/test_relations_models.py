@@ -7,12 +7,10 @@ import argparse
 import numpy as np
 import pytest
 
-pytest.importorskip("torch")
-
-from agent.disambiguation.models import INFORMATIVENESS_WEIGHTS, PRESENCE_WEIGHTS, load_informativeness, load_presence  # noqa: E402
-from agent.disambiguation.models.training import TrainingOptions, agreement, generated_pairs  # noqa: E402
-from agent.disambiguation.questions import QuestionGenerator, usable_landmarks  # noqa: E402
-from agent.disambiguation.relations import PAIR_RELATIONS, RelationError, SceneObject, Viewpoint, analytic_presence, view_boxes  # noqa: E402
+from agent.disambiguation.models import INFORMATIVENESS_WEIGHTS, PRESENCE_WEIGHTS, load_informativeness, load_presence
+from agent.disambiguation.models.training import TrainingOptions, agreement, generated_pairs
+from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
+from agent.disambiguation.relations import PAIR_RELATIONS, RelationError, SceneObject, Viewpoint, analytic_presence, view_boxes
 
 USER = (1.2, 0.0)
 

@@ -28,7 +28,7 @@ from sim.leadthrough import LeadView, lead_through_async
 from sim.leadthrough_window import GuiEventSource
 from sim.scene import demonstration_scene
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def _pinhole(eye, target, width=1024, height=768, fov_deg=60.0) -> WindowCamera:

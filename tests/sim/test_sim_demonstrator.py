@@ -30,7 +30,7 @@ def test_three_demos_agree_in_object_and_bowl_frames(tmp_path: Path) -> None:
 
 
 def test_learning_finds_the_demonstrated_frames(tmp_path: Path) -> None:
-    learning = pytest.importorskip("bt.learning")
+    import bt.learning as learning
     demo_set = record_demonstrations(demonstration_scene(), 3, None, seed=5)
     task = learning.learn_tree(demo_set)
     text = task.describe()

@@ -21,14 +21,14 @@ from agent.disambiguation.intents import expected_phrases
 from speech.recognizers import make_recognizer
 from speech.wav import read_wav
 
-ROOT = Path(__file__).resolve().parents[1]
-SHARED = Path(__file__).parents[1].parent / "shared"
+ROOT = Path(__file__).resolve().parents[2]
+SHARED = Path(__file__).parents[2].parent / "shared"
 VOSK_MODEL = SHARED / "models" / "vosk-model-small-en-us-0.15"
 COMMANDS = SHARED / "datasets" / "speech-commands-sample"
 needs_vosk = pytest.mark.skipif(not VOSK_MODEL.is_dir(), reason=f"vosk model not at {VOSK_MODEL}")
 needs_commands = pytest.mark.skipif(not COMMANDS.is_dir(), reason=f"speech commands sample not at {COMMANDS}")
 
-understand = pytest.importorskip("agent.disambiguation.intents").understand
+from agent.disambiguation.intents import understand
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")
 

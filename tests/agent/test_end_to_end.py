@@ -13,7 +13,7 @@ import pytest
 
 from tests.conftest import REPO
 
-DATA = Path(__file__).parent / "data"
+DATA = Path(__file__).resolve().parents[1] / "data"
 BOWL_RADIUS_M = 0.09
 
 

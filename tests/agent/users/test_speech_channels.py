@@ -17,7 +17,7 @@ from speech.recognizers import make_recognizer
 from speech.tts import Pyttsx3Speaker
 from speech.wav import read_wav
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"))
 
 

@@ -43,7 +43,7 @@ def _run(tmp_path: Path, gui: bool) -> tuple[Path, ScriptedEventSource]:
 
 
 def _check_learned(out: Path) -> None:
-    learning = pytest.importorskip("bt.learning")
+    import bt.learning as learning
     loaded = load_demonstrations(out)
     assert len(loaded.demonstrations) == 3
     assert all([a.type for a in d.actions] == ["pick", "drop"] for d in loaded.demonstrations)
@@ -95,7 +95,7 @@ def _beside(category: str, dy_m: float, height_m: float):
 
 
 def test_place_key_records_a_place_the_learner_puts_beside_the_bowl(tmp_path: Path) -> None:
-    learning = pytest.importorskip("bt.learning")
+    import bt.learning as learning
     one = [_over("banana", 0.08), _over("banana", -0.01), KeyPress("p"), _over("banana", 0.12),
            _beside("bowl", -0.15, 0.12), _beside("bowl", -0.15, 0.03), KeyPress("l"), KeyPress("n")]
     out = tmp_path / "demos"

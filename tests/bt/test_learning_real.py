@@ -12,7 +12,7 @@ from bt.learning import learn_tree
 from bt.tree_spec import NodeSpec, ascii_tree, dump_tree, load_tree, save_tree
 from core.pose import rotate
 
-DATA = Path(__file__).parents[1].parent / "shared" / "datasets" / "paper-demonstrations"
+DATA = Path(__file__).parents[2].parent / "shared" / "datasets" / "paper-demonstrations"
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason=f"real demonstrations not found at {DATA}")
 
 CASES = {  # task: (pick object, drop frame)

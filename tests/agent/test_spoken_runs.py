@@ -8,7 +8,7 @@ import os
 import pytest
 
 from tests.conftest import REPO, VOSK_MODEL, require
-from tests.test_end_to_end import DATA, clarify
+from tests.agent.test_end_to_end import DATA, clarify
 
 RECORDINGS = REPO / "recordings" / "clean"
 

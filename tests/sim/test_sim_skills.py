@@ -14,7 +14,7 @@ from sim.demonstrator import gripper_fits
 from sim.robot import PhysicsNotRunningError, SimRobot
 from sim.scene import Scene, SceneError, default_scene
 from sim.world import SimWorld
-from tests.sim_harness import grasp_of, release_over, run_skills, world_factory_closing_all
+from tests.sim.harness import grasp_of, release_over, run_skills, world_factory_closing_all
 from core.pose import Pose, quat_from_rpy
 
 

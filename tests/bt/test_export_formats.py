@@ -40,7 +40,7 @@ def test_paper_strings_have_the_paper_structure(tree) -> None:
 
 
 def test_paper_export_on_the_real_hri_data_matches_the_papers_tree() -> None:
-    data = Path(__file__).parents[1].parent / "shared" / "datasets" / "paper-demonstrations" / "banana_in_bowl_hri"
+    data = Path(__file__).parents[2].parent / "shared" / "datasets" / "paper-demonstrations" / "banana_in_bowl_hri"
     if not data.is_dir():
         pytest.skip(f"real demonstrations not found at {data}")
     from core.demonstrations import load_demonstrations

@@ -13,7 +13,7 @@ from agent.disambiguation.intents import expected_phrases, understand
 from speech.recognizers import make_recognizer
 from speech.tts import Pyttsx3Speaker
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 VOSK_MODEL = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")

@@ -13,7 +13,7 @@ from core.robot import UnreachableError
 from sim.robot import SimRobot
 from sim.scene import Scene, SceneError
 from sim.world import SimWorld
-from tests.sim_harness import grasp_of, release_over, run_skills, world_factory_closing_all
+from tests.sim.harness import grasp_of, release_over, run_skills, world_factory_closing_all
 from core.pose import Pose, quat_from_rpy
 
 

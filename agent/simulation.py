@@ -1,0 +1,241 @@
+"""The simulator as one world for the runtime: the composition root of ``run`` and ``demo``.
+
+Why apart from :mod:`agent.runtime`: the runtime is given its world and knows nothing of PyBullet.
+This module builds the simulated one — :class:`~sim.world.SimWorld` with its physics task, the
+:class:`~sim.robot.SimRobot`, the :class:`~sim.camera.SimCamera` and a detector of the caller's
+choice — and adds what only a simulator can: the simulated person's oracle (which registry name
+stands for the object the scene marks ``intended``), scripted events (a person takes an object
+away), and a report whose ``objects`` come from ground truth.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from agent.disambiguation.channel import Transcript, UserChannel
+from agent.report import ObjectEntry, QuestionEntry, RunReport
+from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
+from agent.scenario import ScriptedPerson, parse_events
+from bt.tree_spec import NodeSpec
+from core.clock import Clock, RealtimeClock, SimClock
+from core.errors import BadInputError
+from sim.camera import SimCamera
+from sim.physics import run_physics
+from sim.robot import SimRobot
+from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
+from sim.world import SimWorld
+from vision.detectors import Detector, SegmentationDetector
+from vision.noise import DetectionNoise
+from vision.registry import FrameRegistry
+
+#: The detectors a run can use: the simulator's segmentation, or DETR from a local checkpoint.
+DETECTOR_KINDS = ("sim", "detr")
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """Everything a simulated run needs besides the tree and the scene; built by the CLI."""
+
+    runtime: RuntimeSettings = RuntimeSettings()
+    realtime: bool = False
+    gui: bool = False
+    camera_size: tuple[int, int] = (320, 240)
+    robot_model: str = "yumi"
+    #: "sim" (segmentation from the simulator) or "detr" (a transformers checkpoint on the RGB image)
+    detector: str = "sim"
+    detector_checkpoint: str | None = None
+    #: Noise on the simulated detector (missed detections, jitter, wrong labels); None: clean.
+    detection_noise: DetectionNoise | None = None
+    #: Fault injection: the chance that a carried object slips out of the gripper on the way.
+    slip_probability: float = 0.0
+    seed: int = 0
+
+    def with_runtime(self, **changes: Any) -> RunSettings:
+        return replace(self, runtime=replace(self.runtime, **changes))
+
+
+#: Builds the person's channel once the world exists; gets ``is_intended(instance_name) -> bool``.
+ChannelFactory = Callable[[Callable[[str], bool], Clock], UserChannel]
+
+
+def make_detector(settings: RunSettings) -> Detector:
+    """The detector the settings name (``--detector``); a DETR checkpoint loads from disk only."""
+    if settings.detector == "sim":
+        return SegmentationDetector(noise=settings.detection_noise, rng=np.random.default_rng(settings.seed + 1))
+    if settings.detector == "detr":
+        if settings.detector_checkpoint is None:
+            raise BadInputError("--detector detr needs --detector-checkpoint DIR (a local transformers checkpoint)")
+        if not Path(settings.detector_checkpoint).is_dir():
+            raise BadInputError(f"--detector-checkpoint {settings.detector_checkpoint}: no such folder")
+        from vision.detr import DetrDetector
+
+        detector: Detector = DetrDetector(settings.detector_checkpoint)
+        if settings.detection_noise is not None and settings.detection_noise.enabled:
+            from vision.noise import NoisyDetector
+
+            detector = NoisyDetector(detector, settings.detection_noise, np.random.default_rng(settings.seed + 1))
+        return detector
+    raise BadInputError(f"unknown --detector {settings.detector!r} (choose from {', '.join(DETECTOR_KINDS)})")
+
+
+class SimulatedRun:
+    """One run of a tree in a simulated scene: builds the world, runs, reports from ground truth."""
+
+    #: How far a registry instance may be from a scene object to stand for it (the sim user's oracle).
+    SAME_OBJECT_RADIUS_M = 0.10
+
+    def __init__(self, tree: NodeSpec, scene: Scene, settings: RunSettings, channel_factory: ChannelFactory,
+                 detector: Detector | None = None) -> None:
+        self.tree_spec = tree
+        self.scene = scene
+        self.settings = settings
+        self.channel_factory = channel_factory
+        self.detector = detector if detector is not None else make_detector(settings)
+        self.clock: Clock = RealtimeClock() if settings.realtime else SimClock()
+        self.registry = FrameRegistry()
+        self.transcript = Transcript()
+        self.events = parse_events(scene.extra.get("events"), len(scene.objects), scene.source)
+        self.world: SimWorld | None = None
+
+    # -- ground truth ---------------------------------------------------------------------------
+
+    def _object_positions(self, world: SimWorld) -> dict[int, np.ndarray]:
+        """Ground-truth body positions by scene index (the report and the simulated user use them)."""
+        poses = world.object_poses()
+        return {i: poses[o.id].position.copy() for i, o in enumerate(self.scene.objects)}
+
+    def _scene_index_at(self, position: np.ndarray, poses: dict[int, np.ndarray],
+                        category: str | None = None) -> int | None:
+        """The scene object (index) nearest to a base-frame position."""
+        best, best_d = None, float("inf")
+        for i, obj in enumerate(self.scene.objects):
+            if (category is not None and obj.category != category) or i not in poses:
+                continue
+            d = float(np.linalg.norm(poses[i][:2] - np.asarray(position)[:2]))
+            if d < best_d:
+                best, best_d = i, d
+        return best
+
+    def is_intended(self, instance_name: str) -> bool:
+        """Does the registry instance ``instance_name`` stand for the scene object marked ``intended``?"""
+        assert self.world is not None
+        obj = self.registry.lookup(instance_name)
+        positions = self._object_positions(self.world)
+        index = self._scene_index_at(obj.position, positions, obj.category)
+        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > self.SAME_OBJECT_RADIUS_M:
+            return False  # e.g. the object was taken away: nobody means what is no longer there
+        return bool(self.scene.objects[index].intended)
+
+    async def _take_away(self, index: int) -> None:
+        assert self.world is not None
+        obj = self.scene.objects[index]
+        self.transcript.add(self.clock.now(), "user", f"(takes the {obj.category} objects[{index}] away)")
+        await self.world.physics.call(self.world.take_away, obj.id)
+
+    # -- the run --------------------------------------------------------------------------------
+
+    async def _open_world(self) -> SimWorld:
+        world_type: type[SimWorld] = SimWorld
+        extra: dict[str, Any] = {}
+        if self.settings.gui:  # PyBullet's window, with the robot's fine meshes for the person watching
+            from sim.gui import GuiSimWorld
+
+            world_type, extra = GuiSimWorld, {"robot_visual": "full"}
+        return await world_type.open(self.scene, robot_model=self.settings.robot_model,
+                                     camera_size=self.settings.camera_size, seed=self.settings.seed,
+                                     slip_probability=self.settings.slip_probability, **extra)
+
+    async def run(self) -> RunReport:
+        wall_start = time.perf_counter()
+        self.world = world = await self._open_world()
+        try:
+            start = self._object_positions(world)
+            channel = self.channel_factory(self.is_intended, self.clock)
+            if self.events:
+                channel = ScriptedPerson(channel, self.events, self._take_away, self.clock)
+            try:
+                camera = SimCamera(world, self.clock, size=self.settings.camera_size)
+                sim_world = World(
+                    robot=SimRobot(world, self.clock),
+                    perception=CameraPerception(camera, self.detector),
+                    clock=self.clock,
+                    channel=channel,
+                    user_position_m=self.scene.user_position_m,
+                    table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
+                    background=[lambda stop: run_physics(world, self.clock, stop)],
+                )
+                outcome = await run_tree(self.tree_spec, sim_world, self.settings.runtime,
+                                         registry=self.registry, transcript=self.transcript)
+            finally:
+                await channel.close()
+            end = self._object_positions(world)
+        finally:
+            await asyncio.to_thread(world.close)
+        return self._report(outcome, start, end, time.perf_counter() - wall_start)
+
+    # -- report ---------------------------------------------------------------------------------
+
+    def _label(self, index: int | None) -> str | None:
+        return None if index is None else f"objects[{index}] ({self.scene.objects[index].category})"
+
+    def _report(self, outcome: RunOutcome, start: dict[int, np.ndarray], end: dict[int, np.ndarray],
+                wall_s: float) -> RunReport:
+        picked = placed_in = None
+        for event in outcome.events:  # the first pick and the first release; a re-pick takes the same object
+            if event.kind == "pick_started" and picked is None:
+                picked = self._scene_index_at(np.asarray(event.detail["grasp_in_base"]), start,
+                                              event.detail["object"])
+            elif event.kind in ("dropped_started", "placed_started") and placed_in is None:
+                poses = {i: p for i, p in start.items() if i != picked}
+                placed_in = self._scene_index_at(np.asarray(event.detail["release_in_base"]), poses,
+                                                 event.detail["frame"])
+        return report_from_outcome(
+            outcome, wall_s,
+            picked=self._label(picked),
+            placed_in=self._label(placed_in),
+            objects=[ObjectEntry(o.category, [round(float(v), 4) for v in start[i]],
+                                 [round(float(v), 4) for v in end[i]]) for i, o in enumerate(self.scene.objects)],
+        )
+
+
+def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None = None, placed_in: str | None = None,
+                        objects: list[ObjectEntry] | None = None) -> RunReport:
+    """The run report (DESIGN.md) of an outcome; what only ground truth knows is passed in."""
+    return RunReport(
+        success=outcome.success,
+        error=outcome.error,
+        questions=[QuestionEntry(r.text, list(r.candidates), r.heard, r.intent) for r in outcome.questions],
+        resolved=outcome.resolved,
+        picked=picked,
+        placed_in=placed_in,
+        objects=objects or [],
+        ticks=outcome.ticks,
+        sim_time_s=round(outcome.sim_time_s, 3),
+        wall_s=round(wall_s, 3),
+        transcript=[{"t_s": round(t, 2), "speaker": who, "text": text} for t, who, text in outcome.transcript],
+        events=[{"t_s": round(e.at_s, 2), "kind": e.kind, **_jsonable(e.detail)} for e in outcome.events],
+        tree_status=dict(outcome.statuses),
+    )
+
+
+def _jsonable(detail: dict[str, Any]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in detail.items():
+        if isinstance(value, np.ndarray):
+            value = value.tolist()
+        if isinstance(value, list):
+            value = [round(v, 4) if isinstance(v, float) else v for v in value]
+        out[key] = value
+    return out
+
+
+def run_task(tree: NodeSpec, scene: Scene, settings: RunSettings, channel_factory: ChannelFactory) -> RunReport:
+    """Run one task to its end in a fresh event loop (the CLI's entry point)."""
+    return asyncio.run(SimulatedRun(tree, scene, settings, channel_factory).run())
