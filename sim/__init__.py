@@ -29,7 +29,7 @@ API (what the runtime uses)::
     await robot.drop(release_in_base)      # tool pose above the target (raised to clear the rims);
                                            # stops, lets go, waits, retreats straight up, goes home
     await robot.place(place_in_base)
-    robot.is_parking(); await robot.wait_parked()   # a cancelled skill's empty arm goes home by itself
+    robot.occludes_camera(); await robot.wait_parked()   # a cancelled skill's empty arm goes home by itself
     await robot.open_gripper(); robot.gripper_is_open(); robot.is_holding()   # the last two: cached
     robot.force_slip(); robot.held_object() -> "obj1" | None
 

@@ -29,7 +29,8 @@ from sim.demonstrator import DemonstrationTask, demonstration_frames, frames_now
 from sim.gui import GuiSimWorld
 from sim.kinematics import HOME_Q, reached
 from sim.physics import run_physics
-from sim.robot_model import FINGER_TRAVEL_M
+from sim.motion import command_close, open_grippers
+from sim.robot_model import FINGER_TRAVEL_M, finger_force_n
 from sim.scene import Scene, SceneError
 from sim.world import ROBOT_BASE_FRAME, SimWorld
 from core.pose import Pose, quat_from_rpy, yaw_of
@@ -252,8 +253,7 @@ class LeadThrough:
         if world.arms[self.arm].held is None:
             side = "left" if goal[1] > 0.02 else "right" if goal[1] < -0.02 else self.arm
             if side != self.arm:
-                await world.physics.call(world._hold_arm, self.arm, HOME_Q[self.arm], FINGER_TRAVEL_M)
-                world.arms[self.arm].q = tuple(HOME_Q[self.arm])
+                await world.physics.call(world.hold_arm, self.arm, HOME_Q[self.arm], FINGER_TRAVEL_M)
                 self.arm = side
                 self.cmd = world.snapshot.tools[side].position.copy()
                 self.cmd_yaw = yaw_of(world.snapshot.tools[side].orientation)
@@ -285,8 +285,7 @@ class LeadThrough:
             self._moved_at = self.clock.now()
         self.cmd, self.cmd_yaw = new_cmd, new_yaw
         finger = FINGER_TRAVEL_M if state.gripper_open else 0.0
-        await world.physics.call(world._hold_arm, self.arm, sol.q, finger, 40.0 if finger else 25.0)
-        state.q = sol.q
+        await world.physics.call(world.hold_arm, self.arm, sol.q, finger, finger_force_n(finger))
 
     # -- keys ---------------------------------------------------------------------------------------
 
@@ -308,17 +307,16 @@ class LeadThrough:
             return
         frames_at_grasp = frames_now(world, self.frame_ids)
         tool = world.snapshot.tools[arm]
-        await world.physics.call(world._hold_arm, arm, state.q, 0.0, 25.0)
+        await command_close(world, arm)
         await self.clock.sleep(GRIPPER_TIME_S)
         contacts = await world.physics.call(world.finger_contacts, arm)
         gripped = [obj for obj, count in contacts.items() if count == 2]
         if not gripped:
-            await world.physics.call(world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
-            await self.clock.sleep(GRIPPER_TIME_S)
+            await open_grippers(world, self.clock, [arm], GRIPPER_TIME_S)
             self.message = "nothing between the fingers: not recorded"
             return
         await world.physics.call(world.attach, arm, gripped[0])
-        state.gripper_open = False
+        world.set_gripper_open(arm, False)
         self.actions.append(DemonstratedAction("pick", pose_in_frames(tool, frames_at_grasp), self._name()))
         self.message = f"picked {world.specs[gripped[0]].name}"
         log.info("lead-through: pick of %s recorded", gripped[0])
@@ -332,9 +330,7 @@ class LeadThrough:
         frames_then = frames_now(world, self.frame_ids)
         tool = world.snapshot.tools[arm]
         held = await world.physics.call(world.release, arm)
-        await world.physics.call(world._hold_arm, arm, state.q, FINGER_TRAVEL_M)
-        await self.clock.sleep(GRIPPER_TIME_S)
-        state.gripper_open = True
+        await open_grippers(world, self.clock, [arm], GRIPPER_TIME_S)
         self.actions.append(DemonstratedAction(kind, pose_in_frames(tool, frames_then), self._name()))
         self.message = f"{kind} of {world.specs[held].name if held else 'the object'} recorded"
         log.info("lead-through: %s of %s recorded", kind, held)

@@ -15,6 +15,9 @@ Approaches and retreats (the last centimetres down to a grasp or a release, and 
 straight vertical lines solved every ``TOOL_STEP_M``, so the hand never sweeps sideways near the
 objects. Everything here runs on the kinematics worker (it sets joint states of the kinematic
 client); raise :class:`~core.robot.UnreachableError` when no plan exists.
+
+:class:`ArmPlanner` knows only the kinematic model; :class:`SkillPlanner` plans the skills' routes
+in a world (its objects, the arms' cached state), which :mod:`sim.skills` streams.
 """
 
 from __future__ import annotations
@@ -28,7 +31,10 @@ import numpy as np
 
 from core.robot import UnreachableError
 from sim.kinematics import HOME_Q, IkSolution, KinematicModel, reached
+from sim.motion import MotionSettings, Segment
+from sim.objects import CATEGORIES
 from sim.reach import down_pose
+from sim.world import SimWorld
 from core.pose import Pose, rotate, yaw_of
 
 log = logging.getLogger(__name__)
@@ -270,4 +276,178 @@ class ArmPlanner:
         return samples, poses
 
 
-__all__ = ["ArmPlanner", "Corridor", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M"]
+# -- the skills' plans --------------------------------------------------------------------------
+
+#: A place keeps the object's yaw; the symmetric gripper may still hold it turned by a half.
+PLACE_TURNS_RAD = (0.0, math.pi, -math.pi)
+#: A pick may turn the grasp this far off the requested yaw (fingers clear of a neighbour), with a
+#: ranking cost per radian of deviation; the grasp across the object stays a grasp across it.
+PICK_YAW_DEVIATIONS_RAD = (0.0, 0.2, -0.2, 0.4, -0.4)
+PICK_YAW_COST_PER_RAD = 4.0
+#: When the caller gives no release hint, how high above a container's frame the arm must reach.
+CONTAINER_REACH_HEIGHT_M = 0.13
+
+
+class SkillPlanner:
+    """The skills' routes in one world: up to the travel height, across in joint space, straight down.
+
+    Why here and not in the skills: planning reads the world's cached state and the kinematic
+    client only, and runs on the kinematics worker (every ``plan_*`` and :meth:`release_reach`,
+    through ``world.kinematics.call``); the skills stream what it returns. Every other object must
+    stay clear of the whole arm on the way; :class:`~core.robot.UnreachableError` when no route is.
+    """
+
+    def __init__(self, world: SimWorld, settings: MotionSettings, seed: int) -> None:
+        self.world = world
+        self.settings = settings
+        self._seed = seed
+        self._planner: ArmPlanner | None = None
+
+    def travel_z(self, hang_m: float = 0.0) -> float:
+        """Tool height for moving across: clear of the tallest object, and of it by what hangs below."""
+        tallest = max((CATEGORIES[o.category].height_m for o in self.world.scene.objects), default=0.0)
+        return max(0.20, tallest + self.settings.clearance_m, tallest + hang_m + self.settings.clearance_m / 2)
+
+    def _arm_planner(self) -> ArmPlanner:
+        """Built on first use, on the kinematics worker that owns the kinematic client."""
+        if self._planner is None:
+            assert self.world.ik is not None
+            self._planner = ArmPlanner(self.world.ik, np.random.default_rng(self._seed))
+        return self._planner
+
+    def _segment(self, arm: str, waypoints: list[Config], speed_m_s: float) -> Segment:
+        model = self._arm_planner().model
+        return Segment(waypoints, [model.forward(arm, q).position for q in waypoints], speed_m_s)
+
+    def _corridor(self, travel_z: float, hang_m: float = 0.0) -> Corridor:
+        """The tool stays above the tallest object by what hangs below it plus a margin."""
+        tallest = max((CATEGORIES[o.category].height_m for o in self.world.scene.objects), default=0.0)
+        floor = tallest + hang_m + self.settings.corridor_clearance_m
+        return Corridor(min_tool_z_m=min(floor, travel_z - 0.01))
+
+    def _up_first(self, arm: str, travel_z: float) -> tuple[list[Segment], Config]:
+        """A straight climb to ``travel_z`` when the tool is below it (e.g. after a missed grasp)."""
+        planner = self._arm_planner()
+        q0: Config = tuple(self.world.arms[arm].q)
+        p0 = planner.model.forward(arm, q0).position
+        if p0[2] >= travel_z - 0.01:
+            return [], q0
+        up = planner.line(arm, q0, [np.array([p0[0], p0[1], travel_z])])
+        return [self._segment(arm, up, self.settings.approach_speed_m_s)], up[-1]
+
+    def plan_vertical(self, arm: str, z_m: float) -> Segment:
+        """Straight up (or down) to ``z_m`` from where the tool is, slowly: lifts and retreats."""
+        planner = self._arm_planner()
+        q0: Config = tuple(self.world.arms[arm].q)
+        p0 = planner.model.forward(arm, q0).position
+        path = planner.line(arm, q0, [np.array([p0[0], p0[1], z_m])])
+        return self._segment(arm, path, self.settings.approach_speed_m_s)
+
+    def plan_pick(self, arm: str, target: np.ndarray, yaw: float) -> list[Segment]:
+        """Up, across in joint space to above the grasp, straight down; raises UnreachableError."""
+        frames = self.world.object_frames()
+        # The object to grasp may touch the fingers: the ones whose frame is under the grasp. Horizontal
+        # distance only: a banana that fell and rolled has its frame's height off, not its place.
+        dist = {o: float(np.linalg.norm(f.position[:2] - target[:2])) for o, f in frames.items()}
+        near = [o for o, d in dist.items() if d < 0.06]
+        if not near and dist and min(dist.values()) < 0.10:
+            near = [min(dist, key=dist.__getitem__)]
+        yaws, costs = [], []
+        for dev in PICK_YAW_DEVIATIONS_RAD:  # the requested yaw (and its half turns) first
+            for turn in PLACE_TURNS_RAD:
+                yaws.append(yaw + turn + dev)
+                costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
+        return self.plan_descent(arm, target, yaws, self.travel_z(), touching=frozenset(near), yaw_costs=costs,
+                                 restart_yaws=len(PLACE_TURNS_RAD))
+
+    def _sync_obstacles(self) -> None:
+        """The kinematic client mirrors the objects and both arms, for collision checks."""
+        assert self.world.ik is not None
+        poses = self.world.object_poses()
+        self.world.ik.set_scene({o: (self.world.specs[o], p) for o, p in poses.items()},
+                                {a: s.q for a, s in self.world.arms.items()})
+
+    def _check_clear(self, arm: str, waypoints: list[Config], ignore: frozenset[str], where: str) -> None:
+        """Raise UnreachableError when the arm would touch an object (but ``ignore``) on ``waypoints``."""
+        assert self.world.ik is not None
+        for q in waypoints[::2] + waypoints[-1:]:
+            hits = self.world.ik.collisions(arm, q, ignore)
+            if hits:
+                names = ", ".join(sorted({self.world.specs[h].name for h in hits}))
+                raise UnreachableError(f"the {arm} arm would hit the {names} {where}")
+
+    def plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
+                     hang_m: float = 0.0, touching: frozenset[str] = frozenset(),
+                     yaw_costs: list[float] | None = None, restart_yaws: int | None = None) -> list[Segment]:
+        """Up if needed, across to above ``target``, straight down to it.
+
+        ``touching``: objects the hand may touch at the bottom (what it grasps or carries); every
+        other object must stay clear of the whole arm on the way.
+        """
+        planner = self._arm_planner()
+        self._sync_obstacles()
+        held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
+        s = self.settings
+        segments, q0 = self._up_first(arm, travel_z)
+        top = max(travel_z, float(target[2]))
+        approach_z = min(top, float(target[2]) + s.approach_height_m)
+        above = np.array([target[0], target[1], top])
+        # key configurations near the current one and near home (the latter keep clear of joint limits)
+        candidates = planner.solve_down(arm, above, yaws, q0, yaw_costs=yaw_costs, restart_yaws=restart_yaws)
+        last = f"the {arm} arm cannot reach above ({target[0]:.3f}, {target[1]:.3f}) pointing down"
+        for yaw, sol in candidates:
+            try:
+                fast = planner.line(arm, sol.q, [np.array([target[0], target[1], approach_z])])
+                slow = planner.line(arm, fast[-1], [target.copy()])
+                self._check_clear(arm, fast + slow, held | touching, f"going down to ({target[0]:.3f}, {target[1]:.3f})")
+                try:
+                    across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z, hang_m))
+                except UnreachableError as exc:  # a straight line across, and down from where it ends
+                    log.debug("%s arm, yaw %.0f deg: %s; trying a straight line", arm, math.degrees(yaw), exc)
+                    across = planner.line(arm, q0, [above], orientation=down_pose(above, yaw).orientation)
+                    fast = planner.line(arm, across[-1], [np.array([target[0], target[1], approach_z])])
+                    slow = planner.line(arm, fast[-1], [target.copy()])
+                    self._check_clear(arm, fast + slow, held | touching,
+                                      f"going down to ({target[0]:.3f}, {target[1]:.3f})")
+                self._check_clear(arm, across, held, "on the way across")
+            except UnreachableError as exc:
+                log.debug("%s arm, yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
+                last = str(exc)
+                continue
+            return segments + [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
+                               self._segment(arm, slow, s.approach_speed_m_s)]
+        raise UnreachableError(last)
+
+    def plan_home(self, arm: str) -> list[Segment]:
+        """Up if needed, then across in joint space to the home pose (out of the camera's way)."""
+        planner = self._arm_planner()
+        travel_z = self.travel_z()
+        segments, q0 = self._up_first(arm, travel_z)
+        try:
+            home = planner.joint_path(arm, q0, tuple(HOME_Q[arm]), self._corridor(travel_z))
+        except UnreachableError as exc:  # the home pose itself is high; a straight joint move is the fallback
+            log.warning("going home the direct way: %s", exc)
+            home = planner.joint_path(arm, q0, tuple(HOME_Q[arm]), Corridor(-1.0, math.pi))
+        return segments + [self._segment(arm, home, self.settings.tool_speed_m_s)]
+
+    def release_reach(self, arm: str, hint: Pose | None) -> int:
+        """How well ``arm`` reaches where the object goes next: 1/0 for a hint, else containers reached."""
+        planner = self._arm_planner()
+        seed: Config = tuple(HOME_Q[arm])
+        yaws = [k * math.pi / 2 for k in range(4)]
+        if hint is not None:
+            point = np.asarray(hint.position, dtype=float).copy()
+            point[2] = max(point[2], CONTAINER_REACH_HEIGHT_M)
+            return int(bool(planner.solve_down(arm, point, yaws, seed, restarts=1, first_only=True)))
+        count = 0
+        for obj_id, frame in self.world.object_frames().items():
+            if self.world.specs[obj_id].opening_radius_m <= 0:
+                continue
+            point = frame.position + np.array([0.0, 0.0, CONTAINER_REACH_HEIGHT_M])
+            if planner.solve_down(arm, point, yaws, seed, restarts=1, first_only=True):
+                count += 1
+        return count
+
+
+__all__ = ["ArmPlanner", "Corridor", "SkillPlanner", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M",
+           "PLACE_TURNS_RAD"]

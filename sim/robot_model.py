@@ -42,6 +42,11 @@ ROBOT_VISUALS: tuple[str, ...] = ("full", "coarse")
 TOOL_OFFSET_M = 0.125
 #: One finger's travel: the gap between the pads is about twice the joint value.
 FINGER_TRAVEL_M = 0.025
+#: The fingers' motor force while they close on or hold an object, newtons: firm, yet soft enough
+#: not to shove a light object out from between the pads.
+GRASP_FORCE_N = 25.0
+#: The fingers' motor force while they open or stay open, newtons.
+OPEN_FORCE_N = 40.0
 ARMS: tuple[str, ...] = ("right", "left")
 _SUFFIX = {"right": "r", "left": "l"}
 #: The arm joints in kinematic order (the YuMi's joint 7 is the third in the chain).
@@ -50,6 +55,11 @@ _ARM_JOINT_ORDER = (1, 2, 7, 3, 4, 5, 6)
 
 #: Bump when :func:`_prepare` changes, so cached prepared URDFs are rebuilt.
 _PREPARATION_VERSION = 1
+
+
+def finger_force_n(finger_m: float) -> float:
+    """The fingers' motor force for the target opening ``finger_m``: open, or closed on an object."""
+    return OPEN_FORCE_N if finger_m > 0 else GRASP_FORCE_N
 
 
 class RobotModelError(BadInputError, RuntimeError):

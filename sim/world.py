@@ -15,13 +15,14 @@ from __future__ import annotations
 import asyncio
 import logging
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from sim.kinematics import KinematicModel
 from sim.objects import CATEGORIES, CategorySpec, build
-from sim.robot_model import ARMS, FINGER_TRAVEL_M, RobotParts, prepared_urdf, resolve_parts
+from sim.robot_model import ARMS, FINGER_TRAVEL_M, OPEN_FORCE_N, RobotParts, prepared_urdf, resolve_parts
 from sim.scene import Scene, SceneError
 from core.worker import SingleThreadWorker
 from core.pose import Pose, quat_from_yaw, yaw_of
@@ -39,7 +40,12 @@ DEFAULT_ROBOT_VISUAL = "coarse"
 
 @dataclass
 class ArmState:
-    """Cached per-arm state the robot's instantaneous queries read (written by the skills)."""
+    """Cached per-arm state the robot's instantaneous queries read.
+
+    Read it anywhere; change it only through the world's methods (:meth:`SimWorld.hold_arm`,
+    :meth:`SimWorld.set_gripper_open`, :meth:`SimWorld.attach`, :meth:`SimWorld.release`), so the cache
+    and the physics client cannot disagree.
+    """
 
     q: tuple[float, ...]
     gripper_open: bool = True
@@ -150,7 +156,7 @@ class SimWorld:
             for j in arm.fingers:
                 pb.resetJointState(self.robot, j, FINGER_TRAVEL_M, physicsClientId=cid)
             self.arms[arm_name] = ArmState(q=tuple(HOME_Q[arm_name]))
-            self._hold_arm(arm_name, HOME_Q[arm_name], FINGER_TRAVEL_M)
+            self.hold_arm(arm_name, HOME_Q[arm_name], FINGER_TRAVEL_M)
         for obj in self.scene.objects:
             spec = CATEGORIES[obj.category]
             self.bodies[obj.id] = build(pb, cid, spec, obj.x_m, obj.y_m, obj.yaw_rad)
@@ -176,7 +182,7 @@ class SimWorld:
             for j in arm.fingers:
                 pb.resetJointState(self.robot, j, FINGER_TRAVEL_M, physicsClientId=cid)
             self.arms[arm_name] = ArmState(q=tuple(HOME_Q[arm_name]))
-            self._hold_arm(arm_name, HOME_Q[arm_name], FINGER_TRAVEL_M)
+            self.hold_arm(arm_name, HOME_Q[arm_name], FINGER_TRAVEL_M)
         for obj in scene.objects:
             spec = self.specs[obj.id]
             com = np.array(spec.com_offset_m)
@@ -207,9 +213,12 @@ class SimWorld:
         tools = {arm: self.tool_pose(arm) for arm in self.arms}
         self.snapshot = Snapshot(poses, tools, self.steps / PHYSICS_HZ)
 
-    def _hold_arm(self, arm_name: str, q: tuple[float, ...] | np.ndarray, finger_m: float,
-                  finger_force_n: float = 40.0) -> None:
-        """Set the arm's and both fingers' position targets (worker thread)."""
+    def hold_arm(self, arm_name: str, q: Sequence[float] | np.ndarray, finger_m: float,
+                 finger_force_n: float = OPEN_FORCE_N) -> None:
+        """Set the arm's and both fingers' position targets, and cache ``q`` as the arm's (worker thread).
+
+        ``finger_force_n``: the fingers' motor force (:func:`sim.robot_model.finger_force_n`).
+        """
         assert self.parts is not None
         arm = self.parts.arms[arm_name]
         pb, cid = self.pb, self.client
@@ -219,6 +228,11 @@ class SimWorld:
         pb.setJointMotorControlArray(self.robot, list(arm.fingers), pb.POSITION_CONTROL,
                                      targetPositions=[finger_m, finger_m], forces=[finger_force_n] * 2,
                                      positionGains=[0.2, 0.2], physicsClientId=cid)
+        self.arms[arm_name].q = tuple(q)
+
+    def set_gripper_open(self, arm_name: str, is_open: bool) -> None:
+        """Record whether the arm's gripper is open now (the robot's cached query reads it)."""
+        self.arms[arm_name].gripper_open = is_open
 
     def joint_positions(self, arm_name: str) -> tuple[float, ...]:
         assert self.parts is not None
@@ -286,9 +300,10 @@ class SimWorld:
 
     def _release(self, arm_name: str) -> str | None:
         state = self.arms.get(arm_name)
-        if state is None or state.constraint is None:
+        if state is None:
             return None
-        self.pb.removeConstraint(state.constraint, physicsClientId=self.client)
+        if state.constraint is not None:
+            self.pb.removeConstraint(state.constraint, physicsClientId=self.client)
         held = state.held
         state.constraint = None
         state.held = None
