@@ -33,41 +33,49 @@ from typing import Any
 
 import yaml
 
-from bt.tree_spec import ACTIONS, NodeSpec
+from bt.node_kinds import NODE_KINDS, NodeKind, Role
+from bt.tree_spec import NodeSpec
 
 EXPORT_FORMATS = ("yaml", "paper", "btcpp")
 
 #: Leaf kind -> (BT.CPP ID, its ports with a one-line description).
-BTCPP_NODES: dict[str, tuple[str, dict[str, str]]] = {
-    "scene_clear": ("SceneClear", {}),
-    "disambiguate": ("Disambiguate", {}),
-    "gripper_open": ("GripperOpen", {}),
-    "open_gripper": ("OpenGripper", {}),
-    "in_gripper": ("InGripper", {"object": "object held, or none"}),
-    "object_roughly_at": ("ObjectRoughlyAt", {
+BTCPP_NODES: dict[NodeKind, tuple[str, dict[str, str]]] = {
+    NodeKind.SCENE_CLEAR: ("SceneClear", {}),
+    NodeKind.DISAMBIGUATE: ("Disambiguate", {}),
+    NodeKind.GRIPPER_OPEN: ("GripperOpen", {}),
+    NodeKind.OPEN_GRIPPER: ("OpenGripper", {}),
+    NodeKind.IN_GRIPPER: ("InGripper", {"object": "object held, or none"}),
+    NodeKind.OBJECT_ROUGHLY_AT: ("ObjectRoughlyAt", {
         "object": "the object's frame name",
         "frame": "reference frame name",
         "position": "x;y;z in metres in the reference frame",
         "tolerance_m": "radius in metres",
         "shape": "sphere (place) or cylinder (drop)",
     }),
-    "pick": ("Pick", {
+    NodeKind.PICK: ("Pick", {
         "object": "the object's frame name",
         "position": "x;y;z of the end effector in metres in the object's frame",
         "orientation": "x;y;z;w quaternion of the end effector in the object's frame",
     }),
-    "place": ("Place", {
+    NodeKind.PLACE: ("Place", {
         "object": "the held object",
         "frame": "reference frame name",
         "position": "x;y;z of the end effector in metres in the reference frame",
         "orientation": "x;y;z;w quaternion of the end effector in the reference frame",
     }),
-    "drop": ("Drop", {
+    NodeKind.DROP: ("Drop", {
         "object": "the held object",
         "frame": "reference frame name",
         "position": "x;y;z of the end effector in metres in the reference frame",
         "orientation": "x;y;z;w quaternion of the end effector in the reference frame",
     }),
+}
+#: The paper's strings for the kinds without parameters (its code says ``clear``, ``gripper_state open``).
+PAPER_NAMES: dict[NodeKind, str] = {
+    NodeKind.SCENE_CLEAR: "clear",
+    NodeKind.DISAMBIGUATE: "disambiguate",
+    NodeKind.GRIPPER_OPEN: "gripper_state open",
+    NodeKind.OPEN_GRIPPER: "open_gripper",
 }
 _PORT_TYPES = {"position": "std::vector<double>", "orientation": "std::vector<double>", "tolerance_m": "double"}
 
@@ -81,10 +89,10 @@ def _release_tolerance(root: NodeSpec, release: NodeSpec) -> float:
     p = release.params
     for node in root.walk():
         q = node.params
-        if (node.kind == "object_roughly_at" and q["object"] == p["object"] and q["frame"] == p["frame"]
+        if (node.kind is NodeKind.OBJECT_ROUGHLY_AT and q["object"] == p["object"] and q["frame"] == p["frame"]
                 and all(abs(float(a) - float(b)) < 1e-6 for a, b in zip(q["position"], p["position"]))):
             return float(q["tolerance_m"])
-    return 0.10 if release.kind == "drop" else 0.03  # the paper's defaults
+    return 0.10 if release.kind is NodeKind.DROP else 0.03  # the paper's defaults
 
 
 def paper_strings(root: NodeSpec) -> list[str]:
@@ -94,28 +102,22 @@ def paper_strings(root: NodeSpec) -> list[str]:
     def visit(node: NodeSpec) -> None:
         p = node.params
         if node.is_composite:
-            out.append("s(" if node.kind == "sequence" else "f(")
+            out.append("s(" if node.kind is NodeKind.SEQUENCE else "f(")
             for child in node.children:
                 visit(child)
             out.append(")")
-        elif node.kind == "scene_clear":
-            out.append("clear")
-        elif node.kind == "disambiguate":
-            out.append("disambiguate")
-        elif node.kind == "gripper_open":
-            out.append("gripper_state open")
-        elif node.kind == "open_gripper":
-            out.append("open_gripper")
-        elif node.kind == "in_gripper":
+        elif node.kind in PAPER_NAMES:
+            out.append(PAPER_NAMES[node.kind])
+        elif node.kind is NodeKind.IN_GRIPPER:
             out.append(f"in_gripper {p['object']}")
-        elif node.kind == "object_roughly_at":
+        elif node.kind is NodeKind.OBJECT_ROUGHLY_AT:
             xyz = " ".join(_num(v) for v in p["position"])
             out.append(f"object_roughly_at {p['object']} {xyz} {_num(p['tolerance_m'])} {p['frame']}")
-        elif node.kind == "pick":
+        elif node.kind is NodeKind.PICK:
             out.append(f"pick {p['object']}")
         else:  # place / drop
             xyz = " ".join(_num(v) for v in p["position"])
-            out.append(f"{node.kind} {p['object']} {xyz} {_num(_release_tolerance(root, node))} {p['frame']}")
+            out.append(f"{node.kind.value} {p['object']} {xyz} {_num(_release_tolerance(root, node))} {p['frame']}")
 
     visit(root)
     return out
@@ -141,7 +143,7 @@ def to_btcpp(root: NodeSpec, tree_id: str = "MainTree") -> str:
 
     def visit(node: NodeSpec, parent: ET.Element) -> None:
         if node.is_composite:
-            tag = "ReactiveSequence" if node.kind == "sequence" else "ReactiveFallback"
+            tag = "ReactiveSequence" if node.kind is NodeKind.SEQUENCE else "ReactiveFallback"
             element = ET.SubElement(parent, tag)
             for child in node.children:
                 visit(child, element)
@@ -156,7 +158,8 @@ def to_btcpp(root: NodeSpec, tree_id: str = "MainTree") -> str:
     used = sorted({n.kind for n in root.walk() if not n.is_composite}, key=list(BTCPP_NODES).index)
     for kind in used:
         node_id, ports = BTCPP_NODES[kind]
-        element = ET.SubElement(model, "Action" if kind in ACTIONS else "Condition", {"ID": node_id})
+        role = "Action" if NODE_KINDS[kind].role is Role.ACTION else "Condition"
+        element = ET.SubElement(model, role, {"ID": node_id})
         for port, description in ports.items():
             ET.SubElement(element, "input_port", {"name": port, "type": _PORT_TYPES.get(port, "std::string")}
                           ).text = description

@@ -18,7 +18,8 @@ from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 from core.atomic_io import atomic_write_bytes, atomic_write_text
-from bt.tree_spec import ACTIONS, NodeSpec
+from bt.node_kinds import NodeKind, Role
+from bt.tree_spec import NodeSpec
 
 STATUSES = ("SUCCESS", "FAILURE", "RUNNING", "INVALID")
 FILL = {"SUCCESS": "#8fd18f", "FAILURE": "#f08c8c", "RUNNING": "#f5c969", "INVALID": "#d9d9d9"}
@@ -83,11 +84,11 @@ def to_dot(spec: NodeSpec, statuses: Mapping[str, str] | None = None) -> str:
                              node_attr={"fontname": "Helvetica", "fontsize": "11", "style": "filled"})
     for path, node in iter_with_paths(spec):
         attrs = {"fillcolor": FILL.get(colours.get(path, ""), "white")}
-        if node.kind == "sequence":
+        if node.kind is NodeKind.SEQUENCE:
             attrs.update(shape="box", label="→", fontsize="16")
-        elif node.kind == "fallback":
+        elif node.kind is NodeKind.FALLBACK:
             attrs.update(shape="box", label="?", fontsize="16")
-        elif node.kind in ACTIONS:
+        elif node.role is Role.ACTION:
             attrs.update(shape="box", label=node.label())
         else:
             attrs.update(shape="ellipse", label=node.label())

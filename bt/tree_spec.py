@@ -1,5 +1,7 @@
 """A learned tree as plain data: what learning produces, files store, and the runtime builds.
 
+The node kinds, their roles and required parameters are :mod:`bt.node_kinds`.
+
 Why a spec separate from py_trees behaviours: a tree must be saved, reloaded, exported and rendered
 with no robot around; the runtime turns a spec into behaviours bound to a robot and a registry.
 
@@ -26,77 +28,70 @@ from typing import Any
 
 import yaml
 
+from bt.node_kinds import NODE_KINDS, NodeKind, Role
 from core.atomic_io import atomic_write_text
 
 FORMAT = "clarify-bt-tree/1"
-
-#: Node kinds and the parameters each requires.
-NODE_PARAMS: dict[str, tuple[str, ...]] = {
-    "sequence": (),
-    "fallback": (),
-    "scene_clear": (),
-    "disambiguate": (),
-    "gripper_open": (),
-    "open_gripper": (),
-    "in_gripper": ("object",),  # object "none": the gripper holds nothing
-    "object_roughly_at": ("object", "frame", "position", "tolerance_m", "shape"),
-    "pick": ("object", "position", "orientation"),
-    "place": ("object", "frame", "position", "orientation"),
-    "drop": ("object", "frame", "position", "orientation"),
-}
-COMPOSITES = ("sequence", "fallback")
-ACTIONS = ("disambiguate", "open_gripper", "pick", "place", "drop")
 
 
 class TreeFileError(BadInputError, ValueError):
     """A tree file that cannot be read as a clarify-bt tree; the message names the node."""
 
 
+#: The labels of the kinds that have no parameters.
+_FIXED_LABELS: dict[NodeKind, str] = {
+    NodeKind.SEQUENCE: "Sequence",
+    NodeKind.FALLBACK: "Fallback",
+    NodeKind.SCENE_CLEAR: "Scene Clear?",
+    NodeKind.DISAMBIGUATE: "Disambiguate",
+    NodeKind.GRIPPER_OPEN: "gripper open?",
+    NodeKind.OPEN_GRIPPER: "open gripper",
+}
+
+
 @dataclass(frozen=True)
 class NodeSpec:
-    """One node: ``kind`` from :data:`NODE_PARAMS`, its parameters, and children for composites."""
+    """One node: ``kind`` (:class:`~bt.node_kinds.NodeKind`, or its string), parameters, children for composites."""
 
-    kind: str
+    kind: NodeKind
     params: dict[str, Any] = field(default_factory=dict)
     children: tuple[NodeSpec, ...] = ()
 
     def __post_init__(self) -> None:
-        if self.kind not in NODE_PARAMS:
-            raise TreeFileError(f"unknown node type {self.kind!r} (known: {', '.join(NODE_PARAMS)})")
-        missing = [p for p in NODE_PARAMS[self.kind] if p not in self.params]
+        try:
+            kind = NodeKind(self.kind)
+        except ValueError:
+            raise TreeFileError(f"unknown node type {self.kind!r} (known: {', '.join(NODE_KINDS)})") from None
+        object.__setattr__(self, "kind", kind)
+        missing = [p for p in NODE_KINDS[kind].params if p not in self.params]
         if missing:
-            raise TreeFileError(f"node {self.kind!r} lacks {', '.join(missing)}")
-        if self.children and self.kind not in COMPOSITES:
-            raise TreeFileError(f"node {self.kind!r} cannot have children")
+            raise TreeFileError(f"node {kind.value!r} lacks {', '.join(missing)}")
+        if self.children and not self.is_composite:
+            raise TreeFileError(f"node {kind.value!r} cannot have children")
+
+    @property
+    def role(self) -> Role:
+        return NODE_KINDS[self.kind].role
 
     @property
     def is_composite(self) -> bool:
-        return self.kind in COMPOSITES
+        return self.role is Role.COMPOSITE
 
     def label(self) -> str:
         """The human-readable name used in renderings and printed trees."""
         p = self.params
-        if self.kind == "sequence":
-            return "Sequence"
-        if self.kind == "fallback":
-            return "Fallback"
-        if self.kind == "scene_clear":
-            return "Scene Clear?"
-        if self.kind == "disambiguate":
-            return "Disambiguate"
-        if self.kind == "gripper_open":
-            return "gripper open?"
-        if self.kind == "open_gripper":
-            return "open gripper"
-        if self.kind == "in_gripper":
+        kind = self.kind
+        if kind in _FIXED_LABELS:
+            return _FIXED_LABELS[kind]
+        if kind is NodeKind.IN_GRIPPER:
             return f"in gripper {p['object']}?"
-        if self.kind == "object_roughly_at":
+        if kind is NodeKind.OBJECT_ROUGHLY_AT:
             x, y, z = p["position"]
             return f"{p['object']} roughly at ({x:.3f}, {y:.3f}, {z:.3f}) ± {p['tolerance_m']:.2f} in {p['frame']}?"
-        if self.kind == "pick":
+        if kind is NodeKind.PICK:
             return f"pick {p['object']}"
-        x, y, z = p["position"]
-        return f"{self.kind} {p['object']} at ({x:.3f}, {y:.3f}, {z:.3f}) in {p['frame']}"
+        x, y, z = p["position"]  # a release
+        return f"{kind.value} {p['object']} at ({x:.3f}, {y:.3f}, {z:.3f}) in {p['frame']}"
 
     def walk(self) -> Iterator[NodeSpec]:
         """Depth-first, parents before children."""
@@ -105,7 +100,7 @@ class NodeSpec:
             yield from child.walk()
 
     def to_dict(self) -> dict[str, Any]:
-        body: dict[str, Any] = {"type": self.kind}
+        body: dict[str, Any] = {"type": self.kind.value}
         body.update({k: _plain(v) for k, v in self.params.items()})
         if self.is_composite:
             body["children"] = [c.to_dict() for c in self.children]

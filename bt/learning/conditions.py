@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+from bt.node_kinds import NodeKind
 from bt.tree_spec import NodeSpec
 
 Vec3 = tuple[float, float, float]
@@ -28,7 +29,7 @@ class GripperOpen:
         return "gripper open?"
 
     def to_spec(self) -> NodeSpec:
-        return NodeSpec("gripper_open")
+        return NodeSpec(NodeKind.GRIPPER_OPEN)
 
 
 @dataclass(frozen=True)
@@ -41,7 +42,7 @@ class InGripper:
         return f"in gripper {self.object}?"
 
     def to_spec(self) -> NodeSpec:
-        return NodeSpec("in_gripper", {"object": self.object})
+        return NodeSpec(NodeKind.IN_GRIPPER, {"object": self.object})
 
 
 @dataclass(frozen=True)
@@ -60,7 +61,7 @@ class ObjectAt:
 
     def to_spec(self) -> NodeSpec:
         return NodeSpec(
-            "object_roughly_at",
+            NodeKind.OBJECT_ROUGHLY_AT,
             {
                 "object": self.object,
                 "frame": self.frame,
@@ -88,7 +89,7 @@ class OpenGripper:
         return (GripperOpen(), InGripper("none"))
 
     def to_spec(self) -> NodeSpec:
-        return NodeSpec("open_gripper")
+        return NodeSpec(NodeKind.OPEN_GRIPPER)
 
 
 @dataclass(frozen=True)
@@ -112,7 +113,7 @@ class Pick:
 
     def to_spec(self) -> NodeSpec:
         return NodeSpec(
-            "pick",
+            NodeKind.PICK,
             {"object": self.object, "position": list(self.position), "orientation": list(self.orientation)},
         )
 
@@ -121,7 +122,7 @@ class Pick:
 class Release:
     """A place or a drop (``kind``) of the held ``object`` at ``target``; ``extra_pre`` learned from demos."""
 
-    kind: str  # "place" | "drop"
+    kind: NodeKind  # one of bt.node_kinds.RELEASES
     target: ObjectAt
     orientation: Quat
     extra_pre: tuple[Condition, ...] = field(default=())

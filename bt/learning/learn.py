@@ -27,6 +27,7 @@ from bt.learning.conditions import (
 )
 from bt.learning.frame_inference import MIN_DEMONSTRATIONS, FrameInference, FrameOptions, InferredAction, infer_frames
 from bt.learning.planner import Planner, check
+from bt.node_kinds import NodeKind
 from bt.tree_spec import NodeSpec
 
 log = logging.getLogger(__name__)
@@ -74,7 +75,7 @@ class LearnedTask:
 def _to_action(ia: InferredAction) -> Action:
     if ia.type == "pick":
         return Pick(ia.object, ia.position, ia.orientation)
-    return Release(ia.type, ObjectAt(ia.object, ia.frame, ia.position, ia.tolerance_m, ia.shape), ia.orientation)
+    return Release(NodeKind(ia.type), ObjectAt(ia.object, ia.frame, ia.position, ia.tolerance_m, ia.shape), ia.orientation)
 
 
 def learn_tree(demo_set: DemonstrationSet, *, disambiguation: bool = True,
@@ -141,7 +142,7 @@ def learn_tree(demo_set: DemonstrationSet, *, disambiguation: bool = True,
         tree = planner.plan(goal, INITIAL_STATES)
         groups.append(GoalGroup(goal, tuple(demo_set.demonstrations[d].name for d in members), tree))
 
-    learned = groups[0].tree if len(groups) == 1 else NodeSpec("fallback", {}, tuple(g.tree for g in groups))
+    learned = groups[0].tree if len(groups) == 1 else NodeSpec(NodeKind.FALLBACK, {}, tuple(g.tree for g in groups))
     use_disambiguation = disambiguation and options.disambiguation
     tree = attach_disambiguation(learned) if use_disambiguation else learned
     for state in INITIAL_STATES:
@@ -151,8 +152,8 @@ def learn_tree(demo_set: DemonstrationSet, *, disambiguation: bool = True,
 
 def attach_disambiguation(learned: NodeSpec) -> NodeSpec:
     """``Sequence[Fallback[Scene Clear?, Disambiguate], learned]`` (DESIGN.md, the learned tree)."""
-    guard = NodeSpec("fallback", {}, (NodeSpec("scene_clear"), NodeSpec("disambiguate")))
-    return NodeSpec("sequence", {}, (guard, learned))
+    guard = NodeSpec(NodeKind.FALLBACK, {}, (NodeSpec(NodeKind.SCENE_CLEAR), NodeSpec(NodeKind.DISAMBIGUATE)))
+    return NodeSpec(NodeKind.SEQUENCE, {}, (guard, learned))
 
 
 def _is_target(loc: ObjectAt, inference: FrameInference) -> bool:

@@ -39,10 +39,13 @@ from bt.learning.conditions import (
     holds,
     undoes,
 )
+from bt.node_kinds import RELEASES, NodeKind, Role
 from bt.tree_spec import NodeSpec
 
 log = logging.getLogger(__name__)
 
+#: A planning node that stands for a fixed subtree (Scene Clear?, Disambiguate), kept as it is.
+FIXED = "fixed"
 MAX_TICKS = 500
 MAX_PASSES = 10
 
@@ -55,7 +58,7 @@ class PlanningError(BadInputError, RuntimeError):
 class _Node:
     """A mutable node while the tree grows; becomes a NodeSpec at the end."""
 
-    kind: str  # "sequence" | "fallback" | "condition" | "action" | "spec" (fixed subtree)
+    kind: NodeKind | Role | str  # a composite's kind, a condition, an action, or FIXED (a fixed subtree)
     children: list[_Node] = field(default_factory=list)
     condition: Condition | None = None
     action: Action | None = None
@@ -68,7 +71,7 @@ class _Node:
         return self
 
     def to_spec(self) -> NodeSpec:
-        if self.kind in ("sequence", "fallback"):
+        if self.kind in (NodeKind.SEQUENCE, NodeKind.FALLBACK):
             return NodeSpec(self.kind, {}, tuple(c.to_spec() for c in self.children))
         if self.condition is not None:
             return self.condition.to_spec()
@@ -132,27 +135,27 @@ class _Always(py_trees.behaviour.Behaviour):
 
 
 def _build(node: _Node, world: _World) -> py_trees.behaviour.Behaviour:
-    if node.kind == "sequence":
+    if node.kind is NodeKind.SEQUENCE:
         return py_trees.composites.Sequence("Sequence", memory=False, children=[_build(c, world) for c in node.children])
-    if node.kind == "fallback":
+    if node.kind is NodeKind.FALLBACK:
         return py_trees.composites.Selector("Fallback", memory=False, children=[_build(c, world) for c in node.children])
-    if node.kind == "condition":
+    if node.kind is Role.CONDITION:
         return _ConditionBehaviour(node, world)
-    if node.kind == "action":
+    if node.kind is Role.ACTION:
         return _ActionBehaviour(node, world)
     return _Always(name=node.spec.label() if node.spec else "fixed")
 
 
 def _is_expanded(node: _Node) -> bool:
     parent = node.parent
-    return parent is not None and parent.kind == "fallback" and parent.children[0] is node
+    return parent is not None and parent.kind is NodeKind.FALLBACK and parent.children[0] is node
 
 
 def _guard(child: _Node) -> Condition | None:
     """The condition a Sequence child stands for: a bare condition or an expanded Fallback's first child."""
-    if child.kind == "condition":
+    if child.kind is Role.CONDITION:
         return child.condition
-    if child.kind == "fallback" and child.children and child.children[0].kind == "condition":
+    if child.kind is NodeKind.FALLBACK and child.children and child.children[0].kind is Role.CONDITION:
         return child.children[0].condition
     return None
 
@@ -172,9 +175,9 @@ class Planner:
         return min(found, key=lambda a: (len(a.preconditions), not isinstance(a, OpenGripper)))
 
     def plan(self, goal: Sequence[Condition], initial_states: Sequence[WorldState]) -> NodeSpec:
-        root = _Node("sequence")
+        root = _Node(NodeKind.SEQUENCE)
         for c in goal:
-            root.add(_Node("condition", condition=c))
+            root.add(_Node(Role.CONDITION, condition=c))
         # Grow from every start until a whole pass adds nothing: a subtree moved by conflict
         # resolution may meet, from another start, conditions that held where it was grown.
         for _ in range(MAX_PASSES):
@@ -215,17 +218,17 @@ class Planner:
         parent = node.parent
         assert parent is not None
         index = parent.children.index(node)
-        fallback = _Node("fallback", parent=parent)
+        fallback = _Node(NodeKind.FALLBACK, parent=parent)
         node.parent = None
         fallback.add(node)
         if action.preconditions:
-            seq = _Node("sequence")
+            seq = _Node(NodeKind.SEQUENCE)
             for pre in action.preconditions:
-                seq.add(_Node("condition", condition=pre))
-            seq.add(_Node("action", action=action))
+                seq.add(_Node(Role.CONDITION, condition=pre))
+            seq.add(_Node(Role.ACTION, action=action))
             fallback.add(seq)
         else:
-            fallback.add(_Node("action", action=action))
+            fallback.add(_Node(Role.ACTION, action=action))
         parent.children[index] = fallback
         self._resolve_conflicts(fallback, action)
 
@@ -235,7 +238,7 @@ class Planner:
         branch = subtree
         while branch.parent is not None:
             seq = branch.parent
-            if seq.kind == "sequence":
+            if seq.kind is NodeKind.SEQUENCE:
                 index = seq.children.index(branch)
                 clash = next((i for i, c in enumerate(seq.children[:index])
                               if (g := _guard(c)) is not None and undoes(action, g)), None)
@@ -269,7 +272,7 @@ def check(spec: NodeSpec, state: WorldState, actions: Sequence[Action] | None = 
 
 def _from_spec(spec: NodeSpec, actions: Sequence[Action]) -> _Node:
     """Rebuild planning nodes from a NodeSpec, so a saved tree can be checked too."""
-    targets = {_key(c.params): c for c in spec.walk() if c.kind == "object_roughly_at"}
+    targets = {_key(c.params): c for c in spec.walk() if c.kind is NodeKind.OBJECT_ROUGHLY_AT}
     return _node_from_spec(spec, actions, targets)
 
 
@@ -289,22 +292,22 @@ def _node_from_spec(spec: NodeSpec, actions: Sequence[Action], targets: dict[tup
             node.add(_node_from_spec(c, actions, targets))
         return node
     p = spec.params
-    if spec.kind == "gripper_open":
-        return _Node("condition", condition=GripperOpen())
-    if spec.kind == "in_gripper":
-        return _Node("condition", condition=InGripper(str(p["object"])))
-    if spec.kind == "object_roughly_at":
-        return _Node("condition", condition=_condition_at(p))
-    if spec.kind == "open_gripper":
-        return _Node("action", action=OpenGripper())
-    if spec.kind == "pick":
-        return _Node("action", action=Pick(str(p["object"]), tuple(p["position"]), tuple(p["orientation"])))
-    if spec.kind in ("place", "drop"):
+    if spec.kind is NodeKind.GRIPPER_OPEN:
+        return _Node(Role.CONDITION, condition=GripperOpen())
+    if spec.kind is NodeKind.IN_GRIPPER:
+        return _Node(Role.CONDITION, condition=InGripper(str(p["object"])))
+    if spec.kind is NodeKind.OBJECT_ROUGHLY_AT:
+        return _Node(Role.CONDITION, condition=_condition_at(p))
+    if spec.kind is NodeKind.OPEN_GRIPPER:
+        return _Node(Role.ACTION, action=OpenGripper())
+    if spec.kind is NodeKind.PICK:
+        return _Node(Role.ACTION, action=Pick(str(p["object"]), tuple(p["position"]), tuple(p["orientation"])))
+    if spec.kind in RELEASES:
         match = next((a for a in actions if isinstance(a, Release) and a.to_spec() == spec), None)
         if match is None:  # a tree loaded from file: the target is the condition naming the same place
             cond = targets.get(_key(p))
             target = _condition_at(cond.params) if cond else ObjectAt(str(p["object"]), str(p["frame"]),
                                                                      tuple(p["position"]), 0.0, "")
             match = Release(spec.kind, target, tuple(p["orientation"]))
-        return _Node("action", action=match)
-    return _Node("spec", spec=spec)
+        return _Node(Role.ACTION, action=match)
+    return _Node(FIXED, spec=spec)
