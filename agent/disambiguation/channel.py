@@ -24,7 +24,7 @@ class Question:
     category: str
     about: tuple[str, ...]
     candidates: tuple[str, ...]  # every candidate still in play when it was asked
-    relation: str = ""  # e.g. "left_of", "table_left"; empty for confirmations
+    relation: str = ""  # a relations.Relation ("left_of", "table_left"); empty for confirmations
     landmark: str = ""  # e.g. "bowl"
 
 

@@ -26,6 +26,7 @@ import re
 from dataclasses import dataclass
 
 from agent.disambiguation.channel import Question
+from agent.disambiguation.relations import Relation
 
 INTENTS: tuple[str, ...] = ("yes", "no", "other", "left", "right", "unknown", "repeat", "none")
 
@@ -245,7 +246,7 @@ def understand(text: str, question: Question | None = None) -> Understanding:
             return Understanding("other", choice=choice, text=norm)
         if (
             question is not None
-            and question.relation == "close_to"
+            and question.relation == Relation.CLOSE_TO
             and choice.landmark is not None
             and choice.landmark == question.landmark
         ):

@@ -30,6 +30,7 @@ from agent.disambiguation.relations import (
     AnalyticPresence,
     InformativenessModel,
     PresenceModel,
+    Relation,
     SceneObject,
     Viewpoint,
     depth_order,
@@ -40,22 +41,24 @@ from agent.disambiguation.relations import (
 
 log = logging.getLogger(__name__)
 
-_PAIR_PHRASES = {
-    "left_of": "to the left of the {lm}",
-    "right_of": "to the right of the {lm}",
-    "in_front_of": "in front of the {lm}",
-    "behind": "behind the {lm}",
-    "close_to": "close to the {lm}",
+_PAIR_PHRASES: dict[Relation, str] = {
+    Relation.LEFT_OF: "to the left of the {lm}",
+    Relation.RIGHT_OF: "to the right of the {lm}",
+    Relation.IN_FRONT_OF: "in front of the {lm}",
+    Relation.BEHIND: "behind the {lm}",
+    Relation.CLOSE_TO: "close to the {lm}",
 }
-_TABLE_PHRASES = {
-    "table_left": ("on your left side of the table", "on your left side of the table"),
-    "table_right": ("on your right side of the table", "on your right side of the table"),
+_TABLE_PHRASES: dict[Relation, tuple[str, str]] = {
+    Relation.TABLE_LEFT: ("on your left side of the table", "on your left side of the table"),
+    Relation.TABLE_RIGHT: ("on your right side of the table", "on your right side of the table"),
     # (two candidates, more than two)
-    "table_near": ("closer to you", "closest to you"),
-    "table_far": ("farther from you", "farthest from you"),
-    "table_leftmost": ("more to your left", "furthest to your left"),
-    "table_rightmost": ("more to your right", "furthest to your right"),
+    Relation.TABLE_NEAR: ("closer to you", "closest to you"),
+    Relation.TABLE_FAR: ("farther from you", "farthest from you"),
+    Relation.TABLE_LEFTMOST: ("more to your left", "furthest to your left"),
+    Relation.TABLE_RIGHTMOST: ("more to your right", "furthest to your right"),
 }
+#: Descriptions asked as "Is the banana …?" (the others as "Is it the banana …?").
+_IS_THE: frozenset[Relation] = frozenset((*PAIR_RELATIONS, Relation.TABLE_LEFT, Relation.TABLE_RIGHT))
 #: Table-position descriptions rank below every clear pair relation (the paper's backup).
 _TABLE_WEIGHT = 0.3
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
@@ -84,13 +87,13 @@ class Description:
     """One way to single out a candidate: ``phrase`` completes "the banana …"."""
 
     candidate: str  # registry name, e.g. "banana_2"
-    relation: str  # one of PAIR_RELATIONS, TABLE_RELATIONS, or "ordinal"
+    relation: Relation  # one of PAIR_RELATIONS, TABLE_RELATIONS, or ORDINAL
     landmark: str  # landmark category ("bowl"), empty for table positions and ordinals
     phrase: str  # e.g. "to the left of the bowl"
     score: float  # informativeness × uniqueness, 0..1; higher is asked first
 
     def question_text(self, category: str) -> str:
-        if self.relation in ("left_of", "right_of", "in_front_of", "behind", "close_to", "table_left", "table_right"):
+        if self.relation in _IS_THE:
             return f"Is the {_spoken(category)} {self.phrase}?"
         return f"Is it the {_spoken(category)} {self.phrase}?"
 
@@ -110,7 +113,7 @@ class Group:
 
     members: tuple[str, ...]
     text: str
-    relation: str
+    relation: Relation
     landmark: str = ""
 
 
@@ -211,7 +214,7 @@ class QuestionGenerator:
         for rank, i in enumerate(order):
             ordinal = _ORDINALS[rank] if rank < len(_ORDINALS) else f"number {rank + 1}"
             out[candidate_names[i]].append(
-                Description(candidate_names[i], "ordinal", "", f"{ordinal} from your left", 0.01 / (rank + 1))
+                Description(candidate_names[i], Relation.ORDINAL, "", f"{ordinal} from your left", 0.01 / (rank + 1))
             )
         for name in out:
             out[name].sort(key=lambda d: -d.score)
@@ -272,8 +275,8 @@ class QuestionGenerator:
         seen: set[tuple[str, ...]] = set()
         lat, dep = lateral_order(boxes), depth_order(boxes)
         for order, (side_a, side_b), rel in (
-            (lat, ("on your left", "on your right"), "group_lateral"),
-            (dep, ("closest to you", "farthest from you"), "group_depth"),
+            (lat, ("on your left", "on your right"), Relation.GROUP_LATERAL),
+            (dep, ("closest to you", "farthest from you"), Relation.GROUP_DEPTH),
         ):
             for k in range(1, n):
                 for members, side in ((order[:k], side_a), (order[k:], side_b)):

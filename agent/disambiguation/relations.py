@@ -32,6 +32,7 @@ from __future__ import annotations
 from core.errors import BadInputError
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Protocol
 
 import numpy as np
@@ -47,11 +48,46 @@ SOFTNESS_M = 0.008
 #: "close to" holds when the centres are nearer than this (metres).
 CLOSE_M = 0.15
 
-PAIR_RELATIONS: tuple[str, ...] = ("left_of", "right_of", "in_front_of", "behind", "close_to")
+
+
+class Relation(StrEnum):
+    """How a question describes a candidate (``Question.relation``, ``Description.relation``).
+
+    A ``str`` enum: each compares equal to its name as a plain string (``"left_of"``).
+    """
+
+    # a target relative to a landmark of another category (PAIR_RELATIONS)
+    LEFT_OF = "left_of"
+    RIGHT_OF = "right_of"
+    IN_FRONT_OF = "in_front_of"
+    BEHIND = "behind"
+    CLOSE_TO = "close_to"
+    # a candidate's place on the table among the others of its category (TABLE_RELATIONS)
+    TABLE_LEFT = "table_left"
+    TABLE_RIGHT = "table_right"
+    TABLE_NEAR = "table_near"
+    TABLE_FAR = "table_far"
+    TABLE_LEFTMOST = "table_leftmost"
+    TABLE_RIGHTMOST = "table_rightmost"
+    # the last resort, "the second banana from your left", which always exists
+    ORDINAL = "ordinal"
+    # the split policy's questions about a run of candidates from one side
+    GROUP_LATERAL = "group_lateral"
+    GROUP_DEPTH = "group_depth"
+
+
+#: The pair relations, in the order of the presence scores' columns (and the networks' outputs).
+PAIR_RELATIONS: tuple[Relation, ...] = (
+    Relation.LEFT_OF, Relation.RIGHT_OF, Relation.IN_FRONT_OF, Relation.BEHIND, Relation.CLOSE_TO,
+)
+#: The presence network's class for "none of the four directions".
+NO_DIRECTION = "none"
 #: The presence network's softmax classes: the four exclusive directions or none of them.
-DIRECTION_CLASSES: tuple[str, ...] = ("left_of", "right_of", "in_front_of", "behind", "none")
-TABLE_RELATIONS: tuple[str, ...] = (
-    "table_left", "table_right", "table_near", "table_far", "table_leftmost", "table_rightmost",
+DIRECTION_CLASSES: tuple[str, ...] = (*PAIR_RELATIONS[:4], NO_DIRECTION)
+#: The table relations, in the order of :func:`table_relations`' columns.
+TABLE_RELATIONS: tuple[Relation, ...] = (
+    Relation.TABLE_LEFT, Relation.TABLE_RIGHT, Relation.TABLE_NEAR, Relation.TABLE_FAR,
+    Relation.TABLE_LEFTMOST, Relation.TABLE_RIGHTMOST,
 )
 
 

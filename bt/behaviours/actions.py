@@ -15,7 +15,7 @@ import numpy as np
 import py_trees
 from py_trees.common import Status
 
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import EventKind, ExecutionContext
 from core.robot import ObjectSlippedError, SkillError
 from core.pose import Pose, rotate
 from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError
@@ -106,7 +106,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             reason = str(error) if isinstance(error, SkillError) else f"{error.__class__.__name__}: {error}"
             self.feedback_message = reason
             self.context.last_failure = f"{self.name}: {reason}"
-            self.context.record("skill_failed", action=self.name, reason=reason)
+            self.context.record(EventKind.SKILL_FAILED, action=self.name, reason=reason)
             if not isinstance(error, SkillError | asyncio.CancelledError):
                 log.error("skill %s crashed", self.name, exc_info=error)
             return Status.FAILURE
@@ -192,14 +192,14 @@ class Pick(AsyncAction):
         self._instance = self._moved_instance = target.instance_id
         grasp = target.pose_in_base.compose(self.grasp_in_object)
         self._moved_to = grasp.position
-        self.context.record("pick_started", object=self.obj, instance=target.instance_id,
+        self.context.record(EventKind.PICK_STARTED, object=self.obj, instance=target.instance_id,
                             grasp_in_base=grasp.as_lists()[0])
         return self.context.robot.pick(grasp, release_hint=self._release_hint())
 
     def on_success(self) -> None:
         self.context.blackboard.held = self._instance
         self.context.held_from = self._moved_to
-        self.context.record("picked", object=self.obj, instance=self._instance)
+        self.context.record(EventKind.PICKED, object=self.obj, instance=self._instance)
 
 
 class _Release(AsyncAction):
@@ -208,7 +208,8 @@ class _Release(AsyncAction):
     pauses_perception = True
     awaits_perception = True
     verb = "release"
-    event = "released"
+    started_event: EventKind
+    done_event: EventKind
 
     def __init__(self, name: str, context: ExecutionContext, obj: str, frame: str, position: list[float],
                  orientation: list[float]) -> None:
@@ -231,19 +232,20 @@ class _Release(AsyncAction):
         self._moved_instance = held
         pose = reference.pose_in_base.compose(self.release_in_frame)
         self._moved_to = pose.position
-        self.context.record(f"{self.event}_started", object=self.obj, frame=self.frame,
+        self.context.record(self.started_event, object=self.obj, frame=self.frame,
                             instance=reference.instance_id, release_in_base=pose.as_lists()[0])
         return self.skill(pose)
 
     def on_success(self) -> None:
-        self.context.record(self.event, object=self.obj, frame=self.frame, instance=self._reference,
+        self.context.record(self.done_event, object=self.obj, frame=self.frame, instance=self._reference,
                             held=self.context.blackboard.held)
         self.context.blackboard.held = None
 
 
 class Drop(_Release):
     verb = "drop"
-    event = "dropped"
+    started_event = EventKind.DROP_STARTED
+    done_event = EventKind.DROPPED
 
     def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
         return self.context.robot.drop(pose)
@@ -251,7 +253,8 @@ class Drop(_Release):
 
 class Place(_Release):
     verb = "place"
-    event = "placed"
+    started_event = EventKind.PLACE_STARTED
+    done_event = EventKind.PLACED
 
     def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
         return self.context.robot.place(pose)

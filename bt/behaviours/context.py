@@ -11,6 +11,7 @@ import itertools
 import logging
 from collections.abc import Callable, Coroutine
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any
 
 import py_trees
@@ -27,12 +28,32 @@ _run_ids = itertools.count(1)
 Disambiguator = Callable[[str], Coroutine[Any, Any, str]]
 
 
+class EventKind(StrEnum):
+    """What an :class:`ExecutionEvent` reports; the run report's ``events[].kind`` is its string."""
+
+    PICK_STARTED = "pick_started"
+    PICKED = "picked"
+    DROP_STARTED = "dropped_started"
+    DROPPED = "dropped"
+    PLACE_STARTED = "placed_started"
+    PLACED = "placed"
+    SKILL_FAILED = "skill_failed"
+    DISAMBIGUATION_STARTED = "disambiguation_started"
+    DISAMBIGUATION_CANCELLED = "disambiguation_cancelled"
+    DISAMBIGUATION_FAILED = "disambiguation_failed"
+    RESOLVED = "resolved"
+
+
+#: The events of a release starting (drop or place): where the held object is going.
+RELEASE_STARTED: tuple[EventKind, ...] = (EventKind.DROP_STARTED, EventKind.PLACE_STARTED)
+
+
 @dataclass
 class ExecutionEvent:
     """Something the report wants to know: a pick, a drop, a resolution, a failure."""
 
     at_s: float
-    kind: str
+    kind: EventKind
     detail: dict[str, Any]
 
 
@@ -89,7 +110,7 @@ class ExecutionContext:
     def spawn(self, coro: Coroutine[Any, Any, Any], name: str) -> asyncio.Task[Any]:
         return self.clock.create_task(coro, name=name)
 
-    def record(self, kind: str, **detail: Any) -> None:
+    def record(self, kind: EventKind, **detail: Any) -> None:
         self.events.append(ExecutionEvent(self.clock.now(), kind, detail))
         log.info("%s %s", kind, detail)
 

@@ -14,7 +14,7 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import EventKind, ExecutionContext
 from vision.registry import FrameError
 
 log = logging.getLogger(__name__)
@@ -35,7 +35,7 @@ class Disambiguate(py_trees.behaviour.Behaviour):
         self._category = self.context.blackboard.target
         self._task = None
         if self._category and self.context.registry.is_ambiguous(self._category):
-            self.context.record("disambiguation_started", category=self._category,
+            self.context.record(EventKind.DISAMBIGUATION_STARTED, category=self._category,
                                 candidates=[n for n, _ in self.context.registry.candidates(self._category)])
             self._task = self.context.spawn(self.context.disambiguator(self._category), name="dialogue")
 
@@ -49,7 +49,7 @@ class Disambiguate(py_trees.behaviour.Behaviour):
         if category is None or not self.context.registry.is_ambiguous(category):
             if self._task is not None and not self._task.done():
                 self._task.cancel()
-                self.context.record("disambiguation_cancelled", category=category,
+                self.context.record(EventKind.DISAMBIGUATION_CANCELLED, category=category,
                                     reason="the scene is no longer ambiguous")
             self._task = None
             return self._clear()
@@ -63,7 +63,7 @@ class Disambiguate(py_trees.behaviour.Behaviour):
         error = task.exception()
         if error is not None:
             self.context.abort_reason = f"could not tell which {category} is meant: {error}"
-            self.context.record("disambiguation_failed", category=category, reason=str(error))
+            self.context.record(EventKind.DISAMBIGUATION_FAILED, category=category, reason=str(error))
             return Status.FAILURE
         chosen: Any = task.result()
         try:
@@ -72,7 +72,7 @@ class Disambiguate(py_trees.behaviour.Behaviour):
         except FrameError as exc:
             self.context.abort_reason = f"the chosen {category} is gone: {exc}"
             return Status.FAILURE
-        self.context.record("resolved", category=category, instance_name=chosen, instance=obj.instance_id)
+        self.context.record(EventKind.RESOLVED, category=category, instance_name=chosen, instance=obj.instance_id)
         return self._clear()
 
     def terminate(self, new_status: Status) -> None:
