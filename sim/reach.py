@@ -14,7 +14,7 @@ import numpy as np
 from sim.kinematics import KinematicModel, reached
 from sim.objects import CATEGORIES
 from sim.robot_model import ARMS
-from sim.scene import SceneObject
+from sim.scene import PlacedObject
 from core.pose import Pose, quat_from_rpy
 
 #: Containers are reached when the tool gets this high above their grasp frame (where it drops).
@@ -43,7 +43,7 @@ class ReachChecker:
                     return arm
         return None
 
-    def object_reachable(self, obj: SceneObject) -> bool:
+    def object_reachable(self, obj: PlacedObject) -> bool:
         spec = CATEGORIES[obj.category]
         gx, gy, gz = spec.grasp_offset_m
         c, s = math.cos(obj.yaw_rad), math.sin(obj.yaw_rad)

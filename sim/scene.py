@@ -39,8 +39,11 @@ class SceneError(BadInputError, ValueError):
 
 
 @dataclass(frozen=True)
-class SceneObject:
-    """One object on the table. ``id`` is ``obj<k>`` in scene order (ground-truth key)."""
+class PlacedObject:
+    """One object as the scene file places it on the table; ``id`` is ``obj<k>`` in scene order.
+
+    ``id`` is the ground-truth key (the dialogue's objects carry registry names instead).
+    """
 
     id: str
     category: str
@@ -56,7 +59,7 @@ class SceneObject:
 
 @dataclass(frozen=True)
 class Scene:
-    objects: tuple[SceneObject, ...]
+    objects: tuple[PlacedObject, ...]
     user_position_m: tuple[float, float] = DEFAULT_USER_POSITION_M
     source: str = "<scene>"
     extra: dict[str, Any] = field(default_factory=dict)
@@ -90,7 +93,7 @@ class Scene:
     def categories(self) -> list[str]:
         return [o.category for o in self.objects]
 
-    def first_of(self, category: str) -> SceneObject:
+    def first_of(self, category: str) -> PlacedObject:
         for obj in self.objects:
             if obj.category == category:
                 return obj
@@ -139,7 +142,7 @@ def _parse(data: object, source: str) -> Scene:
         unknown = set(raw) - {"category", "position", "yaw", "intended"}
         if unknown:
             raise SceneError(f"{source}: {where} ({category}) has unknown field(s) {', '.join(sorted(unknown))}")
-        objects.append(SceneObject(f"obj{k}", category, x, y, yaw, intended))
+        objects.append(PlacedObject(f"obj{k}", category, x, y, yaw, intended))
     user = data.get("user", {})
     if user is None:
         user = {}
@@ -152,7 +155,7 @@ def _parse(data: object, source: str) -> Scene:
 
 
 def validate(scene: Scene, check_reach: bool = True,
-             reach: Callable[[SceneObject], bool] | None = None) -> None:
+             reach: Callable[[PlacedObject], bool] | None = None) -> None:
     """Raise :class:`SceneError` for the first object off the table, overlapping, or out of reach."""
     src = scene.source
     for obj in scene.objects:

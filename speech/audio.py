@@ -109,19 +109,6 @@ class SpeakerSink:
         await asyncio.to_thread(self._play_blocking, audio)
 
 
-class ClockSink:
-    """A sink that plays nothing and takes the audio's duration of clock time (sim runs)."""
-
-    def __init__(self, clock: Clock) -> None:
-        self._clock = clock
-        self.played_s = 0.0
-
-    async def play(self, audio: np.ndarray) -> None:
-        seconds = len(audio) / SAMPLE_RATE_HZ
-        self.played_s += seconds
-        await self._clock.sleep(seconds)
-
-
 def require_audio_devices(need_input: bool = True, need_output: bool = True) -> None:
     """Fail early, in one line, when there is no microphone or speaker (before the robot moves)."""
     try:

@@ -95,15 +95,6 @@ class _DropSavedNotice(io.TextIOBase):
         return getattr(self._inner, name)
 
 
-def list_voices() -> list[tuple[str, str]]:
-    """(id, name) of every espeak-ng voice pyttsx3 offers, for ``say --voice`` help and errors."""
-    import pyttsx3
-
-    with _ESPEAK_LOCK:
-        engine = pyttsx3.init("espeak")
-        return [(v.id, v.name) for v in engine.getProperty("voices")]
-
-
 class Pyttsx3Speaker:
     """Speech through pyttsx3 + espeak-ng, on a dedicated worker thread.
 
@@ -208,22 +199,3 @@ class Pyttsx3Speaker:
     async def close(self) -> None:
         self._worker.close(wait=False)
         self._tmpdir.cleanup()
-
-
-class PrintSpeaker:
-    """The headless fallback: prints what would be said (``--user text``)."""
-
-    def __init__(self, stream: TextIO | None = None, prefix: str = "robot: ") -> None:
-        self._stream = stream
-        self._prefix = prefix
-
-    async def synthesize(self, text: str) -> Synthesis:
-        raise SynthesisError("the text speaker makes no audio; use Pyttsx3Speaker for sim-voice")
-
-    async def speak(self, text: str) -> float:
-        stream = self._stream or sys.stdout
-        print(f"{self._prefix}{text}", file=stream, flush=True)
-        return 0.0
-
-    async def close(self) -> None:
-        return None

@@ -55,10 +55,6 @@ class QuestionRecord:
     about: tuple[str, ...] = ()
     at_s: float = 0.0  # clock time the question was asked
 
-    def to_dict(self) -> dict[str, object]:
-        """The report's ``questions`` entry: ``{text, candidates, heard, intent}``."""
-        return {"text": self.text, "candidates": list(self.candidates), "heard": self.heard, "intent": self.intent}
-
 
 class DialogueManager:
     """Asks yes/no questions until one candidate is the one the person means.

@@ -95,29 +95,6 @@ _NEAR_WORDS = ("closer", "closest", "nearer", "nearest", "front")
 _FAR_WORDS = ("farther", "further", "farthest", "furthest", "behind", "back")
 _LANDMARK_LEAD = ("near", "next to", "close to", "by", "beside", "besides", "at", "with")
 
-_CONTRACTIONS = {"thats": "that's", "dont": "don't", "isnt": "isn't", "im": "i'm", "cant": "can't",
-                 "didnt": "didn't", "its": "it's"}
-
-
-def _spelled(phrase: str) -> str:
-    """A phrase as recognisers spell it: "thats right" → "that's right"."""
-    return " ".join(_CONTRACTIONS.get(w, w) for w in phrase.split())
-
-
-#: Lower-case words and phrases the recognisers' grammars should accept (vosk/pocketsphinx),
-#: spelled with apostrophes as their vocabularies are; :func:`understand` accepts both spellings.
-EXPECTED_PHRASES: list[str] = sorted(
-    _spelled(p) for p in {
-        *(p for p in _YES_PHRASES), *(p for p in _NO_PHRASES), *_UNKNOWN_PHRASES, *_REPEAT_PHRASES,
-        "no the other one", "the other one", "the other", "the left one", "the right one",
-        "the one on the left", "the one on the right", "the one on my left", "the one on my right",
-        "on the left", "on the right", "the one near the", "the one next to the", "the one close to the",
-        "the one closer to me", "the one farther from me", "left", "right", "other", "one", "the",
-        "near", "next", "to", "close", "closer", "farther", "front", "behind", "of", "on", "my",
-        "your", "i", "it", "is", "that", "this", "please",
-    }
-)
-
 #: What people answer to a yes/no question, in a few forms per intent: the *grammar* a recogniser
 #: decodes one turn against (:func:`expected_phrases`). Small on purpose: every extra phrase is a
 #: way to mishear (vosk compiles the list into a word bigram, so words of different phrases

@@ -20,10 +20,6 @@ from vision.registry import FrameError
 log = logging.getLogger(__name__)
 
 
-class DisambiguationAborted(RuntimeError):
-    """The dialogue ended without an answer the robot may act on."""
-
-
 class Disambiguate(py_trees.behaviour.Behaviour):
     def __init__(self, name: str, context: ExecutionContext) -> None:
         super().__init__(name)

@@ -24,7 +24,7 @@ Quat = tuple[float, float, float, float]
 
 
 @dataclass(frozen=True)
-class GripperOpen:
+class SymbolicGripperOpen:
     def label(self) -> str:
         return "gripper open?"
 
@@ -33,7 +33,7 @@ class GripperOpen:
 
 
 @dataclass(frozen=True)
-class InGripper:
+class SymbolicInGripper:
     """``object`` held; ``"none"``: the gripper holds nothing."""
 
     object: str
@@ -72,11 +72,11 @@ class ObjectAt:
         )
 
 
-Condition = GripperOpen | InGripper | ObjectAt
+Condition = SymbolicGripperOpen | SymbolicInGripper | ObjectAt
 
 
 @dataclass(frozen=True)
-class OpenGripper:
+class SymbolicOpenGripper:
     def label(self) -> str:
         return "open gripper"
 
@@ -86,14 +86,14 @@ class OpenGripper:
 
     @property
     def postconditions(self) -> tuple[Condition, ...]:
-        return (GripperOpen(), InGripper("none"))
+        return (SymbolicGripperOpen(), SymbolicInGripper("none"))
 
     def to_spec(self) -> NodeSpec:
         return NodeSpec(NodeKind.OPEN_GRIPPER)
 
 
 @dataclass(frozen=True)
-class Pick:
+class SymbolicPick:
     """Grasp ``object`` with the end effector at ``position``/``orientation`` in the object's frame."""
 
     object: str
@@ -105,11 +105,11 @@ class Pick:
 
     @property
     def preconditions(self) -> tuple[Condition, ...]:
-        return (GripperOpen(),)
+        return (SymbolicGripperOpen(),)
 
     @property
     def postconditions(self) -> tuple[Condition, ...]:
-        return (InGripper(self.object),)
+        return (SymbolicInGripper(self.object),)
 
     def to_spec(self) -> NodeSpec:
         return NodeSpec(
@@ -137,11 +137,11 @@ class Release:
 
     @property
     def preconditions(self) -> tuple[Condition, ...]:
-        return (InGripper(self.object), *self.extra_pre)
+        return (SymbolicInGripper(self.object), *self.extra_pre)
 
     @property
     def postconditions(self) -> tuple[Condition, ...]:
-        return (self.target, GripperOpen(), InGripper("none"))
+        return (self.target, SymbolicGripperOpen(), SymbolicInGripper("none"))
 
     def with_extra_pre(self, extra: tuple[Condition, ...]) -> Release:
         return replace(self, extra_pre=extra)
@@ -159,7 +159,7 @@ class Release:
         )
 
 
-Action = OpenGripper | Pick | Release
+Action = SymbolicOpenGripper | SymbolicPick | Release
 
 
 @dataclass(frozen=True)
@@ -181,9 +181,9 @@ class WorldState:
 
 
 def holds(condition: Condition, state: WorldState) -> bool:
-    if isinstance(condition, GripperOpen):
+    if isinstance(condition, SymbolicGripperOpen):
         return state.gripper_open
-    if isinstance(condition, InGripper):
+    if isinstance(condition, SymbolicInGripper):
         return state.holding is None if condition.object == "none" else state.holding == condition.object
     return state.location(condition.object) == condition
 
@@ -194,25 +194,25 @@ def applicable(action: Action, state: WorldState) -> bool:
 
 def apply(action: Action, state: WorldState) -> WorldState:
     """The state after ``action`` (its preconditions are assumed to hold)."""
-    if isinstance(action, OpenGripper):
+    if isinstance(action, SymbolicOpenGripper):
         # Opening releases whatever is held, somewhere no learned target names.
         dropped = state.with_location(state.holding, None) if state.holding else state
         return replace(dropped, gripper_open=True, holding=None)
-    if isinstance(action, Pick):
+    if isinstance(action, SymbolicPick):
         return replace(state.with_location(action.object, None), gripper_open=False, holding=action.object)
     return replace(state.with_location(action.object, action.target), gripper_open=True, holding=None)
 
 
 def undoes(action: Action, condition: Condition) -> bool:
     """Whether ``action`` can make ``condition`` false (the planner's conflict test)."""
-    if isinstance(action, OpenGripper):
-        return isinstance(condition, InGripper) and condition.object != "none"
-    if isinstance(action, Pick):
-        if isinstance(condition, GripperOpen):
+    if isinstance(action, SymbolicOpenGripper):
+        return isinstance(condition, SymbolicInGripper) and condition.object != "none"
+    if isinstance(action, SymbolicPick):
+        if isinstance(condition, SymbolicGripperOpen):
             return True
-        if isinstance(condition, InGripper):
+        if isinstance(condition, SymbolicInGripper):
             return condition.object != action.object
         return condition.object == action.object
-    if isinstance(condition, InGripper):
+    if isinstance(condition, SymbolicInGripper):
         return condition.object == action.object
     return isinstance(condition, ObjectAt) and condition.object == action.object and condition != action.target

@@ -16,12 +16,12 @@ from core.demonstrations import DemonstrationError, DemonstrationSet
 from bt.learning.conditions import (
     Action,
     Condition,
-    GripperOpen,
-    InGripper,
     ObjectAt,
-    OpenGripper,
-    Pick,
     Release,
+    SymbolicGripperOpen,
+    SymbolicInGripper,
+    SymbolicOpenGripper,
+    SymbolicPick,
     WorldState,
     apply,
 )
@@ -74,7 +74,7 @@ class LearnedTask:
 
 def _to_action(ia: InferredAction) -> Action:
     if ia.type == "pick":
-        return Pick(ia.object, ia.position, ia.orientation)
+        return SymbolicPick(ia.object, ia.position, ia.orientation)
     return Release(NodeKind(ia.type), ObjectAt(ia.object, ia.frame, ia.position, ia.tolerance_m, ia.shape), ia.orientation)
 
 
@@ -108,9 +108,9 @@ def learn_tree(demo_set: DemonstrationSet, *, disambiguation: bool = True,
             loc = state.location(obj)
             if loc is not None and not _is_target(loc, inference):
                 log.warning("%s: %s ends where no other demonstration put it; left out of the goal", demo.name, obj)
-        goals.append((*final, InGripper("none"), GripperOpen()))
+        goals.append((*final, SymbolicInGripper("none"), SymbolicGripperOpen()))
 
-    actions: list[Action] = [OpenGripper()]
+    actions: list[Action] = [SymbolicOpenGripper()]
     for ia, action in to_action.items():
         if isinstance(action, Release):
             if not ia.clustered:

@@ -27,12 +27,12 @@ import py_trees
 from bt.learning.conditions import (
     Action,
     Condition,
-    GripperOpen,
-    InGripper,
     ObjectAt,
-    OpenGripper,
-    Pick,
     Release,
+    SymbolicGripperOpen,
+    SymbolicInGripper,
+    SymbolicOpenGripper,
+    SymbolicPick,
     WorldState,
     applicable,
     apply,
@@ -172,7 +172,7 @@ class Planner:
         if not found:
             return None
         # Prefer what needs least: opening the gripper releases anything, a drop releases one object.
-        return min(found, key=lambda a: (len(a.preconditions), not isinstance(a, OpenGripper)))
+        return min(found, key=lambda a: (len(a.preconditions), not isinstance(a, SymbolicOpenGripper)))
 
     def plan(self, goal: Sequence[Condition], initial_states: Sequence[WorldState]) -> NodeSpec:
         root = _Node(NodeKind.SEQUENCE)
@@ -293,15 +293,15 @@ def _node_from_spec(spec: NodeSpec, actions: Sequence[Action], targets: dict[tup
         return node
     p = spec.params
     if spec.kind is NodeKind.GRIPPER_OPEN:
-        return _Node(Role.CONDITION, condition=GripperOpen())
+        return _Node(Role.CONDITION, condition=SymbolicGripperOpen())
     if spec.kind is NodeKind.IN_GRIPPER:
-        return _Node(Role.CONDITION, condition=InGripper(str(p["object"])))
+        return _Node(Role.CONDITION, condition=SymbolicInGripper(str(p["object"])))
     if spec.kind is NodeKind.OBJECT_ROUGHLY_AT:
         return _Node(Role.CONDITION, condition=_condition_at(p))
     if spec.kind is NodeKind.OPEN_GRIPPER:
-        return _Node(Role.ACTION, action=OpenGripper())
+        return _Node(Role.ACTION, action=SymbolicOpenGripper())
     if spec.kind is NodeKind.PICK:
-        return _Node(Role.ACTION, action=Pick(str(p["object"]), tuple(p["position"]), tuple(p["orientation"])))
+        return _Node(Role.ACTION, action=SymbolicPick(str(p["object"]), tuple(p["position"]), tuple(p["orientation"])))
     if spec.kind in RELEASES:
         match = next((a for a in actions if isinstance(a, Release) and a.to_spec() == spec), None)
         if match is None:  # a tree loaded from file: the target is the condition naming the same place

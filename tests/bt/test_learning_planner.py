@@ -5,12 +5,12 @@ from __future__ import annotations
 import pytest
 
 from bt.learning.conditions import (
-    GripperOpen,
-    InGripper,
     ObjectAt,
-    OpenGripper,
-    Pick,
     Release,
+    SymbolicGripperOpen,
+    SymbolicInGripper,
+    SymbolicOpenGripper,
+    SymbolicPick,
     WorldState,
     apply,
     holds,
@@ -20,25 +20,25 @@ from bt.learning.planner import Planner, PlanningError, check
 from bt.tree_spec import NodeSpec
 
 AT_BOWL = ObjectAt("banana", "bowl", (0.0, 0.0, 0.05), 0.1, "cylinder")
-PICK = Pick("banana", (0.0, 0.0, 0.02), (1.0, 0.0, 0.0, 0.0))
+PICK = SymbolicPick("banana", (0.0, 0.0, 0.02), (1.0, 0.0, 0.0, 0.0))
 DROP = Release("drop", AT_BOWL, (1.0, 0.0, 0.0, 0.0))
-ACTIONS = [OpenGripper(), PICK, DROP]
-GOAL = (AT_BOWL, InGripper("none"), GripperOpen())
+ACTIONS = [SymbolicOpenGripper(), PICK, DROP]
+GOAL = (AT_BOWL, SymbolicInGripper("none"), SymbolicGripperOpen())
 STARTS = [WorldState(gripper_open=False), WorldState()]
 
 
 def test_world_model_effects() -> None:
     s = apply(PICK, WorldState())
-    assert holds(InGripper("banana"), s) and not holds(GripperOpen(), s) and not holds(InGripper("none"), s)
+    assert holds(SymbolicInGripper("banana"), s) and not holds(SymbolicGripperOpen(), s) and not holds(SymbolicInGripper("none"), s)
     s = apply(DROP, s)
-    assert holds(AT_BOWL, s) and holds(GripperOpen(), s) and holds(InGripper("none"), s)
+    assert holds(AT_BOWL, s) and holds(SymbolicGripperOpen(), s) and holds(SymbolicInGripper("none"), s)
     assert not holds(AT_BOWL, apply(PICK, s))  # picking it again takes it out of the bowl
 
 
 def test_undoes_is_the_conflict_relation() -> None:
-    assert undoes(PICK, GripperOpen()) and undoes(PICK, InGripper("none")) and undoes(PICK, AT_BOWL)
-    assert not undoes(DROP, AT_BOWL) and undoes(DROP, InGripper("banana"))
-    assert undoes(OpenGripper(), InGripper("banana")) and not undoes(OpenGripper(), InGripper("none"))
+    assert undoes(PICK, SymbolicGripperOpen()) and undoes(PICK, SymbolicInGripper("none")) and undoes(PICK, AT_BOWL)
+    assert not undoes(DROP, AT_BOWL) and undoes(DROP, SymbolicInGripper("banana"))
+    assert undoes(SymbolicOpenGripper(), SymbolicInGripper("banana")) and not undoes(SymbolicOpenGripper(), SymbolicInGripper("none"))
 
 
 def test_only_failing_conditions_are_expanded() -> None:
@@ -60,7 +60,7 @@ def test_tree_succeeds_from_every_start_in_a_bounded_number_of_ticks() -> None:
 
 def test_goal_order_that_would_undo_a_condition_is_reordered() -> None:
     """in gripper none? first: the pick would undo it, so the banana subtree moves before it."""
-    goal = (InGripper("none"), GripperOpen(), AT_BOWL)
+    goal = (SymbolicInGripper("none"), SymbolicGripperOpen(), AT_BOWL)
     tree = Planner(ACTIONS).plan(goal, STARTS)
     assert tree.children[0].kind == "fallback" and tree.children[0].children[0].kind == "object_roughly_at"
     for start in STARTS:
@@ -69,7 +69,7 @@ def test_goal_order_that_would_undo_a_condition_is_reordered() -> None:
 
 def test_unreachable_goal_is_an_error() -> None:
     with pytest.raises(PlanningError, match="no demonstrated action achieves 'banana roughly at"):
-        Planner([OpenGripper(), PICK]).plan(GOAL, STARTS)
+        Planner([SymbolicOpenGripper(), PICK]).plan(GOAL, STARTS)
 
 
 def test_a_tree_that_cannot_finish_is_reported() -> None:

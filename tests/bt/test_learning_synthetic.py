@@ -67,7 +67,7 @@ def test_stacking_orders_a_on_b_before_c_on_a() -> None:
 
 def test_stacking_goal_conditions_in_reverse_order_still_converge() -> None:
     """C-on-A listed first: the A-on-B subtree must run before C is picked (conflict resolution)."""
-    from bt.learning.conditions import GripperOpen, InGripper, OpenGripper
+    from bt.learning.conditions import SymbolicGripperOpen, SymbolicInGripper, SymbolicOpenGripper
     from bt.learning.learn import _to_action
     from bt.learning.planner import Planner
 
@@ -75,8 +75,8 @@ def test_stacking_goal_conditions_in_reverse_order_still_converge() -> None:
     learned = learn_tree(demo_set, disambiguation=False)
     goal = learned.groups[0].goal
     targets = [c for c in goal if isinstance(c, ObjectAt)]
-    reversed_goal = (*reversed(targets), InGripper("none"), GripperOpen())
-    actions = [OpenGripper()] + [_to_action(a) for a in learned.actions]
+    reversed_goal = (*reversed(targets), SymbolicInGripper("none"), SymbolicGripperOpen())
+    actions = [SymbolicOpenGripper()] + [_to_action(a) for a in learned.actions]
     place_c = next(a for a in actions if getattr(a, "object", "") == "C" and a.__class__.__name__ == "Release")
     actions[actions.index(place_c)] = place_c.with_extra_pre((targets[0],))
     tree = Planner(actions).plan(reversed_goal, [WorldState(gripper_open=False), WorldState()])

@@ -90,9 +90,8 @@ def test_paper_policy_stops_at_the_first_yes_and_infers_the_last() -> None:
 
     last = DialogueManager(truthful_user("banana_2"), SimClock())
     assert run(lambda c: last.disambiguate("banana", CANDS, OTHERS, USER), last.clock) == "banana_2"
-    assert [r.to_dict() for r in last.records] == [
-        {"text": "Is the banana to the left of the apple?", "candidates": ["banana_1", "banana_2"],
-         "heard": "no", "intent": "no"}
+    assert [(r.text, r.candidates, r.heard, r.intent) for r in last.records] == [
+        ("Is the banana to the left of the apple?", ("banana_1", "banana_2"), "no", "no")
     ]
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from agent.disambiguation.channel import Question
-from agent.disambiguation.intents import EXPECTED_PHRASES, INTENTS, understand
+from agent.disambiguation.intents import INTENTS, understand
 
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"), "left_of", "bowl")
 CLOSE_Q = Question("Is the banana close to the cup?", "banana", ("banana_1",), ("banana_1", "banana_2"), "close_to", "cup")
@@ -57,14 +57,6 @@ def test_i_dont_know_is_not_no_although_it_contains_know() -> None:
 def test_every_intent_is_in_the_contract_vocabulary() -> None:
     for text in ("yes", "no", "the other one", "left", "the right one", "hm", "repeat", "", "the one near the cup"):
         assert understand(text, Q).intent in INTENTS
-
-
-def test_expected_phrases_are_lower_case_and_cover_the_answer_words() -> None:
-    assert EXPECTED_PHRASES == sorted(set(EXPECTED_PHRASES))
-    assert all(p == p.lower() for p in EXPECTED_PHRASES)
-    assert "that's right" in EXPECTED_PHRASES and "i don't know" in EXPECTED_PHRASES
-    for word in ("yes", "yeah", "no", "nope", "know", "left", "right", "other", "repeat", "pardon"):
-        assert word in EXPECTED_PHRASES
 
 
 @pytest.mark.parametrize("text", ["not that one", "that's not right", "no, not correct", "not this one"])
