@@ -30,7 +30,7 @@ from agent.disambiguation.channel import Transcript, UserChannel
 from agent.disambiguation.dialogue import DialogueManager, QuestionRecord
 from agent.disambiguation.questions import QuestionGenerator
 from agent.disambiguation.relations import SceneObject
-from bt.behaviours.context import ExecutionContext, ExecutionEvent
+from bt.behaviours.context import EventKind, ExecutionContext, ExecutionEvent
 from bt.builder import build_tree
 from bt.tree_spec import NodeSpec
 from core.clock import Clock
@@ -120,7 +120,7 @@ class RunOutcome:
     @property
     def resolved(self) -> dict[str, str]:
         """category -> the instance name the person chose."""
-        return {e.detail["category"]: e.detail["instance_name"] for e in self.events if e.kind == "resolved"}
+        return {e.detail["category"]: e.detail["instance_name"] for e in self.events if e.kind == EventKind.RESOLVED}
 
 
 # -- perception -------------------------------------------------------------------------------------

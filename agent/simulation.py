@@ -23,6 +23,7 @@ from agent.disambiguation.channel import Transcript, UserChannel
 from agent.report import ObjectEntry, QuestionEntry, RunReport
 from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
 from agent.scenario import ScriptedPerson, parse_events
+from bt.behaviours.context import RELEASE_STARTED, EventKind
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, RealtimeClock, SimClock
 from core.errors import BadInputError
@@ -189,10 +190,10 @@ class SimulatedRun:
                 wall_s: float) -> RunReport:
         picked = placed_in = None
         for event in outcome.events:  # the first pick and the first release; a re-pick takes the same object
-            if event.kind == "pick_started" and picked is None:
+            if event.kind == EventKind.PICK_STARTED and picked is None:
                 picked = self._scene_index_at(np.asarray(event.detail["grasp_in_base"]), start,
                                               event.detail["object"])
-            elif event.kind in ("dropped_started", "placed_started") and placed_in is None:
+            elif event.kind in RELEASE_STARTED and placed_in is None:
                 poses = {i: p for i, p in start.items() if i != picked}
                 placed_in = self._scene_index_at(np.asarray(event.detail["release_in_base"]), poses,
                                                  event.detail["frame"])
