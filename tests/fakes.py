@@ -9,6 +9,7 @@ gripper holds), and nothing here imports pybullet.
 
 from __future__ import annotations
 
+import asyncio
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -16,7 +17,7 @@ import numpy as np
 from core.clock import Clock
 from core.pose import Pose, quat_from_yaw
 from core.robot import GraspMissedError, SkillError, UnreachableError
-from vision.registry import Detection
+from vision.registry import Detection, FrameRegistry
 
 #: Grasp frames sit this high above the table (banana top surface; a bowl's inner bottom is lower).
 TABLE_HEIGHTS_M = {"banana": 0.018, "bowl": 0.006, "apple": 0.07, "cup": 0.09}
@@ -140,3 +141,143 @@ class FakeCamera:
         self.frames += 1
         return [Detection(o.category, Pose(o.position.copy(), quat_from_yaw(o.yaw_rad)))
                 for o in self.table.objects if o.on_table]
+
+
+# -- step-by-step fakes for ticking behaviours one at a time ----------------------------------------
+
+
+@dataclass
+class SkillCall:
+    """One skill the tree started on a :class:`ManualRobot`; it runs until the test ends it."""
+
+    name: str
+    pose: Pose | None
+    release_hint: Pose | None
+    done: asyncio.Future[None]
+    cancelled: bool = False
+
+    @property
+    def position(self) -> np.ndarray:
+        """Where the skill was sent (base frame, metres)."""
+        assert self.pose is not None, f"{self.name} takes no pose"
+        return self.pose.position
+
+
+class ManualRobot:
+    """A robot whose skills run until the test says how they end: tick-by-tick tests, no timing.
+
+    Why: a behaviour is RUNNING while its skill runs and SUCCESS or FAILURE when it ends; with a
+    skill the test completes (:meth:`finish`) or fails (:meth:`fail`) between two ticks, each
+    tick's status is known exactly. A finished skill leaves the gripper as the real one would
+    (pick: closed, holding; place and drop: open, empty; open_gripper: open unless holding); a
+    cancelled one is marked, so a test sees that preemption reached the robot.
+    """
+
+    def __init__(self, gripper_open: bool = True, holding: bool = False) -> None:
+        self.gripper_open = gripper_open
+        self.holding = holding
+        self.calls: list[SkillCall] = []
+
+    def gripper_is_open(self) -> bool:
+        return self.gripper_open
+
+    def is_holding(self) -> bool:
+        return self.holding
+
+    def occludes_camera(self) -> bool:
+        return False
+
+    @property
+    def running(self) -> SkillCall | None:
+        """The skill still running, if any."""
+        live = [c for c in self.calls if not c.done.done()]
+        return live[-1] if live else None
+
+    @property
+    def cancelled(self) -> list[str]:
+        return [c.name for c in self.calls if c.cancelled]
+
+    def finish(self) -> None:
+        """End the running skill successfully (the caller lets the loop run before the next tick)."""
+        call = self.current()
+        if call.name == "pick":
+            self.gripper_open, self.holding = False, True
+        elif call.name in ("place", "drop"):
+            self.gripper_open, self.holding = True, False
+        elif call.name == "open_gripper" and not self.holding:
+            self.gripper_open = True
+        call.done.set_result(None)
+
+    def fail(self, error: BaseException) -> None:
+        """End the running skill with ``error`` (a SkillError, or any exception: a crash)."""
+        self.current().done.set_exception(error)
+
+    def current(self) -> SkillCall:
+        """The skill still running (an assertion error when none is)."""
+        call = self.running
+        if call is None:
+            raise AssertionError("no skill is running")
+        return call
+
+    async def _run(self, name: str, pose: Pose | None = None, release_hint: Pose | None = None) -> None:
+        call = SkillCall(name, pose, release_hint, asyncio.get_running_loop().create_future())
+        self.calls.append(call)
+        try:
+            await call.done
+        except asyncio.CancelledError:
+            call.cancelled = True
+            raise
+
+    async def open_gripper(self) -> None:
+        await self._run("open_gripper")
+
+    async def pick(self, grasp_in_base: Pose, release_hint: Pose | None = None) -> None:
+        await self._run("pick", grasp_in_base, release_hint)
+
+    async def place(self, place_in_base: Pose) -> None:
+        await self._run("place", place_in_base)
+
+    async def drop(self, release_in_base: Pose) -> None:
+        await self._run("drop", release_in_base)
+
+
+class ManualDialogue:
+    """A disambiguator (bt.behaviours.context.Disambiguator) that answers when the test says so."""
+
+    def __init__(self) -> None:
+        self.asked: list[str] = []  # the categories asked about, in order
+        self.cancelled: list[str] = []
+        self._answer: asyncio.Future[str] | None = None
+
+    async def __call__(self, category: str) -> str:
+        self.asked.append(category)
+        self._answer = asyncio.get_running_loop().create_future()
+        try:
+            return await self._answer
+        except asyncio.CancelledError:
+            self.cancelled.append(category)
+            raise
+
+    def answer(self, instance_name: str) -> None:
+        assert self._answer is not None and not self._answer.done(), "no question is open"
+        self._answer.set_result(instance_name)
+
+    def fail(self, error: BaseException) -> None:
+        assert self._answer is not None and not self._answer.done(), "no question is open"
+        self._answer.set_exception(error)
+
+    def cancel(self) -> None:
+        """The dialogue's task is cancelled from below (e.g. the channel closed under it)."""
+        assert self._answer is not None and not self._answer.done(), "no question is open"
+        self._answer.cancel()
+
+
+def sighting(category: str, x: float, y: float, yaw_rad: float = 0.0) -> Detection:
+    """One detection at table height (base frame, metres)."""
+    return Detection(category, Pose.from_xyz_yaw(x, y, TABLE_HEIGHTS_M.get(category, 0.03), yaw_rad))
+
+
+def see(registry: FrameRegistry, detections: list[Detection], frames: int = 6) -> None:
+    """Feed ``registry`` the same detections ``frames`` times, one second apart (default: settled)."""
+    for _ in range(frames):
+        registry.update(detections, float(registry.update_count))

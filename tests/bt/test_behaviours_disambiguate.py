@@ -1,0 +1,154 @@
+"""The Disambiguate action (bt/behaviours/disambiguate.py), ticked one by one against a dialogue
+the test answers.
+
+RUNNING while the dialogue runs; SUCCESS once the chosen instance has taken the plain name (or the
+scene cleared itself, and the dialogue was cancelled); FAILURE with ``abort_reason`` set when the
+dialogue cannot say which instance is meant — the run stops rather than guess.
+"""
+
+from __future__ import annotations
+
+import py_trees
+from py_trees.common import Status
+
+from agent.disambiguation.dialogue import DisambiguationFailedError
+from bt.behaviours.conditions import ObjectRoughlyAt, SceneClear
+from bt.behaviours.context import ExecutionContext
+from bt.behaviours.disambiguate import Disambiguate
+from tests.bt.ticking import async_test, context, settle, tick
+from tests.fakes import ManualDialogue, ManualRobot, see, sighting
+from vision.registry import FrameRegistry
+
+LEFT, RIGHT, BOWL = sighting("banana", 0.40, -0.20), sighting("banana", 0.45, 0.10), sighting("bowl", 0.55, 0.25)
+
+
+def two_bananas() -> FrameRegistry:
+    registry = FrameRegistry()
+    see(registry, [LEFT, RIGHT, BOWL])
+    return registry
+
+
+def asked_about_bananas(registry: FrameRegistry) -> tuple[ExecutionContext, ManualDialogue, Disambiguate]:
+    dialogue = ManualDialogue()
+    ctx = context(ManualRobot(), registry, dialogue)
+    ctx.report_ambiguity("banana")
+    return ctx, dialogue, Disambiguate("disambiguate", ctx)
+
+
+@async_test
+async def test_disambiguate_is_running_while_the_dialogue_runs() -> None:
+    ctx, dialogue, action = asked_about_bananas(two_bananas())
+    assert await tick(action, ctx) == Status.RUNNING
+    assert dialogue.asked == ["banana"]
+    assert await tick(action, ctx) == Status.RUNNING
+    assert dialogue.asked == ["banana"]  # one dialogue, polled
+    assert ctx.events[0].kind == "disambiguation_started"
+    assert ctx.events[0].detail == {"category": "banana", "candidates": ["banana_1", "banana_2"]}
+
+
+@async_test
+async def test_the_chosen_banana_takes_the_plain_name_and_the_scene_is_clear_again() -> None:
+    registry = two_bananas()
+    ctx, dialogue, action = asked_about_bananas(registry)
+    right = registry.lookup("banana_2").instance_id
+    await tick(action, ctx)
+    dialogue.answer("banana_2")
+    await settle()
+    assert await tick(action, ctx) == Status.SUCCESS
+    assert registry.lookup("banana").instance_id == right
+    assert ctx.blackboard.scene_clear is True and ctx.blackboard.target is None
+    assert ctx.events[-1].kind == "resolved"
+    assert ctx.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
+    assert ctx.abort_reason is None
+
+
+@async_test
+async def test_a_failed_dialogue_fails_and_aborts_the_run_without_a_guess() -> None:
+    registry = two_bananas()
+    ctx, dialogue, action = asked_about_bananas(registry)
+    await tick(action, ctx)
+    dialogue.fail(DisambiguationFailedError("no clear answer after 2 tries"))
+    await settle()
+    assert await tick(action, ctx) == Status.FAILURE
+    assert ctx.abort_reason == "could not tell which banana is meant: no clear answer after 2 tries"
+    assert ctx.events[-1].kind == "disambiguation_failed"
+    assert registry.is_ambiguous("banana") and ctx.blackboard.scene_clear is False
+
+
+@async_test
+async def test_an_answer_naming_a_banana_that_is_gone_aborts_the_run() -> None:
+    registry = two_bananas()
+    ctx, dialogue, action = asked_about_bananas(registry)
+    await tick(action, ctx)
+    dialogue.answer("banana_7")
+    await settle()
+    assert await tick(action, ctx) == Status.FAILURE
+    assert (ctx.abort_reason or "").startswith("the chosen banana is gone")
+    assert registry.is_ambiguous("banana")
+
+
+@async_test
+async def test_a_dialogue_cancelled_from_outside_aborts_the_run() -> None:
+    ctx, dialogue, action = asked_about_bananas(two_bananas())
+    await tick(action, ctx)
+    dialogue.cancel()
+    await settle()
+    assert await tick(action, ctx) == Status.FAILURE
+    assert ctx.abort_reason == "the dialogue was cancelled"
+
+
+@async_test
+async def test_the_dialogue_is_cancelled_when_the_person_takes_a_banana_away() -> None:
+    registry = two_bananas()
+    ctx, dialogue, action = asked_about_bananas(registry)
+    await tick(action, ctx)
+    see(registry, [LEFT, BOWL], frames=8)  # the right banana is gone: one banana, no question
+    assert await tick(action, ctx) == Status.SUCCESS
+    await settle()
+    assert dialogue.cancelled == ["banana"]
+    assert ctx.events[-1].kind == "disambiguation_cancelled"
+    assert ctx.blackboard.scene_clear is True and ctx.abort_reason is None
+    assert registry.resolved() == {}  # nobody chose: the remaining banana is the only one
+
+
+@async_test
+async def test_with_nothing_ambiguous_disambiguate_asks_nothing_and_clears_the_scene() -> None:
+    registry = FrameRegistry()
+    see(registry, [LEFT, BOWL])
+    dialogue = ManualDialogue()
+    ctx = context(ManualRobot(), registry, dialogue)
+    ctx.report_ambiguity("banana")  # stale: the second banana is no longer there
+    action = Disambiguate("disambiguate", ctx)
+    assert await tick(action, ctx) == Status.SUCCESS
+    assert dialogue.asked == [] and ctx.blackboard.scene_clear is True
+
+
+@async_test
+async def test_terminate_cancels_the_running_dialogue() -> None:
+    ctx, dialogue, action = asked_about_bananas(two_bananas())
+    await tick(action, ctx)
+    action.stop(Status.INVALID)
+    await settle()
+    assert dialogue.cancelled == ["banana"] and action.status == Status.INVALID
+    assert ctx.abort_reason is None  # preempted, not failed
+
+
+@async_test
+async def test_in_the_paper_tree_the_fallback_asks_then_goes_on_with_the_chosen_banana() -> None:
+    registry = two_bananas()
+    dialogue = ManualDialogue()
+    ctx = context(ManualRobot(), registry, dialogue)
+    left = registry.lookup("banana_1").instance_id
+    ask = py_trees.composites.Selector("clear", memory=False,
+                                       children=[SceneClear("scene clear?", ctx), Disambiguate("disambiguate", ctx)])
+    check = ObjectRoughlyAt("banana in bowl?", ctx, "banana", "bowl", [0.0, 0.0, 0.05], 0.1, "cylinder")
+    root = py_trees.composites.Sequence("task", memory=False, children=[ask, check])
+    assert await tick(root, ctx) == Status.FAILURE  # scene clear, then the banana is ambiguous
+    assert ctx.blackboard.target == "banana" and dialogue.asked == []
+    assert await tick(root, ctx) == Status.RUNNING  # now the fallback asks
+    assert dialogue.asked == ["banana"]
+    dialogue.answer("banana_1")
+    await settle()
+    assert await tick(root, ctx) == Status.FAILURE  # resolved; the banana is not in the bowl yet
+    assert ctx.blackboard.scene_clear is True and ctx.blackboard.target is None
+    assert registry.lookup("banana").instance_id == left
