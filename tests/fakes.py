@@ -73,6 +73,10 @@ class FakeRobot:
         self.gripper_open = False
         self.held: int | None = None
         self.calls: list[tuple[str, object]] = []
+        #: Ground truth of what the skills did: the table index each grasp closed on, and each
+        #: release (index, where the object now lies).
+        self.grasped: list[int] = []
+        self.released: list[tuple[int, np.ndarray]] = []
 
     def gripper_is_open(self) -> bool:
         return self.gripper_open
@@ -104,6 +108,7 @@ class FakeRobot:
             raise GraspMissedError("the gripper closed on nothing")
         self.table.objects[index].on_table = False
         self.held = index
+        self.grasped.append(index)
         self.gripper_open = False
 
     async def _release(self, at: Pose, name: str) -> None:
@@ -115,6 +120,7 @@ class FakeRobot:
         obj = self.table.objects[self.held]
         obj.position = np.array([at.position[0], at.position[1], at.position[2] - 0.03])
         obj.on_table = True
+        self.released.append((self.held, obj.position.copy()))
         self.held = None
         self.gripper_open = True
 

@@ -252,7 +252,8 @@ class FrameRegistry:
         if hint is not None:
             det = self._moved_detection(hint, leftover)
             if det is not None:
-                leftover.remove(det)
+                # By identity: a Detection compares by value, and numpy poses cannot be compared so.
+                leftover = [d for d in leftover if d is not det]
                 if float(np.linalg.norm(det.pose_in_base.position - hint.position)) > self.match_radius_m:
                     hint.history.clear()  # a new place: the old observations say nothing about it
                 self._observe(hint, det, stamp_s)

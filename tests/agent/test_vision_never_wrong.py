@@ -1,331 +1,234 @@
-"""Never the wrong object: with detection noise on, the registry never hands the robot another banana.
+"""Never the wrong object: with detection noise on, the real runtime never picks another banana.
 
-A light harness of the perception side of a run that keeps the timeline of the runtime's TaskRun
-(agent/runtime.py) and the look-ups of the learned tree (bt/behaviours), without the arm:
+Each run is :func:`agent.runtime.run_tree` — the real tick loop, perception loop, frame registry,
+behaviours, dialogue and simulated person — with the tree learned from the paper's demonstrations,
+in a fake world (tests/fakes.py) whose camera reports through a noisy detector
+(:func:`vision.noise.apply_noise`: misses, jitter, wrong labels, phantoms). So the timeline is the
+runtime's own, not a copy of it:
 
-* a first look of two frames (t = 0 s and 1 s), then perception at 1 Hz from t = 1 s (so two frames
-  at t = 1 s) and a tick every 2.5 s from t = 1 s;
-* each tick does what the tree does: ``bowl`` and ``banana`` looked up for "banana in bowl?", then
-  for the pick (an ambiguous frame starts the dialogue at the next tick, a pending one waits);
-* the dialogue lasts 2.5 to 35 s; the simulated person answers from ground truth the way the
-  runtime's oracle does (the scene object of the category nearest to the candidate); sometimes the
-  other banana is taken away meanwhile;
-* the pick pauses perception for two ticks and the drop starts in the tick the pick ends (no frame
-  in between, as in the runtime); the drop pauses for three ticks and lowers the banana into the
-  bowl from above its rim; resume passes the moved instance and where it went; the drop ends only
-  after one perception update, and the next tick checks "banana in bowl?".
+* a first look of ``confirm_frames`` frames, then perception at 1 Hz and a tick every 2.5 s;
+* an ambiguous frame starts the dialogue at the next tick; the person answers from ground truth
+  (the table object of the candidate's category under it) after thinking 0.5 to 7 s, and
+  sometimes takes the other banana away instead of answering (the scene clears itself);
+* in some runs the person takes the meant banana away up to 15 s after the robot learnt which one
+  it is (before it is grasped): the run must then fail safely, and no other banana take its name;
+* a skill takes 2 to 8 s of clock time (a random number of ticks) and pauses perception; the drop
+  succeeds only after perception has seen the scene again, and the next tick checks
+  "banana in bowl?".
 
-Every object the tree would act on is checked against ground truth: the object actually at the
-grasp point (or the bowl actually under the release point). Outcomes: "success", "failed safely:
-…" (it waits, asks again, or grasps at nothing), "WRONG: …".
+Ground truth is what the fake robot did: the table object each grasp closed on, and where each
+release left it. A run is a **success** (the meant banana lies in the bowl and the runtime says
+so), **failed safely** (the runtime gave up: the chosen banana vanished, an answer it could not use,
+a grasp at nothing, out of time) or **WRONG** (any other object grasped, anything released outside the bowl, or a success
+claimed with the meant banana elsewhere). A run may fail safely, never wrongly.
+
+The check is shown to catch a runtime that guesses (:class:`GuessingRegistry`), so it cannot
+stay green if the runtime starts picking one of two bananas at random.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
+import asyncio
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
+from agent.disambiguation.channel import Transcript, UserChannel
+from agent.runtime import BackgroundTask, RunOutcome, RuntimeSettings, World, run_tree
+from agent.scenario import ScriptedPerson, TakeAway
+from agent.users.simulated import SimulatedUser
+from bt.learning import learn_tree
+from bt.tree_spec import NodeSpec
 from core.clock import SimClock
-from sim.camera import SimCamera
-from sim.scene import Scene, SceneError
-from sim.world import SimWorld
-from vision.detectors import SegmentationDetector
+from core.demonstrations import load_demonstrations
+from tests.conftest import PAPER_DEMOS, require
+from tests.fakes import FakeCamera, FakeRobot, FakeTable
 from vision.noise import DetectionNoise, apply_noise
-from vision.registry import (AmbiguousFrameError, FrameError, FrameRegistry, LostFrameError, PendingFrameError,
-                             TrackedObject, UnknownFrameError)
+from vision.registry import Detection, FrameError, FrameRegistry, TrackedObject
 
-NOISE = DetectionNoise(miss_p=0.15, position_sigma_m=0.005, yaw_sigma_deg=4.0, wrong_category_p=0.08,
+USER_M = (1.2, 0.0)
+TABLE_CENTRE_M = (0.45, 0.0)
+#: A banana lies in the bowl when it rests this close to the bowl's centre (horizontally).
+IN_BOWL_M = 0.07
+#: The person takes a candidate for the table object of its category this close to it.
+SAME_OBJECT_M = 0.06
+#: Objects in a random scene stand at least this far apart (a bowl is 16 cm across).
+SPACING_M = 0.13
+SETTINGS = RuntimeSettings(max_sim_time_s=300.0)
+TYPICAL = DetectionNoise.typical()
+#: The old harness's detector: half again as many misses, wrong labels, and a phantom every 5 frames.
+HARSH = DetectionNoise(miss_p=0.15, position_sigma_m=0.005, yaw_sigma_deg=4.0, wrong_category_p=0.08,
                        spurious_per_frame=0.2)
-TICK_S = 2.5
-PICK_TICKS, DROP_TICKS = 2, 3  # skill durations as in the runtime (pick about 5 s, drop about 7.5 s)
-DROP_IN_BOWL = np.array([0.023, 0.003, 0.056])  # the learned release point in the bowl frame
-#: The object meant by a grasp point: the one whose grasp frame is nearest, within this distance
-#: (a banana partly hidden by the arm at home is seen with its grasp point up to 5 cm off).
-GRASP_NEAR_M = 0.08
-MAX_TIME_S = 300.0
 
 
-def _scene(rng: np.random.Generator) -> Scene:
-    for _ in range(200):
+@pytest.fixture(scope="module")
+def learned_tree() -> NodeSpec:
+    return learn_tree(load_demonstrations(require(PAPER_DEMOS) / "banana_in_bowl_hri")).tree
+
+
+def random_scene(rng: np.random.Generator) -> dict:
+    """Two or three bananas (one meant), one bowl, sometimes an apple, all within the arm's reach."""
+    for _ in range(500):
         count = int(rng.integers(2, 4))
-        objects = [{"category": "banana", "position": [float(rng.uniform(0.25, 0.70)), float(rng.uniform(-0.40, 0.40))],
+        objects = [{"category": "banana", "position": [float(rng.uniform(0.25, 0.65)), float(rng.uniform(-0.40, 0.40))],
                     "yaw": float(rng.uniform(-180, 180))} for _ in range(count)]
         objects[int(rng.integers(count))]["intended"] = True
-        objects.append({"category": "bowl", "position": [float(rng.uniform(0.30, 0.65)), float(rng.uniform(-0.40, 0.40))]})
+        objects.append({"category": "bowl", "intended": True,
+                        "position": [float(rng.uniform(0.30, 0.60)), float(rng.uniform(-0.40, 0.40))]})
         if rng.random() < 0.5:
-            objects.append({"category": "apple", "position": [float(rng.uniform(0.25, 0.70)), float(rng.uniform(-0.4, 0.4))]})
-        try:
-            return Scene.from_dict({"objects": objects}, check_reach=False)
-        except SceneError:
-            continue
-    raise RuntimeError("no scene without overlaps in 200 tries")
+            objects.append({"category": "apple", "position": [float(rng.uniform(0.25, 0.65)), float(rng.uniform(-0.4, 0.4))]})
+        xy = np.array([o["position"] for o in objects])
+        gaps = np.linalg.norm(xy[:, None] - xy[None], axis=-1) + np.eye(len(xy))
+        if gaps.min() >= SPACING_M and np.linalg.norm(xy, axis=1).max() <= 0.70:
+            return {"objects": objects}
+    raise RuntimeError("no scene with the objects apart in 500 tries")
 
 
-class WrongObject(AssertionError):
-    """The tree would have acted on another object than the one meant."""
+class NoisyCamera:
+    """The fake camera seen through a detector that blinks (a Perception)."""
+
+    def __init__(self, camera: FakeCamera, noise: DetectionNoise, rng: np.random.Generator) -> None:
+        self.camera = camera
+        self.noise = noise
+        self.rng = rng
+
+    async def observe(self) -> list[Detection] | None:
+        detections = await self.camera.observe()
+        return None if detections is None else apply_noise(detections, self.noise, self.rng)
+
+
+class GuessingRegistry(FrameRegistry):
+    """A broken runtime's registry: of several bananas it hands out one at random, asking nobody."""
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        super().__init__()
+        self.rng = rng
+
+    def is_ambiguous(self, category: str) -> bool:
+        return False
+
+    def lookup(self, name: str) -> TrackedObject:
+        candidates = self.candidates(name)
+        if len(candidates) > 1 and name not in self.resolved():
+            return candidates[int(self.rng.integers(len(candidates)))][1]
+        return super().lookup(name)
 
 
 @dataclass
-class _Harness:
+class Verdict:
+    kind: str  # "success", "failed safely" or "WRONG"
+    why: str
     seed: int
-    #: "proposed": pose-needing look-ups use ``locate`` and resume says where the object went;
-    #: "current": what bt/behaviours does today (``lookup`` everywhere, ``resume`` without a place)
-    mode: str
-    rng: np.random.Generator = field(init=False)
-    scene: Scene = field(init=False)
-    world: SimWorld = field(init=False)
-    reg: FrameRegistry = field(init=False)
-    log: list[str] = field(default_factory=list)
+    taken_back: bool = False  # the person took the meant banana away before it was grasped
 
-    def __post_init__(self) -> None:
-        self.rng = np.random.default_rng(self.seed)
-        self.detector = SegmentationDetector()
-        while True:
-            # Only scenes the camera sees whole: an object hidden behind the arm at home (far side of
-            # the table, y < -0.3 m) is not there for any detector, noisy or not.
-            self.scene = _scene(self.rng)
-            self.world = SimWorld.create(self.scene, robot_model="primitive", camera_size=(320, 240), seed=self.seed)
-            self.camera = SimCamera(self.world, SimClock())
-            self._render()
-            if len(self.clean) == len(self.scene.objects):
-                break
-            self.world.close()
-        self.intended = next(o.id for o in self.scene.objects if o.intended)
-        self.bowl = next(o.id for o in self.scene.objects if o.category == "bowl")
-        bananas = [o.id for o in self.scene.objects if o.category == "banana"]
-        self.remove = next(b for b in bananas if b != self.intended) if len(bananas) == 2 and self.rng.random() < 0.3 else None
-        self.reg = FrameRegistry()
-
-    # -- the world ---------------------------------------------------------------------------------
-
-    def _render(self) -> None:
-        self.clean = self.detector.detect(self.camera.capture_sync())
-
-    def _truth_at(self, position: np.ndarray, category: str | None = None) -> str | None:
-        """The scene object whose grasp frame is nearest to ``position`` (of ``category``), if near."""
-        frames = self.world.object_frames()
-        ids = [o.id for o in self.scene.objects if category is None or o.category == category]
-        best = min(ids, key=lambda i: float(np.linalg.norm(frames[i].position - position)))
-        return best if float(np.linalg.norm(frames[best].position - position)) <= GRASP_NEAR_M else None
-
-    def _nearest(self, obj: TrackedObject) -> str | None:
-        """The person's view of a candidate: the object of its category there (none: not that one)."""
-        return self._truth_at(obj.position, obj.category)
-
-    def _meant(self, category: str) -> str:
-        return self.intended if category == "banana" else next(o.id for o in self.scene.objects if o.category == category)
-
-    def _lift(self, obj_id: str) -> None:
-        """The end of a pick: the banana hangs in the gripper, 20 cm up (worker thread)."""
-        pb, cid = self.world.pb, self.world.client
-        body = self.world.bodies[obj_id]
-        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
-        pb.resetBasePositionAndOrientation(body, (pos[0], pos[1], pos[2] + 0.20), orn, physicsClientId=cid)
-        self.world.step(0)  # the snapshot (ground truth) follows; no physics step: it is held
-
-    def _into_bowl(self, obj_id: str) -> None:
-        """The drop: the banana is released above the bowl's rim and falls in (worker thread)."""
-        pb, cid = self.world.pb, self.world.client
-        bowl_xy = self.world.object_frames()[self.bowl].position[:2]
-        body = self.world.bodies[obj_id]
-        _, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
-        pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
-        pb.resetBasePositionAndOrientation(body, (bowl_xy[0], bowl_xy[1], 0.14), orn, physicsClientId=cid)
-        self.world.step(480)
-
-    # -- perception and the tree ---------------------------------------------------------------------
-
-    def frame(self, t: float) -> None:
-        self.reg.update(apply_noise(self.clean, NOISE, self.rng), t)
-
-    def pose_of(self, name: str) -> TrackedObject:
-        return self.reg.locate(name) if self.mode == "proposed" else self.reg.lookup(name)
-
-    def resume(self, instance_id: int, moved_to: np.ndarray) -> None:
-        self.reg.resume(moved_instance=instance_id, moved_to=moved_to if self.mode == "proposed" else None)
-
-    def run(self) -> str:
-        frames = [0.0, 1.0] + [float(t) for t in range(1, int(MAX_TIME_S) + 1)]
-        ticks = [1.0 + TICK_S * k for k in range(int(MAX_TIME_S / TICK_S))]
-        fi = 0
-        state = "start"
-        dialogue: tuple[str, float] | None = None  # category, when the answer comes
-        ambiguous: str | None = None
-        removed = False
-        target: TrackedObject | None = None
-        resume_at = 0
-        awaiting_from = 0
-        grasp_misses = 0
-        for k, now in enumerate(ticks):
-            while fi < len(frames) and (frames[fi] < now or (frames[fi] == now and now <= 1.0)):
-                if not self.reg.paused:
-                    self.frame(frames[fi])
-                fi += 1
-            if state in ("pick", "drop", "holding"):
-                if k < resume_at:
-                    continue
-                assert target is not None
-                if state == "pick":  # the pick ends; the drop starts in the same tick
-                    self.world.physics.call_sync(self._lift, self._picked)
-                    self._render()
-                    self.resume(target.instance_id, target.position.copy())
-                    state = "holding"
-                if state == "holding":
-                    try:
-                        bowl = self.reg.lookup("bowl")
-                    except PendingFrameError as exc:
-                        self.log.append(f"{now:.1f}: the drop waits: {exc}")
-                        continue  # the drop waits; perception goes on (the banana is in the gripper)
-                    except FrameError as exc:
-                        return f"failed safely: no bowl to drop in ({exc})"
-                    self._check_drop(bowl)
-                    self.reg.pause()
-                    self.world.physics.call_sync(self._into_bowl, self._picked)
-                    self._render()
-                    release = bowl.pose_in_base.transform_point(DROP_IN_BOWL)
-                    self._drop_release = release
-                    state, resume_at = "drop", k + DROP_TICKS
-                    continue
-                self.resume(target.instance_id, self._drop_release)
-                state, awaiting_from = "dropped", self.reg.update_count
-                continue
-            if state == "dropped" and self.reg.update_count == awaiting_from:
-                continue  # the drop waits for one perception update
-            if state == "grasp-missed":
-                if k < resume_at:
-                    continue
-                assert target is not None
-                self.resume(target.instance_id, self._missed_at)
-                state = self._after_miss
-                continue
-            # Fallback [scene clear?, disambiguate]
-            if dialogue is not None:
-                category, answer_at = dialogue
-                if self.remove and not removed and now >= answer_at - 10:
-                    self.world.physics.call_sync(self.world.take_away, self.remove)
-                    self._render()
-                    removed = True
-                if not self.reg.is_ambiguous(category):
-                    dialogue = None  # the scene cleared itself: the dialogue is cancelled
-                elif now < answer_at:
-                    continue
-                else:
-                    meant = [o for _, o in self.reg.candidates(category) if self._nearest(o) == self._meant(category)]
-                    if not meant:
-                        return f"failed safely: no candidate is the {category} meant"
-                    # The person says yes to the first candidate asked about that is the one meant.
-                    self.reg.resolve(category, meant[0].instance_id)
-                    dialogue = None
-            elif ambiguous is not None:
-                if self.reg.is_ambiguous(ambiguous):
-                    dialogue = (ambiguous, now + float(self.rng.uniform(TICK_S, 35.0)))
-                    ambiguous = None
-                    continue
-                ambiguous = None
-            # "banana in bowl?": bowl first, then banana
-            try:
-                bowl = self.pose_of("bowl")
-                banana = self.pose_of("banana")
-            except LostFrameError as exc:
-                return f"failed safely: {exc}"
-            except AmbiguousFrameError as exc:
-                if state == "dropped":
-                    return f"failed safely: after the drop {exc}"
-                ambiguous = exc.category
-                continue
-            except FrameError:
-                banana = None
-            if state == "dropped":
-                if banana is None:
-                    continue  # pending or unknown: the pick below would wait too
-                assert target is not None
-                if banana.instance_id != target.instance_id:
-                    raise WrongObject(f"after the drop 'banana' is instance {banana.instance_id}, "
-                                      f"not the dropped {target.instance_id}")
-                offset = bowl.pose_in_base.inverse().transform_point(banana.position) - DROP_IN_BOWL
-                if float(np.hypot(offset[0], offset[1])) <= 0.10 and abs(offset[2]) <= 0.10:
-                    if self._truth_at(banana.position, "banana") != self.intended:
-                        raise WrongObject(f"'banana' in the bowl is {self._truth_at(banana.position)}")
-                    return "success"
-                # Not in the bowl: the tree would pick it again where the registry says it is.
-                got = self._truth_at(banana.position)
-                if got is None:
-                    grasp_misses += 1
-                    if grasp_misses > 3:
-                        return "failed safely: keeps grasping at nothing"
-                    self.log.append(f"{now:.1f}: grasp at nothing {banana.position.round(3)}")
-                    self._missed_at, self._after_miss = banana.position.copy(), state
-                    self.reg.pause()
-                    state, resume_at = "grasp-missed", k + PICK_TICKS
-                    continue
-                if got != self.intended:
-                    raise WrongObject(f"after the drop the tree would pick {got}, meant {self.intended}")
-                return "failed safely: the banana is not in the bowl"
-            # pick banana
-            try:
-                target = self.pose_of("banana")
-            except LostFrameError as exc:
-                return f"failed safely: {exc}"
-            except AmbiguousFrameError as exc:
-                ambiguous = exc.category
-                continue
-            except (PendingFrameError, UnknownFrameError):
-                continue
-            got = self._truth_at(target.position)
-            if got is None:  # nothing there (a banana taken away): the gripper closes on nothing
-                grasp_misses += 1
-                if grasp_misses > 3:
-                    return "failed safely: keeps grasping at nothing"
-                self.log.append(f"{now:.1f}: grasp at nothing {target.position.round(3)}")
-                self._missed_at, self._after_miss = target.position.copy(), state
-                self.reg.pause()
-                state, resume_at = "grasp-missed", k + PICK_TICKS
-                continue
-            if got != self.intended:
-                raise WrongObject(f"picked {got} at {target.position.round(3)} (instance {target.instance_id}), meant {self.intended}")
-            self.log.append(f"{now:.1f}: pick instance {target.instance_id} = {got}")
-            self._picked = got
-            self.reg.pause()
-            state, resume_at = "pick", k + PICK_TICKS
-        return "failed safely: out of time"
-
-    def _check_drop(self, bowl: TrackedObject) -> None:
-        if self._truth_at(bowl.position, "bowl") != self.bowl:
-            raise WrongObject(f"the drop's bowl at {bowl.position.round(3)} is no bowl")
+    def __str__(self) -> str:
+        return f"seed {self.seed}: {self.kind}: {self.why}"
 
 
-def run_once(seed: int, mode: str = "proposed", trace: Callable[[str], None] | None = None) -> str:
-    """One run; returns "success", "failed safely: …", or "WRONG: …"."""
-    if mode not in ("proposed", "current"):
-        raise ValueError(f"mode must be 'proposed' or 'current', got {mode!r}")
-    harness = _Harness(seed, mode)
-    try:
-        outcome = harness.run()
-    except WrongObject as exc:
-        outcome = f"WRONG: {exc} (seed {seed})"
-    finally:
-        harness.world.close()
-    if trace is not None:
-        for line in harness.log:
-            trace(line)
-    return outcome
+def run_once(tree: NodeSpec, seed: int, noise: DetectionNoise = TYPICAL, guess: bool = False) -> Verdict:
+    """One noisy run of the real runtime in a random fake scene, judged against ground truth."""
+    rng = np.random.default_rng(seed)
+    scene = random_scene(rng)
+    table = FakeTable.from_scene(scene)
+    meant = next(i for i, o in enumerate(table.objects) if o.category == "banana" and o.intended)
+    bowl = next(i for i, o in enumerate(table.objects) if o.category == "bowl")
+    clock = SimClock()
+    registry = GuessingRegistry(rng) if guess else FrameRegistry()
+
+    def is_intended(name: str) -> bool:
+        """The person looks at the candidate: is the object there the one they mean?"""
+        try:
+            candidate = registry.lookup(name)
+        except FrameError:
+            return False
+        index = table.nearest(candidate.position, candidate.category)
+        if index is None or np.linalg.norm(table.objects[index].position[:2] - candidate.position[:2]) > SAME_OBJECT_M:
+            return False  # nothing of that kind there (a phantom, or taken away): not the one meant
+        return table.objects[index].intended
+
+    channel: UserChannel = SimulatedUser(is_intended, clock=clock, delay_s=float(rng.uniform(0.5, 7.0)))
+    bananas = [i for i, o in enumerate(table.objects) if o.category == "banana"]
+    if len(bananas) == 2 and rng.random() < 0.3:
+        other = next(i for i in bananas if i != meant)
+
+        async def take_away(index: int) -> None:
+            table.objects[index].on_table = False
+
+        channel = ScriptedPerson(channel, [TakeAway(int(rng.integers(1, 3)), other)], take_away, clock)
+    background: list[BackgroundTask] = []
+    taken_back: list[float] = []
+    if rng.random() < 0.15:
+        after_s = float(rng.uniform(0.0, 15.0))
+
+        async def takes_it_back(stop: asyncio.Event) -> None:
+            """Once the robot knows which banana is meant, the person takes that one away (unless
+            it is in the gripper by then): its name must pass to no other banana."""
+            while "banana" not in registry.resolved():
+                if stop.is_set():
+                    return
+                await clock.sleep(0.5)
+            await clock.sleep(after_s)
+            if not stop.is_set() and meant not in robot.grasped:
+                table.objects[meant].on_table = False
+                taken_back.append(clock.now())
+
+        background.append(takes_it_back)
+    robot = FakeRobot(table, clock, skill_s=float(rng.uniform(2.0, 8.0)))
+    world = World(robot=robot, perception=NoisyCamera(FakeCamera(table, clock), noise, rng), clock=clock,
+                  channel=channel, user_position_m=USER_M, table_centre_m=TABLE_CENTRE_M, background=background)
+    outcome = asyncio.run(run_tree(tree, world, SETTINGS, registry=registry, transcript=Transcript()))
+    verdict = judge(outcome, table, robot, meant, bowl, seed)
+    verdict.taken_back = bool(taken_back)
+    return verdict
 
 
-def _outcomes(seeds: range) -> list[str]:
-    return [run_once(s) for s in seeds]
+def judge(outcome: RunOutcome, table: FakeTable, robot: FakeRobot, meant: int, bowl: int, seed: int) -> Verdict:
+    for index in robot.grasped:
+        if index != meant:
+            return Verdict("WRONG", f"grasped objects[{index}] ({table.objects[index].category}), "
+                                    f"meant objects[{meant}]", seed)
+    bowl_xy = table.objects[bowl].position[:2]
+    for index, where in robot.released:
+        if np.linalg.norm(where[:2] - bowl_xy) > IN_BOWL_M:
+            return Verdict("WRONG", f"released objects[{index}] at {where[:2].round(3)}, the bowl is at "
+                                    f"{bowl_xy.round(3)}", seed)
+    banana = table.objects[meant]
+    in_bowl = banana.on_table and float(np.linalg.norm(banana.position[:2] - bowl_xy)) <= IN_BOWL_M
+    if outcome.success and not in_bowl:
+        return Verdict("WRONG", "the runtime claims success, the meant banana is not in the bowl", seed)
+    if outcome.success:
+        return Verdict("success", f"{len(outcome.questions)} questions, {len(robot.grasped)} grasps", seed)
+    return Verdict("failed safely", outcome.error or "?", seed)
 
 
-def test_never_the_wrong_banana_in_30_noisy_runs() -> None:
-    outcomes = _outcomes(range(30))
-    assert not [o for o in outcomes if o.startswith("WRONG")]
-    assert sum(o == "success" for o in outcomes) >= 27, outcomes
+def verdicts(tree: NodeSpec, seeds: range, noise: DetectionNoise = TYPICAL, guess: bool = False) -> list[Verdict]:
+    return [run_once(tree, s, noise, guess) for s in seeds]
+
+
+def check_never_wrong(found: list[Verdict], min_success: float) -> None:
+    """No run wrong; of the runs whose banana stayed on the table, at least ``min_success`` succeed."""
+    wrong = [str(v) for v in found if v.kind == "WRONG"]
+    assert not wrong, wrong
+    could = [v for v in found if not v.taken_back]
+    succeeded = [v for v in could if v.kind == "success"]
+    assert len(succeeded) >= min_success * len(could), [str(v) for v in could if v.kind != "success"]
+
+
+def test_never_the_wrong_banana_in_30_noisy_runs_of_the_runtime(learned_tree: NodeSpec) -> None:
+    check_never_wrong(verdicts(learned_tree, range(30)), min_success=0.9)
+
+
+def test_the_check_catches_a_runtime_that_guesses_which_banana(learned_tree: NodeSpec) -> None:
+    found = verdicts(learned_tree, range(8), guess=True)
+    assert [v for v in found if v.kind == "WRONG"], [str(v) for v in found]
 
 
 @pytest.mark.slow
-def test_never_the_wrong_banana_in_200_noisy_runs() -> None:
-    outcomes = _outcomes(range(1000, 1200))
-    assert not [o for o in outcomes if o.startswith("WRONG")], [o for o in outcomes if o.startswith("WRONG")]
-    assert sum(o == "success" for o in outcomes) >= 190, [o for o in outcomes if o != "success"]
+def test_never_the_wrong_banana_in_1000_noisy_runs_of_the_runtime(learned_tree: NodeSpec) -> None:
+    check_never_wrong(verdicts(learned_tree, range(1000, 2000)), min_success=0.95)
+
+
+@pytest.mark.slow
+def test_never_the_wrong_banana_in_300_runs_with_a_detector_that_blinks_more_often(learned_tree: NodeSpec) -> None:
+    check_never_wrong(verdicts(learned_tree, range(5000, 5300), noise=HARSH), min_success=0.95)

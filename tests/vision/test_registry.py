@@ -288,6 +288,23 @@ def test_the_moved_object_only_takes_a_detection_near_where_it_was_released():
     assert reg.locate("banana").position[0] == pytest.approx(0.51)
 
 
+def test_the_moved_object_is_found_in_a_frame_that_also_shows_an_unknown_banana():
+    # Found by the never-wrong runs: the frame's other leftover banana was compared with the
+    # moved one by value (numpy poses), and the perception task crashed.
+    reg = FrameRegistry()
+    t = see(reg, [*BANANAS, BOWL])
+    moved = reg.lookup("banana_1").instance_id
+    reg.resolve("banana", moved)
+    reg.pause()
+    reg.resume(moved_instance=moved, moved_to=[0.52, 0.25, 0.08])
+    frame = [det("banana", 0.30, -0.35), det(*BANANAS[1]), det("banana", 0.51, 0.24), det(*BOWL)]
+    reg.update(frame, t)
+    reg.update(frame, t + 1)
+    assert reg.locate("banana").instance_id == moved
+    assert reg.locate("banana").position[0] == pytest.approx(0.51)
+    assert len(reg.tracks()) == 4  # the unknown banana is a track of its own
+
+
 def test_a_second_resume_before_the_object_was_seen_keeps_both_places():
     reg = FrameRegistry()
     t = see(reg, [BANANAS[0], BOWL])
