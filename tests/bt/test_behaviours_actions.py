@@ -18,8 +18,9 @@ from py_trees.common import Status
 
 from bt.behaviours.actions import Drop, OpenGripper, Pick, Place
 from bt.behaviours.conditions import ObjectRoughlyAt, SceneClear
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import EventKind, ExecutionContext
 from bt.builder import build_tree
+from bt.node_kinds import NodeKind
 from bt.tree_spec import NodeSpec
 from core.robot import GraspMissedError, ObjectSlippedError, UnreachableError
 from tests.bt.ticking import async_test, context, settle, tick
@@ -60,12 +61,12 @@ def holding(ctx: ExecutionContext, robot: ManualRobot, registry: FrameRegistry) 
 
 def test_building_and_setting_up_a_tree_starts_no_skill() -> None:
     leaf = {"object": "banana", "position": [0.0, 0.0, 0.0], "orientation": DOWN}
-    spec = NodeSpec("sequence", children=(
-        NodeSpec("fallback", children=(NodeSpec("scene_clear"), NodeSpec("disambiguate"))),
-        NodeSpec("fallback", children=(NodeSpec("gripper_open"), NodeSpec("open_gripper"))),
-        NodeSpec("pick", leaf),
-        NodeSpec("drop", {**leaf, "frame": "bowl"}),
-        NodeSpec("place", {**leaf, "frame": "bowl"}),
+    spec = NodeSpec(NodeKind.SEQUENCE, children=(
+        NodeSpec(NodeKind.FALLBACK, children=(NodeSpec(NodeKind.SCENE_CLEAR), NodeSpec(NodeKind.DISAMBIGUATE))),
+        NodeSpec(NodeKind.FALLBACK, children=(NodeSpec(NodeKind.GRIPPER_OPEN), NodeSpec(NodeKind.OPEN_GRIPPER))),
+        NodeSpec(NodeKind.PICK, leaf),
+        NodeSpec(NodeKind.DROP, {**leaf, "frame": "bowl"}),
+        NodeSpec(NodeKind.PLACE, {**leaf, "frame": "bowl"}),
     ))
     robot, dialogue = ManualRobot(), ManualDialogue()
     ctx = context(robot, dialogue=dialogue)
@@ -108,7 +109,7 @@ async def test_pick_grasps_at_the_learned_pose_in_the_object_frame_centred_acros
     assert np.allclose(call.position, [0.40, 0.11, 0.018 - 0.01], atol=1e-9)
     assert call.release_hint is not None
     assert np.allclose(call.release_hint.position, [0.50, -0.20, 0.056], atol=1e-9)
-    assert [e.kind for e in ctx.events] == ["pick_started"]
+    assert [e.kind for e in ctx.events] == [EventKind.PICK_STARTED]
     assert ctx.events[0].detail["instance"] == registry.lookup("banana").instance_id
 
 
@@ -127,7 +128,7 @@ async def test_pick_pauses_perception_while_it_runs_and_holds_the_banana_when_it
     assert await tick(action, ctx) == Status.SUCCESS
     assert not registry.paused
     assert ctx.blackboard.held == banana
-    assert ctx.events[-1].kind == "picked" and ctx.events[-1].detail["instance"] == banana
+    assert ctx.events[-1].kind == EventKind.PICKED and ctx.events[-1].detail["instance"] == banana
 
 
 @async_test
@@ -142,7 +143,7 @@ async def test_pick_fails_with_the_skills_reason_and_records_it() -> None:
     assert await tick(action, ctx) == Status.FAILURE
     assert action.feedback_message == "the gripper closed on nothing"
     assert ctx.last_failure == "pick banana: the gripper closed on nothing"
-    assert ctx.events[-1].kind == "skill_failed"
+    assert ctx.events[-1].kind == EventKind.SKILL_FAILED
     assert ctx.events[-1].detail == {"action": "pick banana", "reason": "the gripper closed on nothing"}
     assert ctx.blackboard.held is None and not registry.paused and ctx.running_skills == 0
 
@@ -319,7 +320,7 @@ async def test_drop_succeeds_only_once_perception_has_seen_where_the_banana_went
     await settle()
     assert await tick(action, ctx) == Status.RUNNING  # dropped, not seen yet
     assert await tick(action, ctx) == Status.RUNNING
-    assert ctx.blackboard.held is None and ctx.events[-1].kind == "dropped"
+    assert ctx.blackboard.held is None and ctx.events[-1].kind == EventKind.DROPPED
     assert ctx.events[-1].detail["held"] == banana
     see(registry, [sighting("banana", 0.50, -0.20), BOWL], frames=1)
     assert await tick(action, ctx) == Status.SUCCESS
@@ -339,7 +340,7 @@ async def test_place_releases_the_banana_at_the_pose_in_the_reference_frame() ->
     await tick(action, ctx)
     see(registry, [sighting("banana", 0.52, -0.20), BOWL], frames=1)
     assert await tick(action, ctx) == Status.SUCCESS
-    assert [e.kind for e in ctx.events] == ["placed_started", "placed"]
+    assert [e.kind for e in ctx.events] == [EventKind.PLACE_STARTED, EventKind.PLACED]
 
 
 @async_test

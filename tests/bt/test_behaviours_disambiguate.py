@@ -13,7 +13,7 @@ from py_trees.common import Status
 
 from agent.disambiguation.dialogue import DisambiguationFailedError
 from bt.behaviours.conditions import ObjectRoughlyAt, SceneClear
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import EventKind, ExecutionContext
 from bt.behaviours.disambiguate import Disambiguate
 from tests.bt.ticking import async_test, context, settle, tick
 from tests.fakes import ManualDialogue, ManualRobot, see, sighting
@@ -42,7 +42,7 @@ async def test_disambiguate_is_running_while_the_dialogue_runs() -> None:
     assert dialogue.asked == ["banana"]
     assert await tick(action, ctx) == Status.RUNNING
     assert dialogue.asked == ["banana"]  # one dialogue, polled
-    assert ctx.events[0].kind == "disambiguation_started"
+    assert ctx.events[0].kind == EventKind.DISAMBIGUATION_STARTED
     assert ctx.events[0].detail == {"category": "banana", "candidates": ["banana_1", "banana_2"]}
 
 
@@ -57,7 +57,7 @@ async def test_the_chosen_banana_takes_the_plain_name_and_the_scene_is_clear_aga
     assert await tick(action, ctx) == Status.SUCCESS
     assert registry.lookup("banana").instance_id == right
     assert ctx.blackboard.scene_clear is True and ctx.blackboard.target is None
-    assert ctx.events[-1].kind == "resolved"
+    assert ctx.events[-1].kind == EventKind.RESOLVED
     assert ctx.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
     assert ctx.abort_reason is None
 
@@ -71,7 +71,7 @@ async def test_a_failed_dialogue_fails_and_aborts_the_run_without_a_guess() -> N
     await settle()
     assert await tick(action, ctx) == Status.FAILURE
     assert ctx.abort_reason == "could not tell which banana is meant: no clear answer after 2 tries"
-    assert ctx.events[-1].kind == "disambiguation_failed"
+    assert ctx.events[-1].kind == EventKind.DISAMBIGUATION_FAILED
     assert registry.is_ambiguous("banana") and ctx.blackboard.scene_clear is False
 
 
@@ -106,7 +106,7 @@ async def test_the_dialogue_is_cancelled_when_the_person_takes_a_banana_away() -
     assert await tick(action, ctx) == Status.SUCCESS
     await settle()
     assert dialogue.cancelled == ["banana"]
-    assert ctx.events[-1].kind == "disambiguation_cancelled"
+    assert ctx.events[-1].kind == EventKind.DISAMBIGUATION_CANCELLED
     assert ctx.blackboard.scene_clear is True and ctx.abort_reason is None
     assert registry.resolved() == {}  # nobody chose: the remaining banana is the only one
 
