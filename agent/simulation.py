@@ -66,15 +66,24 @@ class RunSettings:
 ChannelFactory = Callable[[Callable[[str], bool], Clock], UserChannel]
 
 
-def make_detector(settings: RunSettings) -> Detector:
-    """The detector the settings name (``--detector``); a DETR checkpoint loads from disk only."""
-    if settings.detector == "sim":
-        return SegmentationDetector(noise=settings.detection_noise, rng=np.random.default_rng(settings.seed + 1))
+def check_detector(settings: RunSettings) -> None:
+    """Refuse a detector choice that cannot work, before anything starts (exit 2)."""
+    if settings.detector not in DETECTOR_KINDS:
+        raise BadInputError(f"unknown --detector {settings.detector!r} (choose from {', '.join(DETECTOR_KINDS)})")
     if settings.detector == "detr":
         if settings.detector_checkpoint is None:
             raise BadInputError("--detector detr needs --detector-checkpoint DIR (a local transformers checkpoint)")
         if not Path(settings.detector_checkpoint).is_dir():
             raise BadInputError(f"--detector-checkpoint {settings.detector_checkpoint}: no such folder")
+
+
+def make_detector(settings: RunSettings) -> Detector:
+    """The detector the settings name (``--detector``); a DETR checkpoint loads from disk only."""
+    check_detector(settings)
+    if settings.detector == "sim":
+        return SegmentationDetector(noise=settings.detection_noise, rng=np.random.default_rng(settings.seed + 1))
+    if settings.detector == "detr":
+        assert settings.detector_checkpoint is not None  # check_detector
         from vision.detr import DetrDetector
 
         detector: Detector = DetrDetector(settings.detector_checkpoint)
@@ -83,7 +92,7 @@ def make_detector(settings: RunSettings) -> Detector:
 
             detector = NoisyDetector(detector, settings.detection_noise, np.random.default_rng(settings.seed + 1))
         return detector
-    raise BadInputError(f"unknown --detector {settings.detector!r} (choose from {', '.join(DETECTOR_KINDS)})")
+    raise AssertionError(settings.detector)  # check_detector refused it
 
 
 class SimulatedRun:

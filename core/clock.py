@@ -120,7 +120,8 @@ class SimClock:
         task = asyncio.current_task()
         self._enter_wait(task, wake, inner)
         try:
-            await asyncio.wait({inner, wake}, return_when=asyncio.FIRST_COMPLETED)
+            waiting: set[asyncio.Future[Any]] = {inner, wake}
+            await asyncio.wait(waiting, return_when=asyncio.FIRST_COMPLETED)
         except asyncio.CancelledError:
             inner.cancel()
             raise

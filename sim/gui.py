@@ -97,7 +97,7 @@ class WindowCamera:
 _FAR_PLANE_M = 10000.0
 
 
-def ray_hits_sphere(origin: np.ndarray, direction: np.ndarray, centre: Sequence[float], radius: float) -> bool:
+def ray_hits_sphere(origin: np.ndarray, direction: np.ndarray, centre: Sequence[float] | np.ndarray, radius: float) -> bool:
     """True when the ray (unit direction) passes within ``radius`` of ``centre``, in front of its origin."""
     to_centre = np.asarray(centre, dtype=float) - origin
     along = float(to_centre @ direction)

@@ -155,6 +155,7 @@ def _prepare(model: str, visual: str = "full") -> str:
             if str(path) not in boxes:
                 boxes[str(path)] = _bounding_box(path)
             centre, extents = boxes[str(path)]
+            assert geometry is not None  # the mesh was found inside it
             geometry.remove(mesh)
             ET.SubElement(geometry, "box", size=" ".join(f"{e:.5f}" for e in extents))
             origin = part.find("origin")

@@ -78,7 +78,7 @@ class _DropSavedNotice(io.TextIOBase):
         self._inner = inner
         self._drop_newline = False
 
-    def write(self, s: str) -> int:  # type: ignore[override]
+    def write(self, s: str) -> int:
         if s.startswith(self._NOTICE):
             self._drop_newline = not s.endswith("\n")
             return len(s)

@@ -57,7 +57,9 @@ def _torch() -> Any:
 def load_detr(checkpoint: str | Path) -> Any:
     """A DETR-style model from a local directory or an already cached hub name, never downloaded."""
     from transformers import AutoConfig, AutoModelForObjectDetection, DetrForSegmentation
+    from transformers.utils import logging as hf_logging
 
+    hf_logging.disable_progress_bar()  # stderr is for the command's one-line reason
     where = str(checkpoint)
     try:
         config = AutoConfig.from_pretrained(where, local_files_only=True)
@@ -107,8 +109,8 @@ def boxes_to_pixels(boxes_cxcywh: NDArray[np.float64], width: int, height: int) 
     return out
 
 
-def mask_from_box_and_depth(frame: CameraFrame, box: Sequence[float], min_height_m: float = 0.005,
-                            border_px: int = 3) -> NDArray[np.bool_]:
+def mask_from_box_and_depth(frame: CameraFrame, box: Sequence[float] | NDArray[np.float64],
+                            min_height_m: float = 0.005, border_px: int = 3) -> NDArray[np.bool_]:
     """The pixels of ``box`` that stand above the table, as one connected part.
 
     The table's height is read off a ring just outside the box (its lower fifth, so an object
@@ -258,9 +260,12 @@ def tiny_detr(num_queries: int = 5, seed: int = 0, segmentation: bool = False) -
     torch = _torch()
     from transformers import DetrConfig, DetrForObjectDetection, DetrForSegmentation, ResNetConfig
 
-    backbone = ResNetConfig(embedding_size=8, hidden_sizes=[8, 8, 16, 16], depths=[1, 1, 1, 1], layer_type="basic",
+    # transformers' annotations lag the keyword arguments its configs accept (hence the ignores)
+    backbone = ResNetConfig(embedding_size=8, hidden_sizes=[8, 8, 16, 16], depths=[1, 1, 1, 1],  # type: ignore[call-arg]
+                            layer_type="basic",
                             out_features=["stage1", "stage2", "stage3", "stage4"] if segmentation else ["stage4"])
-    config = DetrConfig(use_timm_backbone=False, use_pretrained_backbone=False, backbone_config=backbone,
+    config = DetrConfig(use_timm_backbone=False, use_pretrained_backbone=False,  # type: ignore[call-arg]
+                        backbone_config=backbone,
                         num_queries=num_queries, d_model=16, encoder_layers=1, decoder_layers=1,
                         encoder_attention_heads=8, decoder_attention_heads=8, encoder_ffn_dim=32, decoder_ffn_dim=32,
                         num_labels=len(COCO_ID2LABEL), id2label=dict(COCO_ID2LABEL),

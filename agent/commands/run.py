@@ -49,7 +49,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     from agent.runtime import RuntimeSettings
-    from agent.simulation import RunSettings
+    from agent.simulation import RunSettings, check_detector
     from vision.noise import DetectionNoise
 
     if args.gui:
@@ -75,6 +75,7 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
                       slip_probability=args.slip_probability)
+    check_detector(run)
     user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
                         engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user

@@ -267,10 +267,10 @@ class DialogueManager:
         boxes = view_boxes(live, view, self.generator.table_center_m)
         if choice.side:
             order = lateral_order(boxes)
-            return live[order[0] if choice.side == "left" else order[-1]].name
+            return str(live[order[0] if choice.side == "left" else order[-1]].name)
         if choice.distance:
             order = depth_order(boxes)
-            return live[order[0] if choice.distance == "near" else order[-1]].name
+            return str(live[order[0] if choice.distance == "near" else order[-1]].name)
         return None
 
 

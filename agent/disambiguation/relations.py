@@ -225,7 +225,8 @@ def analytic_informativeness(boxes_a: np.ndarray, boxes_b: np.ndarray, relation_
     proximity = np.exp(-dist / 0.35)
     directional = presence * (0.35 + 0.65 * clarity) * (0.55 + 0.45 * proximity)
     touching = presence * (0.45 + 0.55 * np.clip(1.0 - dist / CLOSE_M, 0.0, 1.0))
-    return np.where(r == 4, touching, directional)
+    scores: np.ndarray = np.where(r == 4, touching, directional)
+    return scores
 
 
 class PresenceModel(Protocol):

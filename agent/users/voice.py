@@ -271,10 +271,10 @@ def make_channel(kind: str, inner_sim_user: UserChannel | None, settings: Speech
     if kind == "answers":
         if not settings.answers_file:
             raise ChannelSetupError("the answers channel needs an answers file (--answers FILE)")
-        stt = None
+        replay_stt: SpeechToText | None = None
         if ReplayChannel.needs_recognizer(settings.answers_file):
-            stt = make_recognizer(settings.engine, settings.vosk_model)
-        return ReplayChannel.from_file(settings.answers_file, clock, stt, out=sys.stdout)
+            replay_stt = make_recognizer(settings.engine, settings.vosk_model)
+        return ReplayChannel.from_file(settings.answers_file, clock, replay_stt, out=sys.stdout)
     if kind == "voice":
         from speech.audio import MicrophoneSource, SpeakerSink, require_audio_devices
 

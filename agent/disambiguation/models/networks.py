@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from typing import Any
+
 import numpy as np
 
 from agent.disambiguation.relations import DIRECTION_CLASSES, PAIR_RELATIONS, RelationError
@@ -25,7 +27,7 @@ PAIR_INPUTS = 8
 INFO_INPUTS = PAIR_INPUTS + len(PAIR_RELATIONS)
 
 
-def _torch_modules():  # torch is imported only to build or train the networks
+def _torch_modules() -> tuple[type[Any], type[Any]]:  # torch is imported only to build or train the networks
     import torch
     from torch import nn
 
@@ -55,16 +57,17 @@ def _torch_modules():  # torch is imported only to build or train the networks
             )
 
         def forward(self, x: torch.Tensor) -> torch.Tensor:
-            return self.body(x).squeeze(-1)
+            logits: torch.Tensor = self.body(x).squeeze(-1)
+            return logits
 
     return PresenceNet, InformativenessNet
 
 
-def build_presence_net():
+def build_presence_net() -> Any:
     return _torch_modules()[0]()
 
 
-def build_informativeness_net():
+def build_informativeness_net() -> Any:
     return _torch_modules()[1]()
 
 

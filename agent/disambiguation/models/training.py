@@ -14,8 +14,10 @@ from __future__ import annotations
 
 import io
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -31,6 +33,9 @@ from agent.disambiguation.relations import (
 from core.atomic_io import atomic_write_bytes
 
 log = logging.getLogger(__name__)
+
+#: A loss over the network's output and the target tensors (torch objects, typed loosely: torch loads lazily).
+LossFn = Callable[[Any, list[Any]], Any]
 
 
 @dataclass(frozen=True)
@@ -71,7 +76,7 @@ def generated_pairs(rng: np.random.Generator, n_pairs: int) -> tuple[np.ndarray,
     return np.vstack(a_rows)[:n_pairs], np.vstack(b_rows)[:n_pairs]
 
 
-def _train(net, inputs, targets, loss_fn, options: TrainingOptions) -> None:
+def _train(net: Any, inputs: np.ndarray, targets: list[np.ndarray], loss_fn: LossFn, options: TrainingOptions) -> None:
     import torch
 
     torch.manual_seed(options.seed)
@@ -83,7 +88,7 @@ def _train(net, inputs, targets, loss_fn, options: TrainingOptions) -> None:
         torch.set_num_threads(previous_threads)
 
 
-def _epochs(net, inputs, targets, loss_fn, options: TrainingOptions) -> None:
+def _epochs(net: Any, inputs: np.ndarray, targets: list[np.ndarray], loss_fn: LossFn, options: TrainingOptions) -> None:
     import torch
 
     opt = torch.optim.Adam(net.parameters(), lr=options.learning_rate)
@@ -106,7 +111,7 @@ def _epochs(net, inputs, targets, loss_fn, options: TrainingOptions) -> None:
             log.info("epoch %d loss %.4f", epoch, total / n)
 
 
-def train_presence(options: TrainingOptions = TrainingOptions()):
+def train_presence(options: TrainingOptions = TrainingOptions()) -> Any:
     """A PresenceNet trained on analytic labels (direction class, close_to)."""
     import torch
     from torch.nn import functional as F
@@ -116,10 +121,10 @@ def train_presence(options: TrainingOptions = TrainingOptions()):
     rng = np.random.default_rng(options.seed)
     a, b = generated_pairs(rng, options.presence_pairs)
     p = analytic_presence(a, b)
-    targets = [direction_class(p).astype(np.int64), (p[:, 4] > 0.5).astype(np.float32)]
+    targets: list[np.ndarray] = [direction_class(p).astype(np.int64), (p[:, 4] > 0.5).astype(np.float32)]
     net = build_presence_net()
 
-    def loss(out, ys):
+    def loss(out: Any, ys: list[Any]) -> Any:
         direction, close = out
         return F.cross_entropy(direction, ys[0]) + F.binary_cross_entropy_with_logits(close, ys[1])
 
@@ -127,7 +132,7 @@ def train_presence(options: TrainingOptions = TrainingOptions()):
     return net.eval().requires_grad_(False) if isinstance(net, torch.nn.Module) else net
 
 
-def train_informativeness(options: TrainingOptions = TrainingOptions()):
+def train_informativeness(options: TrainingOptions = TrainingOptions()) -> Any:
     """An InformativenessNet trained on analytic informativeness (soft targets), all relations."""
     from torch.nn import functional as F
 
@@ -140,14 +145,14 @@ def train_informativeness(options: TrainingOptions = TrainingOptions()):
     y = analytic_informativeness(a, b, r).astype(np.float32)
     net = build_informativeness_net()
 
-    def loss(out, ys):
+    def loss(out: Any, ys: list[Any]) -> Any:
         return F.binary_cross_entropy_with_logits(out, ys[0])
 
     _train(net, info_input(a, b, r), [y], loss, options)
     return net.eval().requires_grad_(False)
 
 
-def numpy_state(net) -> dict[str, np.ndarray]:
+def numpy_state(net: Any) -> dict[str, np.ndarray]:
     return {k: v.detach().cpu().numpy().astype(np.float32) for k, v in net.state_dict().items()}
 
 
@@ -160,7 +165,7 @@ def save_state(state: dict[str, np.ndarray], path: str | Path) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
-def agreement(presence, informativeness, *, pairs: int = 20_000, seed: int = 12345) -> Agreement:
+def agreement(presence: Any, informativeness: Any, *, pairs: int = 20_000, seed: int = 12345) -> Agreement:
     """How often the given models agree with the analytic labels on unseen generated pairs."""
     rng = np.random.default_rng(seed)
     a, b = generated_pairs(rng, pairs)
