@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 
 from agent.commands.run import add_run_options, print_dialogue, print_outcome, settings_from
@@ -17,6 +18,20 @@ from core.errors import BadInputError, TaskFailedError
 from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS
 from core.atomic_io import atomic_write_text
 from bt.tree_spec import ascii_tree
+
+
+#: Where the demo keeps the spoken conversation unless told otherwise (``--save-audio``).
+DEFAULT_CONVERSATION = "clarify-bt-demo.wav"
+
+
+def conversation_path(args: argparse.Namespace, experiment: str, n_experiments: int) -> str | None:
+    """The WAV of one experiment's conversation: ``--save-audio`` (default on for sim-voice), one per experiment."""
+    if args.user != "sim-voice" or args.no_save_audio:
+        return None
+    path = Path(args.save_audio or DEFAULT_CONVERSATION)
+    if n_experiments > 1:
+        path = path.with_name(f"{path.stem}-{experiment}{path.suffix or '.wav'}")
+    return str(path)
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -30,7 +45,7 @@ def handle(args: argparse.Namespace) -> int:
     from speech.errors import SpeechError
 
     names = EXPERIMENT_NAMES if args.experiment == "all" else (args.experiment,)
-    run_settings, user_settings = settings_from(args)
+    run_settings, user_settings = settings_from(args)  # the demo names one conversation file per experiment
     with tempfile.TemporaryDirectory(prefix="clarify-bt-demo-") as tmp:
         demos_dir = Path(args.demos_dir) if args.demos_dir else Path(tmp) / "demos"
         print(f"1. teaching: {args.demonstrations} scripted demonstrations (put the banana in the bowl) -> {demos_dir}")
@@ -46,12 +61,16 @@ def handle(args: argparse.Namespace) -> int:
             except SceneError as exc:  # a built-in scene must be valid: this is a bug, say so plainly
                 raise BadInputError(f"built-in experiment {name}: {exc}") from exc
             print(f"3. experiment {name}: {', '.join(o.category for o in scene.objects)}")
+            audio_path = conversation_path(args, name, len(names))
             try:
-                report = run_task(learned.tree, scene, run_settings, channel_factory(user_settings))
+                report = run_task(learned.tree, scene, run_settings,
+                                  channel_factory(replace(user_settings, save_audio=audio_path)))
             except (SpeechError, ScenarioError) as exc:
                 raise BadInputError(str(exc)) from exc
             print_dialogue(report)
             print_outcome(report)
+            if audio_path is not None and Path(audio_path).is_file():
+                print(f"   the conversation, as spoken and heard: {Path(audio_path).resolve()}")
             reports[name] = report
     if args.report:
         if len(reports) == 1:
@@ -72,4 +91,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     parser.add_argument("--demonstrations", type=int, default=3, metavar="N", help="demonstrations to record")
     parser.add_argument("--demos-dir", metavar="DIR", help="keep the recorded demonstrations here")
     add_run_options(parser)
-    parser.set_defaults(handler=handle)
+    parser.add_argument("--no-save-audio", action="store_true",
+                        help=f"do not keep the spoken conversation (default: {DEFAULT_CONVERSATION} for sim-voice)")
+    # The demo of a voice-driven robot speaks and listens: the simulated person answers through TTS
+    # and the recogniser (--user sim stays for text only).
+    parser.set_defaults(handler=handle, user="sim-voice")

@@ -43,6 +43,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
     parser.add_argument("--slip-probability", type=float, default=0.0, metavar="P",
                         help="fault injection: a carried object slips out of the gripper with probability P")
+    parser.add_argument("--save-audio", metavar="FILE.wav",
+                        help="sim-voice: save the whole spoken conversation (robot and person) as one WAV")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
     parser.add_argument("--render", metavar="F.svg", help="draw the tree with each node's last status in colour")
 
@@ -76,8 +78,14 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
                       slip_probability=args.slip_probability)
     check_detector(run)
+    if args.user == "voice" and not args.answers:  # before any work: a person needs a microphone and a speaker
+        from speech.audio import require_audio_devices
+
+        require_audio_devices()
+    if args.save_audio and args.user != "sim-voice":
+        raise BadInputError(f"--save-audio records the sim-voice conversation; --user {args.user} has none to save")
     user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
-                        engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
+                        save_audio=args.save_audio, engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user
 
 

@@ -36,6 +36,8 @@ class Heard:
     confidence: float = 1.0
     audio_s: float = 0.0  # length of the answer's audio, 0 for typed answers
     source: str = ""  # e.g. a WAV path when replaying
+    #: Which recogniser decided, e.g. "vosk (vosk-model-small-en-us-0.15)"; empty for typed answers.
+    engine: str = ""
 
 
 class ChannelClosedError(ClarifyError, RuntimeError):

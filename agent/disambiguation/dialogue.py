@@ -36,6 +36,14 @@ __all__ = ["DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Sc
 log = logging.getLogger(__name__)
 
 
+def _heard_line(heard: Heard) -> str:
+    """The person's turn as the transcript shows it; a recognised answer says who heard it, how surely."""
+    text = heard.text or "(silence)"
+    if heard.engine:
+        return f"{text}  [heard by {heard.engine}, confidence {heard.confidence:.2f}]"
+    return text
+
+
 class DisambiguationFailedError(TaskFailedError, RuntimeError):
     """The round ended without a candidate the robot may act on; ``reason`` is one line."""
 
@@ -176,7 +184,7 @@ class DialogueManager:
                 QuestionRecord(question.text, question.candidates, heard.text, understood.intent, question.about,
                                self.clock.now())
             )
-            self.transcript.add(self.clock.now(), "user", heard.text or "(silence)")
+            self.transcript.add(self.clock.now(), "user", _heard_line(heard))
             log.info("asked %r, heard %r: %s", question.text, heard.text, understood.intent)
             if understood.is_answer:
                 return understood, heard.confidence

@@ -33,6 +33,7 @@ class UserSettings:
     voice: str | None = None
     rate_wpm: int | None = None
     listen_timeout_s: float = 8.0
+    save_audio: str | None = None  #: sim-voice: the whole conversation as one WAV
 
 
 def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], Clock], UserChannel]:
@@ -55,7 +56,7 @@ def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], 
 
         speech = SpeechSettings(engine=settings.engine, vosk_model=settings.vosk_model, voice=settings.voice,
                                 rate=settings.rate_wpm, listen_timeout_s=settings.listen_timeout_s,
-                                answers_file=settings.answers_file)
+                                answers_file=settings.answers_file, save_audio=settings.save_audio)
         kind = "answers" if settings.answers_file is not None else settings.kind
         return make_channel(kind, sim_user() if kind == "sim-voice" else None, speech, clock)
 

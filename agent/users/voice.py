@@ -31,6 +31,7 @@ from agent.disambiguation import intents
 from agent.disambiguation.channel import ChannelClosedError, Heard, Question, UserChannel
 from core.clock import Clock
 from speech.errors import AudioFileError
+from speech.conversation import ConversationRecording
 from speech.recognizers.base import SpeechToText
 from speech.tts import TextToSpeech
 from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
@@ -55,6 +56,7 @@ class SpeechSettings:
     listen_timeout_s: float = 8.0  #: how long to wait for the person to start answering
     user_voice: str = "en-us+f3"  #: voice of the simulated user in sim-voice runs (en-gb's "no" is often lost by pocketsphinx)
     answers_file: str | None = None  #: ``--answers FILE`` for the "answers" kind
+    save_audio: str | None = None  #: write the whole conversation here as one WAV (sim-voice)
 
 
 def expected_phrases_default() -> tuple[str, ...]:
@@ -74,6 +76,12 @@ def expected_phrases(question: Question) -> tuple[str, ...]:
 ROOM_SILENCE_S = 0.3
 
 
+def engine_label(stt: SpeechToText) -> str:
+    """Which recogniser (and model) decides, as transcripts and reports name it."""
+    model = getattr(stt, "model_path", None)
+    return f"{stt.name} ({Path(model).name})" if model else stt.name
+
+
 def _with_room_silence(audio: np.ndarray) -> np.ndarray:
     pad = np.zeros(int(ROOM_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)
     return np.concatenate([pad, np.asarray(audio, dtype=np.int16), pad])
@@ -83,16 +91,21 @@ class SimVoiceChannel:
     """A simulated user heard through real TTS and STT (``--user sim-voice``)."""
 
     def __init__(self, inner: UserChannel, tts: TextToSpeech, stt: SpeechToText, clock: Clock,
-                 robot_tts: TextToSpeech | None = None) -> None:
+                 robot_tts: TextToSpeech | None = None, recording: ConversationRecording | None = None,
+                 save_audio: str | None = None) -> None:
         self._inner = inner
         self._tts = tts  # the user's voice
         self._robot_tts = robot_tts
         self._stt = stt
         self._clock = clock
+        #: every utterance, kept when ``save_audio`` names a WAV to write on close
+        self.recording = recording if recording is not None else ConversationRecording()
+        self.save_audio = save_audio
 
     async def _robot_says(self, text: str) -> None:
         if self._robot_tts is not None:
             synthesis = await self._robot_tts.synthesize(text)
+            self.recording.add("robot", self._clock.now(), synthesis.audio)
             await self._clock.sleep(synthesis.duration_s)
 
     async def say(self, text: str) -> None:
@@ -108,13 +121,17 @@ class SimVoiceChannel:
         synthesis = await self._tts.synthesize(answer.text)
         # Heard as a microphone would hear it: with the room's quiet before and after the words
         # (a synthesised clip starts and ends on them; short words are then often lost).
-        recognition = await self._stt.transcribe(_with_room_silence(synthesis.audio), expected_phrases(question))
+        heard_audio = _with_room_silence(synthesis.audio)
+        self.recording.add("user", self._clock.now(), heard_audio)
+        recognition = await self._stt.transcribe(heard_audio, expected_phrases(question))
         await self._clock.sleep(synthesis.duration_s)
         log.info("sim-voice: user said %r, heard %r (%.2f)", answer.text, recognition.text, recognition.confidence)
         return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=synthesis.duration_s,
-                     source=f"sim-voice:{answer.text}")
+                     source=f"sim-voice:{answer.text}", engine=engine_label(self._stt))
 
     async def close(self) -> None:
+        if self.save_audio is not None and self.recording.utterances:
+            self.recording.save(self.save_audio)
         await self._inner.close()
         await self._stt.close()
         await self._tts.close()
@@ -199,7 +216,7 @@ class ReplayChannel:
         recognition = await self._stt.transcribe(audio, expected_phrases(question))
         await self._clock.sleep(duration_s(audio))
         return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=duration_s(audio),
-                     source=line)
+                     source=line, engine=engine_label(self._stt))
 
     async def close(self) -> None:
         if self._stt is not None:
@@ -265,7 +282,7 @@ def make_channel(kind: str, inner_sim_user: UserChannel | None, settings: Speech
             raise ChannelSetupError("sim-voice needs a simulated user to answer")
         stt = make_recognizer(settings.engine, settings.vosk_model)
         return SimVoiceChannel(inner_sim_user, Pyttsx3Speaker(settings.user_voice), stt, clock,
-                               robot_tts=Pyttsx3Speaker(settings.voice, settings.rate))
+                               robot_tts=Pyttsx3Speaker(settings.voice, settings.rate), save_audio=settings.save_audio)
     if kind == "text":
         return TextChannel(clock)
     if kind == "answers":
@@ -307,7 +324,7 @@ class VoiceChannel:
         result = await listen(self._source, self._stt, expected_phrases(question), self._clock,
                               listen_timeout_s=listen_timeout_s, end_silence_s=self._end_silence_s)
         return Heard(text=result.recognition.text, confidence=result.recognition.confidence,
-                     audio_s=result.speech_s, source="microphone")
+                     audio_s=result.speech_s, source="microphone", engine=engine_label(self._stt))
 
     async def close(self) -> None:
         await self._source.close()

@@ -1,0 +1,77 @@
+"""The front door: ``clarify-bt demo`` speaks and listens on the embedded defaults, and keeps the
+conversation as one WAV; ``--user voice`` without a microphone says so at once."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from speech.wav import SAMPLE_RATE_HZ, read_wav
+from tests.conftest import REPO
+
+
+def clarify_in(cwd: Path, *args: str, timeout: float = 400) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONPATH": str(REPO)}
+    env.pop("CLARIFY_BT_VOSK_MODEL", None)  # the embedded defaults: no model beside the package
+    return subprocess.run([sys.executable, "-m", "agent", *args], cwd=cwd, env=env, text=True,
+                          capture_output=True, timeout=timeout)
+
+
+def speech_stretches(audio: np.ndarray, frame_s: float = 0.05, quiet_s: float = 0.3) -> int:
+    """How many stretches of sound, separated by at least ``quiet_s`` of silence, a track holds."""
+    frame = int(frame_s * SAMPLE_RATE_HZ)
+    rms = np.sqrt(np.mean(audio[: len(audio) // frame * frame].reshape(-1, frame).astype(float) ** 2, axis=1))
+    loud = rms > 300
+    stretches, quiet = 0, quiet_s / frame_s + 1
+    for is_loud in loud:
+        if is_loud and quiet >= quiet_s / frame_s:
+            stretches += 1
+        quiet = 0 if is_loud else quiet + 1
+    return stretches
+
+
+@pytest.mark.slow
+def test_the_default_demo_goes_through_voice_and_saves_the_conversation(tmp_path: Path) -> None:
+    result = clarify_in(tmp_path, "demo", "--robot-model", "primitive")
+    assert result.returncode == 0, result.stdout + result.stderr
+    heard = [line for line in result.stdout.splitlines() if "user:" in line]
+    assert heard and all("[heard by pocketsphinx, confidence" in line for line in heard), result.stdout
+    wav = tmp_path / "clarify-bt-demo.wav"
+    assert f"the conversation, as spoken and heard: {wav}" in result.stdout
+    audio = read_wav(wav)
+    # the question, the answer in the person's voice, the robot's thanks
+    assert speech_stretches(audio) >= 3
+    assert 2.0 < len(audio) / SAMPLE_RATE_HZ < 30.0
+
+
+def _has_audio_devices() -> bool:
+    import sounddevice as sd
+
+    try:
+        sd.query_devices(kind="input")
+        sd.query_devices(kind="output")
+    except Exception:  # noqa: BLE001 - PortAudioError or ValueError: no such device
+        return False
+    return True
+
+
+def test_demo_with_a_microphone_that_is_not_there_says_so_before_teaching(tmp_path: Path) -> None:
+    if _has_audio_devices():
+        pytest.skip("this machine has a microphone and a speaker; the test needs a machine without")
+    result = clarify_in(tmp_path, "demo", "--user", "voice", timeout=120)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--user text" in lines[0] and ("microphone" in lines[0] or "audio" in lines[0])
+    assert "teaching" not in result.stdout  # nothing was started
+
+
+def test_save_audio_is_refused_for_a_user_that_does_not_speak(tmp_path: Path) -> None:
+    result = clarify_in(tmp_path, "demo", "--user", "sim", "--save-audio", "x.wav", timeout=120)
+    assert result.returncode == 2
+    assert result.stderr.strip().splitlines() == [
+        "clarify-bt demo: --save-audio records the sim-voice conversation; --user sim has none to save"]
