@@ -49,6 +49,14 @@ _FIXED_LABELS: dict[NodeKind, str] = {
 }
 
 
+def parse_kind(name: str) -> NodeKind:
+    """The node kind a tree file's ``type`` names; a clear error for any other."""
+    try:
+        return NodeKind(name)
+    except ValueError:
+        raise TreeFileError(f"unknown node type {name!r} (known: {', '.join(NODE_KINDS)})") from None
+
+
 @dataclass(frozen=True)
 class NodeSpec:
     """One node: ``kind`` (:class:`~bt.node_kinds.NodeKind`, or its string), parameters, children for composites."""
@@ -58,10 +66,7 @@ class NodeSpec:
     children: tuple[NodeSpec, ...] = ()
 
     def __post_init__(self) -> None:
-        try:
-            kind = NodeKind(self.kind)
-        except ValueError:
-            raise TreeFileError(f"unknown node type {self.kind!r} (known: {', '.join(NODE_KINDS)})") from None
+        kind = parse_kind(self.kind)
         object.__setattr__(self, "kind", kind)
         missing = [p for p in NODE_KINDS[kind].params if p not in self.params]
         if missing:
@@ -116,7 +121,7 @@ class NodeSpec:
             raise TreeFileError(f"{path}: 'children' must be a list")
         children = tuple(NodeSpec.from_dict(c, f"{path}.children[{i}]") for i, c in enumerate(children_raw))
         try:
-            return NodeSpec(str(body["type"]), params, children)
+            return NodeSpec(parse_kind(str(body["type"])), params, children)
         except TreeFileError as exc:
             raise TreeFileError(f"{path}: {exc}") from None
 

@@ -71,7 +71,7 @@ class _Node:
         return self
 
     def to_spec(self) -> NodeSpec:
-        if self.kind in (NodeKind.SEQUENCE, NodeKind.FALLBACK):
+        if self.kind is NodeKind.SEQUENCE or self.kind is NodeKind.FALLBACK:
             return NodeSpec(self.kind, {}, tuple(c.to_spec() for c in self.children))
         if self.condition is not None:
             return self.condition.to_spec()
