@@ -161,8 +161,13 @@ class TickOutcome:
     statuses: dict[str, str] = field(default_factory=dict)
 
 
+#: Called after every tick with the tick count and the node index (path -> behaviour), e.g. to
+#: publish the tree's status; it must return at once (it runs inside the tick task).
+TickObserver = Callable[[int, dict[str, Any]], None]
+
+
 async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: RuntimeSettings,
-                    node_index: dict[str, Any]) -> TickOutcome:
+                    node_index: dict[str, Any], on_tick: TickObserver | None = None) -> TickOutcome:
     """Tick ``tree`` at ``settings.tick_hz`` until it succeeds, is aborted or runs out of time.
 
     Ticks are pure logic; the long work they start (skills, the dialogue) runs as tasks that the
@@ -176,6 +181,8 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
             ctx.begin_tick()
             tree.tick()
             out.ticks += 1
+            if on_tick is not None:
+                on_tick(out.ticks, node_index)
             status = tree.root.status
             log.debug("tick %d at %.1f s: %s", out.ticks, clock.now(), status)
             if status == Status.SUCCESS:
@@ -209,11 +216,13 @@ def _scene_objects(registry: FrameRegistry, category: str) -> tuple[list[SceneOb
 
 
 async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
-                   registry: FrameRegistry | None = None, transcript: Transcript | None = None) -> RunOutcome:
+                   registry: FrameRegistry | None = None, transcript: Transcript | None = None,
+                   on_tick: TickObserver | None = None) -> RunOutcome:
     """Run ``tree_spec`` in ``world`` to its end; the world's parts are closed by their owner.
 
     ``registry`` and ``transcript`` may be passed in so the caller can read them as the run goes
-    (a simulated person asks the registry which instance a name stands for).
+    (a simulated person asks the registry which instance a name stands for); ``on_tick`` sees
+    every tick (the ROS 2 agent publishes the tree's status and the named frames from it).
     """
     clock = world.clock
     registry = registry if registry is not None else FrameRegistry()
@@ -239,7 +248,7 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
         await clock.create_task(first_look(world.perception, registry, clock, period_s), name="first-look")
         perception = clock.create_task(perception_loop(world.perception, registry, world.robot, clock, period_s, stop),
                                        name="perception")
-        ticking = clock.create_task(tick_loop(tree, ctx, clock, settings, node_index), name="tick")
+        ticking = clock.create_task(tick_loop(tree, ctx, clock, settings, node_index, on_tick), name="tick")
         try:
             outcome = await ticking
         finally:

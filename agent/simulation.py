@@ -124,24 +124,13 @@ class SimulatedRun:
     def _scene_index_at(self, position: np.ndarray, poses: dict[int, np.ndarray],
                         category: str | None = None) -> int | None:
         """The scene object (index) nearest to a base-frame position."""
-        best, best_d = None, float("inf")
-        for i, obj in enumerate(self.scene.objects):
-            if (category is not None and obj.category != category) or i not in poses:
-                continue
-            d = float(np.linalg.norm(poses[i][:2] - np.asarray(position)[:2]))
-            if d < best_d:
-                best, best_d = i, d
-        return best
+        return scene_index_at(self.scene, position, poses, category)
 
     def is_intended(self, instance_name: str) -> bool:
         """Does the registry instance ``instance_name`` stand for the scene object marked ``intended``?"""
         assert self.world is not None
-        obj = self.registry.lookup(instance_name)
-        positions = self._object_positions(self.world)
-        index = self._scene_index_at(obj.position, positions, obj.category)
-        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > self.SAME_OBJECT_RADIUS_M:
-            return False  # e.g. the object was taken away: nobody means what is no longer there
-        return bool(self.scene.objects[index].intended)
+        return is_intended_in(self.scene, self.registry, self._object_positions(self.world), instance_name,
+                              self.SAME_OBJECT_RADIUS_M)
 
     async def _take_away(self, index: int) -> None:
         assert self.world is not None
@@ -193,19 +182,11 @@ class SimulatedRun:
     # -- report ---------------------------------------------------------------------------------
 
     def _label(self, index: int | None) -> str | None:
-        return None if index is None else f"objects[{index}] ({self.scene.objects[index].category})"
+        return scene_object_label(self.scene, index)
 
     def _report(self, outcome: RunOutcome, start: dict[int, np.ndarray], end: dict[int, np.ndarray],
                 wall_s: float) -> RunReport:
-        picked = placed_in = None
-        for event in outcome.events:  # the first pick and the first release; a re-pick takes the same object
-            if event.kind == EventKind.PICK_STARTED and picked is None:
-                picked = self._scene_index_at(np.asarray(event.detail["grasp_in_base"]), start,
-                                              event.detail["object"])
-            elif event.kind in RELEASE_STARTED and placed_in is None:
-                poses = {i: p for i, p in start.items() if i != picked}
-                placed_in = self._scene_index_at(np.asarray(event.detail["release_in_base"]), poses,
-                                                 event.detail["frame"])
+        picked, placed_in = picked_and_placed(self.scene, outcome, start)
         return report_from_outcome(
             outcome, wall_s,
             picked=self._label(picked),
@@ -213,6 +194,50 @@ class SimulatedRun:
             objects=[ObjectEntry(o.category, [round(float(v), 4) for v in start[i]],
                                  [round(float(v), 4) for v in end[i]]) for i, o in enumerate(self.scene.objects)],
         )
+
+
+def scene_index_at(scene: Scene, position: np.ndarray, poses: dict[int, np.ndarray],
+                   category: str | None = None) -> int | None:
+    """The scene object (index into ``scene.objects``) whose position in ``poses`` is nearest to
+    ``position`` (base frame, compared in x and y), of ``category`` when given."""
+    best, best_d = None, float("inf")
+    for i, obj in enumerate(scene.objects):
+        if (category is not None and obj.category != category) or i not in poses:
+            continue
+        d = float(np.linalg.norm(poses[i][:2] - np.asarray(position)[:2]))
+        if d < best_d:
+            best, best_d = i, d
+    return best
+
+
+def is_intended_in(scene: Scene, registry: FrameRegistry, positions: dict[int, np.ndarray], instance_name: str,
+                   radius_m: float = SimulatedRun.SAME_OBJECT_RADIUS_M) -> bool:
+    """The simulated person's oracle: does the registry instance ``instance_name`` stand for the scene
+    object marked ``intended``, given where the scene objects are (``positions``, by index)?"""
+    obj = registry.lookup(instance_name)
+    index = scene_index_at(scene, obj.position, positions, obj.category)
+    if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > radius_m:
+        return False  # e.g. the object was taken away: nobody means what is no longer there
+    return bool(scene.objects[index].intended)
+
+
+def picked_and_placed(scene: Scene, outcome: RunOutcome, start: dict[int, np.ndarray]) -> tuple[int | None, int | None]:
+    """Which scene objects (indices) were picked and released into, from the run's events and the
+    objects' start positions: the first pick and the first release (a re-pick takes the same object)."""
+    picked = placed_in = None
+    for event in outcome.events:
+        if event.kind == EventKind.PICK_STARTED and picked is None:
+            picked = scene_index_at(scene, np.asarray(event.detail["grasp_in_base"]), start, event.detail["object"])
+        elif event.kind in RELEASE_STARTED and placed_in is None:
+            poses = {i: p for i, p in start.items() if i != picked}
+            placed_in = scene_index_at(scene, np.asarray(event.detail["release_in_base"]), poses,
+                                       event.detail["frame"])
+    return picked, placed_in
+
+
+def scene_object_label(scene: Scene, index: int | None) -> str | None:
+    """A scene object as the report names it: ``objects[1] (banana)``."""
+    return None if index is None else f"objects[{index}] ({scene.objects[index].category})"
 
 
 def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None = None, placed_in: str | None = None,

@@ -35,7 +35,7 @@ install_apt() {
 install_venv() {
   local stamp="$venv/.clarify-bt-installed"
   local want
-  want="$(sha256sum pyproject.toml | cut -c1-16)"
+  want="$(sha256sum pyproject.toml | cut -c1-16) $extras"
   if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && "$venv/bin/python" -c "import agent, pybullet" 2>/dev/null; then
     return 0
   fi
@@ -47,7 +47,7 @@ install_venv() {
   "$venv/bin/python" -m pip install -q --upgrade pip
   # The CPU build of torch first, pinned, so no resolver pulls a multi-GB CUDA build.
   "$venv/bin/python" -m pip install -q "torch==2.13.0"
-  "$venv/bin/python" -m pip install -q -e ".[test]"
+  "$venv/bin/python" -m pip install -q -e ".[$extras]"
   echo "$want" > "$stamp"
 }
 
@@ -58,7 +58,9 @@ case "$cmd" in
   *) echo "usage: scripts/quickstart.sh demo|test [ARGS...]" >&2; exit 2 ;;
 esac
 
-[ "$cmd" = test ] && apt_packages+=("${test_apt_packages[@]}")
+# The tests also run the ROS 2 nodes (the "ros" extra: ROS 2 Jazzy wheels, docs/ros2.md).
+extras="test"
+[ "$cmd" = test ] && { apt_packages+=("${test_apt_packages[@]}"); extras="test,ros"; }
 install_apt
 install_venv
 export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1

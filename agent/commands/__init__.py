@@ -14,4 +14,5 @@ COMMAND_MODULES = (
     "fetch_model",
     "train_relations",
     "bench",
+    "ros",
 )

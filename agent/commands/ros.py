@@ -1,0 +1,261 @@
+"""``clarify-bt ros sim|agent|voice``: the simulated YuMi, the agent and the voice as ROS 2 nodes.
+
+The interface between them is docs/ros2.md. The ROS 2 wheels are an optional extra
+(``pip install 'clarify-bt[ros]'``); without them this command says so in one line (exit 2).
+Nodes find each other through ``ROS_DOMAIN_ID`` and ``ROS_AUTOMATIC_DISCOVERY_RANGE`` as usual.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import signal
+import sys
+from typing import Any
+
+from core.errors import BadInputError, TaskFailedError
+
+ROLES = ("sim", "agent", "voice")
+AGENT_USERS = ("sim", "text", "ros")
+
+
+def _stop_on_signals(stop: asyncio.Event) -> None:
+    loop = asyncio.get_running_loop()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        loop.add_signal_handler(sig, stop.set)
+
+
+def _load_scene(path: str) -> Any:
+    from sim.scene import SceneError, load_scene
+
+    try:
+        return load_scene(path)
+    except SceneError as exc:
+        raise BadInputError(str(exc)) from exc
+
+
+# -- sim ------------------------------------------------------------------------------------------
+
+
+def handle_sim(args: argparse.Namespace) -> int:
+    from ros.env import require_rclpy
+
+    require_rclpy()
+    from agent.report import ObjectEntry, RunReport
+    from sim.ros_node import SimNode, SimNodeSettings
+
+    scene = _load_scene(args.scene)
+    if args.camera_frames is not None and args.camera_frames < 0:
+        raise BadInputError(f"--camera-frames must be at least 0, got {args.camera_frames}")
+    if args.camera_hz <= 0:
+        raise BadInputError(f"--camera-hz must be positive, got {args.camera_hz}")
+    settings = SimNodeSettings(realtime=args.realtime, robot_model=args.robot_model, seed=args.seed,
+                               slip_probability=args.slip_probability, camera_frames=args.camera_frames,
+                               camera_hz=args.camera_hz)
+
+    async def serve() -> Any:
+        import time
+
+        stop = asyncio.Event()
+        _stop_on_signals(stop)
+        node = SimNode(scene, settings)
+        started = time.perf_counter()
+        waiter = asyncio.get_running_loop().create_task(node.run(stop))
+        while node._bridge is None and not waiter.done():
+            await asyncio.sleep(0.05)
+        if not waiter.done():
+            print(f"sim node up: {len(scene.objects)} objects, {'wall' if args.realtime else 'simulated'} time "
+                  "(Ctrl-C ends it and writes the report)", flush=True)
+        if args.duration is not None:
+            asyncio.get_running_loop().call_later(args.duration, stop.set)
+        return await waiter, time.perf_counter() - started
+
+    result, wall_s = asyncio.run(serve())
+    objects = [ObjectEntry(o.category, [round(float(v), 4) for v in result.start[i]],
+                           [round(float(v), 4) for v in result.end[i]]) for i, o in enumerate(scene.objects)]
+    print(f"sim node done: {result.goals} skill goal(s), {result.sim_time_s:.1f} s simulated, {wall_s:.1f} s wall",
+          flush=True)
+    if args.report:
+        RunReport(success=True, error=None, objects=objects, sim_time_s=round(result.sim_time_s, 3),
+                  wall_s=round(wall_s, 3)).save(args.report)
+    return 0
+
+
+# -- agent ----------------------------------------------------------------------------------------
+
+
+def _channel_maker(args: argparse.Namespace, scene: Any) -> Any:
+    """(bridge, clock, registry) -> the person's channel for ``--user``."""
+    import numpy as np
+
+    from agent.users import UserSettings, channel_factory
+
+    if args.user == "ros":
+        from agent.ros.channel import RosChannel
+
+        return lambda bridge, clock, registry: RosChannel(bridge, clock)
+    factory = channel_factory(UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout))
+
+    def make(bridge: Any, clock: Any, registry: Any) -> Any:
+        if scene is None:
+            return factory(lambda name: False, clock)
+        from agent.simulation import is_intended_in
+
+        # The person knows where the objects stood in the scene file (no ground truth over ROS).
+        positions = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
+        return factory(lambda name: is_intended_in(scene, registry, positions, name), clock)
+
+    return make
+
+
+def handle_agent(args: argparse.Namespace) -> int:
+    from ros.env import require_rclpy
+
+    require_rclpy()
+    import numpy as np
+
+    from agent.commands.run import check_intended_marks, check_tree_fits_scene, print_dialogue, print_outcome
+    from agent.report import RunReport
+    from agent.ros.node import AgentNodeSettings, run_agent
+    from agent.runtime import RuntimeSettings
+    from agent.simulation import picked_and_placed, report_from_outcome, scene_object_label
+    from bt.tree_spec import TreeFileError, load_tree
+    from sim.scene import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
+
+    try:
+        tree = load_tree(args.tree)
+    except TreeFileError as exc:
+        raise BadInputError(str(exc)) from exc
+    scene = _load_scene(args.scene) if args.scene else None
+    if args.user == "sim" and scene is None:
+        raise BadInputError("--user sim needs --scene FILE: the simulated person reads the meant objects from it")
+    if scene is not None:
+        check_tree_fits_scene(tree, scene)
+        if args.user == "sim":
+            check_intended_marks(scene)
+    for name in ("tick_hz", "listen_timeout", "connect_timeout", "link_timeout"):
+        if getattr(args, name) <= 0:
+            raise BadInputError(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
+    user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
+    settings = AgentNodeSettings(
+        runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout),
+        user_position_m=tuple(user_position),
+        table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
+        connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout)
+    run = asyncio.run(run_agent(tree, settings, _channel_maker(args, scene)))
+    if run.outcome is not None:
+        picked = placed = None
+        if scene is not None:
+            start = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
+            p, q = picked_and_placed(scene, run.outcome, start)
+            picked, placed = scene_object_label(scene, p), scene_object_label(scene, q)
+        report = report_from_outcome(run.outcome, run.wall_s, picked=picked, placed_in=placed)
+    else:
+        report = RunReport(success=False, error=run.error, wall_s=round(run.wall_s, 3),
+                           transcript=[{"t_s": round(t, 2), "speaker": w, "text": x} for t, w, x in run.transcript])
+    print_dialogue(report)
+    print_outcome(report)
+    if args.report:
+        report.save(args.report)
+    if args.stats:
+        from core.atomic_io import atomic_write_text
+
+        trips = [{"goal_id": g, "skill": s, "round_trip_s": round(rt, 4), "robot_wall_s": round(d, 4),
+                  "overhead_s": round(rt - d, 4)} for g, s, rt, d in run.round_trips]
+        atomic_write_text(args.stats, json.dumps({
+            "clock": run.clock, "wall_s": round(run.wall_s, 3),
+            "camera": {"frames": run.camera.frames, "bytes": run.camera.bytes, "rate_hz": round(run.camera.rate_hz(), 3),
+                       "bytes_per_frame": run.camera.bytes // max(1, run.camera.frames)},
+            "skills": trips, "goals_sent": run.goals_sent, "goals_after_link_lost": run.goals_after_link_lost,
+        }, indent=2) + "\n")
+    if not report.success:
+        raise TaskFailedError(report.error or "the task failed")
+    return 0
+
+
+# -- voice ----------------------------------------------------------------------------------------
+
+
+def handle_voice(args: argparse.Namespace) -> int:
+    from ros.env import require_rclpy
+
+    require_rclpy()
+    from agent.ros.voice import VoiceNodeSettings, serve_voice
+    from agent.users.voice import ChannelSetupError, SpeechSettings
+    from speech.errors import SpeechError
+
+    if args.listen_timeout <= 0:
+        raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
+    speech = SpeechSettings(engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout,
+                            answers_file=args.answers)
+    settings = VoiceNodeSettings(kind="answers" if args.answers else args.input, speech=speech)
+
+    async def serve() -> int:
+        stop = asyncio.Event()
+        _stop_on_signals(stop)
+        return await serve_voice(settings, stop, ready=lambda: print("voice node up", flush=True))
+
+    try:
+        answered = asyncio.run(serve())
+    except (SpeechError, ChannelSetupError) as exc:
+        raise BadInputError(str(exc)) from exc
+    print(f"voice node done: {answered} answer(s) published", flush=True)
+    return 0
+
+
+def handle(args: argparse.Namespace) -> int:
+    handler = {"sim": handle_sim, "agent": handle_agent, "voice": handle_voice}.get(args.role or "")
+    if handler is None:
+        from ros.env import require_rclpy
+
+        require_rclpy()  # without the wheels, the install hint is the most useful answer
+        print(f"usage: clarify-bt ros {{{','.join(ROLES)}}} ... (clarify-bt ros ROLE --help)", file=sys.stderr)
+        return 2
+    return handler(args)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    parser = sub.add_parser("ros", help="run the simulated YuMi, the agent or the voice as ROS 2 nodes",
+                            description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.set_defaults(handler=handle, role=None)
+    roles = parser.add_subparsers(dest="role", metavar="ROLE")
+
+    sim = roles.add_parser("sim", help="the PyBullet YuMi: camera, joints, /clock and skills over ROS 2")
+    sim.add_argument("--scene", required=True, help="scene YAML (objects, user position)")
+    sim.add_argument("--realtime", action="store_true", help="pace to the wall clock (no /clock is published)")
+    sim.add_argument("--report", metavar="FILE", help="on exit, write every object's start and end (JSON)")
+    sim.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi")
+    sim.add_argument("--seed", type=int, default=0)
+    sim.add_argument("--slip-probability", type=float, default=0.0, metavar="P")
+    sim.add_argument("--camera-hz", type=float, default=2.0, help="camera frames per second of the node's clock")
+    sim.add_argument("--camera-frames", type=int, metavar="N",
+                     help="fault injection: the camera stops after N frames to a subscriber")
+    sim.add_argument("--duration", type=float, metavar="S", help="end after S wall seconds (default: on a signal)")
+    sim.set_defaults(handler=handle)
+
+    agent = roles.add_parser("agent", help="the learned tree, acting and asking over ROS 2")
+    agent.add_argument("--tree", required=True, help="tree file written by 'clarify-bt learn'")
+    agent.add_argument("--user", choices=AGENT_USERS, default="ros",
+                       help="sim: a simulated person (needs --scene); text: the keyboard; ros: the dialogue topics")
+    agent.add_argument("--scene", help="the scene file the simulated person reads the meant objects from")
+    agent.add_argument("--policy", choices=("paper", "split"), default="paper")
+    agent.add_argument("--seed", type=int, default=0)
+    agent.add_argument("--tick-hz", type=float, default=0.4)
+    agent.add_argument("--listen-timeout", type=float, default=8.0, metavar="S")
+    agent.add_argument("--connect-timeout", type=float, default=60.0, metavar="S",
+                       help="wall seconds to wait for the robot node")
+    agent.add_argument("--link-timeout", type=float, default=5.0, metavar="S",
+                       help="wall seconds of silence after which the robot node is taken for gone")
+    agent.add_argument("--report", metavar="FILE", help="write the run report (JSON)")
+    agent.add_argument("--stats", metavar="FILE", help="write link measurements (camera rate and size, skill round trips)")
+    agent.set_defaults(handler=handle)
+
+    voice = roles.add_parser("voice", help="speak each question, publish the understood answer")
+    voice.add_argument("--input", choices=("voice", "text"), default="voice",
+                       help="voice: microphone and speaker; text: the keyboard")
+    voice.add_argument("--answers", metavar="FILE", help="replay answers (one per line, text or WAV paths)")
+    voice.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto")
+    voice.add_argument("--vosk-model", metavar="DIR")
+    voice.add_argument("--listen-timeout", type=float, default=8.0, metavar="S")
+    voice.set_defaults(handler=handle)

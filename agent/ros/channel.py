@@ -1,0 +1,105 @@
+"""The person over ROS 2 (``--user ros``), and a guard against asking about a scene nobody sees.
+
+:class:`RosChannel` publishes each question (``/clarify/dialogue/question``, JSON with an id) and
+takes the first answer with that id (``/clarify/dialogue/answer``) from whoever sends it: the
+voice node, a keyboard node, a speech stack on another machine. No answer within the listening
+timeout (the run's clock) is silence, as for a microphone.
+
+:class:`FreshSceneChannel` wraps any channel: before a question it checks that the camera's newest
+frame is at most ``max_age_s`` old. A question about a scene the robot can no longer see could be
+about objects that moved or left; so it asks nothing and fails with :class:`StaleSceneError`,
+which the dialogue reports and the run ends with (exit 1).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import itertools
+import logging
+import uuid
+from collections.abc import Callable
+
+from agent.disambiguation.channel import Heard, Question, UserChannel
+from core.clock import Clock
+from core.errors import TaskFailedError
+from ros import contract as c
+from ros.bridge import RosBridge
+
+log = logging.getLogger(__name__)
+
+
+class StaleSceneError(TaskFailedError):
+    """The camera has been silent too long to ask about what it showed."""
+
+
+class RosChannel:
+    """Questions out, answers in, on the dialogue topics."""
+
+    def __init__(self, bridge: RosBridge, clock: Clock) -> None:
+        from std_msgs.msg import String
+
+        self.clock = clock
+        self._question_pub = bridge.publisher(String, c.QUESTION, "latched")
+        self._say_pub = bridge.publisher(String, c.SAY, "latched")
+        bridge.subscribe(String, c.ANSWER, lambda m: self._on_answer(m.data), "latched")
+        self._waiting: dict[str, asyncio.Future[c.AnswerMessage]] = {}
+        self._ids = itertools.count(1)
+        self._session = uuid.uuid4().hex[:8]
+
+    def _on_answer(self, text: str) -> None:
+        try:
+            answer = c.AnswerMessage.from_json(text)
+        except c.ContractError as exc:
+            log.warning("ignored an answer: %s", exc)
+            return
+        fut = self._waiting.get(answer.question_id)
+        if fut is not None and not fut.done():
+            fut.set_result(answer)
+
+    async def say(self, text: str) -> None:
+        from std_msgs.msg import String
+
+        self._say_pub.publish(String(data=text))
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        from std_msgs.msg import String
+
+        message = c.QuestionMessage(f"{self._session}-{next(self._ids)}", question.text, question.category,
+                                    question.candidates, listen_timeout_s)
+        fut: asyncio.Future[c.AnswerMessage] = asyncio.get_running_loop().create_future()
+        self._waiting[message.question_id] = fut
+        self._question_pub.publish(String(data=message.to_json()))
+        try:
+            answer = await self.clock.wait_for(fut, listen_timeout_s)
+        except TimeoutError:
+            return Heard("")
+        finally:
+            self._waiting.pop(message.question_id, None)
+        return Heard(answer.text, answer.confidence, source=answer.source)
+
+    async def close(self) -> None:
+        self._waiting.clear()
+
+
+class FreshSceneChannel:
+    """Any channel, but no question while the camera's newest frame is older than ``max_age_s``."""
+
+    def __init__(self, inner: UserChannel, frame_age_s: Callable[[], float], max_age_s: float) -> None:
+        self.inner = inner
+        self.frame_age_s = frame_age_s
+        self.max_age_s = max_age_s
+        self.refused = 0
+
+    async def say(self, text: str) -> None:
+        await self.inner.say(text)
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        age = self.frame_age_s()
+        if age > self.max_age_s:
+            self.refused += 1
+            raise StaleSceneError(f"the camera has sent nothing for {age:.1f} s (more than {self.max_age_s:.1f} s): "
+                                  "no question about a scene the robot cannot see")
+        return await self.inner.ask(question, listen_timeout_s)
+
+    async def close(self) -> None:
+        await self.inner.close()

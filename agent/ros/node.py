@@ -1,0 +1,204 @@
+"""The agent node (``clarify-bt ros agent``): the learned tree, acting on a robot node over ROS 2.
+
+Why so little here: the node builds a :class:`agent.runtime.World` out of topics — a
+:class:`~agent.ros.robot.RosRobot`, a :class:`~agent.ros.camera.RosPerception` with the same
+detector as the simulator's run, a Clock and the person's channel — and calls
+:func:`agent.runtime.run_tree`, the runtime every other world uses. What it adds:
+
+* **the Clock**: once the robot node is found, a ``/clock`` heard within ``clock_probe_s`` means
+  simulated time (:class:`ros.clock.FollowedClock`); otherwise the wall clock;
+* **safety**: the robot link's watchdog (wall clock) ends the run when the robot node goes silent —
+  cancelled at once, no further goal sent, the reason in the error (exit 1);
+* **freshness**: questions go through :class:`~agent.ros.channel.FreshSceneChannel`;
+* **what it shows**: the tree's status after each tick (JSON on ``/clarify/tree/status``) and the
+  named frames (``banana``, ``banana_1``, …) as a ``visualization_msgs/MarkerArray`` and as a
+  ``geometry_msgs/PoseArray`` with the names, in the same order, on ``/clarify/frames/names``.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from agent.disambiguation.channel import Transcript, UserChannel
+from agent.ros.camera import CameraStats, RosCamera, RosPerception
+from agent.ros.channel import FreshSceneChannel
+from agent.ros.robot import RosRobot
+from agent.runtime import RunOutcome, RuntimeSettings, World, run_tree
+from bt.tree_spec import NodeSpec
+from core.clock import Clock, RealtimeClock
+from core.errors import TaskFailedError
+from ros import contract as c
+from ros.bridge import RosBridge
+from ros.clock import FollowedClock
+from vision.detectors import Detector, SegmentationDetector
+from vision.registry import FrameRegistry
+
+log = logging.getLogger(__name__)
+
+
+class RobotNodeNotFoundError(TaskFailedError):
+    """No robot node answered within the connect timeout."""
+
+
+@dataclass(frozen=True)
+class AgentNodeSettings:
+    """How the agent node connects and guards its run; built by the CLI. Wall-clock seconds
+    unless the name says otherwise."""
+
+    runtime: RuntimeSettings = RuntimeSettings()
+    user_position_m: tuple[float, float] = (1.2, 0.0)
+    table_centre_m: tuple[float, float] = (0.45, 0.0)
+    connect_timeout_s: float = 60.0
+    link_timeout_s: float = 5.0
+    clock_probe_s: float = 1.0
+    #: the run's clock: the longest wait for a new camera frame, and the oldest frame a question may be about
+    camera_wait_s: float = 2.0
+    camera_max_age_s: float = 2.0
+    expect_segmentation: bool = True
+    node_name: str = "clarify_agent"
+
+
+#: Builds the person's channel once the node is up: (bridge, clock, registry) -> channel.
+ChannelMaker = Callable[[RosBridge, Clock, FrameRegistry], UserChannel]
+
+
+@dataclass
+class AgentRun:
+    """The run as the agent saw it, with what the closing note measures."""
+
+    outcome: RunOutcome | None
+    error: str | None
+    wall_s: float
+    clock: str  # "ros" (followed /clock) or "wall"
+    camera: CameraStats = field(default_factory=CameraStats)
+    #: (goal id, skill, wall seconds goal -> result, wall seconds the skill took on the robot node)
+    round_trips: list[tuple[str, str, float, float]] = field(default_factory=list)
+    goals_sent: int = 0
+    goals_after_link_lost: int = 0
+    transcript: list[tuple[float, str, str]] = field(default_factory=list)
+
+
+class _Display:
+    """Publishes the tree status and the named frames after every tick."""
+
+    def __init__(self, bridge: RosBridge, registry: FrameRegistry, clock: Clock) -> None:
+        from geometry_msgs.msg import PoseArray
+        from std_msgs.msg import String
+        from visualization_msgs.msg import MarkerArray
+
+        self.registry = registry
+        self.clock = clock
+        self._status = bridge.publisher(String, c.TREE_STATUS)
+        self._markers = bridge.publisher(MarkerArray, c.FRAME_MARKERS)
+        self._poses = bridge.publisher(PoseArray, c.FRAME_POSES)
+        self._names = bridge.publisher(String, c.FRAME_NAMES)
+
+    def __call__(self, ticks: int, nodes: dict[str, Any]) -> None:
+        from geometry_msgs.msg import PoseArray
+        from std_msgs.msg import String
+        from visualization_msgs.msg import Marker, MarkerArray
+
+        from ros.messages import pose_msg, to_time
+
+        now = self.clock.now()
+        self._status.publish(String(data=json.dumps({
+            "tick": ticks, "t_s": round(now, 3),
+            "nodes": [{"path": path, "name": node.name, "status": node.status.name} for path, node in nodes.items()],
+        })))
+        stamp = to_time(now)
+        named = [(self.registry.name_of(o), o) for o in self.registry.objects()]
+        markers = MarkerArray()
+        clear = Marker(action=Marker.DELETEALL)
+        clear.header.frame_id = c.BASE_FRAME
+        markers.markers.append(clear)
+        poses = PoseArray()
+        poses.header.frame_id, poses.header.stamp = c.BASE_FRAME, stamp
+        for k, (name, obj) in enumerate(named):
+            for kind, offset in ((Marker.SPHERE, 0.0), (Marker.TEXT_VIEW_FACING, 0.08)):
+                m = Marker(ns=name, id=2 * k + (kind == Marker.TEXT_VIEW_FACING), type=kind, action=Marker.ADD)
+                m.header.frame_id, m.header.stamp = c.BASE_FRAME, stamp
+                m.pose = pose_msg(obj.pose_in_base)
+                m.pose.position.z += offset
+                m.scale.x = m.scale.y = m.scale.z = 0.04
+                m.color.r, m.color.g, m.color.b, m.color.a = (1.0, 0.8, 0.1, 0.8) if name == obj.category else (0.3, 0.6, 1.0, 0.8)
+                if kind == Marker.TEXT_VIEW_FACING:
+                    m.text = name
+                markers.markers.append(m)
+            poses.poses.append(pose_msg(obj.pose_in_base))
+        self._markers.publish(markers)
+        self._poses.publish(poses)
+        self._names.publish(String(data=json.dumps([name for name, _ in named])))
+
+
+async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: ChannelMaker,
+                    detector: Detector | None = None) -> AgentRun:
+    """Connect to the robot node, run the tree to its end, and say what happened."""
+    from rosgraph_msgs.msg import Clock as ClockMsg
+
+    from ros.messages import from_time
+
+    wall = RealtimeClock()
+    wall_start = time.perf_counter()
+    loop = asyncio.get_running_loop()
+    bridge = RosBridge(settings.node_name, loop)
+    channel: UserChannel | None = None
+    stop = asyncio.Event()
+    try:
+        followed = FollowedClock()
+        bridge.subscribe(ClockMsg, c.CLOCK, lambda m: followed.advance_to(from_time(m.clock)), "clock")
+        robot = RosRobot(bridge, wall, settings.link_timeout_s)
+        if not await robot.wait_connected(settings.connect_timeout_s):
+            raise RobotNodeNotFoundError(
+                f"no robot node within {settings.connect_timeout_s:.0f} s (is 'clarify-bt ros sim' running with the "
+                "same ROS_DOMAIN_ID and ROS_AUTOMATIC_DISCOVERY_RANGE?)")
+        probe_end = wall.now() + settings.clock_probe_s
+        while not followed.started and wall.now() < probe_end:
+            await wall.sleep(0.02)
+        clock: Clock = followed if followed.started else RealtimeClock()
+        log.info("robot node found; the run's clock is %s", "/clock" if followed.started else "the wall clock")
+        camera = RosCamera(bridge, clock, wall, settings.camera_wait_s, settings.expect_segmentation)
+        registry = FrameRegistry()
+        transcript = Transcript()
+        channel = FreshSceneChannel(make_channel(bridge, clock, registry), camera.frame_age_s,
+                                    settings.camera_max_age_s)
+        world = World(robot=robot, perception=RosPerception(camera, detector or SegmentationDetector()), clock=clock,
+                      channel=channel, user_position_m=settings.user_position_m,
+                      table_centre_m=settings.table_centre_m)
+        watchdog = loop.create_task(robot.watch(stop), name="robot-watchdog")
+        lost = loop.create_task(robot.lost.wait(), name="robot-lost")
+        running = loop.create_task(run_tree(tree, world, settings.runtime, registry=registry, transcript=transcript,
+                                            on_tick=_Display(bridge, registry, clock)), name="run")
+        await asyncio.wait({running, lost}, return_when=asyncio.FIRST_COMPLETED)
+        outcome: RunOutcome | None = None
+        error: str | None
+        goals_at_loss = len(robot.goals_sent)
+        if running.done():
+            outcome = running.result()
+            error = outcome.error
+        else:
+            running.cancel()  # cancels the tick task, which interrupts the tree (and its skills)
+            try:
+                await asyncio.wait_for(asyncio.shield(running), 5.0)
+            except (asyncio.CancelledError, asyncio.TimeoutError):
+                pass
+            except Exception:  # noqa: BLE001 - the run's own failure matters less than the lost link
+                log.debug("the run ended with an error after the link was lost", exc_info=True)
+            error = robot.lost_reason
+        stop.set()
+        lost.cancel()
+        await asyncio.gather(watchdog, lost, return_exceptions=True)
+        return AgentRun(outcome, error, time.perf_counter() - wall_start, "ros" if followed.started else "wall",
+                        camera.stats, list(robot.round_trips), len(robot.goals_sent),
+                        len(robot.goals_sent) - goals_at_loss if robot.lost.is_set() else 0,
+                        list(transcript.lines))
+    finally:
+        stop.set()
+        if channel is not None:
+            await channel.close()
+        bridge.close()

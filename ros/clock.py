@@ -1,0 +1,89 @@
+"""A :class:`core.clock.Clock` that follows another node's time, as ROS's ``use_sim_time`` does.
+
+Why: a simulator node publishes ``/clock`` (``rosgraph_msgs/Clock``) and runs as fast as its CPU
+allows; the agent's 0.4 Hz ticks, 1 Hz perception and listening timeouts must count *those*
+seconds, or a run would mean different things on a fast and a slow machine. ``now()`` is the last
+time heard, less the first (so a run starts at 0 like every other Clock); ``sleep`` and
+``wait_for`` wake when a later time arrives. Time never runs backwards here (an older stamp is
+ignored) and stands still when the publisher goes silent — a watchdog on the wall clock, not this
+clock, notices that (:mod:`agent.ros.node`).
+
+Tasks need no bookkeeping (unlike :class:`~core.clock.SimClock`): time is decided elsewhere.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import heapq
+import itertools
+from collections.abc import Awaitable, Coroutine
+from typing import Any, TypeVar
+
+T = TypeVar("T")
+
+
+class FollowedClock:
+    """Time set from outside with :meth:`advance_to` (each ``/clock`` message); see the module doc."""
+
+    def __init__(self) -> None:
+        self._origin: float | None = None
+        self._now = 0.0
+        self._wakeups: list[tuple[float, int, asyncio.Future[None]]] = []
+        self._counter = itertools.count()
+        self.updates = 0
+
+    @property
+    def started(self) -> bool:
+        return self._origin is not None
+
+    def advance_to(self, stamp_s: float) -> None:
+        """A time heard from the publisher (seconds of its clock); call it on the loop's thread."""
+        if self._origin is None:
+            self._origin = stamp_s
+        t = stamp_s - self._origin
+        if t < self._now:
+            return
+        self._now = t
+        self.updates += 1
+        while self._wakeups and self._wakeups[0][0] <= t:
+            _, _, fut = heapq.heappop(self._wakeups)
+            if not fut.done():
+                fut.set_result(None)
+
+    def now(self) -> float:
+        return self._now
+
+    def _wakeup_at(self, at_s: float) -> asyncio.Future[None]:
+        fut: asyncio.Future[None] = asyncio.get_running_loop().create_future()
+        if at_s <= self._now:
+            fut.set_result(None)
+        else:
+            heapq.heappush(self._wakeups, (at_s, next(self._counter), fut))
+        return fut
+
+    async def sleep(self, duration_s: float) -> None:
+        wake = self._wakeup_at(self._now + max(0.0, duration_s))
+        try:
+            await wake
+        finally:
+            wake.cancel()
+
+    async def wait_for(self, awaitable: Awaitable[T], timeout_s: float | None) -> T:
+        inner: asyncio.Future[T] = asyncio.ensure_future(awaitable)
+        if timeout_s is None:
+            return await inner
+        wake = self._wakeup_at(self._now + max(0.0, timeout_s))
+        try:
+            await asyncio.wait({inner, wake}, return_when=asyncio.FIRST_COMPLETED)
+        except asyncio.CancelledError:
+            inner.cancel()
+            raise
+        finally:
+            wake.cancel()
+        if inner.done():
+            return inner.result()
+        inner.cancel()
+        raise TimeoutError(f"no result within {timeout_s:.2f} s of the followed clock")
+
+    def create_task(self, coro: Coroutine[Any, Any, T], name: str) -> asyncio.Task[T]:
+        return asyncio.get_running_loop().create_task(coro, name=name)
