@@ -154,6 +154,7 @@ class RosRobot:
         self.goals_sent.append(goal)
         sent_s = self._wall.now()
         self._goal_pub.publish(String(data=goal.to_json()))
+        log.info("goal %s sent: %s", goal.goal_id, skill)
         try:
             result = await fut
         except asyncio.CancelledError:

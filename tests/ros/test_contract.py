@@ -1,0 +1,58 @@
+"""The JSON payloads of docs/ros2.md: each round-trips, and a malformed one is a ContractError."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from core.pose import Pose
+from ros import contract as c
+
+
+def _pose() -> Pose:
+    return Pose(np.array([0.4, -0.1, 0.05]), np.array([1.0, 0.0, 0.0, 0.0]))
+
+
+def test_a_pick_goal_round_trips_with_its_poses():
+    goal = c.SkillGoal("g-1", "pick", _pose(), Pose(np.array([0.5, 0.2, 0.1]), np.array([0.0, 0.0, 0.0, 1.0])))
+    back = c.SkillGoal.from_json(goal.to_json())
+    assert back.goal_id == "g-1" and back.skill == "pick"
+    assert np.allclose(back.pose.position, goal.pose.position)
+    assert np.allclose(back.release_hint.orientation, [0, 0, 0, 1])
+
+
+def test_a_gripper_goal_needs_no_pose_but_a_drop_does():
+    assert c.SkillGoal.from_json(c.SkillGoal("g", "open_gripper").to_json()).pose is None
+    with pytest.raises(c.ContractError, match="drop needs a 'pose'"):
+        c.SkillGoal.from_json('{"goal_id": "g", "skill": "drop"}')
+
+
+@pytest.mark.parametrize("text, words", [
+    ("not json", "not JSON"),
+    ("[1, 2]", "JSON object"),
+    ('{"goal_id": "g", "skill": "teleport"}', "unknown skill"),
+    ('{"goal_id": "", "skill": "pick"}', "goal_id"),
+    ('{"goal_id": "g", "skill": "pick", "pose": {"position": [1, 2]}}', "pose needs"),
+])
+def test_malformed_goals_say_what_is_wrong(text, words):
+    with pytest.raises(c.ContractError, match=words):
+        c.SkillGoal.from_json(text)
+
+
+def test_a_result_round_trips_with_the_state_after_the_skill():
+    state = c.RobotState(12.5, gripper_open=False, holding=True, occludes_camera=False)
+    result = c.SkillResult("g-2", c.ABORTED, "grasp_missed", "closed on nothing", state, 3.25, 1.5)
+    back = c.SkillResult.from_json(result.to_json())
+    assert back == result
+
+
+def test_questions_answers_labels_and_cancels_round_trip():
+    q = c.QuestionMessage("q-1", "Is it the banana more to your left?", "banana", ("banana_1", "banana_2"), 6.0)
+    assert c.QuestionMessage.from_json(q.to_json()) == q
+    a = c.AnswerMessage("q-1", "yes", "yes", 0.9, "voice")
+    assert c.AnswerMessage.from_json(a.to_json()) == a
+    labels = c.SegmentationLabels(3.5, {0: "banana", 2: "bowl"})
+    assert c.SegmentationLabels.from_json(labels.to_json()) == labels
+    assert c.cancelled_goal_id(c.cancel_json("g-9")) == "g-9"
+    with pytest.raises(c.ContractError):
+        c.AnswerMessage.from_json('{"text": "yes"}')

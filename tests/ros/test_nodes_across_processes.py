@@ -1,0 +1,201 @@
+"""The sim and agent nodes in two processes, as the paper's system ran: experiments b and e end
+as the in-process run does, and the faults end safely (docs/ros2.md).
+
+Discovery stays on this machine (``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``) and every test has
+its own ``ROS_DOMAIN_ID``, so tests running side by side never hear each other.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from agent.experiments import EXPERIMENTS
+from tests.conftest import PAPER_DEMOS, REPO, require
+
+pytestmark = pytest.mark.slow
+
+BOWL_RADIUS_M = 0.09
+_domains = itertools.count()
+
+
+def _ros_env() -> dict[str, str]:
+    domain = 1 + (os.getpid() * 7 + next(_domains)) % 100  # a fresh domain per test (and per xdist worker)
+    return {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
+            "HF_HUB_OFFLINE": "1", "PYTHONUNBUFFERED": "1"}
+
+
+def _clarify(*args: str) -> list[str]:
+    return [sys.executable, "-m", "agent", *args]
+
+
+@pytest.fixture(scope="module")
+def tree(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("tree") / "tree.yaml"
+    result = subprocess.run(_clarify("learn", str(require(PAPER_DEMOS / "banana_in_bowl_hri")), "-o", str(out)),
+                            cwd=REPO, capture_output=True, text=True, timeout=240)
+    assert result.returncode == 0, result.stderr
+    return out
+
+
+def _scene(tmp_path: Path, name: str) -> Path:
+    path = tmp_path / f"experiment_{name}.yaml"
+    path.write_text(yaml.safe_dump(EXPERIMENTS[name]))
+    return path
+
+
+@contextmanager
+def sim_node(scene: Path, env: dict[str, str], report: Path, *extra: str) -> Iterator[subprocess.Popen[str]]:
+    """The sim node in its own process, up (it printed so) when the block starts; ended with SIGINT."""
+    proc = subprocess.Popen(_clarify("ros", "sim", "--scene", str(scene), "--report", str(report), *extra),
+                            cwd=REPO, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()
+        assert "sim node up" in line, line + proc.stderr.read() if proc.stderr else line
+        yield proc
+    finally:
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+
+
+def _in_process(tree: Path, scene: Path, tmp_path: Path) -> dict:
+    report = tmp_path / "in_process.json"
+    result = subprocess.run(_clarify("run", "--tree", str(tree), "--scene", str(scene), "--user", "sim",
+                                     "--report", str(report)), cwd=REPO, capture_output=True, text=True, timeout=400)
+    assert result.returncode == 0, result.stderr
+    return json.loads(report.read_text())
+
+
+@pytest.mark.parametrize("experiment", ["b", "e"])
+def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_path, experiment):
+    scene = _scene(tmp_path, experiment)
+    env = _ros_env()
+    sim_report, agent_report, stats = tmp_path / "sim.json", tmp_path / "agent.json", tmp_path / "stats.json"
+    with sim_node(scene, env, sim_report):
+        started = time.perf_counter()
+        agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "sim", "--scene", str(scene),
+                                        "--report", str(agent_report), "--stats", str(stats)),
+                               cwd=REPO, env=env, capture_output=True, text=True, timeout=400)
+        across_s = time.perf_counter() - started
+    assert agent.returncode == 0, agent.stdout + agent.stderr
+    ros_run, objects = json.loads(agent_report.read_text()), json.loads(sim_report.read_text())["objects"]
+    local = _in_process(tree, scene, tmp_path)
+    assert [q["text"] for q in ros_run["questions"]] == [q["text"] for q in local["questions"]]
+    assert ros_run["resolved"] == local["resolved"]
+    assert (ros_run["picked"], ros_run["placed_in"]) == (local["picked"], local["placed_in"])
+    # The sim node's ground truth: the meant object ended in the meant container, the others stayed.
+    meant = {o["category"]: i for i, o in enumerate(EXPERIMENTS[experiment]["objects"]) if o.get("intended")}
+    banana = meant["banana"]
+    bowl = meant.get("bowl", next(i for i, o in enumerate(objects) if o["category"] == "bowl"))
+    assert np.linalg.norm(np.subtract(objects[banana]["end"][:2], objects[bowl]["end"][:2])) < BOWL_RADIUS_M
+    for i, o in enumerate(objects):
+        if i != banana:
+            assert np.linalg.norm(np.subtract(o["end"][:2], o["start"][:2])) < 0.02, (i, o)
+    assert [o["category"] for o in objects] == [o["category"] for o in EXPERIMENTS[experiment]["objects"]]
+    link = json.loads(stats.read_text())
+    assert link["clock"] == "ros" and link["camera"]["frames"] > 0
+    print(f"\nexperiment {experiment}: across processes {across_s:.1f} s wall (agent {link['wall_s']:.1f} s), "
+          f"in-process {local['wall_s']:.1f} s; camera {link['camera']['rate_hz']:.1f} Hz, "
+          f"{link['camera']['bytes_per_frame'] / 1e3:.0f} kB/frame; skill overheads "
+          f"{[s['overhead_s'] for s in link['skills']]} s")
+
+
+def test_the_sim_node_killed_during_a_pick_stops_the_agent_safely(tree, tmp_path):
+    scene = _scene(tmp_path, "b")
+    env = _ros_env()
+    stats = tmp_path / "stats.json"
+    with sim_node(scene, env, tmp_path / "sim.json") as sim:
+        agent = subprocess.Popen(_clarify("-v", "ros", "agent", "--tree", str(tree), "--user", "sim", "--scene",
+                                          str(scene), "--link-timeout", "3", "--stats", str(stats)),
+                                 cwd=REPO, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        assert agent.stderr is not None
+        seen = []
+        for line in agent.stderr:
+            seen.append(line)
+            if "sent: pick" in line:
+                break
+        else:
+            pytest.fail("the agent never asked for a pick:\n" + "".join(seen))
+        time.sleep(1.0)  # the arm is on its way
+        sim.kill()
+        sim.wait()
+        killed = time.perf_counter()
+        out, err = agent.communicate(timeout=120)
+        stopped_after_s = time.perf_counter() - killed
+    assert agent.returncode == 1, out + err
+    assert stopped_after_s < 20.0, stopped_after_s  # link timeout 3 s, then the run is cancelled at once
+    last = err.strip().splitlines()[-1]
+    assert "robot node went silent during pick" in last and "no further motion requested" in last, last
+    link = json.loads(stats.read_text())
+    assert link["goals_after_link_lost"] == 0
+    assert [s["skill"] for s in link["skills"]] == []  # the pick never finished, nothing came after it
+
+
+def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tree, tmp_path):
+    scene = _scene(tmp_path, "e")  # the bowl is asked about first, the banana one tick later
+    env = _ros_env()
+    report, stats = tmp_path / "agent.json", tmp_path / "stats.json"
+    with sim_node(scene, env, tmp_path / "sim.json", "--camera-frames", "2"):
+        agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "sim", "--scene", str(scene),
+                                        "--report", str(report), "--stats", str(stats)),
+                               cwd=REPO, env=env, capture_output=True, text=True, timeout=400)
+    assert agent.returncode == 1, agent.stdout + agent.stderr
+    run = json.loads(report.read_text())
+    assert "camera has sent nothing" in run["error"], run["error"]
+    # At most the question asked while the frames were fresh; none about the banana afterwards.
+    assert all("banana" not in q["text"] for q in run["questions"]), run["questions"]
+    assert json.loads(stats.read_text())["goals_sent"] == 0
+
+
+def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path):
+    scene = _scene(tmp_path, "b")
+    env = _ros_env()
+    report = tmp_path / "agent.json"
+    with sim_node(scene, env, tmp_path / "sim.json"):
+        agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "text", "--scene", str(scene),
+                                        "--report", str(report)),
+                               cwd=REPO, env=env, capture_output=True, text=True, timeout=400, input="yes\n")
+    assert agent.returncode == 0, agent.stdout + agent.stderr
+    run = json.loads(report.read_text())
+    assert [q["heard"] for q in run["questions"]] == ["yes"]
+    assert run["picked"] == "objects[0] (banana)" and run["placed_in"] == "objects[2] (bowl)"
+
+
+def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path):
+    scene = _scene(tmp_path, "b")
+    env = _ros_env()
+    answers = tmp_path / "answers.txt"
+    answers.write_text("yes\n")
+    report = tmp_path / "agent.json"
+    with sim_node(scene, env, tmp_path / "sim.json"):
+        voice = subprocess.Popen(_clarify("ros", "voice", "--answers", str(answers)), cwd=REPO, env=env, text=True,
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        try:
+            agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "ros", "--scene",
+                                            str(scene), "--report", str(report)),
+                                   cwd=REPO, env=env, capture_output=True, text=True, timeout=400)
+        finally:
+            voice.send_signal(signal.SIGINT)
+            voice_out, voice_err = voice.communicate(timeout=60)
+    assert agent.returncode == 0, agent.stdout + agent.stderr
+    run = json.loads(report.read_text())
+    assert [(q["heard"], q["intent"]) for q in run["questions"]] == [("yes", "yes")]
+    assert "1 answer(s) published" in voice_out, voice_out + voice_err
