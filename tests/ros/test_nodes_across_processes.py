@@ -153,7 +153,7 @@ def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tre
     scene = _scene(tmp_path, "e")  # the bowl is asked about first, the banana one tick later
     env = _ros_env()
     report, stats = tmp_path / "agent.json", tmp_path / "stats.json"
-    with sim_node(scene, env, tmp_path / "sim.json", "--camera-frames", "2"):
+    with sim_node(scene, env, tmp_path / "sim.json", "--camera-frames", "6"):
         agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "sim", "--scene", str(scene),
                                         "--report", str(report), "--stats", str(stats)),
                                cwd=REPO, env=env, capture_output=True, text=True, timeout=400)
