@@ -184,14 +184,20 @@ class SimNode:
         return names
 
     async def _heartbeat(self, stop: asyncio.Event) -> None:
-        """Robot state and joint states on the wall clock (not a SimClock participant)."""
+        """Robot state on the wall clock (not a SimClock participant): never waits on the physics
+        worker, so a long planning call there does not look like a dead robot."""
+        while not stop.is_set():
+            self._string(c.ROBOT_STATE, self.state().to_json())
+            await self.wall.sleep(1.0 / self.settings.state_hz)
+
+    async def _joint_loop(self, stop: asyncio.Event) -> None:
+        """Joint states at ``state_hz`` of the wall clock, read on the physics worker."""
         from sensor_msgs.msg import JointState
         from ros.messages import to_time
 
         assert self.world is not None
         self._joint_names = await self.world.physics.call(self._joint_names_now)
         while not stop.is_set():
-            self._string(c.ROBOT_STATE, self.state().to_json())
             positions = await self.world.physics.call(self._read_joints)
             msg = JointState(name=list(self._joint_names), position=positions)
             msg.header.stamp = to_time(self.clock.now())
@@ -286,7 +292,9 @@ class SimNode:
                      self.clock.create_task(self._camera_loop(camera, inner), name="camera")]
             if not s.realtime:
                 tasks.append(self.clock.create_task(self._clock_loop(inner), name="clock"))
-            heartbeat = asyncio.get_running_loop().create_task(self._heartbeat(inner), name="heartbeat")
+            loop = asyncio.get_running_loop()
+            wall_tasks = [loop.create_task(self._heartbeat(inner), name="heartbeat"),
+                          loop.create_task(self._joint_loop(inner), name="joints")]
             log.info("sim node up: %d objects, %s time", len(self.scene.objects), "wall" if s.realtime else "simulated")
             try:
                 await stop.wait()
@@ -294,7 +302,7 @@ class SimNode:
                 inner.set()
                 if self._goal is not None:
                     self._goal[1].cancel()
-                for task in (*tasks, heartbeat):
+                for task in (*tasks, *wall_tasks):
                     try:
                         await asyncio.wait_for(task, 10.0)
                     except (asyncio.TimeoutError, asyncio.CancelledError):

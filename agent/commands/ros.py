@@ -142,8 +142,13 @@ def handle_agent(args: argparse.Namespace) -> int:
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout),
         user_position_m=tuple(user_position),
         table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
-        connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout)
-    run = asyncio.run(run_agent(tree, settings, _channel_maker(args, scene)))
+        connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout,
+        expect_segmentation=args.detector == "sim")
+    from agent.simulation import RunSettings, make_detector
+
+    detector = make_detector(RunSettings(detector=args.detector, detector_checkpoint=args.detector_checkpoint,
+                                         seed=args.seed))
+    run = asyncio.run(run_agent(tree, settings, _channel_maker(args, scene), detector))
     if run.outcome is not None:
         picked = placed = None
         if scene is not None:
@@ -247,6 +252,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help="wall seconds to wait for the robot node")
     agent.add_argument("--link-timeout", type=float, default=5.0, metavar="S",
                        help="wall seconds of silence after which the robot node is taken for gone")
+    agent.add_argument("--detector", choices=("sim", "detr"), default="sim",
+                       help="sim: the segmentation topic (a simulator's); detr: a DETR checkpoint on the colour image")
+    agent.add_argument("--detector-checkpoint", metavar="DIR", help="local transformers checkpoint for --detector detr")
     agent.add_argument("--report", metavar="FILE", help="write the run report (JSON)")
     agent.add_argument("--stats", metavar="FILE", help="write link measurements (camera rate and size, skill round trips)")
     agent.set_defaults(handler=handle)
