@@ -58,7 +58,7 @@ class RosBridge:
         try:
             while self._context.ok() and not self._closed:
                 self._executor.spin_once(timeout_sec=0.05)
-        except Exception:  # noqa: BLE001 - shutting down races the spin; anything else is logged
+        except Exception:
             if not self._closed:
                 log.exception("the ROS executor stopped")
 
@@ -88,5 +88,5 @@ class RosBridge:
             self._executor.shutdown(timeout_sec=1.0)
             self.node.destroy_node()
             self._context.try_shutdown()
-        except Exception:  # noqa: BLE001 - best effort at exit
+        except Exception:
             log.debug("ROS shutdown", exc_info=True)

@@ -26,8 +26,8 @@ def require_rclpy() -> ModuleType:
     """rclpy, imported with the environment it needs; :class:`RosUnavailableError` if absent."""
     os.environ.setdefault("RMW_IMPLEMENTATION", DEFAULT_RMW)
     try:
-        import rclpy
         import geometry_msgs.msg  # noqa: F401 - every node needs the standard messages too
+        import rclpy
         import rosgraph_msgs.msg  # noqa: F401
         import sensor_msgs.msg  # noqa: F401
         import std_msgs.msg  # noqa: F401

@@ -27,7 +27,12 @@ from typing import Any
 import numpy as np
 
 from core.clock import Clock, RealtimeClock, SimClock
-from core.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
+from core.robot import (
+    GraspMissedError,
+    ObjectSlippedError,
+    SkillError,
+    UnreachableError,
+)
 from ros import contract as c
 from ros.bridge import RosBridge
 from sim.camera import SimCamera
@@ -93,6 +98,8 @@ class SimNode:
         self._goals = 0
         self._frames_sent = 0
         self._joint_names: list[str] = []
+        #: Set once the world is open and every topic is advertised.
+        self.ready = asyncio.Event()
 
     # -- ground truth --------------------------------------------------------------------------
 
@@ -104,8 +111,8 @@ class SimNode:
     # -- publishing ----------------------------------------------------------------------------
 
     def _open_topics(self) -> None:
-        from rosgraph_msgs.msg import Clock as ClockMsg
         from geometry_msgs.msg import PoseStamped
+        from rosgraph_msgs.msg import Clock as ClockMsg
         from sensor_msgs.msg import CameraInfo, Image, JointState
         from std_msgs.msg import String
 
@@ -139,6 +146,7 @@ class SimNode:
     async def _clock_loop(self, stop: asyncio.Event) -> None:
         """/clock every physics chunk of simulated time (a participant of the SimClock)."""
         from rosgraph_msgs.msg import Clock as ClockMsg
+
         from ros.messages import to_time
 
         while not stop.is_set():
@@ -193,6 +201,7 @@ class SimNode:
     async def _joint_loop(self, stop: asyncio.Event) -> None:
         """Joint states at ``state_hz`` of the wall clock, read on the physics worker."""
         from sensor_msgs.msg import JointState
+
         from ros.messages import to_time
 
         assert self.world is not None
@@ -267,7 +276,7 @@ class SimNode:
             status, reason = c.CANCELED, "canceled on request"
         except SkillError as exc:
             status, error, reason = c.ABORTED, _error_kind(exc), str(exc)
-        except Exception as exc:  # noqa: BLE001 - a crash is reported to the caller, and logged here
+        except Exception as exc:
             log.exception("skill %s crashed", goal.skill)
             status, error, reason = c.ABORTED, "skill", f"{exc.__class__.__name__}: {exc}"
         finally:
@@ -295,6 +304,7 @@ class SimNode:
             loop = asyncio.get_running_loop()
             wall_tasks = [loop.create_task(self._heartbeat(inner), name="heartbeat"),
                           loop.create_task(self._joint_loop(inner), name="joints")]
+            self.ready.set()
             log.info("sim node up: %d objects, %s time", len(self.scene.objects), "wall" if s.realtime else "simulated")
             try:
                 await stop.wait()
@@ -305,9 +315,9 @@ class SimNode:
                 for task in (*tasks, *wall_tasks):
                     try:
                         await asyncio.wait_for(task, 10.0)
-                    except (asyncio.TimeoutError, asyncio.CancelledError):
+                    except (TimeoutError, asyncio.CancelledError):
                         task.cancel()
-                    except Exception:  # noqa: BLE001 - at exit, a failed loop must not hide the report
+                    except Exception:
                         log.exception("task %s failed", task.get_name())
             end = await self._positions()
             return SimNodeResult(start, end, self.clock.now(), self._goals)

@@ -62,8 +62,9 @@ def handle_sim(args: argparse.Namespace) -> int:
         node = SimNode(scene, settings)
         started = time.perf_counter()
         waiter = asyncio.get_running_loop().create_task(node.run(stop))
-        while node._bridge is None and not waiter.done():
-            await asyncio.sleep(0.05)
+        ready = asyncio.get_running_loop().create_task(node.ready.wait())
+        await asyncio.wait({waiter, ready}, return_when=asyncio.FIRST_COMPLETED)
+        ready.cancel()
         if not waiter.done():
             print(f"sim node up: {len(scene.objects)} objects, {'wall' if args.realtime else 'simulated'} time "
                   "(Ctrl-C ends it and writes the report)", flush=True)
@@ -115,11 +116,20 @@ def handle_agent(args: argparse.Namespace) -> int:
     require_rclpy()
     import numpy as np
 
-    from agent.commands.run import check_intended_marks, check_tree_fits_scene, print_dialogue, print_outcome
+    from agent.commands.run import (
+        check_intended_marks,
+        check_tree_fits_scene,
+        print_dialogue,
+        print_outcome,
+    )
     from agent.report import RunReport
     from agent.ros.node import AgentNodeSettings, run_agent
     from agent.runtime import RuntimeSettings
-    from agent.simulation import picked_and_placed, report_from_outcome, scene_object_label
+    from agent.simulation import (
+        picked_and_placed,
+        report_from_outcome,
+        scene_object_label,
+    )
     from bt.tree_spec import TreeFileError, load_tree
     from sim.scene import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
 

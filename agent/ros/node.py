@@ -153,6 +153,8 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         followed = FollowedClock()
         bridge.subscribe(ClockMsg, c.CLOCK, lambda m: followed.advance_to(from_time(m.clock)), "clock")
         robot = RosRobot(bridge, wall, settings.link_timeout_s)
+        # Subscribed before the run starts: the camera's topics are discovered while we connect.
+        camera = RosCamera(bridge, followed, wall, settings.camera_wait_s, settings.expect_segmentation)
         if not await robot.wait_connected(settings.connect_timeout_s):
             raise RobotNodeNotFoundError(
                 f"no robot node within {settings.connect_timeout_s:.0f} s (is 'clarify-bt ros sim' running with the "
@@ -161,8 +163,13 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         while not followed.started and wall.now() < probe_end:
             await wall.sleep(0.02)
         clock: Clock = followed if followed.started else RealtimeClock()
+        if clock is not followed:
+            camera.clock = clock
+            camera.latest_received_s = None if camera.latest is None else clock.now()
         log.info("robot node found; the run's clock is %s", "/clock" if followed.started else "the wall clock")
-        camera = RosCamera(bridge, clock, wall, settings.camera_wait_s, settings.expect_segmentation)
+        first_frame_end = wall.now() + settings.connect_timeout_s
+        while camera.latest is None and wall.now() < first_frame_end and not robot.lost.is_set():
+            await wall.sleep(0.05)  # the first look needs frames; a camera that never comes fails it
         registry = FrameRegistry()
         transcript = Transcript()
         channel = FreshSceneChannel(make_channel(bridge, clock, registry), camera.frame_age_s,
@@ -185,9 +192,9 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
             running.cancel()  # cancels the tick task, which interrupts the tree (and its skills)
             try:
                 await asyncio.wait_for(asyncio.shield(running), 5.0)
-            except (asyncio.CancelledError, asyncio.TimeoutError):
+            except (TimeoutError, asyncio.CancelledError):
                 pass
-            except Exception:  # noqa: BLE001 - the run's own failure matters less than the lost link
+            except Exception:
                 log.debug("the run ended with an error after the link was lost", exc_info=True)
             error = robot.lost_reason
         stop.set()

@@ -19,7 +19,12 @@ import uuid
 
 from core.clock import Clock
 from core.pose import Pose
-from core.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
+from core.robot import (
+    GraspMissedError,
+    ObjectSlippedError,
+    SkillError,
+    UnreachableError,
+)
 from ros import contract as c
 from ros.bridge import RosBridge
 
@@ -184,4 +189,4 @@ class RosRobot:
         await self._run("drop", release_in_base)
 
 
-__all__ = ["RosRobot", "RobotLinkLostError"]
+__all__ = ["RobotLinkLostError", "RosRobot"]

@@ -8,10 +8,18 @@ from ros.env import require_rclpy
 
 require_rclpy()
 
-from core.pose import Pose  # noqa: E402
-from ros.messages import (camera_info_msg, from_time, image_array, image_msg, intrinsics_of,  # noqa: E402
-                          pose_of, pose_stamped, to_time)
-from vision.camera import CameraIntrinsics  # noqa: E402
+from core.pose import Pose
+from ros.messages import (
+    camera_info_msg,
+    from_time,
+    image_array,
+    image_msg,
+    intrinsics_of,
+    pose_of,
+    pose_stamped,
+    to_time,
+)
+from vision.camera import CameraIntrinsics
 
 
 def test_colour_depth_and_segmentation_images_round_trip_exactly():

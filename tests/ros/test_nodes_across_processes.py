@@ -37,6 +37,57 @@ def _ros_env() -> dict[str, str]:
             "HF_HUB_OFFLINE": "1", "PYTHONUNBUFFERED": "1"}
 
 
+class Listener:
+    """A plain rclpy node in the test process that records what the agent shows (status, frames)."""
+
+    def __init__(self, env: dict[str, str]) -> None:
+        import threading
+
+        from ros.env import require_rclpy
+
+        old = {k: os.environ.get(k) for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")}
+        os.environ.update({k: env[k] for k in old})
+        try:
+            rclpy = require_rclpy()
+            from rclpy.context import Context
+            from rclpy.executors import SingleThreadedExecutor
+            from std_msgs.msg import String
+            from visualization_msgs.msg import MarkerArray
+
+            self.context = Context()
+            rclpy.init(context=self.context)
+        finally:
+            for k, v in old.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
+        self.node = rclpy.create_node("test_listener", context=self.context)
+        self.statuses: list[dict] = []
+        self.names: list[list[str]] = []
+        self.markers: list[list[str]] = []
+        self.node.create_subscription(String, "/clarify/tree/status", lambda m: self.statuses.append(json.loads(m.data)), 10)
+        self.node.create_subscription(String, "/clarify/frames/names", lambda m: self.names.append(json.loads(m.data)), 10)
+        self.node.create_subscription(MarkerArray, "/clarify/frames/markers",
+                                      lambda m: self.markers.append([k.text for k in m.markers if k.text]), 10)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self._running = True
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+        self.thread.start()
+
+    def _spin(self) -> None:
+        while self._running:
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def close(self) -> None:
+        self._running = False
+        self.thread.join(timeout=5)
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
 def _clarify(*args: str) -> list[str]:
     return [sys.executable, "-m", "agent", *args]
 
@@ -89,13 +140,22 @@ def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_pat
     scene = _scene(tmp_path, experiment)
     env = _ros_env()
     sim_report, agent_report, stats = tmp_path / "sim.json", tmp_path / "agent.json", tmp_path / "stats.json"
-    with sim_node(scene, env, sim_report):
-        started = time.perf_counter()
-        agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "sim", "--scene", str(scene),
-                                        "--report", str(agent_report), "--stats", str(stats)),
-                               cwd=REPO, env=env, capture_output=True, text=True, timeout=400)
-        across_s = time.perf_counter() - started
+    listener = Listener(env)
+    try:
+        with sim_node(scene, env, sim_report):
+            started = time.perf_counter()
+            agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "sim", "--scene",
+                                            str(scene), "--report", str(agent_report), "--stats", str(stats)),
+                                   cwd=REPO, env=env, capture_output=True, text=True, timeout=400)
+            across_s = time.perf_counter() - started
+    finally:
+        listener.close()
     assert agent.returncode == 0, agent.stdout + agent.stderr
+    # What the agent showed while it ran: its status every tick, the frames by name, before and after.
+    root = [next(n for n in status["nodes"] if n["path"] == "0") for status in listener.statuses]
+    assert root and root[-1]["status"] == "SUCCESS" and "RUNNING" in {r["status"] for r in root}
+    assert {"banana_1", "banana_2"} <= set().union(*map(set, listener.names)), listener.names[:3]
+    assert "banana" in set().union(*map(set, listener.markers))
     ros_run, objects = json.loads(agent_report.read_text()), json.loads(sim_report.read_text())["objects"]
     local = _in_process(tree, scene, tmp_path)
     assert [q["text"] for q in ros_run["questions"]] == [q["text"] for q in local["questions"]]

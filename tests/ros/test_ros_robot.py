@@ -13,14 +13,14 @@ from ros.env import require_rclpy
 
 require_rclpy()
 
-from std_msgs.msg import String  # noqa: E402
+from std_msgs.msg import String
 
-from agent.ros.robot import RobotLinkLostError, RosRobot  # noqa: E402
-from core.clock import RealtimeClock  # noqa: E402
-from core.pose import Pose  # noqa: E402
-from core.robot import GraspMissedError  # noqa: E402
-from ros import contract as c  # noqa: E402
-from ros.bridge import RosBridge  # noqa: E402
+from agent.ros.robot import RobotLinkLostError, RosRobot
+from core.clock import RealtimeClock
+from core.pose import Pose
+from core.robot import GraspMissedError
+from ros import contract as c
+from ros.bridge import RosBridge
 
 
 @pytest.fixture(autouse=True)
