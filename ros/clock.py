@@ -73,8 +73,9 @@ class FollowedClock:
         if timeout_s is None:
             return await inner
         wake = self._wakeup_at(self._now + max(0.0, timeout_s))
+        either: set[asyncio.Future[Any]] = {inner, wake}
         try:
-            await asyncio.wait({inner, wake}, return_when=asyncio.FIRST_COMPLETED)
+            await asyncio.wait(either, return_when=asyncio.FIRST_COMPLETED)
         except asyncio.CancelledError:
             inner.cancel()
             raise

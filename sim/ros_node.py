@@ -248,7 +248,7 @@ class SimNode:
         assert self.world is not None and self.robot is not None
         arms = [a for a, s in self.world.arms.items() if s.held is None and s.gripper_open]
         for arm in arms:
-            await self.world.physics.call(self.world._hold_arm, arm, self.world.arms[arm].q, 0.0)
+            await self.world.physics.call(self.world.hold_arm, arm, self.world.arms[arm].q, 0.0)
         if arms:
             await self.clock.sleep(self.robot.settings.gripper_time_s)
         for arm in arms:
