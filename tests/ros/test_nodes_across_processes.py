@@ -2,12 +2,11 @@
 as the in-process run does, and the faults end safely (docs/ros2.md).
 
 Discovery stays on this machine (``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``) and every test has
-its own ``ROS_DOMAIN_ID``, so tests running side by side never hear each other.
+its own ``ROS_DOMAIN_ID`` (the ``ros_env`` fixture), so tests running side by side never hear each other.
 """
 
 from __future__ import annotations
 
-import itertools
 import json
 import os
 import signal
@@ -28,14 +27,6 @@ from tests.conftest import PAPER_DEMOS, REPO, require
 pytestmark = pytest.mark.slow
 
 BOWL_RADIUS_M = 0.09
-_domains = itertools.count()
-
-
-def _ros_env() -> dict[str, str]:
-    domain = 1 + (os.getpid() * 7 + next(_domains)) % 100  # a fresh domain per test (and per xdist worker)
-    return {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
-            "HF_HUB_OFFLINE": "1", "PYTHONUNBUFFERED": "1"}
-
 
 class Listener:
     """A plain rclpy node in the test process that records what the agent shows (status, frames)."""
@@ -136,9 +127,9 @@ def _in_process(tree: Path, scene: Path, tmp_path: Path) -> dict:
 
 
 @pytest.mark.parametrize("experiment", ["b", "e"])
-def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_path, experiment):
+def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_path, experiment, ros_env):
     scene = _scene(tmp_path, experiment)
-    env = _ros_env()
+    env = ros_env
     sim_report, agent_report, stats = tmp_path / "sim.json", tmp_path / "agent.json", tmp_path / "stats.json"
     listener = Listener(env)
     try:
@@ -178,9 +169,9 @@ def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_pat
           f"{[s['overhead_s'] for s in link['skills']]} s")
 
 
-def test_the_sim_node_killed_during_a_pick_stops_the_agent_safely(tree, tmp_path):
+def test_the_sim_node_killed_during_a_pick_stops_the_agent_safely(tree, tmp_path, ros_env):
     scene = _scene(tmp_path, "b")
-    env = _ros_env()
+    env = ros_env
     stats = tmp_path / "stats.json"
     with sim_node(scene, env, tmp_path / "sim.json") as sim:
         agent = subprocess.Popen(_clarify("-v", "ros", "agent", "--tree", str(tree), "--user", "sim", "--scene",
@@ -209,9 +200,9 @@ def test_the_sim_node_killed_during_a_pick_stops_the_agent_safely(tree, tmp_path
     assert [s["skill"] for s in link["skills"]] == []  # the pick never finished, nothing came after it
 
 
-def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tree, tmp_path):
+def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tree, tmp_path, ros_env):
     scene = _scene(tmp_path, "e")  # the bowl is asked about first, the banana one tick later
-    env = _ros_env()
+    env = ros_env
     report, stats = tmp_path / "agent.json", tmp_path / "stats.json"
     with sim_node(scene, env, tmp_path / "sim.json", "--camera-frames", "6"):
         agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "sim", "--scene", str(scene),
@@ -225,9 +216,9 @@ def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tre
     assert json.loads(stats.read_text())["goals_sent"] == 0
 
 
-def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path):
+def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path, ros_env):
     scene = _scene(tmp_path, "b")
-    env = _ros_env()
+    env = ros_env
     report = tmp_path / "agent.json"
     with sim_node(scene, env, tmp_path / "sim.json"):
         agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "text", "--scene", str(scene),
@@ -239,9 +230,9 @@ def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path):
     assert run["picked"] == "objects[0] (banana)" and run["placed_in"] == "objects[2] (bowl)"
 
 
-def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path):
+def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path, ros_env):
     scene = _scene(tmp_path, "b")
-    env = _ros_env()
+    env = ros_env
     answers = tmp_path / "answers.txt"
     answers.write_text("yes\n")
     report = tmp_path / "agent.json"

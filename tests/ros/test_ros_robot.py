@@ -4,7 +4,6 @@ and a robot node that goes silent stops everything (docs/ros2.md, "Safety and fa
 from __future__ import annotations
 
 import asyncio
-import os
 
 import numpy as np
 import pytest
@@ -24,8 +23,8 @@ from ros.bridge import RosBridge
 
 
 @pytest.fixture(autouse=True)
-def own_domain(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("ROS_DOMAIN_ID", str(101 - os.getpid() % 60))
+def own_domain(monkeypatch: pytest.MonkeyPatch, ros_domain: int) -> None:
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(ros_domain))
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
 
