@@ -214,7 +214,8 @@ def handle_voice(args: argparse.Namespace) -> int:
     try:
         answered = asyncio.run(serve())
     except (SpeechError, ChannelSetupError) as exc:
-        raise BadInputError(str(exc)) from exc
+        # The audio layer's hint names run's options; the voice node's keyboard is --input text.
+        raise BadInputError(str(exc).replace("--user text", "--input text")) from exc
     print(f"voice node done: {answered} answer(s) published", flush=True)
     return 0
 
