@@ -1,6 +1,6 @@
 """Render the README's pictures: the learned tree (docs/tree.svg) and the scene (docs/scene.png).
 
-    .venv/bin/python scripts/render_readme_pictures.py [--demos ../shared/datasets/paper-demonstrations/banana_in_bowl_hri]
+    .venv/bin/python scripts/render_readme_pictures.py [--demos data/paper-demonstrations/banana_in_bowl_hri]
 
 The scene is tests/data/two_bananas_right.yaml seen from where the person stands, with TinyRenderer.
 """
@@ -42,7 +42,7 @@ def render_scene(out: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--demos", default=str(REPO.parent / "shared/datasets/paper-demonstrations/banana_in_bowl_hri"))
+    parser.add_argument("--demos", default=str(REPO / "data/paper-demonstrations/banana_in_bowl_hri"))
     args = parser.parse_args()
     from core.demonstrations import load_demonstrations
     from bt.learning import learn_tree

@@ -16,7 +16,8 @@ os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO.parent / "shared"
-PAPER_DEMOS = SHARED / "datasets" / "paper-demonstrations"
+#: The paper's real YuMi demonstrations, shipped with the project (data/paper-demonstrations/README.md).
+PAPER_DEMOS = REPO / "data" / "paper-demonstrations"
 VOSK_MODEL = SHARED / "models" / "vosk-model-small-en-us-0.15"
 SPEECH_COMMANDS = SHARED / "datasets" / "speech-commands-sample"
 
@@ -30,7 +31,7 @@ def require(path: Path) -> Path:
 
 @pytest.fixture
 def paper_demos() -> Path:
-    return require(PAPER_DEMOS)
+    return PAPER_DEMOS  # shipped: never skipped
 
 
 def _free_display() -> int:

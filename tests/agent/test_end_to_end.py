@@ -26,9 +26,9 @@ def clarify(*args: str, cwd: Path | None = None, timeout: float = 240,
 
 @pytest.fixture(scope="module")
 def real_tree(tmp_path_factory, request) -> Path:
-    from tests.conftest import PAPER_DEMOS, require
+    from tests.conftest import PAPER_DEMOS
 
-    demos = require(PAPER_DEMOS / "banana_in_bowl_hri")
+    demos = PAPER_DEMOS / "banana_in_bowl_hri"
     out = tmp_path_factory.mktemp("tree") / "tree.yaml"
     result = clarify("learn", str(demos), "-o", str(out))
     assert result.returncode == 0, result.stderr
@@ -114,10 +114,10 @@ def test_demo_runs_self_contained_from_an_empty_folder(tmp_path):
 
 
 def test_a_tree_for_objects_the_scene_lacks_is_exit_2(tmp_path):
-    from tests.conftest import PAPER_DEMOS, require
+    from tests.conftest import PAPER_DEMOS
 
     tree = tmp_path / "cube.yaml"
-    assert clarify("learn", str(require(PAPER_DEMOS / "cube_in_box")), "-o", str(tree)).returncode == 0
+    assert clarify("learn", str(PAPER_DEMOS / "cube_in_box"), "-o", str(tree)).returncode == 0
     result = clarify("run", "--tree", str(tree), "--scene", str(DATA / "two_bananas_left.yaml"))
     assert result.returncode == 2
     assert "A, marker_61" in result.stderr and "Traceback" not in result.stderr

@@ -18,7 +18,7 @@ def tree(tmp_path_factory):
     from tests.conftest import PAPER_DEMOS
 
     out = tmp_path_factory.mktemp("spoken") / "tree.yaml"
-    assert clarify("learn", str(require(PAPER_DEMOS / "banana_in_bowl_hri")), "-o", str(out)).returncode == 0
+    assert clarify("learn", str(PAPER_DEMOS / "banana_in_bowl_hri"), "-o", str(out)).returncode == 0
     return out
 
 

@@ -40,9 +40,7 @@ def test_paper_strings_have_the_paper_structure(tree) -> None:
 
 
 def test_paper_export_on_the_real_hri_data_matches_the_papers_tree() -> None:
-    data = Path(__file__).parents[2].parent / "shared" / "datasets" / "paper-demonstrations" / "banana_in_bowl_hri"
-    if not data.is_dir():
-        pytest.skip(f"real demonstrations not found at {data}")
+    data = Path(__file__).parents[2] / "data" / "paper-demonstrations" / "banana_in_bowl_hri"  # shipped
     from core.demonstrations import load_demonstrations
     from bt.learning import FrameOptions, LearningOptions
 

@@ -1,4 +1,4 @@
-"""Learning on the real YuMi demonstrations published with the paper (../shared/datasets)."""
+"""Learning on the real YuMi demonstrations published with the paper (shipped in data/paper-demonstrations)."""
 
 from __future__ import annotations
 
@@ -12,8 +12,7 @@ from bt.learning import learn_tree
 from bt.tree_spec import NodeSpec, ascii_tree, dump_tree, load_tree, save_tree
 from core.pose import rotate
 
-DATA = Path(__file__).parents[2].parent / "shared" / "datasets" / "paper-demonstrations"
-pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason=f"real demonstrations not found at {DATA}")
+DATA = Path(__file__).parents[2] / "data" / "paper-demonstrations"  # shipped with the project
 
 CASES = {  # task: (pick object, drop frame)
     "banana_in_bowl_hri": ("banana", "bowl"),
