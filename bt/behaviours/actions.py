@@ -100,8 +100,9 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self.context.skill_ended()
         error = task.exception() if not task.cancelled() else asyncio.CancelledError()
         if self.pauses_perception:
+            held = self.context.robot.is_holding()  # in the gripper: on the table's list whatever the camera sees
             for place in self._places_after(error):
-                self.context.registry.resume(moved_instance=self._moved_instance, moved_to=place)
+                self.context.registry.resume(moved_instance=self._moved_instance, moved_to=place, held=held)
         if error is not None:
             reason = str(error) if isinstance(error, SkillError) else f"{error.__class__.__name__}: {error}"
             self.feedback_message = reason
@@ -137,7 +138,8 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         else:
             task.cancel()
         if self.pauses_perception:
-            self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to)
+            self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to,
+                                         held=self.context.robot.is_holding())
 
 
 def _pose(position: list[float], orientation: list[float]) -> Pose:

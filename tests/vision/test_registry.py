@@ -86,14 +86,17 @@ def test_resolved_instance_takes_plain_name_others_keep_theirs():
     assert changes and changes[-1].removed == {"banana_2"} and changes[-1].added == {"banana"}
 
 
-def test_a_missed_frame_does_not_rename_but_a_vanished_object_does():
-    reg = FrameRegistry(miss_limit=2)
+def test_a_missed_frame_does_not_rename_but_two_missed_frames_make_the_object_absent():
+    reg = FrameRegistry(miss_limit=4)
     t = see(reg, BANANAS)
+    second = reg.lookup("banana_2").instance_id
     reg.update([det(*BANANAS[0])], t)
+    assert set(reg.name_map()) == {"banana_1", "banana_2"}  # one blink: still there
     reg.update([det(*BANANAS[0])], t + 1)
-    assert set(reg.name_map()) == {"banana_1", "banana_2"}
-    reg.update([det(*BANANAS[0])], t + 2)
-    assert set(reg.name_map()) == {"banana"}
+    assert set(reg.name_map()) == {"banana"}  # two: absent, no candidate any more
+    assert [n for n, _ in reg.candidates("banana")] == ["banana"] and not reg.is_ambiguous("banana")
+    reg.update([det(*b) for b in BANANAS], t + 2)  # seen again before miss_limit: the same name
+    assert reg.name_map()["banana_2"] == second
 
 
 def test_a_miss_in_between_keeps_the_object_alive():

@@ -58,7 +58,9 @@ def test_the_registry_keeps_exactly_the_real_objects_through_long_noisy_runs() -
     noise = DetectionNoise(miss_p=0.15, position_sigma_m=0.006, wrong_category_p=0.08, spurious_per_frame=0.2)
     scene = [*CLEAN, Detection("banana", Pose.from_xyz_yaw(0.45, 0.12, 0.03))]
     rng = np.random.default_rng(3)
-    reg = FrameRegistry()
+    # A detector that misses 15 % of frames needs more misses before an object counts as taken away;
+    # over 2000 frames the names must never change, so 7 here (0.15 ** 7: once in 4 million frames).
+    reg = FrameRegistry(absent_frames=7)
     for t in range(2):
         reg.update(scene, float(t))
     names = reg.name_map()

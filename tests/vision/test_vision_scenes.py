@@ -89,10 +89,10 @@ def test_one_removed_and_one_added_mid_run_keep_the_other_names() -> None:
         reg.subscribe(changes.append)
         world.physics.call_sync(world.take_away, "obj0")
         gone = camera.capture_sync()
-        t = _run(reg, det, gone, t, frames=2)
-        assert "banana_1" in reg.name_map() and not changes  # missed twice: still there
+        t = _run(reg, det, gone, t, frames=1)
+        assert "banana_1" in reg.name_map() and not changes  # missed once: still there (a blink)
         _run(reg, det, gone, t, frames=1)
-        assert set(reg.name_map()) == {"banana_2", "banana_3", "bowl"}
+        assert set(reg.name_map()) == {"banana_2", "banana_3", "bowl"}  # twice: taken away
         assert reg.name_map()["banana_2"] == before["banana_2"]
         assert changes and changes[-1].removed == {"banana_1"}
     finally:
