@@ -7,9 +7,12 @@ seconds. Prints three tables:
 2. questions per round against the number of candidates N, for both policies, truthful user,
    with ceil(log2 N) for comparison;
 3. success and wrong-pick rates with a noisy user (answers flipped with probability p,
-   "I don't know" now and then), for both policies.
+   "I don't know" now and then), for both policies;
+4. the stated risk: at answer noise 0.1, ``--risk-rounds`` rounds per policy (default 3000), the
+   wrong-pick rate against the risk the dialogue accepts (``--risk``, default 0.1 %), with the
+   mean number of questions beside it and a 95 % upper bound on the rate (Clopper-Pearson).
 
-    .venv/bin/python bench/bench_dialogue.py [--rounds 500] [--seed 0] [--models analytic|torch]
+    .venv/bin/python bench/bench_dialogue.py [--rounds 500] [--risk-rounds 3000] [--risk 0.001] [--seed 0] [--models analytic|torch]
 """
 
 from __future__ import annotations
@@ -26,7 +29,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from core.clock import SimClock  # noqa: E402
-from agent.disambiguation.dialogue import DialogueManager, DisambiguationFailedError, SceneObject  # noqa: E402
+from agent.disambiguation.dialogue import (DEFAULT_RISK, DialogueManager, DisambiguationFailedError,  # noqa: E402
+                                           SceneObject)
 from agent.disambiguation.questions import QuestionGenerator  # noqa: E402
 from agent.users.simulated import SimulatedUser  # noqa: E402
 
@@ -50,7 +54,7 @@ def random_scene(rng: np.random.Generator, n: int, n_landmarks: int = 3) -> tupl
 
 def one_round(
     rng: np.random.Generator, n: int, policy: str, generator: QuestionGenerator, *,
-    flip_p: float = 0.0, unknown_p: float = 0.0, error_rate: float = 0.0,
+    flip_p: float = 0.0, unknown_p: float = 0.0, error_rate: float = 0.0, risk: float = DEFAULT_RISK,
 ) -> tuple[str, int, float]:
     """One disambiguation round: (outcome "ok"/"wrong"/"failed", questions asked, sim seconds)."""
     cands, others = random_scene(rng, n)
@@ -59,7 +63,7 @@ def one_round(
     user = SimulatedUser(lambda name: name == intended, clock=clock, delay_s=2.0, flip_p=flip_p,
                          unknown_p=unknown_p, rng=rng, phrasing="varied")
     dm = DialogueManager(user, clock, policy=policy, generator=generator, answer_error_rate=error_rate,
-                         announce=False)
+                         risk=risk, announce=False)
 
     async def main() -> str:
         return await clock.create_task(dm.disambiguate("banana", cands, others, USER), "dialogue")
@@ -129,9 +133,49 @@ def bench_noise(generator: QuestionGenerator, rng: np.random.Generator, rounds: 
           ["p", "policy", "rounds", "success", "wrong pick", "failed", "questions", "sim s"], rows)
 
 
+def upper_bound_95(failures: int, trials: int) -> float:
+    """One-sided 95 % Clopper-Pearson upper bound on a rate seen ``failures`` times in ``trials``."""
+    if failures >= trials:
+        return 1.0
+    from scipy.stats import beta
+
+    return float(beta.ppf(0.95, failures + 1, trials - failures))
+
+
+def bench_risk(generator: QuestionGenerator, rng: np.random.Generator, rounds: int, risk: float,
+               flip_p: float = 0.1) -> list[dict[str, object]]:
+    """Wrong picks against the stated risk at answer noise ``flip_p`` (the dialogue assumes that rate)."""
+    rows, out = [], []
+    for policy in ("paper", "split"):
+        outcomes, counts = [], []
+        for _ in range(rounds):
+            n = int(rng.integers(2, 7))
+            outcome, q, _ = one_round(rng, n, policy, generator, flip_p=flip_p, unknown_p=0.05,
+                                      error_rate=flip_p, risk=risk)
+            outcomes.append(outcome)
+            counts.append(q)
+        wrong = outcomes.count("wrong")
+        rate = wrong / rounds
+        row = {"policy": policy, "rounds": rounds, "noise": flip_p, "risk": risk, "wrong": wrong,
+               "wrong_pick_rate": rate, "wrong_pick_upper_95": upper_bound_95(wrong, rounds),
+               "success_rate": outcomes.count("ok") / rounds, "failed_rate": outcomes.count("failed") / rounds,
+               "questions_mean": float(np.mean(counts))}
+        out.append(row)
+        rows.append([policy, rounds, f"{rate:.3%}", f"{row['wrong_pick_upper_95']:.3%}", f"{risk:.3%}",
+                     "yes" if rate <= risk else "NO", f"{row['success_rate']:.1%}", f"{row['failed_rate']:.1%}",
+                     f"{row['questions_mean']:.2f}"])
+    table(f"Stated risk: answers flipped with p = {flip_p} (5% \"I don't know\"), N = 2..6, the dialogue acts at "
+          f"belief >= {1 - risk:.3%}", ["policy", "rounds", "wrong pick", "95% bound", "risk", "within",
+                                        "success", "failed", "questions"], rows)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=500, help="rounds per noisy configuration")
+    parser.add_argument("--risk-rounds", type=int, default=3000, help="rounds per policy for the stated-risk table")
+    parser.add_argument("--risk", type=float, default=DEFAULT_RISK, help="the risk the dialogue accepts (0.001)")
+    parser.add_argument("--json", metavar="F", help="write the stated-risk rows here")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--models", choices=("analytic", "torch"), default="analytic")
     args = parser.parse_args(argv)
@@ -146,6 +190,13 @@ def main(argv: list[str] | None = None) -> int:
     bench_generation(generator, rng)
     bench_questions(generator, rng, max(20, args.rounds // 5))
     bench_noise(generator, rng, args.rounds)
+    risk_rows = bench_risk(generator, rng, args.risk_rounds, args.risk)
+    if args.json:
+        import json
+
+        from core.atomic_io import atomic_write_text
+
+        atomic_write_text(args.json, json.dumps({"risk": risk_rows}, indent=2) + "\n")
     print(f"\nwall time {time.perf_counter() - t0:.1f} s ({args.models} models)")
     return 0
 

@@ -3,7 +3,12 @@
 Why: the Disambiguate behaviour starts :meth:`DialogueManager.disambiguate` as a task and polls
 it. The round asks questions (a policy chooses them), listens with a timeout, understands the
 answer (:mod:`agent.disambiguation.intents`), updates its belief in each candidate, and ends when one candidate
-is likely enough. It never guesses: when answers stay unclear, contradict each other beyond
+is likely enough: the chance that it is not the one meant is at most ``risk`` (default 0.1 %), under
+the stated answer error rate. Why a risk and not a count of questions: a misheard "yes" is as
+likely on the first question as on the last; the belief says how sure the robot is, whatever the
+order of the answers, and the bench (bench/bench_dialogue.py) checks the wrong-pick rate stays
+under it. Each resolution is kept (:attr:`DialogueManager.resolutions`) with the belief it acted
+on, for the run report. It never guesses: when answers stay unclear, contradict each other beyond
 repair, or the questions run out, it raises :class:`DisambiguationFailedError` with a one-line
 reason, after telling the person why the robot will not move.
 
@@ -31,7 +36,11 @@ from agent.disambiguation.policies import LIVE_BELIEF, DialogueState, Policy, ma
 from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
 from agent.disambiguation.relations import SceneObject, Viewpoint, depth_order, lateral_order, view_boxes
 
-__all__ = ["DialogueManager", "DisambiguationFailedError", "QuestionRecord", "SceneObject"]
+__all__ = ["DEFAULT_RISK", "DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Resolution",
+           "SceneObject"]
+
+#: The chance of acting on the wrong candidate the dialogue accepts by default (0.1 %).
+DEFAULT_RISK = 0.001
 
 log = logging.getLogger(__name__)
 
@@ -64,11 +73,25 @@ class QuestionRecord:
     at_s: float = 0.0  # clock time the question was asked
 
 
+@dataclass(frozen=True)
+class Resolution:
+    """One round's outcome: the candidate acted on and the belief in it (1 - belief: the risk taken)."""
+
+    category: str
+    chosen: str
+    belief: float
+    questions: int
+
+    def to_dict(self) -> dict[str, object]:
+        return {"category": self.category, "chosen": self.chosen, "belief": round(self.belief, 6),
+                "questions": self.questions}
+
+
 class DialogueManager:
     """Asks yes/no questions until one candidate is the one the person means.
 
     ``answer_error_rate`` is how often an answer is assumed wrong (0: the paper's trusting logic;
-    0.1 for a noisy user); a candidate is accepted when its belief reaches ``accept_belief``.
+    0.1 for a noisy user); a candidate is accepted when its belief reaches ``1 - risk``.
     ``max_unclear`` unclear answers in a row (silence, "I don't know", gibberish, "repeat") are
     tolerated per question; one more fails the round. ``speak_allowance_s`` bounds the time the
     channel may take to say a question, on top of ``listen_timeout_s``.
@@ -85,15 +108,15 @@ class DialogueManager:
         max_unclear: int = 2,
         transcript: Transcript | None = None,
         answer_error_rate: float = 0.0,
-        accept_belief: float = 0.99,
+        risk: float = DEFAULT_RISK,
         max_questions: int = 15,
         speak_allowance_s: float = 30.0,
         announce: bool = True,
     ) -> None:
         if not 0.0 <= answer_error_rate < 0.5:
             raise ValueError(f"answer_error_rate must be in [0, 0.5), got {answer_error_rate}")
-        if not 0.5 < accept_belief <= 1.0:
-            raise ValueError(f"accept_belief must be in (0.5, 1], got {accept_belief}")
+        if not 0.0 <= risk < 0.5:
+            raise ValueError(f"risk must be in [0, 0.5), got {risk}")
         if listen_timeout_s <= 0 or max_unclear < 0 or max_questions < 1:
             raise ValueError("listen_timeout_s must be > 0, max_unclear >= 0 and max_questions >= 1")
         self.channel = channel
@@ -104,7 +127,9 @@ class DialogueManager:
         self.max_unclear = max_unclear
         self.transcript = transcript if transcript is not None else Transcript()
         self.answer_error_rate = answer_error_rate
-        self.accept_belief = accept_belief
+        self.risk = risk
+        self.accept_belief = 1.0 - risk
+        self.resolutions: list[Resolution] = []
         self.max_questions = max_questions
         self.speak_allowance_s = speak_allowance_s
         self.announce = announce
@@ -127,6 +152,7 @@ class DialogueManager:
         if len({c.name for c in candidates}) != len(candidates):
             raise DisambiguationFailedError(f"candidate names for {category!r} repeat")
         if len(candidates) == 1:
+            self.resolutions.append(Resolution(category, candidates[0].name, 1.0, 0))
             return candidates[0].name
         try:
             state = self._new_state(category, candidates, others, user_position_m)
@@ -143,7 +169,9 @@ class DialogueManager:
             self._note(f"failed: {exc.reason}")
             await self._say(f"Sorry, I could not tell which {category.replace('_', ' ')} you mean, so I will not move.")
             raise
-        self._note(f"resolved {category} as {chosen}")
+        belief = state.belief[chosen]
+        self.resolutions.append(Resolution(category, chosen, belief, state.questions))
+        self._note(f"resolved {category} as {chosen} (belief {belief:.4%})")
         if self.announce:
             await self._say(f"Thank you. I will use that {category.replace('_', ' ')}.")
         return chosen
@@ -153,7 +181,8 @@ class DialogueManager:
         asked_count = 0
         while True:
             best = max(state.order, key=lambda n: state.belief[n])
-            if state.belief[best] >= self.accept_belief:
+            state.questions = asked_count
+            if state.belief[best] >= self.accept_belief - 1e-12:
                 return best
             if asked_count >= self.max_questions:
                 raise DisambiguationFailedError(

@@ -42,6 +42,7 @@ class DialogueState:
     error_rate: float
     asked: set[str] = field(default_factory=set)  # question texts asked this round
     last_intent: str = ""
+    questions: int = 0  # questions asked so far this round
 
     def live(self) -> list[SceneObject]:
         """Candidates still in play, in informativeness order."""
