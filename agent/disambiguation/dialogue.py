@@ -109,7 +109,7 @@ class DialogueManager:
         transcript: Transcript | None = None,
         answer_error_rate: float = 0.0,
         risk: float = DEFAULT_RISK,
-        max_questions: int = 15,
+        max_questions: int = 25,
         speak_allowance_s: float = 30.0,
         announce: bool = True,
     ) -> None:
@@ -189,6 +189,11 @@ class DialogueManager:
                     f"still unsure which {state.category} after {asked_count} questions"
                 )
             question = self.policy.next_question(state, self.generator)
+            if question is None and state.asked:
+                # Every wording was asked and the belief is still short of 1 - risk: ask them again
+                # (a noisy answer repeated independently still tells something), within max_questions.
+                state.asked.clear()
+                question = self.policy.next_question(state, self.generator)
             if question is None:
                 raise DisambiguationFailedError(f"no questions left to tell the {state.category} candidates apart")
             state.asked.add(question.text)
