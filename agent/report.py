@@ -44,6 +44,9 @@ class RunReport:
     transcript: list[dict[str, Any]] = field(default_factory=list)
     events: list[dict[str, Any]] = field(default_factory=list)
     tree_status: dict[str, str] = field(default_factory=dict)  # node path ("0.1.0") -> its last status
+    relations: str = "analytic"  # the relation models the questions came from: analytic or learned
+    #: each disambiguation round: {category, chosen, belief, questions}; 1 - belief is the risk taken
+    beliefs: list[dict[str, Any]] = field(default_factory=list)
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2)

@@ -20,17 +20,19 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import time
 from collections.abc import Callable, Coroutine, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from py_trees.common import Status
 
-from agent.disambiguation.channel import Transcript, UserChannel
-from agent.disambiguation.dialogue import DialogueManager, QuestionRecord
+from agent.disambiguation.channel import Heard, Question, Transcript, UserChannel
+from agent.disambiguation.dialogue import DEFAULT_RISK, DialogueManager, QuestionRecord, Resolution
 from agent.disambiguation.questions import QuestionGenerator
 from agent.disambiguation.relations import SceneObject
 from bt.behaviours.context import EventKind, ExecutionContext, ExecutionEvent
+from bt.behaviours.disambiguate import Disambiguate
 from bt.builder import build_tree
 from bt.tree_spec import NodeSpec
 from core.clock import Clock
@@ -98,6 +100,39 @@ class RuntimeSettings:
     answer_error_rate: float = 0.0
     max_sim_time_s: float = 900.0
     max_failed_ticks: int = 4  # ticks that fail for a reason other than ambiguity before giving up
+    #: The chance of acting on the wrong candidate the dialogue accepts (it asks until 1 - risk).
+    risk: float = DEFAULT_RISK
+    #: "analytic" relation models, or "learned": the shipped networks (the paper's RPN and RIN).
+    relations: str = "analytic"
+    #: A tree without the disambiguation subtree that meets an ambiguous frame waits this long
+    #: (clock seconds) for the person to take all but one instance away, then gives up (exit 1).
+    ambiguity_wait_s: float = 120.0
+
+
+RELATION_KINDS = ("analytic", "learned")
+
+
+def make_question_generator(relations: str, table_centre_m: tuple[float, float]) -> QuestionGenerator:
+    """The question generator with the relation models ``relations`` names."""
+    if relations == "analytic":
+        return QuestionGenerator(table_center_m=table_centre_m)
+    if relations == "learned":
+        from agent.disambiguation.models import load_informativeness, load_presence
+
+        return QuestionGenerator(load_presence(), load_informativeness(), table_center_m=table_centre_m)
+    raise ValueError(f"unknown relations {relations!r} (choose from {', '.join(RELATION_KINDS)})")
+
+
+@dataclass
+class RunFigures:
+    """Latencies measured in wall time during a run (the bench's figures), milliseconds."""
+
+    #: ambiguity detected (the tick whose condition found it) -> the first question handed to the channel
+    question_ready_ms: list[float] = field(default_factory=list)
+    #: wall time of each tree.tick() (pure logic)
+    tick_ms: list[float] = field(default_factory=list)
+    #: how late a 20 ms wall-clock timer fires while the run goes on (event-loop lag)
+    loop_lag_ms: list[float] = field(default_factory=list)
 
 
 @dataclass
@@ -112,6 +147,10 @@ class RunOutcome:
     transcript: list[tuple[float, str, str]] = field(default_factory=list)
     #: node path ("0.1.0") -> its last status
     statuses: dict[str, str] = field(default_factory=dict)
+    #: each disambiguation round's outcome with the belief it acted on
+    resolutions: list[Resolution] = field(default_factory=list)
+    relations: str = "analytic"
+    figures: RunFigures = field(default_factory=RunFigures)
 
     @property
     def success(self) -> bool:
@@ -166,20 +205,75 @@ class TickOutcome:
 TickObserver = Callable[[int, dict[str, Any]], None]
 
 
+class _Ambiguity:
+    """When the tree has no disambiguation subtree: report an ambiguous frame, wait, give up in time.
+
+    Why: the paper's experiment (a) runs the learned tree alone. It must never pick one of two
+    bananas; it says at once which category is ambiguous and which instances it sees, keeps
+    ticking (taking all but one away lets it go on), and ends after ``ambiguity_wait_s``.
+    """
+
+    def __init__(self, ctx: ExecutionContext, clock: Clock, wait_s: float, transcript: Transcript | None) -> None:
+        self.ctx = ctx
+        self.clock = clock
+        self.wait_s = wait_s
+        self.transcript = transcript
+        self.since: float | None = None
+        self.category: str | None = None
+        self.candidates: list[str] = []
+
+    def after_tick(self, status: Status) -> str | None:
+        """Called after every tick; the reason to stop, or None."""
+        bb = self.ctx.blackboard
+        if not bb.scene_clear:
+            category = str(bb.target)
+            bb.scene_clear, bb.target = True, None  # nobody else clears it: look afresh next tick
+            if self.since is None or category != self.category:
+                self.since, self.category = self.clock.now(), category
+                self.candidates = [n for n, _ in self.ctx.registry.candidates(category)]
+                self.ctx.record(EventKind.AMBIGUOUS_WAITING, category=category, candidates=self.candidates)
+                line = (f"{category} is ambiguous: I see {', '.join(self.candidates)}. With no way to ask, I wait "
+                        f"(at most {self.wait_s:.0f} s) until all but one are taken away.")
+                log.warning(line)
+                if self.transcript is not None:
+                    self.transcript.add(self.clock.now(), "robot", line)
+            if self.clock.now() - self.since >= self.wait_s:
+                return (f"{category!r} stayed ambiguous ({', '.join(self.candidates)}) for {self.wait_s:.0f} s and the "
+                        "tree has no disambiguation subtree: take all but one away, or learn with disambiguation")
+            return None
+        if self.since is not None and status != Status.FAILURE:
+            self.ctx.record(EventKind.AMBIGUITY_CLEARED, category=self.category)
+            if self.transcript is not None:
+                self.transcript.add(self.clock.now(), "system", f"{self.category} is no longer ambiguous: going on")
+            self.since = None
+        return None
+
+
 async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: RuntimeSettings,
-                    node_index: dict[str, Any], on_tick: TickObserver | None = None) -> TickOutcome:
+                    node_index: dict[str, Any], transcript: Transcript | None = None,
+                    figures: RunFigures | None = None, on_tick: TickObserver | None = None) -> TickOutcome:
     """Tick ``tree`` at ``settings.tick_hz`` until it succeeds, is aborted or runs out of time.
 
     Ticks are pure logic; the long work they start (skills, the dialogue) runs as tasks that the
-    final ``interrupt`` cancels.
+    final ``interrupt`` cancels. A tick that found an ambiguous frame is followed at once by
+    another, so the dialogue starts without waiting a tick period (the question is ready in
+    milliseconds, not 2.5 s). A tree without the disambiguation subtree waits for the
+    ambiguity to go away (:class:`_Ambiguity`).
     """
     period = 1.0 / settings.tick_hz
     out = TickOutcome()
     failed_ticks = 0
+    figures = figures if figures is not None else RunFigures()
+    asks = any(isinstance(node, Disambiguate) for node in node_index.values())
+    waiting = None if asks else _Ambiguity(ctx, clock, settings.ambiguity_wait_s, transcript)
+    again = False
     try:
         while True:
             ctx.begin_tick()
+            was_clear = bool(ctx.blackboard.scene_clear)
+            started = time.perf_counter()
             tree.tick()
+            figures.tick_ms.append(1e3 * (time.perf_counter() - started))
             out.ticks += 1
             if on_tick is not None:
                 on_tick(out.ticks, node_index)
@@ -190,7 +284,19 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
             if ctx.abort_reason is not None:
                 out.error = ctx.abort_reason
                 return out
-            if status == Status.FAILURE and ctx.blackboard.scene_clear:
+            ambiguous = not ctx.blackboard.scene_clear
+            if was_clear and ambiguous:
+                ctx.ambiguity_seen_wall_s = started
+            if waiting is not None:
+                reason = waiting.after_tick(status)
+                if reason is not None:
+                    out.error = reason
+                    return out
+            elif was_clear and ambiguous and not again:
+                again = True
+                continue  # start the dialogue now, not a tick period later
+            again = False
+            if status == Status.FAILURE and not ambiguous:
                 failed_ticks += 1
                 if failed_ticks >= settings.max_failed_ticks:
                     out.error = ctx.last_failure or "the tree kept failing"
@@ -227,9 +333,18 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
     clock = world.clock
     registry = registry if registry is not None else FrameRegistry()
     transcript = transcript if transcript is not None else Transcript()
-    dialogue = DialogueManager(world.channel, clock, policy=settings.policy,
-                               generator=QuestionGenerator(table_center_m=world.table_centre_m),
-                               answer_error_rate=settings.answer_error_rate,
+    figures = RunFigures()
+    ctx_box: list[ExecutionContext] = []
+
+    def question_ready() -> None:
+        seen = ctx_box[0].ambiguity_seen_wall_s if ctx_box else None
+        if seen is not None:
+            figures.question_ready_ms.append(1e3 * (time.perf_counter() - seen))
+            ctx_box[0].ambiguity_seen_wall_s = None
+
+    dialogue = DialogueManager(_TimedChannel(world.channel, question_ready), clock, policy=settings.policy,
+                               generator=make_question_generator(settings.relations, world.table_centre_m),
+                               answer_error_rate=settings.answer_error_rate, risk=settings.risk,
                                listen_timeout_s=settings.listen_timeout_s,
                                max_unclear=settings.max_unclear, transcript=transcript)
 
@@ -238,17 +353,20 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
         return await dialogue.disambiguate(category, candidates, others, world.user_position_m)
 
     ctx = ExecutionContext(world.robot, registry, clock, disambiguate)
+    ctx_box.append(ctx)
     tree, node_index = build_tree(tree_spec, ctx)
     tree.setup()
     stop = asyncio.Event()
     period_s = 1.0 / settings.perception_hz
     background = [clock.create_task(task(stop), name=f"background-{i}") for i, task in enumerate(world.background)]
     outcome = TickOutcome()
+    lag_probe = asyncio.create_task(_loop_lag(figures.loop_lag_ms, stop), name="loop-lag")  # not a participant
     try:
         await clock.create_task(first_look(world.perception, registry, clock, period_s), name="first-look")
         perception = clock.create_task(perception_loop(world.perception, registry, world.robot, clock, period_s, stop),
                                        name="perception")
-        ticking = clock.create_task(tick_loop(tree, ctx, clock, settings, node_index, on_tick), name="tick")
+        ticking = clock.create_task(tick_loop(tree, ctx, clock, settings, node_index, transcript, figures, on_tick),
+                                    name="tick")
         try:
             outcome = await ticking
         finally:
@@ -259,6 +377,38 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
         for task in background:
             if not task.done():
                 task.cancel()
+        await lag_probe
     return RunOutcome(error=outcome.error, ticks=outcome.ticks, sim_time_s=clock.now(),
                       questions=list(dialogue.records), events=list(ctx.events),
-                      transcript=list(transcript.lines), statuses=outcome.statuses)
+                      transcript=list(transcript.lines), statuses=outcome.statuses,
+                      resolutions=list(dialogue.resolutions), relations=settings.relations, figures=figures)
+
+
+class _TimedChannel:
+    """The person's channel, noting when the first question of a round is handed to it (a figure)."""
+
+    def __init__(self, inner: UserChannel, on_ask: Callable[[], None]) -> None:
+        self.inner = inner
+        self.on_ask = on_ask
+
+    async def say(self, text: str) -> None:
+        await self.inner.say(text)
+
+    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
+        self.on_ask()
+        return await self.inner.ask(question, listen_timeout_s)
+
+    async def close(self) -> None:
+        await self.inner.close()
+
+
+async def _loop_lag(samples: list[float], stop: asyncio.Event, period_s: float = 0.02) -> None:
+    """How late a wall-clock timer fires while the run goes on: the loop's responsiveness.
+
+    Not a clock participant (it sleeps in wall time), so it never holds simulated time back.
+    """
+    loop = asyncio.get_running_loop()
+    while not stop.is_set():
+        due = loop.time() + period_s
+        await asyncio.sleep(period_s)
+        samples.append(1e3 * max(0.0, loop.time() - due))

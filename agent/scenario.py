@@ -1,14 +1,18 @@
 """Scripted things the simulated person does besides answering (the scene's ``events``).
 
-Why: experiment e-remove of the paper has the person take a banana away while the robot is
-asking about bananas; the robot must notice that the scene became unambiguous and go on
-without another question. A scene declares it as::
+Why: the paper's experiments have the person change the scene while the robot works: in (a) a
+banana is taken away while the robot, unable to ask, waits; in (e-remove) a banana is taken away
+while the robot asks about the bowl, so that no banana question follows. A scene declares them::
 
     events:
-      - {at_question: 2, remove: 1}    # instead of answering question 2, take objects[1] away
+      - {at_s: 30, remove: 1}            # at 30 s (clock time), take objects[1] away
+      - {during_question: 1, remove: 1}  # while question 1 is asked, take objects[1] away, then answer
+      - {at_question: 2, remove: 1}      # instead of answering question 2, take objects[1] away
 """
 
 from __future__ import annotations
+
+import asyncio
 
 from core.errors import BadInputError
 from collections.abc import Awaitable, Callable, Sequence
@@ -18,6 +22,10 @@ from typing import Any
 from agent.disambiguation.channel import Heard, Question, UserChannel
 from core.clock import Clock
 
+#: The moments an event may be tied to (exactly one per event, besides ``remove``).
+WHEN_KEYS = ("at_s", "during_question", "at_question")
+_SHAPE = "{at_s: SECONDS | during_question: N | at_question: N, remove: INDEX}"
+
 
 class ScenarioError(BadInputError, ValueError):
     """A scene's ``events`` entry that cannot be carried out."""
@@ -25,30 +33,55 @@ class ScenarioError(BadInputError, ValueError):
 
 @dataclass(frozen=True)
 class TakeAway:
-    at_question: int  # 1-based count of questions asked in the run
-    object_index: int  # index into the scene's objects
+    """The person takes ``object_index`` (into the scene's objects) away at a moment."""
+
+    object_index: int
+    at_question: int | None = None  # 1-based count of questions asked in the run; instead of answering it
+    during_question: int | None = None  # ... while it is asked, then answers it
+    at_s: float | None = None  # clock seconds since the run started
 
 
 def parse_events(raw: Any, n_objects: int, source: str = "<scene>") -> list[TakeAway]:
     if raw is None:
         return []
     if not isinstance(raw, list):
-        raise ScenarioError(f"{source}: events must be a list of {{at_question: N, remove: INDEX}}")
+        raise ScenarioError(f"{source}: events must be a list of {_SHAPE}")
     events = []
     for i, entry in enumerate(raw):
-        if not isinstance(entry, dict) or set(entry) != {"at_question", "remove"}:
-            raise ScenarioError(f"{source}: events[{i}] must be {{at_question: N, remove: INDEX}}")
-        k, index = entry["at_question"], entry["remove"]
-        if not isinstance(k, int) or isinstance(k, bool) or k < 1:
-            raise ScenarioError(f"{source}: events[{i}].at_question must be a positive integer, got {k!r}")
+        when = [k for k in WHEN_KEYS if isinstance(entry, dict) and k in entry]
+        if not isinstance(entry, dict) or len(when) != 1 or set(entry) != {when[0], "remove"}:
+            raise ScenarioError(f"{source}: events[{i}] must be {_SHAPE}")
+        key, value, index = when[0], entry[when[0]], entry["remove"]
+        if key == "at_s":
+            if not isinstance(value, int | float) or isinstance(value, bool) or not 0 <= value < 1e6:
+                raise ScenarioError(f"{source}: events[{i}].at_s must be a number of seconds >= 0, got {value!r}")
+        elif not isinstance(value, int) or isinstance(value, bool) or value < 1:
+            raise ScenarioError(f"{source}: events[{i}].{key} must be a positive integer, got {value!r}")
         if not isinstance(index, int) or isinstance(index, bool) or not 0 <= index < n_objects:
             raise ScenarioError(f"{source}: events[{i}].remove must index the scene's objects (0..{n_objects - 1})")
-        events.append(TakeAway(k, index))
+        events.append(TakeAway(index, **{key: float(value) if key == "at_s" else value}))
     return events
 
 
+async def timed_events(events: Sequence[TakeAway], take_away: Callable[[int], Awaitable[None]], clock: Clock,
+                       stop: asyncio.Event, poll_s: float = 1.0) -> None:
+    """Carry out the ``at_s`` events in time order until ``stop`` (a background task of the run).
+
+    It sleeps on the clock in steps of at most ``poll_s``, so it ends soon after ``stop`` is set.
+    """
+    for event in sorted((e for e in events if e.at_s is not None), key=lambda e: e.at_s or 0.0):
+        assert event.at_s is not None
+        while clock.now() < event.at_s:
+            if stop.is_set():
+                return
+            await clock.sleep(min(poll_s, event.at_s - clock.now()))
+        if stop.is_set():
+            return
+        await take_away(event.object_index)
+
+
 class ScriptedPerson:
-    """A :class:`UserChannel` that, at the scripted questions, takes an object away instead of answering."""
+    """A :class:`UserChannel` that takes objects away at the scripted questions."""
 
     def __init__(self, inner: UserChannel, events: Sequence[TakeAway],
                  take_away: Callable[[int], Awaitable[None]], clock: Clock) -> None:
@@ -63,10 +96,13 @@ class ScriptedPerson:
 
     async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
         self.asked += 1
-        due = [e for e in self.events if e.at_question == self.asked]
-        if not due:
+        for event in self.events:
+            if event.during_question == self.asked:
+                await self.take_away(event.object_index)
+        instead = [e for e in self.events if e.at_question == self.asked]
+        if not instead:
             return await self.inner.ask(question, listen_timeout_s)
-        for event in due:
+        for event in instead:
             await self.take_away(event.object_index)
         await self.clock.sleep(listen_timeout_s)  # busy moving the object: no answer
         return Heard("", confidence=0.0)

@@ -22,7 +22,7 @@ import numpy as np
 from agent.disambiguation.channel import Transcript, UserChannel
 from agent.report import ObjectEntry, QuestionEntry, RunReport
 from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
-from agent.scenario import ScriptedPerson, parse_events
+from agent.scenario import ScriptedPerson, parse_events, timed_events
 from bt.behaviours.context import RELEASE_STARTED, EventKind
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, RealtimeClock, SimClock
@@ -35,6 +35,7 @@ from sim.world import SimWorld
 from vision.detectors import Detector, SegmentationDetector
 from vision.noise import DetectionNoise
 from vision.registry import FrameRegistry
+from vision.tracking import absent_frames_for
 
 #: The detectors a run can use: the simulator's segmentation, or DETR from a local checkpoint.
 DETECTOR_KINDS = ("sim", "detr")
@@ -109,10 +110,13 @@ class SimulatedRun:
         self.channel_factory = channel_factory
         self.detector = detector if detector is not None else make_detector(settings)
         self.clock: Clock = RealtimeClock() if settings.realtime else SimClock()
-        self.registry = FrameRegistry()
+        # A noisy detector needs more missed frames before an object counts as taken away.
+        miss_p = settings.detection_noise.miss_p if settings.detection_noise is not None else 0.0
+        self.registry = FrameRegistry(absent_frames=absent_frames_for(miss_p))
         self.transcript = Transcript()
         self.events = parse_events(scene.extra.get("events"), len(scene.objects), scene.source)
         self.world: SimWorld | None = None
+        self.outcome: RunOutcome | None = None  # after run(): what the runtime saw, figures included
 
     # -- ground truth ---------------------------------------------------------------------------
 
@@ -157,8 +161,11 @@ class SimulatedRun:
         try:
             start = self._object_positions(world)
             channel = self.channel_factory(self.is_intended, self.clock)
-            if self.events:
+            if any(e.at_s is None for e in self.events):
                 channel = ScriptedPerson(channel, self.events, self._take_away, self.clock)
+            background = [lambda stop: run_physics(world, self.clock, stop)]
+            if any(e.at_s is not None for e in self.events):
+                background.append(lambda stop: timed_events(self.events, self._take_away, self.clock, stop))
             try:
                 camera = SimCamera(world, self.clock, size=self.settings.camera_size)
                 sim_world = World(
@@ -168,10 +175,11 @@ class SimulatedRun:
                     channel=channel,
                     user_position_m=self.scene.user_position_m,
                     table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
-                    background=[lambda stop: run_physics(world, self.clock, stop)],
+                    background=background,
                 )
                 outcome = await run_tree(self.tree_spec, sim_world, self.settings.runtime,
                                          registry=self.registry, transcript=self.transcript)
+                self.outcome = outcome
             finally:
                 await channel.close()
             end = self._object_positions(world)
@@ -257,6 +265,8 @@ def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None =
         transcript=[{"t_s": round(t, 2), "speaker": who, "text": text} for t, who, text in outcome.transcript],
         events=[{"t_s": round(e.at_s, 2), "kind": e.kind, **_jsonable(e.detail)} for e in outcome.events],
         tree_status=dict(outcome.statuses),
+        relations=outcome.relations,
+        beliefs=[r.to_dict() for r in outcome.resolutions],
     )
 
 

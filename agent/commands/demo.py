@@ -15,7 +15,7 @@ from pathlib import Path
 
 from agent.commands.run import add_run_options, print_dialogue, print_outcome, settings_from
 from core.errors import BadInputError, TaskFailedError
-from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS
+from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS, check, question_categories
 from core.atomic_io import atomic_write_text
 from bt.tree_spec import ascii_tree
 
@@ -51,19 +51,25 @@ def handle(args: argparse.Namespace) -> int:
         print(f"1. teaching: {args.demonstrations} scripted demonstrations (put the banana in the bowl) -> {demos_dir}")
         record_demonstrations(demonstration_scene(), n=args.demonstrations, out_dir=demos_dir, seed=args.seed,
                               robot_model=args.robot_model)
-        learned = learn_tree(load_demonstrations(demos_dir))
+        demos = load_demonstrations(demos_dir)
+        trees = {True: learn_tree(demos).tree}
+        if any(not EXPERIMENTS[n].disambiguation for n in names):
+            trees[False] = learn_tree(demos, disambiguation=False).tree
         print("2. learned tree:")
-        print("   " + ascii_tree(learned.tree).replace("\n", "\n   "))
+        print("   " + ascii_tree(trees[True]).replace("\n", "\n   "))
         reports = {}
         for name in names:
+            experiment = EXPERIMENTS[name]
             try:
-                scene = Scene.from_dict(EXPERIMENTS[name])
+                scene = Scene.from_dict(experiment.scene, f"<experiment {name}>")
             except SceneError as exc:  # a built-in scene must be valid: this is a bug, say so plainly
                 raise BadInputError(f"built-in experiment {name}: {exc}") from exc
-            print(f"3. experiment {name}: {', '.join(o.category for o in scene.objects)}")
+            subtree = "with" if experiment.disambiguation else "WITHOUT"
+            print(f"3. experiment {name} ({experiment.title}; {subtree} the disambiguation subtree): "
+                  f"{', '.join(o.category for o in scene.objects)}")
             audio_path = conversation_path(args, name, len(names))
             try:
-                report = run_task(learned.tree, scene, run_settings,
+                report = run_task(trees[experiment.disambiguation], scene, run_settings,
                                   channel_factory(replace(user_settings, save_audio=audio_path)))
             except (SpeechError, ScenarioError) as exc:
                 raise BadInputError(str(exc)) from exc
@@ -78,16 +84,38 @@ def handle(args: argparse.Namespace) -> int:
         else:
             body = {name: json.loads(r.to_json()) for name, r in reports.items()}
             atomic_write_text(args.report, json.dumps({"experiments": body}, indent=2) + "\n")
+    problems = {name: check(EXPERIMENTS[name], r) for name, r in reports.items()}
+    if len(reports) > 1:
+        print()
+        print(experiment_table(reports, problems))
     failed = [name for name, r in reports.items() if not r.success]
     if failed:
-        raise TaskFailedError(f"experiment(s) {', '.join(failed)} failed")
+        raise TaskFailedError(f"experiment(s) {', '.join(failed)} failed: "
+                              + "; ".join(f"{n}: {reports[n].error}" for n in failed))
+    unexpected = [name for name, p in problems.items() if p]
+    if unexpected and len(reports) > 1:
+        raise TaskFailedError("not as the paper's experiment: "
+                              + "; ".join(f"{n}: {', '.join(problems[n])}" for n in unexpected))
     return 0
+
+
+def experiment_table(reports: dict, problems: dict[str, list[str]]) -> str:
+    """One markdown row per experiment: questions, who was picked, where it went, as expected?"""
+    lines = ["| experiment | subtree | success | questions | asked about | picked | put in | sim s | wall s | as the paper's |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for name, r in reports.items():
+        exp = EXPERIMENTS[name]
+        asked = question_categories(r, exp.scene["objects"])
+        lines.append(f"| {name} | {'yes' if exp.disambiguation else 'no'} | {'yes' if r.success else 'NO'} | "
+                     f"{len(r.questions)} | {', '.join(asked) or '-'} | {r.picked or '-'} | {r.placed_in or '-'} | "
+                     f"{r.sim_time_s:.1f} | {r.wall_s:.1f} | {'yes' if not problems[name] else '; '.join(problems[name])} |")
+    return "\n".join(lines)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("demo", help="teach, learn and run on the embedded defaults", description=__doc__)
-    parser.add_argument("--experiment", choices=(*EXPERIMENT_NAMES, "all"), default="b",
-                        help="which built-in scene to run (default b: two bananas)")
+    parser.add_argument("--experiment", choices=(*EXPERIMENT_NAMES, "all"), default="c",
+                        help="which of the paper's experiments to run (default c: two bananas); all: each, with a table")
     parser.add_argument("--demonstrations", type=int, default=3, metavar="N", help="demonstrations to record")
     parser.add_argument("--demos-dir", metavar="DIR", help="keep the recorded demonstrations here")
     add_run_options(parser)

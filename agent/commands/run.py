@@ -45,6 +45,12 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="fault injection: a carried object slips out of the gripper with probability P")
     parser.add_argument("--save-audio", metavar="FILE.wav",
                         help="sim-voice: save the whole spoken conversation (robot and person) as one WAV")
+    parser.add_argument("--relations", choices=("analytic", "learned"), default="analytic",
+                        help="relation models for the questions: analytic, or learned (the shipped networks, the paper's RPN and RIN)")
+    parser.add_argument("--risk", type=float, default=0.001, metavar="P",
+                        help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")
+    parser.add_argument("--ambiguity-wait", type=float, default=120.0, metavar="S",
+                        help="a tree without disambiguation waits S seconds for an ambiguity to go away (default 120)")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
     parser.add_argument("--render", metavar="F.svg", help="draw the tree with each node's last status in colour")
 
@@ -69,10 +75,15 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
     if not 0.0 <= args.user_noise < 0.5:
         raise BadInputError(f"--user-noise must be a probability in [0, 0.5), got {args.user_noise}")
+    if not 0.0 <= args.risk < 0.5:
+        raise BadInputError(f"--risk must be a probability in [0, 0.5), got {args.risk}")
+    if args.ambiguity_wait <= 0:
+        raise BadInputError(f"--ambiguity-wait must be positive, got {args.ambiguity_wait}")
     # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
-                              answer_error_rate=error_rate)
+                              answer_error_rate=error_rate, risk=args.risk, relations=args.relations,
+                              ambiguity_wait_s=args.ambiguity_wait)
     run = RunSettings(runtime=runtime, realtime=args.realtime or args.gui, gui=args.gui, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
@@ -95,6 +106,9 @@ def print_dialogue(report: RunReport, out=sys.stdout) -> None:
 
 
 def print_outcome(report: RunReport, out=sys.stdout) -> None:
+    for belief in report.beliefs:
+        print(f"acted on {belief['category']} = {belief['chosen']} at belief {belief['belief']:.4%} "
+              f"after {belief['questions']} question(s) ({report.relations} relations)", file=out)
     if report.success:
         print(f"success: picked {report.picked}, put in {report.placed_in}; {len(report.questions)} question(s), "
               f"{report.ticks} ticks, {report.sim_time_s:.1f} s simulated, {report.wall_s:.1f} s wall", file=out)

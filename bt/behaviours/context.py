@@ -42,6 +42,10 @@ class EventKind(StrEnum):
     DISAMBIGUATION_CANCELLED = "disambiguation_cancelled"
     DISAMBIGUATION_FAILED = "disambiguation_failed"
     RESOLVED = "resolved"
+    #: A tree without the disambiguation subtree met an ambiguous frame: it waits (experiment a)
+    AMBIGUOUS_WAITING = "ambiguous_waiting"
+    #: ... and the ambiguity went away (all but one instance taken away)
+    AMBIGUITY_CLEARED = "ambiguity_cleared"
 
 
 #: The events of a release starting (drop or place): where the held object is going.
@@ -70,6 +74,8 @@ class ExecutionContext:
     running_skills: int = 0
     #: Frames a condition found not settled in this tick; actions wait rather than act meanwhile.
     pending_frames: set[str] = field(default_factory=set)
+    #: perf_counter() of the tick that found an ambiguity, for the runtime's latency figure
+    ambiguity_seen_wall_s: float | None = None
     held_from: Any = None  # where the held object was picked (base frame), to find it if it slips
     _frozen_state: tuple[bool, bool] | None = None  # (gripper open, holding) as a running skill began
 

@@ -14,6 +14,12 @@ import pytest
 
 from agent.disambiguation.channel import Transcript
 from agent.experiments import EXPERIMENTS
+
+#: Two bananas and a bowl; the person means the one on their left.
+TWO_BANANAS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30, "intended": True},
+                           {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
+                           {"category": "bowl", "position": [0.52, 0.25]}],
+               "user": {"position": [1.2, 0.0]}}
 from agent.runtime import RunOutcome, RuntimeSettings, World, run_tree
 from agent.users.simulated import SimulatedUser
 from bt.learning import learn_tree
@@ -61,8 +67,8 @@ def in_bowl(table: FakeTable, banana: int, bowl: int) -> bool:
     return float(np.linalg.norm(table.objects[banana].position[:2] - table.objects[bowl].position[:2])) < 0.06
 
 
-def test_experiment_b_asks_one_question_and_puts_the_meant_banana_in_the_bowl(learned_tree) -> None:
-    scene = EXPERIMENTS["b"]
+def test_two_bananas_one_question_and_the_meant_banana_in_the_bowl(learned_tree) -> None:
+    scene = TWO_BANANAS
     outcome, table, robot = run_fake(learned_tree, scene)
     assert outcome.success, outcome.error
     assert [q.text for q in outcome.questions] == ["Is it the banana more to your left?"]
@@ -77,7 +83,7 @@ def test_experiment_b_asks_one_question_and_puts_the_meant_banana_in_the_bowl(le
 
 
 def test_experiment_e_asks_about_the_bowl_first_then_the_banana(learned_tree) -> None:
-    scene = EXPERIMENTS["e"]
+    scene = EXPERIMENTS["e"].scene
     outcome, table, robot = run_fake(learned_tree, scene)
     assert outcome.success, outcome.error
     asked = [q.text for q in outcome.questions]
@@ -92,7 +98,7 @@ def test_experiment_e_asks_about_the_bowl_first_then_the_banana(learned_tree) ->
 
 
 def test_a_person_who_means_the_other_banana_gets_the_other_banana(learned_tree) -> None:
-    scene = copy.deepcopy(EXPERIMENTS["b"])
+    scene = copy.deepcopy(TWO_BANANAS)
     scene["objects"][0]["intended"], scene["objects"][1]["intended"] = False, True
     outcome, table, _ = run_fake(learned_tree, scene)
     assert outcome.success, outcome.error
