@@ -87,7 +87,7 @@ def main() -> None:
             tree = folder / "tree.yaml"
             subprocess.run(clarify("learn", str(DEMOS), "-o", str(tree)), cwd=REPO, check=True, capture_output=True)
         scene = folder / "scene.yaml"
-        scene.write_text(yaml.safe_dump(EXPERIMENTS[args.experiment]))
+        scene.write_text(yaml.safe_dump(EXPERIMENTS[args.experiment].scene))
         rows = []
         for k in range(args.rounds):
             local = in_process(tree, scene, folder / f"local{k}.json")

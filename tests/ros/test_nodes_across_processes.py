@@ -1,4 +1,4 @@
-"""The sim and agent nodes in two processes, as the paper's system ran: experiments b and e end
+"""The sim and agent nodes in two processes, as the paper's system ran: experiments c and e end
 as the in-process run does, and the faults end safely (docs/ros2.md).
 
 Discovery stays on this machine (``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``) and every test has
@@ -94,7 +94,7 @@ def tree(tmp_path_factory) -> Path:
 
 def _scene(tmp_path: Path, name: str) -> Path:
     path = tmp_path / f"experiment_{name}.yaml"
-    path.write_text(yaml.safe_dump(EXPERIMENTS[name]))
+    path.write_text(yaml.safe_dump(EXPERIMENTS[name].scene))
     return path
 
 
@@ -126,7 +126,7 @@ def _in_process(tree: Path, scene: Path, tmp_path: Path) -> dict:
     return json.loads(report.read_text())
 
 
-@pytest.mark.parametrize("experiment", ["b", "e"])
+@pytest.mark.parametrize("experiment", ["c", "e"])
 def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_path, experiment, ros_env):
     scene = _scene(tmp_path, experiment)
     env = ros_env
@@ -153,14 +153,14 @@ def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_pat
     assert ros_run["resolved"] == local["resolved"]
     assert (ros_run["picked"], ros_run["placed_in"]) == (local["picked"], local["placed_in"])
     # The sim node's ground truth: the meant object ended in the meant container, the others stayed.
-    meant = {o["category"]: i for i, o in enumerate(EXPERIMENTS[experiment]["objects"]) if o.get("intended")}
+    meant = {o["category"]: i for i, o in enumerate(EXPERIMENTS[experiment].scene["objects"]) if o.get("intended")}
     banana = meant["banana"]
     bowl = meant.get("bowl", next(i for i, o in enumerate(objects) if o["category"] == "bowl"))
     assert np.linalg.norm(np.subtract(objects[banana]["end"][:2], objects[bowl]["end"][:2])) < BOWL_RADIUS_M
     for i, o in enumerate(objects):
         if i != banana:
             assert np.linalg.norm(np.subtract(o["end"][:2], o["start"][:2])) < 0.02, (i, o)
-    assert [o["category"] for o in objects] == [o["category"] for o in EXPERIMENTS[experiment]["objects"]]
+    assert [o["category"] for o in objects] == [o["category"] for o in EXPERIMENTS[experiment].scene["objects"]]
     link = json.loads(stats.read_text())
     assert link["clock"] == "ros" and link["camera"]["frames"] > 0
     print(f"\nexperiment {experiment}: across processes {across_s:.1f} s wall (agent {link['wall_s']:.1f} s), "
