@@ -1,103 +1,305 @@
-"""``clarify-bt bench``: the whole task, many times, in simulated time — and how fast it runs.
+"""``clarify-bt bench``: the paper's experiments over many randomised scenes, in simulated time.
 
-Each round is a fresh random ambiguous scene (two to three bananas, a bowl, sometimes an apple);
-a simulated user means one banana. A row per round, and figures over all rounds:
+For every combination of the axes (each narrowed from the command line) it runs ``--rounds``
+random scenes of the experiment — positions, yaw, distractors from the COCO objects the
+simulator has, 2 to 6 instances of the ambiguous category (bowls: 2 to 3, they are large; in e, 2 to 3
+bananas and 2 bowls), which
+one is meant — with a simulated person, and checks against ground truth:
 
-    {"rows": [{round, policy, candidates, success, wrong_pick, questions, ticks, sim_time_s, wall_s}],
-     "figures": {rounds, success_rate, wrong_pick_rate, mean_questions, mean_sim_time_s,
-                 mean_wall_s, speedup_vs_realtime, learn_s}}
+* success: the run succeeded, the meant object ended in the meant container, and no wrong pick;
+* wrong pick: any object other than the meant one grasped, or moved by more than 3 cm (an
+  object the person took away does not count).
+
+A scene depends only on the experiment, the round and ``--seed``, so every user, policy,
+relation model and noise level meets the same scenes. Runs go to ``--jobs`` processes, with a
+progress bar. It prints a markdown table and writes, with ``--json``::
+
+    {"rows": [{experiment, user, policy, relations, noise, rounds, success_rate, wrong_pick_rate,
+               questions_mean, sim_s_mean, wall_s_mean}],
+     "figures": {question_ready_ms_p50, question_ready_ms_p99, tick_ms_p99, loop_lag_ms_p99,
+                 learn_s, demo_wall_s}}
+
+question_ready_ms: wall time from the tick that found an ambiguity to the first question handed
+to the person's channel; tick_ms: wall time of one tree tick; loop_lag_ms: how late a 20 ms
+timer fires in the event loop while the simulator runs; learn_s: recording three scripted
+demonstrations and learning the trees; demo_wall_s: what ``demo --experiment c`` takes (learn_s
+plus the run of the built-in scene).
 """
 
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
 import statistics
 import time
+import zlib
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
 
 import numpy as np
 
-from core.errors import BadInputError
 from core.atomic_io import atomic_write_text
+from core.errors import BadInputError
+
+EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
+USER_AXIS = ("sim", "sim-voice")
+POLICY_AXIS = ("paper", "split")
+RELATIONS_AXIS = ("analytic", "learned")
+NOISE_AXIS = (0.0, 0.1)
+#: The COCO objects of the simulator that stand around as distractors (not the tall bottle).
+DISTRACTORS = ("cup", "apple", "orange", "sports ball", "carrot", "cell phone", "book")
+WRONG_MOVE_M = 0.03
+IN_CONTAINER_M = 0.10
+USER = {"position": [1.2, 0.0]}
 
 
-def random_scene(rng: np.random.Generator) -> dict[str, Any]:
-    """A reachable, non-overlapping ambiguous scene; the intended banana chosen at random."""
+# -- scenes -------------------------------------------------------------------------------------
+
+
+def _counts(experiment: str, rng: np.random.Generator) -> tuple[int, int]:
+    """(bananas, bowls) of a random scene of ``experiment``."""
+    if experiment == "b":
+        return 1, 1
+    if experiment in ("a", "c"):
+        return int(rng.integers(2, 7)), 1
+    if experiment == "d":
+        return 1, int(rng.integers(2, 4))
+    return int(rng.integers(2, 4)), 2  # e, e-remove: two bowls and two or three bananas fit in reach
+
+
+def random_scene(experiment: str, seed: int, round_index: int) -> dict[str, Any]:
+    """A valid, reachable random scene of ``experiment`` (the same for the same seed and round)."""
     from sim.scene import Scene, SceneError
 
-    for _ in range(200):
-        n = int(rng.integers(2, 4))
-        objects: list[dict[str, Any]] = [{"category": "bowl", "position": [float(rng.uniform(0.45, 0.55)),
-                                                                         float(rng.choice([-1, 1]) * rng.uniform(0.18, 0.28))]}]
-        for _ in range(n):
-            objects.append({"category": "banana", "position": [float(rng.uniform(0.35, 0.50)), float(rng.uniform(-0.25, 0.25))],
-                            "yaw": float(rng.uniform(-60, 60))})
-        if rng.random() < 0.5:
-            objects.append({"category": "apple", "position": [float(rng.uniform(0.30, 0.40)), float(rng.uniform(-0.3, 0.3))]})
-        objects[1 + int(rng.integers(0, n))]["intended"] = True
-        body = {"objects": objects, "user": {"position": [1.2, 0.0]}}
+    rng = np.random.default_rng([seed, zlib.crc32(experiment.encode()), round_index])
+    for _ in range(500):
+        bananas, bowls = _counts(experiment, rng)
+        objects: list[dict[str, Any]] = []
+
+        def put(category: str, x_range: tuple[float, float], y_half: float, yaw: bool = True) -> None:
+            """One object away from the others (centres: bowls 15 cm, the rest 10 cm), 50 tries."""
+            for _ in range(50):
+                xy = [float(rng.uniform(*x_range)), float(rng.uniform(-y_half, y_half))]
+                gap = [0.15 if "bowl" in (category, o["category"]) else 0.10 for o in objects]
+                if all(math.dist(xy, o["position"]) >= g for o, g in zip(objects, gap, strict=True)):
+                    objects.append({"category": category, "position": xy,
+                                    **({"yaw": float(rng.uniform(-90, 90))} if yaw else {})})
+                    return
+
+        for _ in range(bowls):
+            put("bowl", (0.38, 0.56), 0.30, yaw=False)
+        for _ in range(bananas):
+            # where both the learned grasp and the drop are in an arm's reach (x 0.34-0.50 m, |y| <= 0.25 m)
+            put("banana", (0.34, 0.50), 0.25)
+        for name in rng.choice(DISTRACTORS, size=int(rng.integers(0, 3)), replace=False):
+            put(str(name), (0.28, 0.62), 0.35)
+        if [o["category"] for o in objects].count("banana") != bananas or \
+                [o["category"] for o in objects].count("bowl") != bowls:
+            continue
+        banana_idx = [i for i, o in enumerate(objects) if o["category"] == "banana"]
+        bowl_idx = [i for i, o in enumerate(objects) if o["category"] == "bowl"]
+        meant_banana = int(rng.choice(banana_idx))
+        meant_bowl = int(rng.choice(bowl_idx))
+        if len(banana_idx) > 1 or experiment == "a":
+            objects[meant_banana]["intended"] = True
+        if len(bowl_idx) > 1:
+            objects[meant_bowl]["intended"] = True
+        others = [i for i in banana_idx if i != meant_banana]
+        body: dict[str, Any] = {"objects": objects, "user": USER}
+        if experiment == "a":
+            body["events"] = [{"at_s": 30.0, "remove": i} for i in others]
+        elif experiment == "e-remove":
+            body["events"] = [{"during_question": 1, "remove": int(rng.choice(others))}]
         try:
-            Scene.from_dict(body, "<bench>")
+            Scene.from_dict(body, f"<bench {experiment} round {round_index}>")
         except SceneError:
             continue
+        body["meant"] = {"banana": meant_banana, "bowl": meant_bowl}
         return body
-    raise RuntimeError("could not draw a valid random scene in 200 tries")
+    raise RuntimeError(f"could not draw a valid random scene for experiment {experiment} in 500 tries")
+
+
+# -- one run (in a worker process) ----------------------------------------------------------------
+
+
+def judge(body: dict[str, Any], report: Any) -> dict[str, Any]:
+    """Success and wrong pick of one report against the scene's ground truth."""
+    meant_banana, meant_bowl = body["meant"]["banana"], body["meant"]["bowl"]
+    taken = {e["remove"] for e in body.get("events", [])}
+    objects = report.objects
+    wrong = report.picked is not None and report.picked != f"objects[{meant_banana}] (banana)"
+    for i, o in enumerate(objects):
+        if i in (meant_banana,) or i in taken:
+            continue
+        if math.hypot(o.end[0] - o.start[0], o.end[1] - o.start[1]) > WRONG_MOVE_M:
+            wrong = True
+    end, bowl = objects[meant_banana].end, objects[meant_bowl].end
+    in_bowl = math.hypot(end[0] - bowl[0], end[1] - bowl[1]) <= IN_CONTAINER_M
+    return {"success": bool(report.success and in_bowl and not wrong), "wrong_pick": bool(wrong)}
+
+
+def run_one(job: dict[str, Any]) -> dict[str, Any]:
+    """One run of one combination on one scene; what the row and the figures need."""
+    import asyncio
+
+    from agent.runtime import RuntimeSettings
+    from agent.simulation import RunSettings, SimulatedRun
+    from agent.users import UserSettings, channel_factory
+    from sim.scene import Scene
+
+    body = job["scene"]
+    scene = Scene.from_dict({k: v for k, v in body.items() if k != "meant"}, f"<bench {job['experiment']}>")
+    tree = job["tree"]
+    noise = job["noise"]
+    runtime = RuntimeSettings(policy=job["policy"], relations=job["relations"],
+                              answer_error_rate=max(noise, 0.1) if noise > 0 else 0.0, ambiguity_wait_s=120.0)
+    settings = RunSettings(runtime=runtime, robot_model=job["robot_model"], seed=job["seed"])
+    user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"])
+    sim = SimulatedRun(tree, scene, settings, channel_factory(user))
+    error = None
+    try:
+        report = asyncio.run(sim.run())
+    except Exception as exc:  # a crash is a failed round, with its reason, not a lost bench
+        error = f"{exc.__class__.__name__}: {exc}"
+        return {**_key(job), "success": False, "wrong_pick": False, "questions": 0, "sim_s": 0.0, "wall_s": 0.0,
+                "error": error, "question_ready_ms": [], "tick_ms": [], "loop_lag_ms": []}
+    verdict = judge(body, report)
+    figures = sim.outcome.figures if sim.outcome is not None else None
+    return {**_key(job), **verdict, "questions": len(report.questions), "sim_s": report.sim_time_s,
+            "wall_s": report.wall_s, "error": report.error,
+            "question_ready_ms": list(figures.question_ready_ms) if figures else [],
+            "tick_ms": list(figures.tick_ms) if figures else [],
+            "loop_lag_ms": list(figures.loop_lag_ms) if figures else []}
+
+
+def _key(job: dict[str, Any]) -> dict[str, Any]:
+    return {k: job[k] for k in ("experiment", "user", "policy", "relations", "noise", "round")}
+
+
+# -- the command ----------------------------------------------------------------------------------
+
+
+def _axis(text: str | None, allowed: tuple[Any, ...], name: str, cast: Any = str) -> tuple[Any, ...]:
+    if text is None:
+        return allowed
+    try:
+        values = tuple(cast(v.strip()) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise BadInputError(f"--{name} {text!r}: not a list of numbers") from None
+    bad = [v for v in values if v not in allowed and not (name == "noise" and 0.0 <= v < 0.5)]
+    if not values or bad:
+        raise BadInputError(f"--{name} {text!r}: choose from {', '.join(map(str, allowed))} (comma-separated)")
+    return values
+
+
+def _pct(values: list[float], q: float) -> float | None:
+    return round(float(np.percentile(values, q)), 3) if values else None
 
 
 def handle(args: argparse.Namespace) -> int:
-    from agent.runtime import RuntimeSettings
-    from agent.simulation import RunSettings, run_task
-    from agent.users import UserSettings, channel_factory
     from bt.learning import learn_tree
     from sim.demonstrator import record_demonstrations
-    from sim.scene import Scene, demonstration_scene
+    from sim.scene import demonstration_scene
 
     if args.rounds < 1:
         raise BadInputError(f"--rounds must be at least 1, got {args.rounds}")
-    rng = np.random.default_rng(args.seed)
+    if args.jobs < 1:
+        raise BadInputError(f"--jobs must be at least 1, got {args.jobs}")
+    experiments = _axis(args.experiment, EXPERIMENT_AXIS, "experiment")
+    users = _axis(args.user, USER_AXIS, "user")
+    policies = _axis(args.policy, POLICY_AXIS, "policy")
+    relations = _axis(args.relations, RELATIONS_AXIS, "relations")
+    noises = _axis(args.noise, NOISE_AXIS, "noise", float)
+
     started = time.perf_counter()
-    tree = learn_tree(record_demonstrations(demonstration_scene(), n=3, out_dir=None, seed=args.seed)).tree
+    demos = record_demonstrations(demonstration_scene(), n=3, out_dir=None, seed=args.seed, robot_model=args.robot_model)
+    trees = {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
     learn_s = time.perf_counter() - started
+
+    jobs = []
+    for experiment, k in itertools.product(experiments, range(args.rounds)):
+        scene = random_scene(experiment, args.seed, k)
+        for user, policy, rel, noise in itertools.product(users, policies, relations, noises):
+            jobs.append({"experiment": experiment, "user": user, "policy": policy, "relations": rel, "noise": noise,
+                         "round": k, "scene": scene, "tree": trees[experiment != "a"], "seed": args.seed + k,
+                         "robot_model": args.robot_model})
+    if args.demo_run:
+        from agent.experiments import EXPERIMENTS
+
+        demo_job = {"experiment": "demo-c", "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
+                    "round": 0, "scene": {**EXPERIMENTS["c"].scene, "meant": {"banana": 1, "bowl": 2}},
+                    "tree": trees[True], "seed": args.seed, "robot_model": args.robot_model}
+        jobs.append(demo_job)
+    results = _run_all(jobs, args.jobs)
+    demo = [r for r in results if r["experiment"] == "demo-c"]
+    results = [r for r in results if r["experiment"] != "demo-c"]
+
     rows = []
-    print(f"{'round':>5} {'policy':>6} {'cands':>5} {'ok':>3} {'questions':>9} {'ticks':>5} {'sim s':>7} {'wall s':>7}")
-    for k in range(args.rounds):
-        body = random_scene(rng)
-        scene = Scene.from_dict(body, f"<bench round {k}>")
-        settings = RunSettings(runtime=RuntimeSettings(policy=args.policy), robot_model=args.robot_model,
-                               seed=args.seed + k)
-        report = run_task(tree, scene, settings, channel_factory(UserSettings(kind="sim", seed=args.seed + k)))
-        intended = next(i for i, o in enumerate(body["objects"]) if o.get("intended"))
-        picked_ok = report.picked == f"objects[{intended}] (banana)"
-        row = {"round": k, "policy": args.policy, "candidates": sum(o["category"] == "banana" for o in body["objects"]),
-               "success": report.success, "wrong_pick": report.picked is not None and not picked_ok,
-               "questions": len(report.questions), "ticks": report.ticks, "sim_time_s": report.sim_time_s,
-               "wall_s": report.wall_s}
-        rows.append(row)
-        print(f"{k:>5} {args.policy:>6} {row['candidates']:>5} {'yes' if row['success'] else 'NO':>3} "
-              f"{row['questions']:>9} {row['ticks']:>5} {row['sim_time_s']:>7.1f} {row['wall_s']:>7.2f}")
-    sim_total = sum(r["sim_time_s"] for r in rows)
-    wall_total = sum(r["wall_s"] for r in rows)
-    figures = {
-        "rounds": len(rows),
-        "success_rate": sum(r["success"] for r in rows) / len(rows),
-        "wrong_pick_rate": sum(r["wrong_pick"] for r in rows) / len(rows),
-        "mean_questions": statistics.fmean(r["questions"] for r in rows),
-        "mean_sim_time_s": statistics.fmean(r["sim_time_s"] for r in rows),
-        "mean_wall_s": statistics.fmean(r["wall_s"] for r in rows),
-        "speedup_vs_realtime": sim_total / wall_total if wall_total > 0 else math.inf,
-        "learn_s": round(learn_s, 3),
-    }
-    print("figures: " + ", ".join(f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}" for k, v in figures.items()))
+    for combo in itertools.product(experiments, users, policies, relations, noises):
+        mine = [r for r in results if (r["experiment"], r["user"], r["policy"], r["relations"], r["noise"]) == combo]
+        if not mine:
+            continue
+        n = len(mine)
+        rows.append({"experiment": combo[0], "user": combo[1], "policy": combo[2], "relations": combo[3],
+                     "noise": combo[4], "rounds": n,
+                     "success_rate": round(sum(r["success"] for r in mine) / n, 4),
+                     "wrong_pick_rate": round(sum(r["wrong_pick"] for r in mine) / n, 4),
+                     "questions_mean": round(statistics.fmean(r["questions"] for r in mine), 3),
+                     "sim_s_mean": round(statistics.fmean(r["sim_s"] for r in mine), 2),
+                     "wall_s_mean": round(statistics.fmean(r["wall_s"] for r in mine), 2)})
+    ready = [v for r in results for v in r["question_ready_ms"]]
+    ticks = [v for r in results for v in r["tick_ms"]]
+    lag = [v for r in results for v in r["loop_lag_ms"]]
+    figures = {"question_ready_ms_p50": _pct(ready, 50), "question_ready_ms_p99": _pct(ready, 99),
+               "tick_ms_p99": _pct(ticks, 99), "loop_lag_ms_p99": _pct(lag, 99), "learn_s": round(learn_s, 2),
+               "demo_wall_s": round(learn_s + demo[0]["wall_s"], 2) if demo else None}
+    print(markdown_table(rows))
+    print()
+    print("figures: " + ", ".join(f"{k} {v}" for k, v in figures.items()))
+    failures = [r for r in results if not r["success"]]
+    for r in failures[:20]:
+        print(f"  not a success: {r['experiment']} {r['user']} {r['policy']} {r['relations']} noise {r['noise']} "
+              f"round {r['round']}: {'WRONG PICK; ' if r['wrong_pick'] else ''}{r['error']}")
     if args.json:
-        atomic_write_text(args.json, json.dumps({"rows": rows, "figures": figures}, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps({"rows": rows, "figures": figures,
+                                                 "failures": [{k: v for k, v in r.items() if not k.endswith("_ms")}
+                                                              for r in failures]}, indent=2) + "\n")
     if args.plot:
         plot(rows, args.plot)
     return 0
 
 
+def _run_all(jobs: list[dict[str, Any]], workers: int) -> list[dict[str, Any]]:
+    from tqdm import tqdm
+
+    results = []
+    with tqdm(total=len(jobs), desc="bench", unit="run") as bar:
+        if workers == 1:
+            for job in jobs:
+                results.append(run_one(job))
+                bar.update()
+        else:
+            with ProcessPoolExecutor(max_workers=workers) as pool:
+                for future in as_completed([pool.submit(run_one, job) for job in jobs]):
+                    results.append(future.result())
+                    bar.update()
+    return results
+
+
+def markdown_table(rows: list[dict[str, Any]]) -> str:
+    lines = ["| experiment | user | policy | relations | noise | rounds | success | wrong picks | questions | sim s | wall s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['experiment']} | {r['user']} | {r['policy']} | {r['relations']} | {r['noise']:g} | "
+                     f"{r['rounds']} | {r['success_rate']:.0%} | {r['wrong_pick_rate']:.0%} | {r['questions_mean']:.2f} | "
+                     f"{r['sim_s_mean']:.1f} | {r['wall_s_mean']:.1f} |")
+    return "\n".join(lines)
+
+
 def plot(rows: list[dict[str, Any]], path: str) -> None:
+    """Success and questions per experiment and policy (user sim, analytic relations), noise 0 and 0.1."""
     import io
 
     import matplotlib
@@ -105,29 +307,53 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.5))
-    left.scatter([r["sim_time_s"] for r in rows], [r["wall_s"] for r in rows], c=["g" if r["success"] else "r" for r in rows])
-    left.set_xlabel("simulated s per round")
-    left.set_ylabel("wall s per round")
-    counts = [r["questions"] for r in rows]
-    right.hist(counts, bins=range(0, max(counts) + 2), align="left", rwidth=0.8)
-    right.set_xlabel("questions per round")
+    from core.atomic_io import atomic_write_bytes
+
+    chosen = [r for r in rows if r["user"] == "sim" and r["relations"] == "analytic"] or rows
+    experiments = list(dict.fromkeys(r["experiment"] for r in chosen))
+    series = list(dict.fromkeys((r["policy"], r["noise"]) for r in chosen))
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    width = 0.8 / max(1, len(series))
+    for k, (policy, noise) in enumerate(series):
+        xs, success, questions = [], [], []
+        for i, e in enumerate(experiments):
+            row = next((r for r in chosen if (r["experiment"], r["policy"], r["noise"]) == (e, policy, noise)), None)
+            if row is not None:
+                xs.append(i + (k - (len(series) - 1) / 2) * width)
+                success.append(100 * row["success_rate"])
+                questions.append(row["questions_mean"])
+        label = f"{policy}, answer noise {noise:g}"
+        top.bar(xs, success, width, label=label)
+        bottom.bar(xs, questions, width, label=label)
+    rounds = sorted({r["rounds"] for r in chosen})
+    top.set_ylabel("success (%)")
+    top.set_ylim(0, 105)
+    top.set_title(f"clarify-bt bench: the paper's experiments over random scenes ({'/'.join(map(str, rounds))} rounds a bar)")
+    top.legend(loc="lower left", fontsize=8)
+    bottom.set_ylabel("questions per run (mean)")
+    bottom.set_xlabel("experiment")
+    bottom.set_xticks(range(len(experiments)), experiments)
     fig.tight_layout()
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=110)
     plt.close(fig)
-    from core.atomic_io import atomic_write_bytes
-
     atomic_write_bytes(path, buffer.getvalue())
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    parser = sub.add_parser("bench", help="run the whole task many times and print how it went", description=__doc__,
+    parser = sub.add_parser("bench", help="the paper's experiments over many random scenes", description=__doc__,
                             formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--rounds", type=int, default=5, help="random scenes to run (default 5)")
-    parser.add_argument("--policy", choices=("paper", "split"), default="paper")
+    parser.add_argument("--rounds", type=int, default=2, help="random scenes per experiment (default 2)")
+    parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
+    parser.add_argument("--user", metavar="LIST", help="comma-separated, of sim, sim-voice (default both)")
+    parser.add_argument("--policy", metavar="LIST", help="comma-separated, of paper, split (default both)")
+    parser.add_argument("--relations", metavar="LIST", help="comma-separated, of analytic, learned (default both)")
+    parser.add_argument("--noise", metavar="LIST", help="answer noise levels, comma-separated (default 0,0.1)")
+    parser.add_argument("--jobs", type=int, default=1, help="processes to run rounds in (default 1)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--no-demo-run", dest="demo_run", action="store_false",
+                        help="skip the run of the built-in experiment c that demo_wall_s needs")
     parser.add_argument("--json", metavar="F", help='write {"rows": [...], "figures": {...}} here')
-    parser.add_argument("--plot", metavar="F.png", help="draw wall time and questions per round")
+    parser.add_argument("--plot", metavar="F.png", help="draw success and questions per experiment and policy")
     parser.set_defaults(handler=handle)

@@ -1,0 +1,63 @@
+"""The bench's random scenes, its verdict on a run, and its command line (no long runs here)."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import pytest
+
+from agent.commands.bench import EXPERIMENT_AXIS, judge, markdown_table, random_scene
+from agent.report import ObjectEntry
+from sim.scene import Scene
+
+
+@pytest.mark.parametrize("experiment", EXPERIMENT_AXIS)
+def test_random_scenes_are_valid_repeatable_and_ambiguous_as_the_experiment_needs(experiment: str) -> None:
+    for k in range(5):
+        body = random_scene(experiment, seed=3, round_index=k)
+        assert body == random_scene(experiment, seed=3, round_index=k)  # the same for every user and policy
+        Scene.from_dict({key: v for key, v in body.items() if key != "meant"})
+        cats = [o["category"] for o in body["objects"]]
+        bananas, bowls = cats.count("banana"), cats.count("bowl")
+        assert {"b": bananas == 1 and bowls == 1, "a": 2 <= bananas <= 6 and bowls == 1, "c": 2 <= bananas <= 6,
+                "d": bananas == 1 and 2 <= bowls <= 3, "e": bananas >= 2 and bowls >= 2,
+                "e-remove": bananas >= 2 and bowls >= 2}[experiment]
+        meant = body["meant"]
+        assert cats[meant["banana"]] == "banana" and cats[meant["bowl"]] == "bowl"
+        if bananas > 1:
+            assert [i for i, o in enumerate(body["objects"]) if o.get("intended") and o["category"] == "banana"] \
+                == [meant["banana"]]
+    assert random_scene("c", 3, 0) != random_scene("c", 3, 1)
+
+
+def _report(picked: str | None, moves: dict[int, tuple[float, float]], n: int = 4, success: bool = True):
+    objects = [ObjectEntry("x", [0.4, 0.1 * i, 0.0], [0.4 + moves.get(i, (0, 0))[0], 0.1 * i + moves.get(i, (0, 0))[1], 0.0])
+               for i in range(n)]
+    return SimpleNamespace(picked=picked, objects=objects, success=success)
+
+
+def test_a_wrong_pick_is_another_object_grasped_or_moved_more_than_3_cm() -> None:
+    body = {"meant": {"banana": 1, "bowl": 3}, "objects": []}
+    into_bowl = {1: (0.0, 0.2)}  # objects[1] ends on objects[3]
+    assert judge(body, _report("objects[1] (banana)", into_bowl)) == {"success": True, "wrong_pick": False}
+    assert judge(body, _report("objects[0] (banana)", into_bowl))["wrong_pick"]
+    assert judge(body, _report("objects[1] (banana)", {**into_bowl, 2: (0.04, 0.0)}))["wrong_pick"]
+    assert not judge(body, _report("objects[1] (banana)", {**into_bowl, 2: (0.02, 0.0)}))["wrong_pick"]
+    taken = {**body, "events": [{"at_s": 30.0, "remove": 2}]}
+    assert not judge(taken, _report("objects[1] (banana)", {**into_bowl, 2: (2.0, 0.0)}))["wrong_pick"]
+    assert not judge(body, _report("objects[1] (banana)", {}))["success"]  # not in the bowl
+
+
+def test_the_table_has_a_row_per_combination() -> None:
+    row = {"experiment": "c", "user": "sim", "policy": "split", "relations": "learned", "noise": 0.1, "rounds": 20,
+           "success_rate": 1.0, "wrong_pick_rate": 0.0, "questions_mean": 1.5, "sim_s_mean": 22.0, "wall_s_mean": 9.0}
+    assert markdown_table([row]).splitlines()[-1] == "| c | sim | split | learned | 0.1 | 20 | 100% | 0% | 1.50 | 22.0 | 9.0 |"
+
+
+@pytest.mark.parametrize("option", [["--experiment", "z"], ["--policy", "greedy"], ["--noise", "x"], ["--jobs", "0"]])
+def test_a_bad_axis_is_exit_2_with_one_line(option: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    from agent.cli import main
+
+    assert main(["bench", *option]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
