@@ -143,6 +143,9 @@ def judge(body: dict[str, Any], report: Any) -> dict[str, Any]:
 def run_one(job: dict[str, Any]) -> dict[str, Any]:
     """One run of one combination on one scene; what the row and the figures need."""
     import asyncio
+    import logging
+
+    logging.getLogger("agent.runtime").setLevel(logging.ERROR)  # experiment a's "ambiguous" line: in the report
 
     from agent.runtime import RuntimeSettings
     from agent.simulation import RunSettings, SimulatedRun
