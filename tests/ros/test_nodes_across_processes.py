@@ -126,7 +126,7 @@ def _in_process(tree: Path, scene: Path, tmp_path: Path) -> dict:
     return json.loads(report.read_text())
 
 
-@pytest.mark.parametrize("experiment", ["c", "e"])
+@pytest.mark.parametrize("experiment", ["b", "c", "e"])
 def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_path, experiment, ros_env):
     scene = _scene(tmp_path, experiment)
     env = ros_env
@@ -145,7 +145,10 @@ def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_pat
     # What the agent showed while it ran: its status every tick, the frames by name, before and after.
     root = [next(n for n in status["nodes"] if n["path"] == "0") for status in listener.statuses]
     assert root and root[-1]["status"] == "SUCCESS" and "RUNNING" in {r["status"] for r in root}
-    assert {"banana_1", "banana_2"} <= set().union(*map(set, listener.names)), listener.names[:3]
+    scene_objects = EXPERIMENTS[experiment].scene["objects"]
+    bananas = sum(o["category"] == "banana" for o in scene_objects)
+    shown = set().union(*map(set, listener.names))
+    assert ({"banana_1", "banana_2"} if bananas > 1 else {"banana"}) <= shown, listener.names[:3]
     assert "banana" in set().union(*map(set, listener.markers))
     ros_run, objects = json.loads(agent_report.read_text()), json.loads(sim_report.read_text())["objects"]
     local = _in_process(tree, scene, tmp_path)
@@ -153,8 +156,8 @@ def test_an_experiment_across_processes_ends_as_the_in_process_run(tree, tmp_pat
     assert ros_run["resolved"] == local["resolved"]
     assert (ros_run["picked"], ros_run["placed_in"]) == (local["picked"], local["placed_in"])
     # The sim node's ground truth: the meant object ended in the meant container, the others stayed.
-    meant = {o["category"]: i for i, o in enumerate(EXPERIMENTS[experiment].scene["objects"]) if o.get("intended")}
-    banana = meant["banana"]
+    meant = {o["category"]: i for i, o in enumerate(scene_objects) if o.get("intended")}
+    banana = meant.get("banana", next(i for i, o in enumerate(objects) if o["category"] == "banana"))
     bowl = meant.get("bowl", next(i for i, o in enumerate(objects) if o["category"] == "bowl"))
     assert np.linalg.norm(np.subtract(objects[banana]["end"][:2], objects[bowl]["end"][:2])) < BOWL_RADIUS_M
     for i, o in enumerate(objects):
@@ -217,7 +220,7 @@ def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tre
 
 
 def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path, ros_env):
-    scene = _scene(tmp_path, "b")
+    scene = _scene(tmp_path, "c")  # two bananas: one question
     env = ros_env
     report = tmp_path / "agent.json"
     with sim_node(scene, env, tmp_path / "sim.json"):
@@ -227,11 +230,12 @@ def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path, ros_env
     assert agent.returncode == 0, agent.stdout + agent.stderr
     run = json.loads(report.read_text())
     assert [q["heard"] for q in run["questions"]] == ["yes"]
-    assert run["picked"] == "objects[0] (banana)" and run["placed_in"] == "objects[2] (bowl)"
+    # "yes" to the one question chose the banana it described; it went into the only bowl.
+    assert run["picked"] in ("objects[0] (banana)", "objects[1] (banana)") and run["placed_in"] == "objects[2] (bowl)"
 
 
 def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path, ros_env):
-    scene = _scene(tmp_path, "b")
+    scene = _scene(tmp_path, "c")  # two bananas: one question
     env = ros_env
     answers = tmp_path / "answers.txt"
     answers.write_text("yes\n")
