@@ -7,12 +7,13 @@ Every answer intent is spoken in several phrasings, by several espeak-ng voices 
 10 dB SNR; and there are clips of silence and of noise alone, which must be heard as nothing. Then every
 phrase once more from the other offline synthesisers Debian ships, whose voices are built from
 recorded human speech and so sound unlike espeak-ng's formant synthesis: flite 2.2 (voices kal,
-slt, rms, awb in rotation; a few of them with noise too) and, for every other phrase, festival 2.5
-(``text2wave``, its kal_diphone voice). Both only make the clips (``apt-get install flite
-festival``); the tests replay the committed WAVs. All clips are 16 kHz mono 16-bit (flite's 8 kHz
+slt, rms, awb in rotation; a few of them with noise too) and festival 2.5 (``text2wave``), every
+phrase in each of three voices (kal_diphone, ked_diphone, cmu_us_slt_arctic_hts): the synthetic
+family no setting is tuned on (``speech.corpora``; ``--festival-only`` remakes just those). Both
+only make the clips (``apt-get install flite festival festvox-kdlpc16k festvox-us-slt-hts``); the tests replay the committed WAVs. All clips are 16 kHz mono 16-bit (flite's 8 kHz
 kal resampled) with 0.3 s of lead-in and 0.4 s of trailing digital silence.
 
-    .venv/bin/python scripts/make_recordings.py [--out recordings] [--seed 7]
+    .venv/bin/python scripts/make_recordings.py [--out recordings] [--seed 7] [--festival-only]
 """
 
 from __future__ import annotations
@@ -73,8 +74,9 @@ VOICES: tuple[tuple[str, int], ...] = (
 #: flite voices, one per phrase in rotation (kal is flite's 8 kHz diphone voice, the others
 #: clustergen voices of the CMU ARCTIC speakers).
 FLITE_VOICES: tuple[str, ...] = ("kal", "slt", "rms", "awb")
-#: festival's voice (the one the Debian package festvox-kallpc16k installs).
-FESTIVAL_VOICE = "kal_diphone"
+#: festival voices held out from all tuning (``speech.corpora``): every phrase in each. Debian
+#: packages festvox-kallpc16k, festvox-kdlpc16k and festvox-us-slt-hts.
+HELD_OUT_FESTIVAL_VOICES: tuple[str, ...] = ("kal_diphone", "ked_diphone", "cmu_us_slt_arctic_hts")
 
 NOISY_SNR_DB = (20.0, 10.0)
 LEAD_S, TAIL_S = 0.3, 0.4
@@ -169,18 +171,43 @@ def other_synthesisers(keep: Callable[..., None], seed: int) -> None:
             for snr in NOISY_SNR_DB:
                 keep(f"noisy/{slug(text)}__flite-{voice}__snr{int(snr)}.wav", mix_at_snr(audio, snr, rng), text,
                      intent, f"flite/{voice}", "", "noisy", f"{snr:g}", f"{how} + white noise seed {seed}")
-        if i % 2 == 1:
-            audio = _synthesised(["text2wave", "-eval", f"(voice_{FESTIVAL_VOICE})", "-o", "{out}"], text)
-            keep(f"clean/{slug(text)}__festival-{slug(FESTIVAL_VOICE)}.wav", audio, text, intent,
-                 f"festival/{FESTIVAL_VOICE}", "", "clean", "", f"festival 2.5 text2wave voice {FESTIVAL_VOICE}")
+    festival_clips(keep)
+
+
+def festival_clips(keep: Callable[..., None]) -> None:
+    """Every phrase in every held-out festival voice (deterministic: the same files every run)."""
+    if shutil.which("text2wave") is None:
+        raise SystemExit("make_recordings: text2wave not found; apt-get install -y festival festvox-kallpc16k "
+                         "festvox-kdlpc16k festvox-us-slt-hts")
+    for voice in HELD_OUT_FESTIVAL_VOICES:
+        for text, intent in PHRASES:
+            audio = _synthesised(["text2wave", "-eval", f"(voice_{voice})", "-o", "{out}"], text)
+            keep(f"clean/{slug(text)}__festival-{slug(voice)}.wav", audio, text, intent,
+                 f"festival/{voice}", "", "clean", "", f"festival 2.5 text2wave voice {voice}")
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "recordings")
     parser.add_argument("--seed", type=int, default=7)
+    parser.add_argument("--festival-only", action="store_true",
+                        help="(re)make only the held-out festival clips, keeping every other row of the manifest")
     args = parser.parse_args()
-    rows = asyncio.run(make(args.out, args.seed))
+    if args.festival_only:
+        with open(args.out / "manifest.csv", encoding="utf-8") as handle:
+            rows = [r for r in csv.DictReader(handle) if not r["voice"].startswith("festival/")]
+        new: list[dict[str, str]] = []
+
+        def keep(name: str, audio: np.ndarray, text: str, intent: str, voice: str, rate: str, condition: str,
+                 snr: str, how: str) -> None:
+            write_wav(args.out / name, audio)
+            new.append({"file": name, "text": text, "intent": intent, "voice": voice, "rate_wpm": rate,
+                        "condition": condition, "snr_db": snr, "made_by": how})
+
+        festival_clips(keep)
+        rows += new
+    else:
+        rows = asyncio.run(make(args.out, args.seed))
     buf = io.StringIO()
     writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
     writer.writeheader()
