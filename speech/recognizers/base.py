@@ -51,6 +51,21 @@ FILLER_WORDS: tuple[str, ...] = (
 )
 
 
+#: Passes an engine decodes an utterance with (see :class:`Hypothesis`).
+GRAMMAR_PASS = "grammar"  #: against the expected answers, fillers and (vosk) ``[unk]``
+FREE_PASS = "free"  #: the engine's whole vocabulary and language model
+
+
+@dataclass(frozen=True)
+class Hypothesis:
+    """One reading of an utterance by one pass: what ``transcribe --json`` shows as the n-best."""
+
+    text: str  #: lower-case words as the pass spelled them (fillers and ``[unk]`` included)
+    confidence: float  #: 0..1, the pass's posterior of this reading among its n-best
+    source: str  #: GRAMMAR_PASS or FREE_PASS
+    answer: str = ""  #: the expected phrase this reading is, or contains (homophones normalised)
+
+
 @dataclass(frozen=True)
 class Recognition:
     """What an engine heard in one utterance (or so far, when ``partial``)."""
@@ -61,6 +76,9 @@ class Recognition:
     rejected: bool = False  #: speech was heard but matched nothing expected ("[unk]")
     engine: str = ""
     audio_s: float = 0.0  #: seconds of audio decoded
+    model: str = ""  #: the model that decoded it (a folder name, or the wheel's bundled model)
+    decided_by: str = ""  #: the pass whose reading was taken (GRAMMAR_PASS, FREE_PASS; "" for none)
+    alternatives: tuple[Hypothesis, ...] = ()  #: every pass's n-best, best first within a pass
 
 
 class RecognitionStream(Protocol):
@@ -122,3 +140,24 @@ async def transcribe_by_stream(stt: SpeechToText, audio: np.ndarray, expected_ph
     stream = await stt.open_stream(expected_phrases)
     await stream.feed(audio)
     return await stream.finish()
+
+
+#: Words a free-vocabulary pass writes for an answer word it heard: the same sounds, another
+#: spelling ("know" for "no"). Only these; a word that merely *resembles* an answer ("go", "now")
+#: is not one, or every "go" would be a "no".
+HOMOPHONES: dict[str, str] = {"know": "no", "yea": "yes", "write": "right", "rite": "right", "wright": "right"}
+
+
+def answer_in(text: str, phrases: Sequence[str]) -> str:
+    """The longest of ``phrases`` that ``text`` is or contains (whole words, homophones normalised).
+
+    Why: a free pass hears "uh yes" or "oh no" where the grammar has "yes" and "no"; the answer in
+    it is what the grammar would have had to find. "" when no phrase is in it.
+    """
+    words = normalise_phrase(text).split()
+    spellings = (f" {' '.join(words)} ", f" {' '.join(HOMOPHONES.get(w, w) for w in words)} ")
+    best = ""
+    for phrase in phrases:  # "i don't know" as written, "no" for "know" alone
+        if len(phrase) > len(best) and any(f" {phrase} " in padded for padded in spellings):
+            best = phrase
+    return best

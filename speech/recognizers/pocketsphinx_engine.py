@@ -31,7 +31,16 @@ import numpy as np
 
 from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
-from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, Recognition, as_pcm16, grammar_phrases
+from speech.recognizers.base import (
+    CHUNK_SAMPLES,
+    FILLER_WORDS,
+    FREE_PASS,
+    GRAMMAR_PASS,
+    Hypothesis,
+    Recognition,
+    as_pcm16,
+    grammar_phrases,
+)
 from speech.recognizers.noise_floor import DEFAULT_NOISE_FLOOR_DBFS, NoiseFloor
 from speech.wav import SAMPLE_RATE_HZ
 
@@ -76,16 +85,21 @@ class PocketSphinxStream:
         hyp = decoder.hyp()
         text = hyp.hypstr.strip() if hyp is not None else ""
         audio_s = self._samples / SAMPLE_RATE_HZ
-        if text and text not in self._answers:
-            if partial:
-                return Recognition(text="", confidence=0.0, partial=True, engine=self._engine.name, audio_s=audio_s)
-            log.debug("pocketsphinx: %r is filler, rejected", text)
-            return Recognition(text="", confidence=0.0, rejected=True, engine=self._engine.name, audio_s=audio_s)
+        common = dict(engine=self._engine.name, audio_s=audio_s, model=self._engine.model_name)
+        free = self._engine.free_vocabulary
+        source = FREE_PASS if free else GRAMMAR_PASS
         confidence = 0.0
         if text and hyp is not None:
             confidence = float(min(1.0, max(0.0, decoder.get_logmath().exp(hyp.prob))))
-        return Recognition(text=text, confidence=confidence, partial=partial, engine=self._engine.name,
-                           audio_s=audio_s)
+        seen = (Hypothesis(text=text, confidence=confidence, source=source,
+                           answer=text if text in self._answers else ""),) if text and not partial else ()
+        if text and not free and text not in self._answers:
+            if partial:
+                return Recognition(text="", confidence=0.0, partial=True, **common)
+            log.debug("pocketsphinx: %r is filler, rejected", text)
+            return Recognition(text="", confidence=0.0, rejected=True, alternatives=seen, **common)
+        return Recognition(text=text, confidence=confidence, partial=partial, decided_by=source if text else "",
+                           alternatives=seen, **common)
 
     def _feed_blocking(self, chunk: np.ndarray) -> Recognition | None:
         if len(chunk) == 0:
@@ -132,10 +146,11 @@ class PocketSphinxRecognizer:
     """
 
     name = "pocketsphinx"
+    model_name = "en-us (bundled with pocketsphinx)"
 
     def __init__(self, fillers: Sequence[str] = FILLER_WORDS,
                  noise_floor_dbfs: float | None = DEFAULT_NOISE_FLOOR_DBFS, cmn_prior: str | None = CMN_PRIOR,
-                 **config: Any) -> None:
+                 free_vocabulary: bool = False, **config: Any) -> None:
         # bestpath off: the lattice rescoring pass picked an empty, all-silence path through our
         # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
         # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
@@ -144,7 +159,12 @@ class PocketSphinxRecognizer:
         # on the tuning clips (six espeak-ng voices, half the Speech Commands words) 97/108 and
         # 14/20 right became 102/108 and 14/20, still no non-answer heard as an answer; 4 to 6.5
         # measured the same, 10 heard loud white noise as an answer.
-        self._config = {"bestpath": False, "pip": PHONE_INSERTION, **config}  # extra pocketsphinx.Config options
+        self.free_vocabulary = free_vocabulary
+        if free_vocabulary:  # the wheel's language model, nothing of ours: the untuned comparison
+            noise_floor_dbfs, cmn_prior = None, None
+            self._config: dict[str, Any] = dict(config)
+        else:
+            self._config = {"bestpath": False, "pip": PHONE_INSERTION, **config}  # extra pocketsphinx.Config options
         if cmn_prior is not None:
             self._config.setdefault("cmninit", cmn_prior)
         self._thread = SingleThreadWorker("pocketsphinx")
@@ -177,6 +197,9 @@ class PocketSphinxRecognizer:
 
     def _open_blocking(self, expected_phrases: tuple[str, ...]) -> PocketSphinxStream:
         decoder = self._decoder_blocking()
+        if self.free_vocabulary:
+            decoder.start_utt()
+            return PocketSphinxStream(self, set(grammar_phrases(expected_phrases)))
         phrases = grammar_phrases(expected_phrases)
         key = tuple(phrases)
         name = self._grammars.get(key)

@@ -9,6 +9,18 @@ so the grammar also lists :data:`speech.recognizers.base.FILLER_WORDS`, frequent
 nothing; hearing only those is a rejection too. Words the model does not know are dropped from the grammar
 here (vosk would drop them with a warning) so a phrase never silently turns into a shorter one.
 
+Why a second, free-vocabulary pass beside the grammar: a grammar forced to choose between its
+phrases and its fillers throws away what the whole model hears. Real people's answers the grammar
+rejected ("yes" lost to ``[unk]``, "no" read as the filler "now") were often heard plainly by free
+decoding. Both passes decode the same chunks in step (so the free result is ready when the
+utterance ends, not a second decode later), and :func:`decide` takes the grammar's answer, or,
+when the grammar rejects, an answer the free pass heard with a high enough word posterior
+(:class:`VoskDecision`). Homophones ("know" for "no") are normalised in both passes, and readings
+of one answer pool their posterior. The result says which pass decided and carries every pass's
+readings (``Recognition.alternatives``), so ``transcribe --json`` can show why an answer was not
+taken. Every threshold and word list here was chosen on the tuning part of
+:mod:`speech.corpora` and is reported on the held-out part (``bench/bench_speech.py``).
+
 Model loading (~0.3 s, 70 MB) and every ``AcceptWaveform`` run on the engine's worker thread.
 """
 
@@ -28,7 +40,12 @@ from speech.errors import RecognizerError
 from speech.recognizers.base import (
     CHUNK_SAMPLES,
     FILLER_WORDS,
+    FREE_PASS,
+    GRAMMAR_PASS,
+    HOMOPHONES,
+    Hypothesis,
     Recognition,
+    answer_in,
     as_pcm16,
     grammar_phrases,
     transcribe_by_stream,
@@ -42,6 +59,12 @@ UNK = "[unk]"
 
 #: N-best hypotheses asked of vosk per segment (see :func:`choose_hypothesis`).
 MAX_ALTERNATIVES = 10
+
+#: The rejection words vosk's grammar gets: the generic list but "now", which real people's "no"
+#: sounds like to this model (the grammar's best reading for 5 of the 25 "no" clips of the tuning
+#: part). On the tuning part of the Speech Commands people (111 answers, 140 non-answers), grammar
+#: alone, without "now": 102/111 answers against 99/111, non-answers heard as yes/no 1/140 either way.
+VOSK_FILLER_WORDS: tuple[str, ...] = tuple(w for w in FILLER_WORDS if w != "now")
 
 
 @dataclass(frozen=True)
@@ -66,20 +89,32 @@ def choose_hypothesis(alternatives: Sequence[dict[str, Any]], grammar: Grammar |
 
     Why: vosk compiles the grammar into a word bigram with backoff, so its best path may be a
     recombination no phrase allows ("that one on the left", "the not that one"). Taking the first
-    hypothesis that is an exact phrase (or a pure rejection) restores the grammar as written; the
-    confidence is that hypothesis's posterior among the well-formed ones (1.0 when it has no rival;
-    0.5 for a tie such as "no"/"know"). With no well-formed hypothesis (or no grammar) the top one
-    is taken as it is.
+    hypothesis that is an exact phrase (or a pure rejection) restores the grammar as written, and
+    readings of one phrase spelled with homophones (:data:`HOMOPHONES`: "know" for "no") count as
+    that phrase; the confidence is the reading's posterior among the well-formed ones (1.0 when it
+    has no rival). With no well-formed hypothesis (or no grammar) the top one is taken as it is.
     """
     if not alternatives:
         return [], 0.0
     scored = [(str(a.get("text", "")).split(), float(a.get("confidence", 0.0))) for a in alternatives]
     if grammar is None:
         return scored[0][0], 1.0 if len(scored) == 1 else _posterior(scored, 0)
-    formed = [(w, c) for w, c in scored if grammar.well_formed(w)]
-    if not formed:
+    # Readings that are the same answer pool their posterior: "know" alone is no phrase but the
+    # homophone of "no", and "no" 0.26 + "know" 0.26 beat the filler "now" 0.48 (a real "no").
+    groups: dict[tuple[str, ...], float] = {}
+    for index, (words, _) in enumerate(scored):
+        spelled = tuple(HOMOPHONES.get(w, w) for w in words)
+        if grammar.well_formed(words):
+            key = tuple(words)
+        elif " ".join(spelled) in grammar.phrases:
+            key = spelled
+        else:
+            continue
+        groups[key] = groups.get(key, 0.0) + _posterior(scored, index)
+    if not groups:
         return scored[0][0], _posterior(scored, 0)
-    return formed[0][0], _posterior(formed, 0)
+    best = max(groups, key=lambda k: groups[k])  # first-best wins a tie (dicts keep insertion order)
+    return list(best), groups[best] / sum(groups.values())
 
 
 def _posterior(scored: Sequence[tuple[list[str], float]], index: int) -> float:
@@ -109,14 +144,81 @@ def _partial_text(result_json: str, grammar: Grammar | None) -> str:
     return " ".join(w for w in words if w != UNK and w not in fillers)
 
 
-class VoskStream:
-    """One utterance on a ``KaldiRecognizer`` (created on the engine thread)."""
+@dataclass(frozen=True)
+class VoskDecision:
+    """When the grammar pass's reading is taken, and when the free pass's (see the module docstring).
 
-    def __init__(self, engine: "VoskRecognizer", recognizer: Any, grammar: Grammar | None) -> None:
+    Chosen on the tuning part of :mod:`speech.corpora` only (``bench/bench_speech.py`` prints both
+    parts).
+    """
+
+    #: Grammar answers below this posterior defer to a sure free pass. 0 (always taken): 0.5 and
+    #: 0.7 changed nothing on the tuning part.
+    grammar_min_confidence: float = 0.0
+    #: Word posterior a free-pass answer needs to be taken when the grammar rejects: 0.6, the
+    #: highest that kept the whole gain on the tuning part (90/95 answers against 88/95 at 1.01,
+    #: i.e. never; 89/95 at 0.7), with no non-answer taken.
+    free_min_confidence: float = 0.6
+
+
+def _grammar_hypotheses(result: dict[str, Any], grammar: Grammar) -> list[Hypothesis]:
+    scored = [(str(a.get("text", "")).split(), float(a.get("confidence", 0.0))) for a in result.get("alternatives", [])]
+    return [Hypothesis(text=" ".join(w), confidence=_posterior(scored, i), source=GRAMMAR_PASS,
+                       answer=" ".join(w) if " ".join(w) in grammar.phrases else "")
+            for i, (w, _) in enumerate(scored)]
+
+
+def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dict[str, Any]],
+           grammar: Grammar | None, decision: VoskDecision, model: str = "", audio_s: float = 0.0) -> Recognition:
+    """The utterance's :class:`Recognition` from both passes' segment results (vosk's JSON, parsed).
+
+    A pure function of what vosk returned, so the benchmark can replay cached results through the
+    very rule the engine uses. The grammar's reading is taken when it is an answer and sure enough;
+    otherwise an answer the free pass heard (homophones normalised, :func:`answer_in`) when its
+    words' posterior is high enough; otherwise the grammar's unsure reading, or nothing.
+    """
+    free_words = [(str(w.get("word", "")), float(w.get("conf", 0.0))) for r in free_results for w in r.get("result", [])]
+    free_text = " ".join(w for w, _ in free_words)
+    common: dict[str, Any] = dict(engine="vosk", audio_s=audio_s, model=model)
+    if grammar is None:  # free vocabulary only
+        confidence = float(np.mean([c for _, c in free_words])) if free_words else 0.0
+        free_alt = (Hypothesis(text=free_text, confidence=confidence, source=FREE_PASS),) if free_text else ()
+        return Recognition(text=free_text, confidence=confidence, decided_by=FREE_PASS if free_text else "",
+                           alternatives=free_alt, **common)
+    segments = [_final(json.dumps(r), grammar) for r in grammar_results]
+    spoken = [(t, c) for t, c, _ in segments if t]
+    grammar_text = " ".join(t for t, _ in spoken)
+    grammar_confidence = float(np.mean([c for _, c in spoken])) if spoken else 0.0
+    alternatives = [h for r in grammar_results for h in _grammar_hypotheses(r, grammar) if h.text]
+    free_answer = answer_in(free_text, sorted(grammar.phrases))
+    free_confidence = _answer_confidence(free_words, free_answer)
+    if free_text:
+        shown = free_confidence if free_answer else float(np.mean([c for _, c in free_words]))
+        alternatives.append(Hypothesis(text=free_text, confidence=shown, source=FREE_PASS, answer=free_answer))
+    common["alternatives"] = tuple(alternatives)
+    if grammar_text and grammar_confidence >= decision.grammar_min_confidence:
+        return Recognition(text=grammar_text, confidence=grammar_confidence, decided_by=GRAMMAR_PASS, **common)
+    if free_answer and free_confidence >= decision.free_min_confidence:
+        log.debug("vosk: grammar %r (%.2f), free pass %r (%.2f): the free pass's answer is taken",
+                  grammar_text, grammar_confidence, free_text, free_confidence)
+        return Recognition(text=free_answer, confidence=free_confidence, decided_by=FREE_PASS, **common)
+    if grammar_text:  # unsure, and nothing better: kept, with its low confidence
+        return Recognition(text=grammar_text, confidence=grammar_confidence, decided_by=GRAMMAR_PASS, **common)
+    heard = any(r for _, _, r in segments) or bool(free_text)
+    return Recognition(text="", confidence=0.0, rejected=heard, **common)
+
+
+class VoskStream:
+    """One utterance on a grammar ``KaldiRecognizer`` and, in step, a free-vocabulary one."""
+
+    def __init__(self, engine: "VoskRecognizer", recognizer: Any | None, grammar: Grammar | None,
+                 free: Any | None = None) -> None:
         self._engine = engine
         self._rec = recognizer
+        self._free = free
         self._grammar = grammar
-        self._segments: list[tuple[str, float, bool]] = []  # segments vosk closed (at an inner pause)
+        self._grammar_results: list[dict[str, Any]] = []  # segments vosk closed (at an inner pause)
+        self._free_results: list[dict[str, Any]] = []
         self._samples = 0
         self._last_partial = ""
 
@@ -126,24 +228,27 @@ class VoskStream:
             if len(piece) == 0:
                 break
             self._samples += len(piece)
-            if self._rec.AcceptWaveform(as_pcm16(piece)):
-                self._segments.append(_final(self._rec.Result(), self._grammar))
-        partial = _partial_text(self._rec.PartialResult(), self._grammar)
-        text = " ".join([*(t for t, _, _ in self._segments if t), partial]).strip()
+            pcm = as_pcm16(piece)
+            if self._rec is not None and self._rec.AcceptWaveform(pcm):
+                self._grammar_results.append(json.loads(self._rec.Result()))
+            if self._free is not None and self._free.AcceptWaveform(pcm):
+                self._free_results.append(json.loads(self._free.Result()))
+        partial = _partial_text((self._rec or self._free).PartialResult(), self._grammar)
+        closed = [_final(json.dumps(r), self._grammar)[0] for r in self._grammar_results] if self._grammar else []
+        text = " ".join([*(t for t in closed if t), partial]).strip()
         if text == self._last_partial:
             return None
         self._last_partial = text
         return Recognition(text=text, confidence=0.0, partial=True, engine="vosk",
-                           audio_s=self._samples / SAMPLE_RATE_HZ)
+                           audio_s=self._samples / SAMPLE_RATE_HZ, model=self._engine.model_name)
 
     def _finish_blocking(self) -> Recognition:
-        self._segments.append(_final(self._rec.FinalResult(), self._grammar))
-        spoken = [(t, c) for t, c, _ in self._segments if t]
-        text = " ".join(t for t, _ in spoken)
-        rejected = not text and any(r for _, _, r in self._segments)
-        confidence = float(np.mean([c for _, c in spoken])) if spoken else 0.0
-        return Recognition(text=text, confidence=confidence, rejected=rejected, engine="vosk",
-                           audio_s=self._samples / SAMPLE_RATE_HZ)
+        if self._rec is not None:
+            self._grammar_results.append(json.loads(self._rec.FinalResult()))
+        if self._free is not None:
+            self._free_results.append(json.loads(self._free.FinalResult()))
+        return decide(self._grammar_results, self._free_results, self._grammar, self._engine.decision,
+                      self._engine.model_name, self._samples / SAMPLE_RATE_HZ)
 
     async def feed(self, chunk: np.ndarray) -> Recognition | None:
         as_pcm16(chunk[:1])  # validate on the caller's side, before the thread
@@ -153,15 +258,32 @@ class VoskStream:
         return await self._engine._thread.call(self._finish_blocking)
 
 
+def _answer_confidence(words: Sequence[tuple[str, float]], answer: str) -> float:
+    """Mean word posterior of the free pass's words that make up ``answer`` (homophones count)."""
+    if not answer:
+        return 0.0
+    wanted = set(answer.split())
+    confs = [c for w, c in words if w in wanted or HOMOPHONES.get(w) in wanted]
+    return float(np.mean(confs)) if confs else 0.0
+
+
 class VoskRecognizer:
-    """Vosk with a per-utterance grammar; ``free_vocabulary=True`` decodes without one."""
+    """Vosk with a per-utterance grammar and a free-vocabulary pass beside it.
+
+    ``free_vocabulary=True`` decodes with the free pass alone (no grammar); ``two_pass=False``
+    with the grammar alone (the decoding before the free pass was added, for comparison).
+    """
 
     name = "vosk"
 
     def __init__(self, model_path: str | Path, free_vocabulary: bool = False,
-                 fillers: Sequence[str] = FILLER_WORDS) -> None:
+                 fillers: Sequence[str] = VOSK_FILLER_WORDS, two_pass: bool = True,
+                 decision: VoskDecision | None = None) -> None:
         self.model_path = Path(model_path)
+        self.model_name = self.model_path.name
         self.free_vocabulary = free_vocabulary
+        self.two_pass = two_pass
+        self.decision = decision or VoskDecision()
         self._fillers = tuple(fillers)
         self._grammars: dict[tuple[str, ...], Grammar] = {}
         self._thread = SingleThreadWorker("vosk")
@@ -208,13 +330,16 @@ class VoskRecognizer:
         import vosk
 
         model = self._model_blocking()
-        grammar = None if self.free_vocabulary else self.grammar(expected_phrases)
-        if grammar is None:
-            rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
-        else:
-            rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
+        free = None
+        if self.free_vocabulary or self.two_pass:
+            free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
+            free.SetWords(True)  # word posteriors: the free pass's confidence
+        if self.free_vocabulary:
+            return VoskStream(self, None, None, free)
+        grammar = self.grammar(expected_phrases)
+        rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
         rec.SetMaxAlternatives(MAX_ALTERNATIVES)
-        return VoskStream(self, rec, grammar)
+        return VoskStream(self, rec, grammar, free)
 
     async def open_stream(self, expected_phrases: Sequence[str] = ()) -> VoskStream:
         return await self._thread.call(self._open_blocking, tuple(expected_phrases))

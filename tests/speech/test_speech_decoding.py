@@ -1,0 +1,70 @@
+"""How one utterance is decided from vosk's two passes (no model needed: vosk's JSON, as it returns it).
+
+The rule (:func:`speech.recognizers.vosk_engine.decide`): the grammar's answer when it has one and
+is sure enough; else an answer the free pass heard, homophones normalised, when its words are sure
+enough; else nothing. Readings of one answer spelled with homophones pool their posterior.
+"""
+
+from __future__ import annotations
+
+from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS, answer_in
+from speech.recognizers.vosk_engine import UNK, Grammar, VoskDecision, choose_hypothesis, decide
+
+GRAMMAR = Grammar(entries=("yes", "no", "i don't know", "left", "now", "go", UNK),
+                  phrases=frozenset({"yes", "no", "i don't know", "left"}), fillers=frozenset({"now", "go"}))
+DECISION = VoskDecision(grammar_min_confidence=0.0, free_min_confidence=0.6)
+
+
+def alternatives(*readings: tuple[str, float]) -> dict:
+    """A grammar segment result: n-best readings with vosk's total scores (natural log)."""
+    return {"alternatives": [{"text": text, "confidence": score} for text, score in readings]}
+
+
+def free(*words: tuple[str, float]) -> dict:
+    """A free-pass segment result with word posteriors (``SetWords``)."""
+    return {"text": " ".join(w for w, _ in words), "result": [{"word": w, "conf": c} for w, c in words]}
+
+
+def test_a_sure_grammar_answer_is_taken_and_says_so() -> None:
+    got = decide([alternatives(("yes", 10.0), ("left", 2.0))], [free(("yes", 0.95))], GRAMMAR, DECISION, "m", 1.0)
+    assert (got.text, got.decided_by, got.model) == ("yes", GRAMMAR_PASS, "m")
+    assert got.confidence > 0.99
+    assert [h.source for h in got.alternatives] == [GRAMMAR_PASS, GRAMMAR_PASS, FREE_PASS]
+
+
+def test_homophones_pool_their_posterior_against_a_filler() -> None:
+    # "now" alone outscores "no" and "know" separately, not together: a real person's "no".
+    words, confidence = choose_hypothesis(
+        [{"text": "now", "confidence": 0.0}, {"text": "know", "confidence": -0.6}, {"text": "no", "confidence": -0.6}],
+        GRAMMAR)
+    assert words == ["no"] and 0.5 < confidence < 0.6
+
+
+def test_when_the_grammar_rejects_a_sure_free_answer_is_taken() -> None:
+    got = decide([alternatives(("go", 5.0))], [free(("oh", 0.5), ("know", 0.9))], GRAMMAR, DECISION)
+    assert (got.text, got.decided_by) == ("no", FREE_PASS)
+    assert got.confidence == 0.9  # the posterior of the answer's own words
+
+
+def test_an_unsure_free_answer_is_not_taken_over_a_rejection() -> None:
+    got = decide([alternatives(("go", 5.0))], [free(("no", 0.4))], GRAMMAR, DECISION)
+    assert got.text == "" and got.rejected and got.decided_by == ""
+    assert any(h.source == FREE_PASS and h.answer == "no" for h in got.alternatives)  # shown, not taken
+
+
+def test_free_words_that_only_resemble_an_answer_are_no_answer() -> None:
+    got = decide([alternatives((UNK, 5.0))], [free(("go", 0.99))], GRAMMAR, DECISION)
+    assert got.text == "" and got.rejected
+
+
+def test_silence_is_nothing_and_not_a_rejection() -> None:
+    got = decide([{"text": ""}], [{"text": ""}], GRAMMAR, DECISION)
+    assert got.text == "" and not got.rejected and got.alternatives == ()
+
+
+def test_answer_in_prefers_the_longest_phrase_and_keeps_i_dont_know() -> None:
+    phrases = ["no", "i don't know", "yes", "the left one", "left"]
+    assert answer_in("I don't know", phrases) == "i don't know"
+    assert answer_in("oh know", phrases) == "no"
+    assert answer_in("uh the left one please", phrases) == "the left one"
+    assert answer_in("go on", phrases) == ""
