@@ -4,11 +4,12 @@ Why: a person answers after a pause of unknown length and stops without telling 
 streams chunks into the recogniser as they arrive (so decoding keeps pace with speech and the
 result is ready soon after the person stops), declares speech when a chunk is well above the noise
 floor, and ends the utterance after ``end_silence_s`` of quiet; nobody speaking within
-``listen_timeout_s`` gives an empty result. Times are the injected clock's.
+``listen_timeout_s`` gives an empty result. Times are audio seconds (see :func:`listen`).
 """
 
 from __future__ import annotations
 
+import asyncio
 import logging
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -53,16 +54,26 @@ class EnergyVad:
 
 async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clock: Clock,  # noqa: ANN001
                  listen_timeout_s: float = 8.0, end_silence_s: float = 0.7, max_speech_s: float = 10.0,
-                 vad: EnergyVad | None = None) -> Listened:
-    """Listen for one utterance from ``source`` and decode it against ``expected_phrases``."""
+                 vad: EnergyVad | None = None, ready: asyncio.Event | None = None) -> Listened:
+    """Listen for one utterance from ``source`` and decode it against ``expected_phrases``.
+
+    Times here are *audio* seconds, counted from the chunks: a decoder that falls behind on a busy
+    machine then still ends an utterance after ``end_silence_s`` of quiet in the audio, not after
+    that much processing time (which cut answers short when each chunk took longer to decode
+    than to say). ``ready``, when given, is set by the caller once the question has been said:
+    chunks before it are dropped (the robot must not answer itself), but the microphone and the
+    decoder are already open, so an answer that follows the question at once is heard whole.
+    """
     vad = vad or EnergyVad()
     start = clock.now()
     stream = await stt.open_stream(expected_phrases)
     speech_start: float | None = None
-    last_speech = start
+    now = last_speech = 0.0  # audio seconds since listening began (since ``ready``)
     pre_roll: list[np.ndarray] = []
     async for chunk in source.chunks():
-        now = clock.now()
+        if ready is not None and not ready.is_set():
+            continue
+        now += len(chunk) / SAMPLE_RATE_HZ
         speaking = vad.is_speech(chunk)
         if speech_start is None:
             pre_roll = (pre_roll + [chunk])[-3:]  # keep 0.3 s before the onset: soft word starts
@@ -70,7 +81,7 @@ async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clo
                 speech_start = now - len(chunk) / SAMPLE_RATE_HZ
                 last_speech = now
                 await stream.feed(np.concatenate(pre_roll))
-            elif now - start >= listen_timeout_s:
+            elif now >= listen_timeout_s:
                 break
             continue
         await stream.feed(chunk)
@@ -80,6 +91,6 @@ async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clo
             break
     recognition = await stream.finish()
     if speech_start is None:
-        recognition = Recognition(text="", confidence=0.0, engine=recognition.engine)
+        recognition = Recognition(text="", confidence=0.0, engine=recognition.engine, model=recognition.model)
     speech_s = 0.0 if speech_start is None else max(0.0, last_speech - speech_start)
     return Listened(recognition=recognition, speech_s=speech_s, waited_s=clock.now() - start)

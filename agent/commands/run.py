@@ -27,7 +27,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="the simulated user's answers are flipped with probability P")
     parser.add_argument("--seed", type=int, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=float, default=0.4, help="tree ticks per second (paper: 0.4)")
-    parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time")
+    parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (always so with --user voice)")
     parser.add_argument("--gui", action="store_true", help="watch the run in PyBullet's window, paced to the wall clock (needs a display)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi",
                         help="YuMi meshes, or primitive shapes with the same kinematics (faster)")
@@ -81,10 +81,13 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         raise BadInputError(f"--ambiguity-wait must be positive, got {args.ambiguity_wait}")
     # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
+    # A person at a microphone talks in wall-clock time: simulated time would stand still while the
+    # robot listens (the listen loop waits on audio, not on the clock), so no timeout would ever pass.
+    realtime = args.realtime or args.gui or args.user == "voice"
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                               answer_error_rate=error_rate, risk=args.risk, relations=args.relations,
                               ambiguity_wait_s=args.ambiguity_wait)
-    run = RunSettings(runtime=runtime, realtime=args.realtime or args.gui, gui=args.gui, robot_model=args.robot_model,
+    run = RunSettings(runtime=runtime, realtime=realtime, gui=args.gui, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
                       slip_probability=args.slip_probability)
