@@ -66,7 +66,28 @@ async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clo
     """
     vad = vad or EnergyVad()
     start = clock.now()
-    stream = await stt.open_stream(expected_phrases)
+    # The decoder opens (the first time: the model loads, seconds on a busy machine) while the
+    # microphone already records; what is said meanwhile waits in ``backlog``.
+    opening = asyncio.ensure_future(stt.open_stream(expected_phrases))
+    try:
+        return await _listen(source, opening, clock, start, listen_timeout_s, end_silence_s, max_speech_s, vad, ready)
+    finally:
+        if not opening.done():
+            opening.cancel()
+
+
+async def _listen(source, opening: asyncio.Future, clock: Clock, start: float,  # noqa: ANN001
+                  listen_timeout_s: float, end_silence_s: float, max_speech_s: float, vad: EnergyVad,
+                  ready: asyncio.Event | None) -> Listened:
+    backlog: list[np.ndarray] = []
+
+    async def feed(chunk: np.ndarray) -> None:
+        backlog.append(chunk)
+        if opening.done():
+            stream = opening.result()
+            while backlog:
+                await stream.feed(backlog.pop(0))
+
     speech_start: float | None = None
     now = last_speech = 0.0  # audio seconds since listening began (since ``ready``)
     pre_roll: list[np.ndarray] = []
@@ -80,15 +101,18 @@ async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clo
             if speaking:
                 speech_start = now - len(chunk) / SAMPLE_RATE_HZ
                 last_speech = now
-                await stream.feed(np.concatenate(pre_roll))
+                await feed(np.concatenate(pre_roll))
             elif now >= listen_timeout_s:
                 break
             continue
-        await stream.feed(chunk)
+        await feed(chunk)
         if speaking:
             last_speech = now
         if now - last_speech >= end_silence_s or now - speech_start >= max_speech_s:
             break
+    stream = await opening
+    for chunk in backlog:
+        await stream.feed(chunk)
     recognition = await stream.finish()
     if speech_start is None:
         recognition = Recognition(text="", confidence=0.0, engine=recognition.engine, model=recognition.model)

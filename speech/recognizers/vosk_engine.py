@@ -9,13 +9,12 @@ so the grammar also lists :data:`speech.recognizers.base.FILLER_WORDS`, frequent
 nothing; hearing only those is a rejection too. Words the model does not know are dropped from the grammar
 here (vosk would drop them with a warning) so a phrase never silently turns into a shorter one.
 
-Why a second, free-vocabulary pass beside the grammar: a grammar forced to choose between its
+Why a second, free-vocabulary pass after the grammar: a grammar forced to choose between its
 phrases and its fillers throws away what the whole model hears. Real people's answers the grammar
 rejected ("yes" lost to ``[unk]``, "no" read as the filler "now") were often heard plainly by free
-decoding. Both passes decode the same chunks in step (so the free result is ready when the
-utterance ends, not a second decode later), and :func:`decide` takes the grammar's answer, or,
-when the grammar rejects, an answer the free pass heard with a high enough word posterior
-(:class:`VoskDecision`). Homophones ("know" for "no") are normalised in both passes, and readings
+decoding. When the grammar finds no answer, the utterance's audio is decoded once more without a
+grammar (see :class:`VoskStream` for why not in step), and :func:`decide` takes an answer the free
+pass heard with a high enough word posterior (:class:`VoskDecision`). Homophones ("know" for "no") are normalised in both passes, and readings
 of one answer pool their posterior. The result says which pass decided and carries every pass's
 readings (``Recognition.alternatives``), so ``transcribe --json`` can show why an answer was not
 taken. Every threshold and word list here was chosen on the tuning part of
@@ -209,7 +208,14 @@ def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dic
 
 
 class VoskStream:
-    """One utterance on a grammar ``KaldiRecognizer`` and, in step, a free-vocabulary one."""
+    """One utterance on a grammar ``KaldiRecognizer``; its audio is kept for a free pass if needed.
+
+    With ``free_vocabulary`` the free recogniser decodes in step (it is the only pass). Otherwise
+    the free pass runs at the end, on the kept audio, and only when the grammar found no answer:
+    most answers then cost one decoding, and a rejected one about 0.1 s of free decoding per
+    second of speech more (measured: decoding both passes in step doubled the work of every answer,
+    and on a loaded two-core machine the decoder fell seconds behind the speaker).
+    """
 
     def __init__(self, engine: "VoskRecognizer", recognizer: Any | None, grammar: Grammar | None,
                  free: Any | None = None) -> None:
@@ -219,6 +225,7 @@ class VoskStream:
         self._grammar = grammar
         self._grammar_results: list[dict[str, Any]] = []  # segments vosk closed (at an inner pause)
         self._free_results: list[dict[str, Any]] = []
+        self._audio: list[bytes] = []  # what the free pass decodes, if it is needed
         self._samples = 0
         self._last_partial = ""
 
@@ -229,10 +236,14 @@ class VoskStream:
                 break
             self._samples += len(piece)
             pcm = as_pcm16(piece)
-            if self._rec is not None and self._rec.AcceptWaveform(pcm):
+            if self._rec is None:  # free vocabulary: the free recogniser is the only pass
+                if self._free.AcceptWaveform(pcm):
+                    self._free_results.append(json.loads(self._free.Result()))
+                continue
+            if self._engine.two_pass:
+                self._audio.append(pcm)
+            if self._rec.AcceptWaveform(pcm):
                 self._grammar_results.append(json.loads(self._rec.Result()))
-            if self._free is not None and self._free.AcceptWaveform(pcm):
-                self._free_results.append(json.loads(self._free.Result()))
         partial = _partial_text((self._rec or self._free).PartialResult(), self._grammar)
         closed = [_final(json.dumps(r), self._grammar)[0] for r in self._grammar_results] if self._grammar else []
         text = " ".join([*(t for t in closed if t), partial]).strip()
@@ -243,12 +254,21 @@ class VoskStream:
                            audio_s=self._samples / SAMPLE_RATE_HZ, model=self._engine.model_name)
 
     def _finish_blocking(self) -> Recognition:
-        if self._rec is not None:
-            self._grammar_results.append(json.loads(self._rec.FinalResult()))
-        if self._free is not None:
+        audio_s = self._samples / SAMPLE_RATE_HZ
+        model = self._engine.model_name
+        if self._rec is None:
             self._free_results.append(json.loads(self._free.FinalResult()))
-        return decide(self._grammar_results, self._free_results, self._grammar, self._engine.decision,
-                      self._engine.model_name, self._samples / SAMPLE_RATE_HZ)
+            return decide([], self._free_results, None, self._engine.decision, model, audio_s)
+        self._grammar_results.append(json.loads(self._rec.FinalResult()))
+        first = decide(self._grammar_results, [], self._grammar, self._engine.decision, model, audio_s)
+        if first.decided_by == GRAMMAR_PASS or not self._engine.two_pass or not self._audio:
+            return first
+        free = self._engine._free_recognizer()
+        for pcm in self._audio:
+            if free.AcceptWaveform(pcm):
+                self._free_results.append(json.loads(free.Result()))
+        self._free_results.append(json.loads(free.FinalResult()))
+        return decide(self._grammar_results, self._free_results, self._grammar, self._engine.decision, model, audio_s)
 
     async def feed(self, chunk: np.ndarray) -> Recognition | None:
         as_pcm16(chunk[:1])  # validate on the caller's side, before the thread
@@ -330,16 +350,20 @@ class VoskRecognizer:
         import vosk
 
         model = self._model_blocking()
-        free = None
-        if self.free_vocabulary or self.two_pass:
-            free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
-            free.SetWords(True)  # word posteriors: the free pass's confidence
         if self.free_vocabulary:
-            return VoskStream(self, None, None, free)
+            return VoskStream(self, None, None, self._free_recognizer())
         grammar = self.grammar(expected_phrases)
         rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
         rec.SetMaxAlternatives(MAX_ALTERNATIVES)
-        return VoskStream(self, rec, grammar, free)
+        return VoskStream(self, rec, grammar)
+
+    def _free_recognizer(self) -> Any:
+        """A free-vocabulary recogniser with word posteriors (the free pass's confidence)."""
+        import vosk
+
+        free = vosk.KaldiRecognizer(self._model_blocking(), float(SAMPLE_RATE_HZ))
+        free.SetWords(True)
+        return free
 
     async def open_stream(self, expected_phrases: Sequence[str] = ()) -> VoskStream:
         return await self._thread.call(self._open_blocking, tuple(expected_phrases))
