@@ -14,7 +14,12 @@ Prints tables (markdown):
 4. the human Speech Commands words (``../shared/datasets/speech-commands-sample``, when present):
    answers understood (yes/no/left/right; "right" may be a yes) and non-answers heard as yes/no;
 5. intent accuracy per engine and voice: every answer phrase of ``scripts/make_recordings.py``
-   synthesised now in every espeak-ng voice (``--no-voices`` skips it).
+   synthesised now in every espeak-ng voice (``--no-voices`` skips it);
+6. the tuning and the held-out parts (:mod:`speech.corpora`), per engine and per voice family:
+   real people split by speaker (Speech Commands dev and sample), synthetic voices by family
+   (espeak-ng and flite tuned on, festival held out), each also decoded by the engine's untuned
+   free-vocabulary pass for comparison (``--no-baseline`` skips that): answers understood, and
+   non-answers taken as yes/no and as any answer.
 
 Latency excludes the listener's end-of-utterance wait (``end_silence_s``, 0.7 s by default): that
 is a policy, not computation. Every clip is decoded against the grammar of the question it answers.
@@ -40,12 +45,15 @@ sys.path.insert(0, str(ROOT))
 
 from agent.disambiguation.channel import Question  # noqa: E402
 from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
+from speech import corpora  # noqa: E402
 from speech.recognizers import make_recognizer  # noqa: E402
 from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText  # noqa: E402
 from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
 
 DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
-COMMANDS = ROOT.parent / "shared" / "datasets" / "speech-commands-sample"
+DATASETS = ROOT.parent / "shared" / "datasets"
+COMMANDS = DATASETS / "speech-commands-sample"
+ANSWER_INTENTS = ("yes", "no", "other", "left", "right")
 ANSWER_WORDS = ("yes", "no", "left", "right")
 NON_ANSWER_WORDS = ("go", "on", "off", "up", "down", "stop", "bed", "bird", "wow", "tree")
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
@@ -71,6 +79,47 @@ def recordings_script():  # noqa: ANN201 - the module object of scripts/make_rec
 
 def make(engine: str, vosk_model: Path) -> SpeechToText:
     return make_recognizer(engine, vosk_model if engine == "vosk" else None)
+
+
+def make_free(engine: str, vosk_model: Path) -> SpeechToText:
+    """The engine decoding with its whole vocabulary and nothing tuned (the comparison)."""
+    if engine == "vosk":
+        from speech.recognizers.vosk_engine import VoskRecognizer
+
+        return VoskRecognizer(vosk_model, free_vocabulary=True)
+    from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
+
+    return PocketSphinxRecognizer(free_vocabulary=True)
+
+
+def part_clips() -> list[corpora.Clip]:
+    """Real people (both data sets) and the committed clean synthetic clips, each in its part."""
+    return corpora.people_clips(DATASETS) + [c for c in corpora.recorded_clips(ROOT / "recordings")
+                                             if c.family != "noise"]
+
+
+async def part_figures(stt: SpeechToText, clips: list[corpora.Clip]) -> dict[tuple[str, str], list[int]]:
+    """(family, part) → [answers right, answers, non-answers as yes/no, as any answer, non-answers]."""
+    out: dict[tuple[str, str], list[int]] = {}
+    for clip in clips:
+        intent = understand((await stt.transcribe(read_wav(clip.path), expected_phrases(Q))).text, Q).intent
+        row = out.setdefault((clip.family, clip.part), [0, 0, 0, 0, 0])
+        if clip.is_answer:
+            row[0] += intent in clip.expected
+            row[1] += 1
+        else:
+            row[2] += intent in ("yes", "no")
+            row[3] += intent in ANSWER_INTENTS
+            row[4] += 1
+    return out
+
+
+def part_rows(label: str, figures: dict[tuple[str, str], list[int]]) -> list[list[str]]:
+    rows = []
+    for (family, part), (ok, n, yes_no, any_answer, non) in sorted(figures.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+        rows.append([label, family, part, f"{ok}/{n} ({ok / n:.1%})" if n else "-",
+                     f"{yes_no}/{non} ({yes_no / non:.1%})" if non else "-", f"{any_answer}/{non}" if non else "-"])
+    return rows
 
 
 async def rtf(stt: SpeechToText, clips: list[np.ndarray]) -> float:
@@ -150,7 +199,8 @@ async def main_async(args: argparse.Namespace) -> int:
     human = [(w, read_wav(f)) for w in (*ANSWER_WORDS, *NON_ANSWER_WORDS)
              for f in sorted((COMMANDS / w).glob("*.wav"))] if COMMANDS.is_dir() else []
 
-    speed_rows, acc_rows, voice_acc = [], [], {}
+    speed_rows, acc_rows, voice_acc, split_rows = [], [], {}, []
+    split = part_clips() if args.parts else []
     rec_voice: dict[tuple[str, str], dict[str, list[int]]] = {}
     human_rows = []
     for engine in engines:
@@ -181,6 +231,8 @@ async def main_async(args: argparse.Namespace) -> int:
                 false = [w for (w, _), g in zip(human, got) if w in NON_ANSWER_WORDS and g in ("yes", "no")]
                 human_rows.append([engine, f"{ok}/{len(answers)}", f"{len(false)}/{len(human) - len(answers)}",
                                    ", ".join(false) or "-"])
+            if split:
+                split_rows += part_rows(f"{engine}, as shipped", await part_figures(stt, split))
             if voices:
                 got = await intents_of(stt, [v[3] for v in voices])
                 for (voice, _, intent, _), g in zip(voices, got):
@@ -189,6 +241,12 @@ async def main_async(args: argparse.Namespace) -> int:
                     hit[1] += 1
         finally:
             await stt.close()
+        if split and args.baseline:
+            free = make_free(engine, args.vosk_model)
+            try:
+                split_rows += part_rows(f"{engine}, untuned free decoding", await part_figures(free, split))
+            finally:
+                await free.close()
 
     print("## Speed (committed clean recordings, grammar of a left_of question)\n")
     print(table(["engine", "real-time factor", "end-of-speech → intent median ms", "max ms",
@@ -220,6 +278,12 @@ async def main_async(args: argparse.Namespace) -> int:
         print(table(["voice", *engines], body))
         print(f"\npocketsphinx's CMN_PRIOR and PHONE_INSERTION were tuned on the other voices; "
               f"{' and '.join(POCKETSPHINX_HELD_OUT)} are held out.")
+    if split_rows:
+        print("\n## Tuning and held-out parts (speech.corpora: people split by speaker, festival held out)\n")
+        print(table(["engine", "voices", "part", "answers understood", "non-answers taken as yes/no",
+                     "as any answer"], split_rows))
+        print("\nEvery threshold, grammar, word list and front-end setting was chosen on the tuning part; "
+              "the held-out figures are the ones to quote.")
     return 0
 
 
@@ -228,6 +292,10 @@ def main() -> int:
     parser.add_argument("--vosk-model", type=Path, default=DEFAULT_VOSK)
     parser.add_argument("--engines", default="vosk,pocketsphinx")
     parser.add_argument("--no-voices", dest="voices", action="store_false", help="skip the per-voice sweep")
+    parser.add_argument("--no-parts", dest="parts", action="store_false",
+                        help="skip the tuning/held-out figures (people and synthetic families)")
+    parser.add_argument("--no-baseline", dest="baseline", action="store_false",
+                        help="skip decoding the parts with the untuned free-vocabulary pass")
     args = parser.parse_args()
     if "vosk" in args.engines and not args.vosk_model.is_dir():
         print(f"bench_speech: no vosk model at {args.vosk_model} (use --vosk-model or --engines pocketsphinx)",
