@@ -101,6 +101,7 @@ async def _listen(source, opening: asyncio.Future, clock: Clock, start: float,  
             if speaking:
                 speech_start = now - len(chunk) / SAMPLE_RATE_HZ
                 last_speech = now
+                log.debug("speech starts %.1f s into listening (%.0f dBFS)", speech_start, level_dbfs(chunk))
                 await feed(np.concatenate(pre_roll))
             elif now >= listen_timeout_s:
                 break
@@ -110,6 +111,8 @@ async def _listen(source, opening: asyncio.Future, clock: Clock, start: float,  
             last_speech = now
         if now - last_speech >= end_silence_s or now - speech_start >= max_speech_s:
             break
+    log.debug("listened %.1f s of audio: %s", now,
+              "nobody spoke" if speech_start is None else f"speech from {speech_start:.1f} s to {last_speech:.1f} s")
     stream = await opening
     for chunk in backlog:
         await stream.feed(chunk)

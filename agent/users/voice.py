@@ -313,6 +313,16 @@ class VoiceChannel:
         self._stt = stt
         self._clock = clock
         self._end_silence_s = end_silence_s
+        # Load the model now, while the robot looks at the scene, not when the first answer comes:
+        # loading took seconds on a busy machine, and the first answer waited for it.
+        self._loading: asyncio.Task[None] | None = None
+        load = getattr(stt, "load", None)
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            loop = None
+        if loop is not None and load is not None:
+            self._loading = loop.create_task(load(), name="load-recogniser")
 
     async def say(self, text: str) -> None:
         await self._tts.speak(text)
@@ -320,13 +330,26 @@ class VoiceChannel:
     async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
         from speech.listen import listen
 
-        await self._tts.speak(question.text)
-        result = await listen(self._source, self._stt, expected_phrases(question), self._clock,
-                              listen_timeout_s=listen_timeout_s, end_silence_s=self._end_silence_s)
+        # The microphone and the decoder open while the question is said, so a person who answers
+        # the moment it ends is heard from their first word (opening them took up to a second).
+        said = asyncio.Event()
+        listening = asyncio.create_task(
+            listen(self._source, self._stt, expected_phrases(question), self._clock, listen_timeout_s=listen_timeout_s,
+                   end_silence_s=self._end_silence_s, ready=said), name="listen")
+        try:
+            await self._tts.speak(question.text)
+            said.set()
+            log.debug("question said, listening")
+            result = await listening
+        finally:
+            if not listening.done():
+                listening.cancel()
         return Heard(text=result.recognition.text, confidence=result.recognition.confidence,
-                     audio_s=result.speech_s, source="microphone", engine=engine_label(self._stt))
+                     audio_s=result.speech_s, source="microphone", engine=decided_by(self._stt, result.recognition))
 
     async def close(self) -> None:
+        if self._loading is not None and not self._loading.done():
+            self._loading.cancel()
         await self._source.close()
         await self._stt.close()
         await self._tts.close()
