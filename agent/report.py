@@ -20,6 +20,7 @@ class QuestionEntry:
     candidates: list[str]
     heard: str
     intent: str
+    heard_by: str = ""  #: e.g. "microphone: vosk vosk-model-small-en-us-0.15, free pass"
 
 
 @dataclass(frozen=True)

@@ -1,9 +1,13 @@
 """``clarify-bt transcribe WAV... [--engine vosk|pocketsphinx] [--vosk-model DIR] [--json]``.
 
-Loads the recogniser once, decodes each file against the answer grammar, and understands it with
-:func:`agent.disambiguation.intents.understand` (the one place answers are understood). ``--json`` prints one
-object per file per line: ``{"file", "text", "intent", "confidence"}``. A bad WAV stops with one line
-and exit status 2 before anything is decoded.
+Loads the recogniser once, decodes each file against the answer grammar (and, where the engine has
+one, a free-vocabulary pass), and understands it with :func:`agent.disambiguation.intents.understand` (the one
+place answers are understood). ``--json`` prints one object per file per line:
+``{"file", "text", "intent", "confidence"}`` plus ``engine`` and ``model`` (who decided),
+``decided_by`` (the pass whose reading was taken: ``grammar``, ``free``, or null when nothing was
+taken), ``rejected`` (speech was heard but no answer in it) and ``alternatives`` (every pass's
+n-best: ``{"text", "confidence", "pass", "answer"}``), so a user can see why an answer was not
+taken. A bad WAV stops with one line and exit status 2 before anything is decoded.
 """
 
 from __future__ import annotations
@@ -39,7 +43,11 @@ async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
         for path, audio in audios:
             recognition = await stt.transcribe(audio, expected_phrases_default())
             rows.append({"file": path, "text": recognition.text, "intent": understand(recognition.text).intent,
-                         "confidence": round(recognition.confidence, 3)})
+                         "confidence": round(recognition.confidence, 3),
+                         "engine": recognition.engine, "model": recognition.model,
+                         "decided_by": recognition.decided_by or None, "rejected": recognition.rejected,
+                         "alternatives": [{"text": h.text, "confidence": round(h.confidence, 3), "pass": h.source,
+                                           "answer": h.answer} for h in recognition.alternatives]})
     finally:
         await stt.close()
     return rows
@@ -61,5 +69,6 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             print(json.dumps(row), flush=True)
         else:
-            print(f"{row['file']}: {row['text']!r} -> {row['intent']} ({row['confidence']:.2f})", flush=True)
+            how = f"{row['engine']} {row['model']}" + (f", {row['decided_by']} pass" if row["decided_by"] else "")
+            print(f"{row['file']}: {row['text']!r} -> {row['intent']} ({row['confidence']:.2f}; {how})", flush=True)
     return 0

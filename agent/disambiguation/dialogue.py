@@ -71,6 +71,7 @@ class QuestionRecord:
     intent: str
     about: tuple[str, ...] = ()
     at_s: float = 0.0  # clock time the question was asked
+    heard_by: str = ""  # where the answer came from and, for speech, which engine, model and pass decided
 
 
 @dataclass(frozen=True)
@@ -216,7 +217,7 @@ class DialogueManager:
             intents.append(understood.intent)
             self.records.append(
                 QuestionRecord(question.text, question.candidates, heard.text, understood.intent, question.about,
-                               self.clock.now())
+                               self.clock.now(), heard.engine or heard.source)
             )
             self.transcript.add(self.clock.now(), "user", _heard_line(heard))
             log.info("asked %r, heard %r: %s", question.text, heard.text, understood.intent)

@@ -32,7 +32,7 @@ from agent.disambiguation.channel import ChannelClosedError, Heard, Question, Us
 from core.clock import Clock
 from speech.errors import AudioFileError
 from speech.conversation import ConversationRecording
-from speech.recognizers.base import SpeechToText
+from speech.recognizers.base import Recognition, SpeechToText
 from speech.tts import TextToSpeech
 from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
 
@@ -82,6 +82,12 @@ def engine_label(stt: SpeechToText) -> str:
     return f"{stt.name} ({Path(model).name})" if model else stt.name
 
 
+def decided_by(stt: SpeechToText, recognition: Recognition) -> str:
+    """Which recogniser, model and pass decided one answer: "vosk (vosk-model-small-en-us-0.15), free pass"."""
+    label = f"{recognition.engine} ({recognition.model})" if recognition.model else engine_label(stt)
+    return f"{label}, {recognition.decided_by} pass" if recognition.decided_by else label
+
+
 def _with_room_silence(audio: np.ndarray) -> np.ndarray:
     pad = np.zeros(int(ROOM_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)
     return np.concatenate([pad, np.asarray(audio, dtype=np.int16), pad])
@@ -127,7 +133,7 @@ class SimVoiceChannel:
         await self._clock.sleep(synthesis.duration_s)
         log.info("sim-voice: user said %r, heard %r (%.2f)", answer.text, recognition.text, recognition.confidence)
         return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=synthesis.duration_s,
-                     source=f"sim-voice:{answer.text}", engine=engine_label(self._stt))
+                     source=f"sim-voice:{answer.text}", engine=decided_by(self._stt, recognition))
 
     async def close(self) -> None:
         if self.save_audio is not None and self.recording.utterances:
@@ -216,7 +222,7 @@ class ReplayChannel:
         recognition = await self._stt.transcribe(audio, expected_phrases(question))
         await self._clock.sleep(duration_s(audio))
         return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=duration_s(audio),
-                     source=line, engine=engine_label(self._stt))
+                     source=line, engine=decided_by(self._stt, recognition))
 
     async def close(self) -> None:
         if self._stt is not None:

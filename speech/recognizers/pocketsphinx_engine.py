@@ -146,7 +146,7 @@ class PocketSphinxRecognizer:
     """
 
     name = "pocketsphinx"
-    model_name = "en-us (bundled with pocketsphinx)"
+    model_name = "en-us, bundled with the wheel"
 
     def __init__(self, fillers: Sequence[str] = FILLER_WORDS,
                  noise_floor_dbfs: float | None = DEFAULT_NOISE_FLOOR_DBFS, cmn_prior: str | None = CMN_PRIOR,

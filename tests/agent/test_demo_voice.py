@@ -40,7 +40,8 @@ def test_the_default_demo_goes_through_voice_and_saves_the_conversation(tmp_path
     result = clarify_in(tmp_path, "demo", "--robot-model", "primitive")
     assert result.returncode == 0, result.stdout + result.stderr
     heard = [line for line in result.stdout.splitlines() if "user:" in line]
-    assert heard and all("[heard by pocketsphinx, confidence" in line for line in heard), result.stdout
+    assert heard and all("[heard by pocketsphinx (en-us, bundled with the wheel), grammar pass, confidence" in line
+                         for line in heard), result.stdout
     wav = tmp_path / "clarify-bt-demo.wav"
     assert f"the conversation, as spoken and heard: {wav}" in result.stdout
     audio = read_wav(wav)

@@ -67,6 +67,7 @@ def test_replay_channel_replays_text_and_wavs_then_closes(tmp_path: Path) -> Non
     heard, now = _in_clock(run)
     assert [h.text for h in heard] == ["no, the other one", "yes", ""]
     assert heard[1].source == str(wav) and now >= 4.0
+    assert heard[1].engine == "pocketsphinx (en-us, bundled with the wheel), grammar pass"
 
 
 def test_replay_channel_rejects_a_bad_wav_before_starting(tmp_path: Path) -> None:
