@@ -15,7 +15,6 @@ Every ``ask`` decodes against the phrases that answer the question (:func:`expec
 
 from __future__ import annotations
 
-from core.errors import BadInputError
 import asyncio
 import logging
 import sys
@@ -28,10 +27,16 @@ from typing import Any, TextIO
 import numpy as np
 
 from agent.disambiguation import intents
-from agent.disambiguation.channel import ChannelClosedError, Heard, Question, UserChannel
+from agent.disambiguation.channel import (
+    ChannelClosedError,
+    Heard,
+    Question,
+    UserChannel,
+)
 from core.clock import Clock
-from speech.errors import AudioFileError
+from core.errors import BadInputError
 from speech.conversation import ConversationRecording
+from speech.errors import AudioFileError
 from speech.recognizers.base import Recognition, SpeechToText
 from speech.tts import TextToSpeech
 from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
@@ -182,7 +187,7 @@ class ReplayChannel:
 
     @classmethod
     def from_file(cls, path: str | Path, clock: Clock, stt: SpeechToText | None = None,
-                  out: TextIO | None = None) -> "ReplayChannel":
+                  out: TextIO | None = None) -> ReplayChannel:
         p = Path(path)
         try:
             lines = p.read_text(encoding="utf-8").splitlines()
@@ -268,7 +273,7 @@ class TextChannel:
         try:
             line = await self._clock.wait_for(queue.get(), listen_timeout_s)
         except TimeoutError:
-            print("", file=self._stdout, flush=True)
+            print(file=self._stdout, flush=True)
             return Heard(text="", confidence=0.0, source="keyboard")
         if line is None:
             raise ChannelClosedError("the keyboard input ended")

@@ -12,12 +12,10 @@ empty, ``rejected`` true) rather than mapped onto the nearest answer.
 
 from __future__ import annotations
 
-import asyncio
 import re
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Any, Callable, Protocol, TypeVar
+from typing import Protocol, TypeVar
 
 import numpy as np
 

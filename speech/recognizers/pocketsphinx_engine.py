@@ -72,7 +72,7 @@ def jsgf(phrases: Sequence[str], fillers: Sequence[str]) -> str:
 class PocketSphinxStream:
     """One utterance on the engine's decoder."""
 
-    def __init__(self, engine: "PocketSphinxRecognizer", answers: set[str]) -> None:
+    def __init__(self, engine: PocketSphinxRecognizer, answers: set[str]) -> None:
         self._engine = engine
         self._answers = answers
         level = engine._noise_floor_dbfs
@@ -185,7 +185,7 @@ class PocketSphinxRecognizer:
 
             try:
                 self._decoder = pocketsphinx.Decoder(samprate=SAMPLE_RATE_HZ, loglevel="FATAL", **self._config)
-            except Exception as exc:  # noqa: BLE001
+            except Exception as exc:
                 raise RecognizerError(f"pocketsphinx could not start with its bundled model: {exc}") from exc
         return self._decoder
 

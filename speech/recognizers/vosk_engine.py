@@ -217,7 +217,7 @@ class VoskStream:
     and on a loaded two-core machine the decoder fell seconds behind the speaker).
     """
 
-    def __init__(self, engine: "VoskRecognizer", recognizer: Any | None, grammar: Grammar | None,
+    def __init__(self, engine: VoskRecognizer, recognizer: Any | None, grammar: Grammar | None,
                  free: Any | None = None) -> None:
         self._engine = engine
         self._rec = recognizer
@@ -316,7 +316,7 @@ class VoskRecognizer:
             vosk.SetLogLevel(-1)
             try:
                 self._model = vosk.Model(str(self.model_path))
-            except Exception as exc:  # noqa: BLE001 - vosk raises a bare Exception on a bad folder
+            except Exception as exc:
                 raise RecognizerError(f"vosk could not load the model at {self.model_path}: {exc}") from exc
             log.info("vosk model loaded from %s", self.model_path)
         return self._model

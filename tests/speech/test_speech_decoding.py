@@ -8,7 +8,13 @@ enough; else nothing. Readings of one answer spelled with homophones pool their 
 from __future__ import annotations
 
 from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS, answer_in
-from speech.recognizers.vosk_engine import UNK, Grammar, VoskDecision, choose_hypothesis, decide
+from speech.recognizers.vosk_engine import (
+    UNK,
+    Grammar,
+    VoskDecision,
+    choose_hypothesis,
+    decide,
+)
 
 GRAMMAR = Grammar(entries=("yes", "no", "i don't know", "left", "now", "go", UNK),
                   phrases=frozenset({"yes", "no", "i don't know", "left"}), fillers=frozenset({"now", "go"}))

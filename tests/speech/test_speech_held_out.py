@@ -11,7 +11,6 @@ figures do not vary run to run.
 from __future__ import annotations
 
 import asyncio
-from pathlib import Path
 
 import pytest
 

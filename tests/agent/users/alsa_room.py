@@ -82,9 +82,9 @@ class Room:
 
     home: Path
     background: Callable[[int], np.ndarray] | None = None  #: frames → background block (None: silence)
-    on_robot_quiet: Callable[["Room", Utterance], None] | None = None
-    on_robot_starts: Callable[["Room", float], None] | None = None  #: called with the start time
-    on_robot_sound: Callable[["Room", np.ndarray], None] | None = None  #: each block of an utterance
+    on_robot_quiet: Callable[[Room, Utterance], None] | None = None
+    on_robot_starts: Callable[[Room, float], None] | None = None  #: called with the start time
+    on_robot_sound: Callable[[Room, np.ndarray], None] | None = None  #: each block of an utterance
     quiet_s: float = 0.4
     utterances: list[Utterance] = field(default_factory=list)
     said: list[tuple[float, float]] = field(default_factory=list)  #: (start_t, end_t) of the person's words
@@ -98,7 +98,7 @@ class Room:
 
     # -- set-up ------------------------------------------------------------------------------------
 
-    def open(self) -> "Room":
+    def open(self) -> Room:
         self.home.mkdir(parents=True, exist_ok=True)
         capture, playback = self.home / "microphone.fifo", self.home / "speaker.fifo"
         for fifo in (capture, playback):

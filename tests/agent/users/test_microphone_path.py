@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -55,7 +54,7 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def ear():  # noqa: ANN201 - a vosk model, for the person to understand the robot
+def ear():
     import vosk
 
     vosk.SetLogLevel(-1)
@@ -74,7 +73,7 @@ def scene_b(path: Path, meant: int) -> Path:
     return path
 
 
-def transcribe(model, audio: np.ndarray) -> str:  # noqa: ANN001
+def transcribe(model, audio: np.ndarray) -> str:
     import vosk
 
     rec = vosk.KaldiRecognizer(model, 16000.0)
@@ -140,7 +139,7 @@ class Run:
     person: Person
 
 
-def run_voice(tree: Path, tmp_path: Path, person: Person, background=None) -> Run:  # noqa: ANN001
+def run_voice(tree: Path, tmp_path: Path, person: Person, background=None) -> Run:
     _sounddevice_works()
     room = Room(tmp_path / "home", background=background, on_robot_quiet=person.on_robot_quiet,
                 on_robot_starts=person.on_robot_starts, on_robot_sound=person.on_robot_sound).open()
@@ -187,7 +186,7 @@ def _latencies(run: Run) -> list[float]:
 
 @pytest.mark.parametrize("side, picked", [("left", 0), ("right", 1)])
 def test_a_person_answers_through_the_microphone_and_the_right_banana_ends_in_the_bowl(
-        tree: Path, tmp_path: Path, ear, side: str, picked: int) -> None:  # noqa: ANN001
+        tree: Path, tmp_path: Path, ear, side: str, picked: int) -> None:
     run = run_voice(tree, tmp_path, Person(side, ear, _answers()))
     assert run.status == 0, run.output
     assert run.report["picked"] == f"objects[{picked}] (banana)", run.report
@@ -206,7 +205,7 @@ def test_a_person_answers_through_the_microphone_and_the_right_banana_ends_in_th
     assert float(np.median(latencies)) <= END_SILENCE_S + 2.5, latencies  # loose: a busy 2-core machine
 
 
-def test_a_person_who_talks_over_the_question_is_asked_again(tree: Path, tmp_path: Path, ear) -> None:  # noqa: ANN001
+def test_a_person_who_talks_over_the_question_is_asked_again(tree: Path, tmp_path: Path, ear) -> None:
     run = run_voice(tree, tmp_path, Person("left", ear, _answers(), eager=True))
     assert run.status == 0, run.output
     assert run.report["picked"] == "objects[0] (banana)", run.report
@@ -218,7 +217,7 @@ def test_a_person_who_talks_over_the_question_is_asked_again(tree: Path, tmp_pat
 
 @pytest.mark.parametrize("background", ["silence", "noise"])
 def test_nobody_answers_so_the_robot_asks_again_then_gives_up_without_moving(
-        tree: Path, tmp_path: Path, ear, background: str) -> None:  # noqa: ANN001
+        tree: Path, tmp_path: Path, ear, background: str) -> None:
     noise = None
     if background == "noise":
         from speech.wav import read_wav
