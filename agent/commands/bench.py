@@ -33,6 +33,7 @@ import itertools
 import json
 import math
 import statistics
+import sys
 import time
 import zlib
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -266,7 +267,8 @@ def handle(args: argparse.Namespace) -> int:
         print(f"  not a success: {r['experiment']} {r['user']} {r['policy']} {r['relations']} noise {r['noise']} "
               f"round {r['round']}: {'WRONG PICK; ' if r['wrong_pick'] else ''}{r['error']}")
     if args.json:
-        atomic_write_text(args.json, json.dumps({"rows": rows, "figures": figures,
+        command = "clarify-bt " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["bench"] else "clarify-bt bench"
+        atomic_write_text(args.json, json.dumps({"rows": rows, "figures": figures, "command": command,
                                                  "failures": [{k: v for k, v in r.items() if not k.endswith("_ms")}
                                                               for r in failures]}, indent=2) + "\n")
     if args.plot:
