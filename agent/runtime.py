@@ -28,7 +28,12 @@ from typing import Any, Protocol
 from py_trees.common import Status
 
 from agent.disambiguation.channel import Heard, Question, Transcript, UserChannel
-from agent.disambiguation.dialogue import DEFAULT_RISK, DialogueManager, QuestionRecord, Resolution
+from agent.disambiguation.dialogue import (
+    DEFAULT_RISK,
+    DialogueManager,
+    QuestionRecord,
+    Resolution,
+)
 from agent.disambiguation.questions import QuestionGenerator
 from agent.disambiguation.relations import SceneObject
 from bt.behaviours.context import EventKind, ExecutionContext, ExecutionEvent

@@ -13,14 +13,13 @@ while the robot asks about the bowl, so that no banana question follows. A scene
 from __future__ import annotations
 
 import asyncio
-
-from core.errors import BadInputError
 from collections.abc import Awaitable, Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from agent.disambiguation.channel import Heard, Question, UserChannel
 from core.clock import Clock
+from core.errors import BadInputError
 
 #: The moments an event may be tied to (exactly one per event, besides ``remove``).
 WHEN_KEYS = ("at_s", "during_question", "at_question")
@@ -59,7 +58,12 @@ def parse_events(raw: Any, n_objects: int, source: str = "<scene>") -> list[Take
             raise ScenarioError(f"{source}: events[{i}].{key} must be a positive integer, got {value!r}")
         if not isinstance(index, int) or isinstance(index, bool) or not 0 <= index < n_objects:
             raise ScenarioError(f"{source}: events[{i}].remove must index the scene's objects (0..{n_objects - 1})")
-        events.append(TakeAway(index, **{key: float(value) if key == "at_s" else value}))
+        if key == "at_s":
+            events.append(TakeAway(index, at_s=float(value)))
+        elif key == "during_question":
+            events.append(TakeAway(index, during_question=value))
+        else:
+            events.append(TakeAway(index, at_question=value))
     return events
 
 

@@ -96,8 +96,8 @@ def write_bench(bench_json: Path, docs: Path) -> None:
         "|---|---|",
         *(f"| {k} | {v} |" for k, v in figures.items()),
         "",
-        f"Measured with `{data.get('command', 'clarify-bt bench')}`"
-        f" ({'/'.join(str(n) for n in sorted({r['rounds'] for r in data['rows']}))} rounds a row).",
+        (f"Measured with `{data.get('command', 'clarify-bt bench')}`"
+         f" ({'/'.join(str(n) for n in sorted({r['rounds'] for r in data['rows']}))} rounds a row)."),
         "",
         "![Success and questions per experiment and policy](docs/bench.png)",
         END,

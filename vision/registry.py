@@ -40,8 +40,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vision.naming import (AmbiguousFrameError, FrameError, FrameNames, LostFrameError, PendingFrameError,
-                           UnknownFrameError)
+from vision.naming import (
+    AmbiguousFrameError,
+    FrameError,
+    FrameNames,
+    LostFrameError,
+    PendingFrameError,
+    UnknownFrameError,
+)
 from vision.tracking import Detection, TrackedObject, Tracker, TrackingSettings
 
 __all__ = ["AmbiguousFrameError", "Detection", "FrameError", "FrameRegistry", "LostFrameError", "NameChange",

@@ -230,13 +230,13 @@ class Tracker:
             self._observe(obj, det, stamp_s)
             matched.add(obj.instance_id)
         if hint is not None:
-            det = self._moved_detection(hint, leftover)
-            if det is not None:
+            found = self._moved_detection(hint, leftover)
+            if found is not None:
                 # By identity: a Detection compares by value, and numpy poses cannot be compared so.
-                leftover = [d for d in leftover if d is not det]
-                if float(np.linalg.norm(det.pose_in_base.position - hint.position)) > s.match_radius_m:
+                leftover = [d for d in leftover if d is not found]
+                if float(np.linalg.norm(found.pose_in_base.position - hint.position)) > s.match_radius_m:
                     hint.history.clear()  # a new place: the old observations say nothing about it
-                self._observe(hint, det, stamp_s)
+                self._observe(hint, found, stamp_s)
                 matched.add(hint.instance_id)
                 self.moved_seen = True
                 if hint.hits >= s.confirm_frames:

@@ -79,7 +79,8 @@ def random_scene(experiment: str, seed: int, round_index: int) -> dict[str, Any]
         bananas, bowls = _counts(experiment, rng)
         objects: list[dict[str, Any]] = []
 
-        def put(category: str, x_range: tuple[float, float], y_half: float, yaw: bool = True) -> None:
+        def put(category: str, x_range: tuple[float, float], y_half: float, yaw: bool = True,
+                objects: list[dict[str, Any]] = objects) -> None:
             """One object away from the others (centres: bowls 15 cm, the rest 10 cm), 50 tries."""
             for _ in range(50):
                 xy = [float(rng.uniform(*x_range)), float(rng.uniform(-y_half, y_half))]
@@ -165,7 +166,7 @@ def run_one(job: dict[str, Any]) -> dict[str, Any]:
     error = None
     try:
         report = asyncio.run(sim.run())
-    except Exception as exc:  # a crash is a failed round, with its reason, not a lost bench
+    except Exception as exc:  # noqa: BLE001 - a crash is a failed round, with its reason, not a lost bench
         error = f"{exc.__class__.__name__}: {exc}"
         return {**_key(job), "success": False, "wrong_pick": False, "questions": 0, "sim_s": 0.0, "wall_s": 0.0,
                 "error": error, "question_ready_ms": [], "tick_ms": [], "loop_lag_ms": []}
