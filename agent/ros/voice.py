@@ -18,7 +18,8 @@ from dataclasses import dataclass, field
 
 from agent.disambiguation import intents
 from agent.disambiguation.channel import ChannelClosedError, Question
-from agent.users.voice import SpeechSettings, make_channel
+from agent.users.factory import make_speech_channel
+from agent.users.voice import SpeechSettings
 from core.clock import RealtimeClock
 from ros import contract as c
 from ros.bridge import RosBridge
@@ -38,7 +39,7 @@ async def serve_voice(settings: VoiceNodeSettings, stop: asyncio.Event, ready: C
     from std_msgs.msg import String
 
     clock = RealtimeClock()
-    channel = make_channel(settings.kind, None, settings.speech, clock)
+    channel = make_speech_channel(settings.kind, None, settings.speech, clock)
     bridge = RosBridge(settings.node_name, asyncio.get_running_loop())
     inbox: asyncio.Queue[c.QuestionMessage | str] = asyncio.Queue()
 

@@ -10,8 +10,10 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -19,7 +21,12 @@ from agent.disambiguation.channel import UserChannel
 from core.clock import Clock
 from core.errors import BadInputError
 
+if TYPE_CHECKING:  # speech loads only for the channels that speak
+    from agent.users.voice import SpeechSettings
+
 USER_KINDS = ("sim", "sim-voice", "text", "voice")
+#: The channels that go through speech or text (``answers`` replays ``--answers FILE``).
+CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
 
 @dataclass(frozen=True)
@@ -52,12 +59,54 @@ def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], 
 
         if settings.kind == "sim" and settings.answers_file is None:
             return sim_user()
-        from agent.users.voice import SpeechSettings, make_channel
+        from agent.users.voice import SpeechSettings
 
         speech = SpeechSettings(engine=settings.engine, vosk_model=settings.vosk_model, voice=settings.voice,
                                 rate=settings.rate_wpm, listen_timeout_s=settings.listen_timeout_s,
                                 answers_file=settings.answers_file, save_audio=settings.save_audio)
         kind = "answers" if settings.answers_file is not None else settings.kind
-        return make_channel(kind, sim_user() if kind == "sim-voice" else None, speech, clock)
+        return make_speech_channel(kind, sim_user() if kind == "sim-voice" else None, speech, clock)
 
     return make
+
+
+def make_speech_channel(kind: str, inner_sim_user: UserChannel | None, settings: SpeechSettings, clock: Clock) -> UserChannel:
+    """The channel for ``--user``/``--answers``: "sim-voice", "text", "voice" or "answers".
+
+    Speech engines load lazily: a run with the plain simulated user never imports them.
+    """
+    from agent.users.voice import (
+        ChannelSetupError,
+        ReplayChannel,
+        SimVoiceChannel,
+        TextChannel,
+        VoiceChannel,
+    )
+    from speech.recognizers import make_recognizer
+    from speech.recognizers.base import SpeechToText
+    from speech.tts import Pyttsx3Speaker
+
+    if kind == "sim-voice":
+        if inner_sim_user is None:
+            raise ChannelSetupError("sim-voice needs a simulated user to answer")
+        stt = make_recognizer(settings.engine, settings.vosk_model)
+        return SimVoiceChannel(inner_sim_user, Pyttsx3Speaker(settings.user_voice), stt, clock,
+                               robot_tts=Pyttsx3Speaker(settings.voice, settings.rate), save_audio=settings.save_audio)
+    if kind == "text":
+        return TextChannel(clock)
+    if kind == "answers":
+        if not settings.answers_file:
+            raise ChannelSetupError("the answers channel needs an answers file (--answers FILE)")
+        replay_stt: SpeechToText | None = None
+        if ReplayChannel.needs_recognizer(settings.answers_file):
+            replay_stt = make_recognizer(settings.engine, settings.vosk_model)
+        return ReplayChannel.from_file(settings.answers_file, clock, replay_stt, out=sys.stdout)
+    if kind == "voice":
+        from speech.audio import MicrophoneSource, SpeakerSink, require_audio_devices
+
+        require_audio_devices()
+        stt = make_recognizer(settings.engine, settings.vosk_model)
+        sink = SpeakerSink()
+        source = MicrophoneSource()
+        return VoiceChannel(Pyttsx3Speaker(settings.voice, settings.rate, sink=sink), source, stt, clock)
+    raise ChannelSetupError(f"unknown user channel {kind!r}; choose one of {', '.join(CHANNEL_KINDS)}")

@@ -43,7 +43,6 @@ from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
 
 log = logging.getLogger(__name__)
 
-CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
 
 class ChannelSetupError(BadInputError, ValueError):
@@ -281,37 +280,6 @@ class TextChannel:
 
     async def close(self) -> None:
         return None
-
-
-def make_channel(kind: str, inner_sim_user: UserChannel | None, settings: SpeechSettings, clock: Clock) -> UserChannel:
-    """The channel for ``--user``/``--answers``: "sim-voice", "text", "voice" or "answers"."""
-    from speech.recognizers import make_recognizer
-    from speech.tts import Pyttsx3Speaker
-
-    if kind == "sim-voice":
-        if inner_sim_user is None:
-            raise ChannelSetupError("sim-voice needs a simulated user to answer")
-        stt = make_recognizer(settings.engine, settings.vosk_model)
-        return SimVoiceChannel(inner_sim_user, Pyttsx3Speaker(settings.user_voice), stt, clock,
-                               robot_tts=Pyttsx3Speaker(settings.voice, settings.rate), save_audio=settings.save_audio)
-    if kind == "text":
-        return TextChannel(clock)
-    if kind == "answers":
-        if not settings.answers_file:
-            raise ChannelSetupError("the answers channel needs an answers file (--answers FILE)")
-        replay_stt: SpeechToText | None = None
-        if ReplayChannel.needs_recognizer(settings.answers_file):
-            replay_stt = make_recognizer(settings.engine, settings.vosk_model)
-        return ReplayChannel.from_file(settings.answers_file, clock, replay_stt, out=sys.stdout)
-    if kind == "voice":
-        from speech.audio import MicrophoneSource, SpeakerSink, require_audio_devices
-
-        require_audio_devices()
-        stt = make_recognizer(settings.engine, settings.vosk_model)
-        sink = SpeakerSink()
-        source = MicrophoneSource()
-        return VoiceChannel(Pyttsx3Speaker(settings.voice, settings.rate, sink=sink), source, stt, clock)
-    raise ChannelSetupError(f"unknown user channel {kind!r}; choose one of {', '.join(CHANNEL_KINDS)}")
 
 
 class VoiceChannel:
