@@ -2,7 +2,7 @@
 
 The room (:mod:`tests.agent.users.alsa_room`) gives the run ALSA devices whose capture is a scripted person and
 whose playback is an ear that keeps what the robot said, with wall-clock timing. The scene is
-experiment b's (two bananas, a bowl). The person listens to each question (vosk transcribes the
+the two-banana scene of the paper's ambiguous pick. The person listens to each question (vosk transcribes the
 robot's voice from the playback device, as a person's ear would), and answers it truthfully with a
 recording of a real person ("yes"/"no" from the Speech Commands sample, people no setting was tuned
 on). Checked: the question was spoken, the right banana ends up in the bowl (the run's report),
@@ -61,10 +61,17 @@ def ear():
     return vosk.Model(str(require(VOSK_MODEL)))
 
 
-def scene_b(path: Path, meant: int) -> Path:
-    from agent.experiments import EXPERIMENTS
+#: Two bananas on the person's left (objects[0]) and right (objects[1]) and a bowl: the scene of the
+#: paper's ambiguous-pick experiment as the issue named it (then experiment b; experiment c asks
+#: "behind the bowl?", which this scripted person, who only tells left from right, cannot answer).
+SCENE = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
+                     {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
+                     {"category": "bowl", "position": [0.52, 0.25]}],
+         "user": {"position": [1.2, 0.0]}}
 
-    scene = json.loads(json.dumps(EXPERIMENTS["b"]))
+
+def scene_two_bananas(path: Path, meant: int) -> Path:
+    scene = json.loads(json.dumps(SCENE))
     for k, obj in enumerate(scene["objects"]):
         obj.pop("intended", None)
         if k == meant:
@@ -148,7 +155,7 @@ def run_voice(tree: Path, tmp_path: Path, person: Person, background=None) -> Ru
     try:
         result = subprocess.run(
             [sys.executable, "-m", "agent", "run", "--tree", str(tree),
-             "--scene", str(scene_b(tmp_path / "scene.yaml", 0 if person.side == "left" else 1)),
+             "--scene", str(scene_two_bananas(tmp_path / "scene.yaml", 0 if person.side == "left" else 1)),
              "--user", "voice", "--engine", "vosk", "--vosk-model", str(VOSK_MODEL), "--robot-model", "primitive",
              "--listen-timeout", str(LISTEN_TIMEOUT_S), "--report", str(report)],
             cwd=REPO, env=env, capture_output=True, text=True, timeout=420)
@@ -196,7 +203,7 @@ def test_a_person_answers_through_the_microphone_and_the_right_banana_ends_in_th
     asked = _words(run.report["questions"][0]["text"])
     said = _words(transcribe(ear, run.room.utterances[0].audio))
     assert len(asked & said) >= 0.5 * len(asked) and "left" in said, (said, asked)
-    assert run.report["questions"][-1]["heard_by"].startswith("microphone: vosk vosk-model-small-en-us-0.15")
+    assert run.report["questions"][-1]["heard_by"].startswith("vosk (vosk-model-small-en-us-0.15)")
     latencies = _latencies(run)
     assert latencies, run.output
     print(f"end of answer -> robot's next words: {', '.join(f'{s:.2f} s' for s in latencies)}")
