@@ -33,7 +33,7 @@ def render_scene(out: Path) -> None:
     scene = Scene.from_dict(yaml.safe_load((REPO / "tests/data/two_bananas_right.yaml").read_text()))
     world = SimWorld.create(scene, robot_model="yumi")
     try:
-        def grab():
+        def grab() -> object:
             pb = world.pb
             view = pb.computeViewMatrix(cameraEyePosition=[1.25, -0.05, 0.75], cameraTargetPosition=[0.35, 0.03, 0.05],
                                         cameraUpVector=[0, 0, 1], physicsClientId=world.client)

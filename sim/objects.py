@@ -225,14 +225,14 @@ def build(pb: object, client: int, spec: CategorySpec, x: float, y: float, yaw_r
 def _shapes(pb: object, client: int, spec: CategorySpec) -> list[dict]:
     """Primitive parts of a category in its body frame."""
     ident = (0.0, 0.0, 0.0, 1.0)
-    P = pb
+    bullet = pb  # untyped: PyBullet has no stubs
     if spec.name == "banana":
         seg = _BANANA_LENGTH / _BANANA_SEGMENTS
         parts = []
         for cx, cy, a in _banana_centres():
             # capsule axis is z: lay it along the arc tangent (x rotated by a)
             orientation = tuple(quat_from_rpy(0.0, math.pi / 2, a))
-            parts.append({"type": P.GEOM_CAPSULE, "radius": _BANANA_RADIUS, "length": seg * 0.9,  # type: ignore[attr-defined]
+            parts.append({"type": bullet.GEOM_CAPSULE, "radius": _BANANA_RADIUS, "length": seg * 0.9,  # type: ignore[attr-defined]
                           "position": (cx, cy, _BANANA_RADIUS), "orientation": orientation})
         return parts
     if spec.name in ("bowl", "cup"):
@@ -240,32 +240,32 @@ def _shapes(pb: object, client: int, spec: CategorySpec) -> list[dict]:
         # the base: two square plates turned 45 degrees (an octagon); PyBullet's visual shape arrays
         # crash when cylinders and boxes are mixed
         half = spec.shape["radius_bottom"] * 0.93
-        parts = [{"type": P.GEOM_BOX, "half_extents": (half, half, base / 2),  # type: ignore[attr-defined]
+        parts = [{"type": bullet.GEOM_BOX, "half_extents": (half, half, base / 2),  # type: ignore[attr-defined]
                   "position": (0.0, 0.0, base / 2), "orientation": tuple(quat_from_rpy(0.0, 0.0, turn))}
                  for turn in (0.0, math.pi / 4)]
         # at most 16 parts: PyBullet crashes on visual shape arrays with colours beyond that
         for wall in _box_ring(spec.shape["radius_bottom"], spec.shape["radius_top"], spec.height_m - base, base, 14):
-            parts.append({"type": P.GEOM_BOX, "half_extents": wall["half_extents"],  # type: ignore[attr-defined]
+            parts.append({"type": bullet.GEOM_BOX, "half_extents": wall["half_extents"],  # type: ignore[attr-defined]
                           "position": wall["position"], "orientation": wall["orientation"]})
         return parts
     if spec.name in ("apple", "orange", "sports ball"):
         r = spec.shape["radius"]
-        return [{"type": P.GEOM_SPHERE, "radius": r, "position": (0.0, 0.0, r), "orientation": ident}]  # type: ignore[attr-defined]
+        return [{"type": bullet.GEOM_SPHERE, "radius": r, "position": (0.0, 0.0, r), "orientation": ident}]  # type: ignore[attr-defined]
     if spec.name == "bottle":
         r, body_h, nr, neck = (spec.shape[k] for k in ("radius", "body", "neck_radius", "neck"))
         return [
-            {"type": P.GEOM_CYLINDER, "radius": r, "length": body_h, "position": (0.0, 0.0, body_h / 2),  # type: ignore[attr-defined]
+            {"type": bullet.GEOM_CYLINDER, "radius": r, "length": body_h, "position": (0.0, 0.0, body_h / 2),  # type: ignore[attr-defined]
              "orientation": ident},
-            {"type": P.GEOM_CYLINDER, "radius": nr, "length": neck, "position": (0.0, 0.0, body_h + neck / 2),  # type: ignore[attr-defined]
+            {"type": bullet.GEOM_CYLINDER, "radius": nr, "length": neck, "position": (0.0, 0.0, body_h + neck / 2),  # type: ignore[attr-defined]
              "orientation": ident},
         ]
     if spec.name == "carrot":
         r, length = spec.shape["radius"], spec.shape["length"]
         orientation = tuple(quat_from_rpy(0.0, math.pi / 2, 0.0))
-        return [{"type": P.GEOM_CAPSULE, "radius": r, "length": length - 2 * r, "position": (0.0, 0.0, r),  # type: ignore[attr-defined]
+        return [{"type": bullet.GEOM_CAPSULE, "radius": r, "length": length - 2 * r, "position": (0.0, 0.0, r),  # type: ignore[attr-defined]
                  "orientation": orientation}]
     if spec.name in ("cell phone", "book"):
         hx, hy, hz = spec.shape["length"] / 2, spec.shape["width"] / 2, spec.shape["height"] / 2
-        return [{"type": P.GEOM_BOX, "half_extents": (hx, hy, hz), "position": (0.0, 0.0, hz),  # type: ignore[attr-defined]
+        return [{"type": bullet.GEOM_BOX, "half_extents": (hx, hy, hz), "position": (0.0, 0.0, hz),  # type: ignore[attr-defined]
                  "orientation": ident}]
     raise KeyError(spec.name)

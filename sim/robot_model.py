@@ -162,7 +162,7 @@ def _prepare(model: str, visual: str = "full") -> str:
             if origin is None:
                 origin = ET.SubElement(part, "origin", rpy="0 0 0")
             origin.set("xyz", " ".join(f"{c:.5f}" for c in centre))
-    for arm, s in _SUFFIX.items():
+    for s in _SUFFIX.values():
         tool = ET.SubElement(robot, "link", name=f"yumi_tool_{s}")
         inertial = ET.SubElement(tool, "inertial")
         ET.SubElement(inertial, "mass", value="0.001")

@@ -10,9 +10,15 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+from typing import TYPE_CHECKING
 
+from core.demonstrations import DemonstrationSet
 from core.errors import BadInputError, TaskFailedError
 from core.robot import SkillError
+
+if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when recording starts
+    from sim.demonstrator import DemonstrationTask
+    from sim.scene import Scene
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -67,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _lead_through(scene, task, args: argparse.Namespace):
+def _lead_through(scene: Scene, task: DemonstrationTask, args: argparse.Namespace) -> DemonstrationSet:
     """The person teaches in PyBullet's window, paced by the wall clock."""
     from core.clock import RealtimeClock
     from sim.gui import require_display

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TextIO
 
 from core.errors import BadInputError, TaskFailedError
 from agent.report import RunReport
@@ -14,6 +13,7 @@ from bt.tree_spec import NodeSpec, TreeFileError, load_tree
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when a run starts
     from agent.simulation import RunSettings
+    from sim.scene import Scene
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -103,12 +103,12 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     return run, user
 
 
-def print_dialogue(report: RunReport, out=sys.stdout) -> None:
+def print_dialogue(report: RunReport, out: TextIO = sys.stdout) -> None:
     for line in report.transcript:
         print(f"  [{line['t_s']:7.1f} s] {line['speaker']:>6}: {line['text']}", file=out)
 
 
-def print_outcome(report: RunReport, out=sys.stdout) -> None:
+def print_outcome(report: RunReport, out: TextIO = sys.stdout) -> None:
     for belief in report.beliefs:
         print(f"acted on {belief['category']} = {belief['chosen']} at belief {belief['belief']:.4%} "
               f"after {belief['questions']} question(s) ({report.relations} relations)", file=out)
@@ -119,7 +119,7 @@ def print_outcome(report: RunReport, out=sys.stdout) -> None:
         print(f"task failed: {report.error} ({report.ticks} ticks, {report.sim_time_s:.1f} s simulated)", file=out)
 
 
-def check_tree_fits_scene(tree: NodeSpec, scene) -> None:
+def check_tree_fits_scene(tree: NodeSpec, scene: Scene) -> None:
     """Every object the tree acts on or refers to must be a category in the scene (else exit 2)."""
     needed = sorted({str(node.params[key]) for node in tree.walk() for key in ("object", "frame")
                      if key in node.params and node.params[key] != "none"})
@@ -130,7 +130,7 @@ def check_tree_fits_scene(tree: NodeSpec, scene) -> None:
                             f"(scene: {', '.join(sorted(present)) or 'nothing'})")
 
 
-def check_intended_marks(scene) -> None:
+def check_intended_marks(scene: Scene) -> None:
     """A simulated person answers from ``intended``: each repeated category needs exactly one mark."""
     for category in sorted(set(scene.categories())):
         objects = [o for o in scene.objects if o.category == category]
@@ -140,7 +140,7 @@ def check_intended_marks(scene) -> None:
                                 "marked 'intended: true'; the simulated user needs exactly one")
 
 
-def execute(tree: NodeSpec, scene, args: argparse.Namespace) -> int:
+def execute(tree: NodeSpec, scene: Scene, args: argparse.Namespace) -> int:
     """Run, print the dialogue and the outcome, save the report; the exit status of a run."""
     check_tree_fits_scene(tree, scene)
     if args.user in ("sim", "sim-voice") and not args.answers:

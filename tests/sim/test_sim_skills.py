@@ -121,7 +121,7 @@ def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory
     base = _random_single_banana(rng, side)
     world = world_factory(base)
     successes, arms_used, failures = 0, set(), []
-    for trial in range(50):
+    for _ in range(50):
         scene = _random_single_banana(rng, side)
         world.physics.call_sync(world.reset_scene, scene)
         outcome: dict[str, object] = {}

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from agent.disambiguation.channel import Question
-from agent.disambiguation.intents import expected_phrases
+from agent.disambiguation.intents import expected_phrases, understand
 from speech.recognizers import make_recognizer
 from speech.wav import read_wav
 
@@ -28,7 +28,6 @@ COMMANDS = SHARED / "datasets" / "speech-commands-sample"
 needs_vosk = pytest.mark.skipif(not VOSK_MODEL.is_dir(), reason=f"vosk model not at {VOSK_MODEL}")
 needs_commands = pytest.mark.skipif(not COMMANDS.is_dir(), reason=f"speech commands sample not at {COMMANDS}")
 
-from agent.disambiguation.intents import understand
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")
 

@@ -65,7 +65,7 @@ def test_names_for_one_two_and_three_instances(count: int) -> None:
                 reg.lookup("banana")
             assert err.value.candidates == sorted(expected)
         truth = world.object_frames()
-        for name, obj in reg.candidates("banana"):  # each name stands for one real banana, 1 cm close
+        for _name, obj in reg.candidates("banana"):  # each name stands for one real banana, 1 cm close
             nearest = min(range(count), key=lambda k: float(np.linalg.norm(truth[f"obj{k}"].position - obj.position)))
             assert np.linalg.norm(truth[f"obj{nearest}"].position - obj.position) < 0.01
         assert len({id(o) for _, o in reg.candidates("banana")}) == count

@@ -58,7 +58,7 @@ def test_network_questions_are_true_and_unique_by_analytic_labels_in_95_percent_
         marks = usable_landmarks("banana", others)
         boxes = view_boxes(cands + marks, Viewpoint.facing(USER))
         ok = True
-        for i, (name, descs) in enumerate(gen.describe(cands, others, USER).items()):
+        for i, descs in enumerate(gen.describe(cands, others, USER).values()):
             d = descs[0]
             if d.relation in PAIR_RELATIONS:
                 j = n + [m.category for m in marks].index(d.landmark)
