@@ -68,10 +68,12 @@ export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1
 if [ "$cmd" = demo ]; then
   exec "$venv/bin/clarify-bt" demo "$@"
 fi
-# The architecture's import rules (pyproject.toml), then the fast tests (they fail quickly), then
+# The architecture's import rules and the lint (pyproject.toml), then the fast tests (they fail quickly), then
 # the slow end-to-end ones; both on every core (pytest-xdist).
 say "checking the import contracts (lint-imports)"
 "$venv/bin/lint-imports" --no-cache
+say "linting (ruff check, rules in pyproject.toml)"
+"$venv/bin/ruff" check .
 jobs="${CLARIFY_BT_TEST_JOBS:-auto}"
 "$venv/bin/python" -m pytest -n "$jobs" -m "not slow" -q "$@"
 "$venv/bin/python" -m pytest -n "$jobs" -m slow -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
