@@ -14,12 +14,6 @@ import pytest
 
 from agent.disambiguation.channel import Transcript
 from agent.experiments import EXPERIMENTS
-
-#: Two bananas and a bowl; the person means the one on their left.
-TWO_BANANAS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30, "intended": True},
-                           {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
-                           {"category": "bowl", "position": [0.52, 0.25]}],
-               "user": {"position": [1.2, 0.0]}}
 from agent.runtime import RunOutcome, RuntimeSettings, World, run_tree
 from agent.users.simulated import SimulatedUser
 from bt.learning import learn_tree
@@ -30,6 +24,11 @@ from tests.fakes import FakeCamera, FakeRobot, FakeTable
 from vision.registry import FrameRegistry
 
 USER_M = (1.2, 0.0)
+#: Two bananas and a bowl; the person means the one on their left.
+TWO_BANANAS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30, "intended": True},
+                           {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
+                           {"category": "bowl", "position": [0.52, 0.25]}],
+               "user": {"position": [1.2, 0.0]}}
 TABLE_CENTRE_M = (0.45, 0.0)
 
 
