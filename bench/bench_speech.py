@@ -43,12 +43,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from agent.disambiguation.channel import Question
-from agent.disambiguation.intents import expected_phrases, understand
-from speech import corpora
-from speech.recognizers import make_recognizer
-from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText
-from speech.wav import SAMPLE_RATE_HZ, read_wav
+from agent.disambiguation.channel import Question  # noqa: E402
+from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
+from speech import corpora  # noqa: E402
+from speech.recognizers import make_recognizer  # noqa: E402
+from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText  # noqa: E402
+from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
 
 DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
 DATASETS = ROOT.parent / "shared" / "datasets"
@@ -69,7 +69,7 @@ def manifest() -> list[dict[str, str]]:
         return list(csv.DictReader(handle))
 
 
-def recordings_script():
+def recordings_script():  # noqa: ANN201 - the module object of scripts/make_recordings.py
     spec = importlib.util.spec_from_file_location("make_recordings", ROOT / "scripts" / "make_recordings.py")
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)

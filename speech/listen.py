@@ -52,7 +52,7 @@ class EnergyVad:
         return speech
 
 
-async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clock: Clock,
+async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clock: Clock,  # noqa: ANN001
                  listen_timeout_s: float = 8.0, end_silence_s: float = 0.7, max_speech_s: float = 10.0,
                  vad: EnergyVad | None = None, ready: asyncio.Event | None = None) -> Listened:
     """Listen for one utterance from ``source`` and decode it against ``expected_phrases``.
@@ -76,7 +76,7 @@ async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clo
             opening.cancel()
 
 
-async def _listen(source, opening: asyncio.Future, clock: Clock, start: float,
+async def _listen(source, opening: asyncio.Future, clock: Clock, start: float,  # noqa: ANN001
                   listen_timeout_s: float, end_silence_s: float, max_speech_s: float, vad: EnergyVad,
                   ready: asyncio.Event | None) -> Listened:
     backlog: list[np.ndarray] = []
