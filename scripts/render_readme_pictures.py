@@ -7,7 +7,7 @@
 * docs/scene.png: tests/data/two_bananas_right.yaml seen from where the person stands (TinyRenderer);
 * docs/experiment_e_camera.png: the robot's own camera frame at the start of experiment e, with
   the names the frame registry gives what the detector sees (bowl_1, bowl_2, banana_1, banana_2);
-* with ``--bench-json`` (written by ``clarify-bt bench --json``): docs/bench.png (success and
+* with ``--bench-json F [F ...]`` (written by ``clarify-bt bench --json``): docs/bench.png (success and
   questions per experiment and policy) and the README's results table, between the markers
   ``<!-- bench:start -->`` and ``<!-- bench:end -->``.
 """
@@ -82,12 +82,14 @@ def render_experiment_e_camera(out: Path) -> None:
     image.save(out)
 
 
-def write_bench(bench_json: Path, docs: Path) -> None:
+def write_bench(bench_jsons: list[Path], docs: Path) -> None:
+    """The plot and table from one or more bench results; the figures are the first file's."""
     from agent.commands.bench import markdown_table, plot
 
-    data = json.loads(bench_json.read_text())
+    runs = [json.loads(path.read_text()) for path in bench_jsons]
+    data = {"rows": [row for run in runs for row in run["rows"]]}
     plot(data["rows"], str(docs / "bench.png"))
-    figures = data["figures"]
+    figures = runs[0]["figures"]
     block = "\n".join([
         START,
         markdown_table(data["rows"]),
@@ -96,8 +98,8 @@ def write_bench(bench_json: Path, docs: Path) -> None:
         "|---|---|",
         *(f"| {k} | {v} |" for k, v in figures.items()),
         "",
-        (f"Measured with `{data.get('command', 'clarify-bt bench')}`"
-         f" ({'/'.join(str(n) for n in sorted({r['rounds'] for r in data['rows']}))} rounds a row)."),
+        *(f"Measured with `{run.get('command', 'clarify-bt bench')}` "
+          f"({'/'.join(str(n) for n in sorted({r['rounds'] for r in run['rows']}))} rounds a row).  " for run in runs),
         "",
         "![Success and questions per experiment and policy](docs/bench.png)",
         END,
@@ -114,7 +116,8 @@ def write_bench(bench_json: Path, docs: Path) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--demos", default=str(REPO / "data/paper-demonstrations/banana_in_bowl_hri"))
-    parser.add_argument("--bench-json", type=Path, help="results of clarify-bt bench --json, for the table and plot")
+    parser.add_argument("--bench-json", type=Path, nargs="+",
+                        help="results of clarify-bt bench --json, for the table and plot (figures: the first)")
     args = parser.parse_args()
     from bt.learning import learn_tree
     from bt.render import render
