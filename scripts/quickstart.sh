@@ -74,6 +74,8 @@ say "checking the import contracts (lint-imports)"
 "$venv/bin/lint-imports" --no-cache
 say "linting (ruff check, rules in pyproject.toml)"
 "$venv/bin/ruff" check .
+say "type checking (mypy: strict for core/ and agent/disambiguation/)"
+"$venv/bin/mypy"
 jobs="${CLARIFY_BT_TEST_JOBS:-auto}"
 "$venv/bin/python" -m pytest -n "$jobs" -m "not slow" -q "$@"
 "$venv/bin/python" -m pytest -n "$jobs" -m slow -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }

@@ -85,7 +85,7 @@ class PocketSphinxStream:
         hyp = decoder.hyp()
         text = hyp.hypstr.strip() if hyp is not None else ""
         audio_s = self._samples / SAMPLE_RATE_HZ
-        common = dict(engine=self._engine.name, audio_s=audio_s, model=self._engine.model_name)
+        common: dict[str, Any] = dict(engine=self._engine.name, audio_s=audio_s, model=self._engine.model_name)
         free = self._engine.free_vocabulary
         source = FREE_PASS if free else GRAMMAR_PASS
         confidence = 0.0
@@ -168,7 +168,7 @@ class PocketSphinxRecognizer:
         if cmn_prior is not None:
             self._config.setdefault("cmninit", cmn_prior)
         self._thread = SingleThreadWorker("pocketsphinx")
-        self._decoder: Any | None = None
+        self._decoder: Any = None  # a pocketsphinx.Decoder once the engine thread made it
         self._fillers = tuple(fillers)
         if noise_floor_dbfs is not None:
             NoiseFloor(noise_floor_dbfs)  # validates the level here, not at the first utterance

@@ -220,8 +220,8 @@ class VoskStream:
     def __init__(self, engine: VoskRecognizer, recognizer: Any | None, grammar: Grammar | None,
                  free: Any | None = None) -> None:
         self._engine = engine
-        self._rec = recognizer
-        self._free = free
+        self._rec = recognizer  # the grammar pass (None: free vocabulary only)
+        self._free: Any = free  # the free-vocabulary pass, when there is one (vosk objects are untyped)
         self._grammar = grammar
         self._grammar_results: list[dict[str, Any]] = []  # segments vosk closed (at an inner pause)
         self._free_results: list[dict[str, Any]] = []
