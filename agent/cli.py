@@ -14,13 +14,14 @@ import sys
 from collections.abc import Sequence
 
 from agent.commands import COMMAND_MODULES
+from agent.commands.options import OneLineParser
 from core.errors import EXIT_INTERNAL_ERROR, exit_status_of
 
 log = logging.getLogger("clarify_bt")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="clarify-bt",
         description="Learn a pick-and-place Behavior Tree from demonstrations and, when the scene is "
         "ambiguous, ask the person short yes/no questions instead of guessing.",

@@ -20,7 +20,6 @@ YAML (one mapping per node; ``children`` only on composites)::
 
 from __future__ import annotations
 
-from core.errors import BadInputError
 import os
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -30,6 +29,10 @@ import yaml
 
 from bt.node_kinds import NODE_KINDS, NodeKind, Role
 from core.atomic_io import atomic_write_text
+from core.errors import BadInputError
+from core.inputs import excerpt
+from core.safe_yaml import load_yaml_file
+from core.validation import validate_document
 
 FORMAT = "clarify-bt-tree/1"
 
@@ -113,17 +116,19 @@ class NodeSpec:
 
     @staticmethod
     def from_dict(body: Any, path: str = "root") -> NodeSpec:
-        if not isinstance(body, dict) or "type" not in body:
-            raise TreeFileError(f"{path}: expected a mapping with a 'type'")
-        params = {k: v for k, v in body.items() if k not in ("type", "children")}
-        children_raw = body.get("children", [])
-        if not isinstance(children_raw, list):
-            raise TreeFileError(f"{path}: 'children' must be a list")
-        children = tuple(NodeSpec.from_dict(c, f"{path}.children[{i}]") for i, c in enumerate(children_raw))
-        try:
-            return NodeSpec(parse_kind(str(body["type"])), params, children)
-        except TreeFileError as exc:
-            raise TreeFileError(f"{path}: {exc}") from None
+        """A node checked against :mod:`bt.tree_schema` (raises :class:`TreeFileError`)."""
+        from bt.tree_schema import NodeDocument
+
+        doc = validate_document(NodeDocument, {"node": body}, "node", TreeFileError)
+        return _from_model(doc.node)
+
+
+def _from_model(model: Any) -> NodeSpec:
+    """A validated schema node as a :class:`NodeSpec` (params as plain lists, like learning makes them)."""
+    params = {k: (list(v) if isinstance(v, tuple) else v) for k, v in model.model_dump().items()
+              if k not in ("type", "children")}
+    children = tuple(_from_model(c) for c in getattr(model, "children", ()))
+    return NodeSpec(parse_kind(model.type), params, children)
 
 
 def _plain(value: Any) -> Any:
@@ -158,19 +163,14 @@ def save_tree(root: NodeSpec, path: str | os.PathLike[str]) -> None:
 
 
 def load_tree(path: str | os.PathLike[str]) -> NodeSpec:
-    try:
-        with open(path, encoding="utf-8") as handle:
-            data = yaml.safe_load(handle)
-    except FileNotFoundError as exc:
-        raise TreeFileError(f"{path}: file not found") from exc
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
-        raise TreeFileError(f"{path}: not a readable YAML tree ({exc.__class__.__name__})") from exc
-    if not isinstance(data, dict) or data.get("format") != FORMAT or "root" not in data:
-        raise TreeFileError(f"{path}: not a clarify-bt tree (expected 'format: {FORMAT}' and 'root')")
-    try:
-        return NodeSpec.from_dict(data["root"])
-    except TreeFileError as exc:
-        raise TreeFileError(f"{path}: {exc}") from None
+    """Read a tree file: a regular file under the size cap, strict YAML, :class:`bt.tree_schema.TreeFile`."""
+    from bt.tree_schema import TreeFile
+
+    data = load_yaml_file(path, "tree", TreeFileError)
+    if isinstance(data, dict) and data.get("format") != FORMAT and "format" in data:
+        raise TreeFileError(f"{os.fspath(path)}: format: expected {FORMAT!r}, got {excerpt(data.get('format'))}")
+    doc = validate_document(TreeFile, data, os.fspath(path), TreeFileError)
+    return _from_model(doc.root)
 
 
 def ascii_tree(root: NodeSpec) -> str:

@@ -12,18 +12,24 @@ pointing down is a half turn about x, ``[1, 0, 0, 0]`` up to yaw.
 
 from __future__ import annotations
 
-from core.errors import BadInputError
 import os
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Annotated, Literal, TypeVar
 
 import numpy as np
 import yaml
+from pydantic import BaseModel, Field
 
 from core.atomic_io import atomic_write_text
+from core.errors import BadInputError
 from core.pose import Pose
+from core.safe_yaml import load_yaml_file
+from core.validation import FiniteFloat, StrictInteger, StrictModel, Text, validate_document
+
+M = TypeVar("M", bound=BaseModel)
 
 ACTION_TYPES = ("pick", "place", "drop")
 _DEMO_DIR = re.compile(r"^demo(\d+)$")
@@ -60,79 +66,98 @@ class DemonstrationSet:
     root: str = ""
 
 
-def _read_yaml(path: Path) -> object:
-    try:
-        with path.open("r", encoding="utf-8") as handle:
-            return yaml.safe_load(handle)
-    except FileNotFoundError as exc:
-        raise DemonstrationError(f"{path}: file not found") from exc
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark is not None else ""
-        raise DemonstrationError(f"{path}: malformed YAML{where}") from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise DemonstrationError(f"{path}: cannot read ({exc.__class__.__name__})") from exc
+#: The most demonstrations, actions per demonstration and frames a folder may have.
+MAX_DEMONSTRATIONS = 1000
+MAX_ACTIONS = 100
+MAX_FRAMES = 64
+
+_Name = Annotated[Text, Field(min_length=1, max_length=100)]
+_Position = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
+_Quaternion = tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat]
 
 
-def _vector(path: Path, field: str, frame: str, value: object, length: int) -> np.ndarray:
-    if not isinstance(value, list | tuple) or len(value) != length:
-        raise DemonstrationError(f"{path}: {field}[{frame}] must be a list of {length} numbers")
-    try:
-        vec = np.array([float(v) for v in value])
-    except (TypeError, ValueError) as exc:
-        raise DemonstrationError(f"{path}: {field}[{frame}] must be a list of {length} numbers") from exc
-    if not np.all(np.isfinite(vec)):
-        raise DemonstrationError(f"{path}: {field}[{frame}] holds a non-finite number")
-    return vec
+class InfoFile(StrictModel):
+    """``info.yaml``: the candidate frames; ``demonstrations`` (written by clarify-bt) is how many demoN
+    folders belong to the set, so a folder mixed from two recordings is refused."""
+
+    frames: list[_Name] = Field(min_length=1, max_length=MAX_FRAMES)
+    default_frame: _Name | None = None
+    demonstrations: Annotated[StrictInteger, Field(ge=1, le=MAX_DEMONSTRATIONS)] | None = None
+
+
+class ActionFile(StrictModel):
+    """``demoN/data_K.yaml``: one action, the end effector in every frame (metres; x, y, z, w)."""
+
+    type: Literal["pick", "place", "drop"]
+    vec_pos: dict[_Name, _Position] = Field(max_length=MAX_FRAMES)
+    vec_quat: dict[_Name, _Quaternion] = Field(max_length=MAX_FRAMES)
+
+
+def _read_yaml(path: Path, model: type[M]) -> M:
+    return validate_document(model, load_yaml_file(path, "demonstration", DemonstrationError), str(path),
+                             DemonstrationError)
 
 
 def load_action(path: Path, frames: Iterable[str]) -> DemonstratedAction:
-    data = _read_yaml(path)
-    if not isinstance(data, dict):
-        raise DemonstrationError(f"{path}: expected a mapping with type, vec_pos, vec_quat")
-    action_type = data.get("type")
-    if action_type not in ACTION_TYPES:
-        raise DemonstrationError(f"{path}: type must be one of {', '.join(ACTION_TYPES)}, got {action_type!r}")
-    for field in ("vec_pos", "vec_quat"):
-        if not isinstance(data.get(field), dict):
-            raise DemonstrationError(f"{path}: missing field {field} (a mapping frame -> vector)")
+    data = _read_yaml(path, ActionFile)
+    wanted = list(frames)
     poses: dict[str, Pose] = {}
-    for frame in frames:
-        if frame not in data["vec_pos"]:
-            raise DemonstrationError(f"{path}: frame {frame!r} missing from vec_pos")
-        if frame not in data["vec_quat"]:
-            raise DemonstrationError(f"{path}: frame {frame!r} missing from vec_quat")
-        position = _vector(path, "vec_pos", frame, data["vec_pos"][frame], 3)
-        quat = _vector(path, "vec_quat", frame, data["vec_quat"][frame], 4)
+    for field_name, given in (("vec_pos", data.vec_pos), ("vec_quat", data.vec_quat)):
+        missing = [f for f in wanted if f not in given]
+        if missing:
+            raise DemonstrationError(f"{path}: {field_name}: frame {missing[0]!r} of info.yaml is missing")
+        extra = [f for f in given if f not in wanted]
+        if extra:
+            raise DemonstrationError(f"{path}: {field_name}.{extra[0][:40]}: a frame info.yaml does not list "
+                                     f"(frames: {', '.join(wanted)})")
+    for frame in wanted:
+        quat = np.array(data.vec_quat[frame])
         if np.linalg.norm(quat) < 1e-6:
-            raise DemonstrationError(f"{path}: vec_quat[{frame}] has zero length")
-        poses[frame] = Pose(position, quat)
-    return DemonstratedAction(str(action_type), poses, str(path))
+            raise DemonstrationError(f"{path}: vec_quat.{frame}: has zero length; expected a unit quaternion")
+        poses[frame] = Pose(np.array(data.vec_pos[frame]), quat)
+    return DemonstratedAction(data.type, poses, str(path))
 
 
 def load_demonstrations(root: str | os.PathLike[str]) -> DemonstrationSet:
-    """Load and validate a task folder; raises :class:`DemonstrationError` naming file and field."""
+    """Load and validate a task folder; raises :class:`DemonstrationError` naming file and field.
+
+    Hidden entries (``.data_1.yaml.x.tmp`` from an interrupted atomic write, ``.DIR.part`` from an
+    interrupted recording) are ignored; the demoN folders must be numbered 1..N without a gap and,
+    when info.yaml says ``demonstrations: N``, be exactly N.
+    """
     root_path = Path(root)
     if not root_path.is_dir():
         raise DemonstrationError(f"{root_path}: not a folder of demonstrations")
-    info = _read_yaml(root_path / "info.yaml")
-    if not isinstance(info, dict) or not isinstance(info.get("frames"), list) or not info["frames"]:
-        raise DemonstrationError(f"{root_path / 'info.yaml'}: missing field frames (a list of frame names)")
-    frames = tuple(str(f) for f in info["frames"])
+    info = _read_yaml(root_path / "info.yaml", InfoFile)
+    frames = tuple(info.frames)
     duplicated = sorted({f for f in frames if frames.count(f) > 1})
     if duplicated:
         raise DemonstrationError(f"{root_path / 'info.yaml'}: frames lists {', '.join(duplicated)} more than once")
-    default_frame = str(info.get("default_frame", frames[-1]))
+    default_frame = info.default_frame if info.default_frame is not None else frames[-1]
     if default_frame not in frames:
         raise DemonstrationError(f"{root_path / 'info.yaml'}: default_frame {default_frame!r} is not in frames")
-    demo_dirs = sorted(
-        (int(m.group(1)), p) for p in root_path.iterdir() if p.is_dir() and (m := _DEMO_DIR.match(p.name))
-    )
+    try:
+        entries = sorted(p for p in root_path.iterdir() if not p.name.startswith("."))
+    except OSError as exc:
+        raise DemonstrationError(f"{root_path}: cannot list ({exc.__class__.__name__})") from exc
+    demo_dirs = sorted((int(m.group(1)), p) for p in entries if p.is_dir() and (m := _DEMO_DIR.match(p.name)))
+    if len(demo_dirs) > MAX_DEMONSTRATIONS:
+        raise DemonstrationError(f"{root_path}: more than {MAX_DEMONSTRATIONS} demoN folders")
+    numbers = [k for k, _ in demo_dirs]
+    if numbers and numbers != list(range(1, len(numbers) + 1)):
+        gap = next(k for k in range(1, len(numbers) + 2) if k not in numbers)
+        raise DemonstrationError(f"{root_path}: demo{gap} is missing (demonstrations are numbered from 1)")
+    if info.demonstrations is not None and info.demonstrations != len(demo_dirs):
+        raise DemonstrationError(f"{root_path}: info.yaml says {info.demonstrations} demonstrations, the folder "
+                                 f"holds {len(demo_dirs)}; it mixes two recordings (record again into a new folder)")
     demos = []
     for _, demo_dir in demo_dirs:
-        files = sorted((int(m.group(1)), p) for p in demo_dir.iterdir() if (m := _DATA_FILE.match(p.name)))
+        files = sorted((int(m.group(1)), p) for p in demo_dir.iterdir()
+                       if not p.name.startswith(".") and (m := _DATA_FILE.match(p.name)))
         if not files:
             raise DemonstrationError(f"{demo_dir}: no data_K.yaml files")
+        if len(files) > MAX_ACTIONS:
+            raise DemonstrationError(f"{demo_dir}: more than {MAX_ACTIONS} actions")
         missing = sorted(set(range(1, files[-1][0] + 1)) - {k for k, _ in files})
         if missing:
             raise DemonstrationError(f"{demo_dir}: data_{missing[0]}.yaml is missing (actions are numbered from 1)")
@@ -172,5 +197,6 @@ def write_demonstrations(demo_set: DemonstrationSet, root: str | os.PathLike[str
                 },
             }
             atomic_write_text(root_path / f"demo{index}" / f"data_{k}.yaml", yaml.safe_dump(body, sort_keys=False))
-    info = {"default_frame": demo_set.default_frame, "frames": list(demo_set.frames)}
+    info = {"default_frame": demo_set.default_frame, "frames": list(demo_set.frames),
+            "demonstrations": len(demo_set.demonstrations)}
     atomic_write_text(root_path / "info.yaml", yaml.safe_dump(info, sort_keys=False))

@@ -16,16 +16,15 @@ the table or out of both arms' reach.
 
 from __future__ import annotations
 
-from core.errors import BadInputError
 import math
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Any
 
-import yaml
-
+from core.errors import BadInputError
+from core.safe_yaml import load_yaml_file
+from core.validation import validate_document
 from sim.objects import CATEGORIES, footprint_in_table, footprints_overlap
 
 #: The part of the table objects may stand on, base frame, metres (the robot's body is behind x = 0.15).
@@ -65,10 +64,15 @@ class Scene:
     extra: dict[str, Any] = field(default_factory=dict)
 
     @staticmethod
-    def from_dict(data: object, source: str = "<scene>", check_reach: bool = True) -> Scene:
-        """Build and validate a scene from parsed YAML; raises :class:`SceneError`."""
+    def from_dict(data: object, source: str = "<scene>", check_reach: bool = True,
+                  check_view: bool | None = None) -> Scene:
+        """Build and validate a scene from parsed YAML; raises :class:`SceneError`.
+
+        ``check_view`` (default: as ``check_reach``) renders the first camera frame and refuses an
+        object the robot would not see (:mod:`sim.visibility`).
+        """
         scene = _parse(data, source)
-        validate(scene, check_reach=check_reach)
+        validate(scene, check_reach=check_reach, check_view=check_view)
         return scene
 
     def to_dict(self) -> dict[str, Any]:
@@ -100,63 +104,27 @@ class Scene:
         raise SceneError(f"{self.source}: no {category} in the scene")
 
 
-def _number(source: str, where: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(float(value)):
-        raise SceneError(f"{source}: {where} must be a number, got {value!r}")
-    return float(value)
-
-
-def _xy(source: str, where: str, value: object) -> tuple[float, float]:
-    if not isinstance(value, list | tuple) or len(value) != 2:
-        raise SceneError(f"{source}: {where} must be [x, y] in metres, got {value!r}")
-    return _number(source, where, value[0]), _number(source, where, value[1])
-
-
 def _parse(data: object, source: str) -> Scene:
-    if not isinstance(data, dict):
-        raise SceneError(f"{source}: expected a mapping with 'objects' (and optionally 'user')")
-    raw_objects = data.get("objects")
-    if not isinstance(raw_objects, list) or not raw_objects:
-        raise SceneError(f"{source}: 'objects' must be a non-empty list")
-    objects = []
-    for k, raw in enumerate(raw_objects):
-        where = f"object {k + 1}"
-        if not isinstance(raw, dict):
-            raise SceneError(f"{source}: {where} must be a mapping with category and position")
-        category = raw.get("category")
-        if not isinstance(category, str):
-            raise SceneError(f"{source}: {where} has no category")
-        category = category.strip().lower().replace("_", " ")
-        if category not in CATEGORIES:
-            raise SceneError(
-                f"{source}: {where} has unknown category {raw.get('category')!r} "
-                f"(known: {', '.join(sorted(CATEGORIES))})"
-            )
-        if "position" not in raw:
-            raise SceneError(f"{source}: {where} ({category}) has no position")
-        x, y = _xy(source, f"{where} ({category}) position", raw["position"])
-        yaw = _number(source, f"{where} ({category}) yaw", raw.get("yaw", 0.0))
-        intended = raw.get("intended", False)
-        if not isinstance(intended, bool):
-            raise SceneError(f"{source}: {where} ({category}) intended must be true or false")
-        unknown = set(raw) - {"category", "position", "yaw", "intended"}
-        if unknown:
-            raise SceneError(f"{source}: {where} ({category}) has unknown field(s) {', '.join(sorted(unknown))}")
-        objects.append(PlacedObject(f"obj{k}", category, x, y, yaw, intended))
-    user = data.get("user", {})
-    if user is None:
-        user = {}
-    if not isinstance(user, dict):
-        raise SceneError(f"{source}: 'user' must be a mapping with position: [x, y]")
-    user_xy = _xy(source, "user position", user.get("position", list(DEFAULT_USER_POSITION_M)))
-    unknown_top = set(data) - {"objects", "user"}
-    extra = {k: data[k] for k in unknown_top}
-    return Scene(tuple(objects), user_xy, source, extra)
+    """The document checked against :class:`sim.scene_schema.SceneFile`, then built."""
+    from sim.scene_schema import SceneFile
+
+    doc = validate_document(SceneFile, data, source, SceneError)
+    objects = tuple(PlacedObject(f"obj{k}", o.category, o.position[0], o.position[1], o.yaw, o.intended)
+                    for k, o in enumerate(doc.objects))
+    user_xy = doc.user.position if doc.user is not None else DEFAULT_USER_POSITION_M
+    extra: dict[str, Any] = {}
+    if doc.events is not None:
+        for i, event in enumerate(doc.events):
+            if event.remove >= len(objects):
+                raise SceneError(f"{source}: events[{i}].remove: expected the index of an object "
+                                 f"(0..{len(objects) - 1}), got {event.remove}")
+        extra["events"] = [e.model_dump() for e in doc.events]
+    return Scene(objects, (float(user_xy[0]), float(user_xy[1])), source, extra)
 
 
 def validate(scene: Scene, check_reach: bool = True,
-             reach: Callable[[PlacedObject], bool] | None = None) -> None:
-    """Raise :class:`SceneError` for the first object off the table, overlapping, or out of reach."""
+             reach: Callable[[PlacedObject], bool] | None = None, check_view: bool | None = None) -> None:
+    """Raise :class:`SceneError` for the first object off the table, overlapping, out of reach, or unseen."""
     src = scene.source
     for obj in scene.objects:
         name = f"{obj.id} ({obj.category})"
@@ -177,8 +145,24 @@ def validate(scene: Scene, check_reach: bool = True,
                     f"{src}: {a.id} ({a.category}) at ({a.x_m:.3f}, {a.y_m:.3f}) overlaps "
                     f"{b.id} ({b.category}) at ({b.x_m:.3f}, {b.y_m:.3f})"
                 )
-    if not check_reach:
-        return
+    if check_reach:
+        _check_reach(scene, reach)
+    if check_reach if check_view is None else check_view:
+        check_in_view(scene)
+
+
+def check_in_view(scene: Scene, **view: Any) -> None:
+    """Raise :class:`SceneError` for the first object the camera does not see from the home pose."""
+    from sim.visibility import unseen_objects
+
+    for miss in unseen_objects(scene, **view):
+        obj = miss.obj
+        raise SceneError(f"{scene.source}: {obj.id} ({obj.category}) at ({obj.x_m:.3f}, {obj.y_m:.3f}) is "
+                         f"{miss.reason}; the robot acts only on what it sees")
+
+
+def _check_reach(scene: Scene, reach: Callable[[PlacedObject], bool] | None) -> None:
+    src = scene.source
     if reach is None:
         from sim.reach import ReachChecker
 
@@ -199,24 +183,15 @@ def validate(scene: Scene, check_reach: bool = True,
             )
 
 
-def load_scene(path: str | os.PathLike[str], check_reach: bool = True) -> Scene:
-    """Read and validate a scene file; raises :class:`SceneError` with a one-line reason."""
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise SceneError(f"{p}: scene file not found") from exc
-    except IsADirectoryError as exc:
-        raise SceneError(f"{p}: is a folder, not a scene file") from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SceneError(f"{p}: cannot read ({exc.__class__.__name__})") from exc
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark is not None else ""
-        raise SceneError(f"{p}: malformed YAML{where}") from exc
-    return Scene.from_dict(data, str(p), check_reach=check_reach)
+def load_scene(path: str | os.PathLike[str], check_reach: bool = True, check_view: bool | None = None) -> Scene:
+    """Read and validate a scene file; raises :class:`SceneError` with a one-line reason.
+
+    The file must be a regular file under the scene size cap, YAML without aliases or repeated
+    keys (:mod:`core.safe_yaml`), and match :class:`sim.scene_schema.SceneFile`; then the world's
+    checks of :func:`validate` run.
+    """
+    data = load_yaml_file(path, "scene", SceneError)
+    return Scene.from_dict(data, os.fspath(path), check_reach=check_reach, check_view=check_view)
 
 
 def default_scene() -> Scene:

@@ -20,6 +20,7 @@ import logging
 import os
 import re
 import shutil
+import stat
 import tempfile
 import urllib.error
 import urllib.request
@@ -136,12 +137,44 @@ def _download(spec: ModelSpec, into: Path, progress: Callable[[int, int | None],
     return received, hexdigest
 
 
+_DRIVE_RE = re.compile(r"^[A-Za-z]:")
+#: The most members a model zip may have (the small English model has about 30).
+MAX_MEMBERS = 10_000
+
+
+def check_members(infos: list[zipfile.ZipInfo], source: str) -> None:
+    """Refuse any member that could write outside the destination, or write twice.
+
+    Checked on the name as written and as a path: an absolute name, a drive letter, a backslash,
+    a NUL, an empty component (``model//etc/passwd``, which ``Path`` joins as absolute on some
+    systems and which once wrote outside the folder), ``.`` or ``..``; a member that is a symlink,
+    a hard link or any other non-regular entry (zip stores the Unix mode in ``external_attr``); and
+    a name given twice (the second would silently replace the first).
+    """
+    if len(infos) > MAX_MEMBERS:
+        raise ModelFetchError(f"{source} has {len(infos)} members, more than {MAX_MEMBERS}; refusing it")
+    seen: set[str] = set()
+    for info in infos:
+        name = info.filename
+        shown = name[:80]
+        body = name[:-1] if name.endswith("/") else name
+        parts = body.split("/")
+        if (not body or name.startswith("/") or _DRIVE_RE.match(name) or "\\" in name or "\x00" in name
+                or any(part in ("", ".", "..") for part in parts)):
+            raise ModelFetchError(f"{source} holds an unsafe path {shown!r}; refusing to unpack it")
+        mode = (info.external_attr >> 16) & 0xFFFF
+        kind = stat.S_IFMT(mode)
+        if kind and kind not in (stat.S_IFREG, stat.S_IFDIR):
+            what = "a symlink" if kind == stat.S_IFLNK else "not a regular file (a link or a device)"
+            raise ModelFetchError(f"{source} member {shown!r} is {what}; refusing to unpack it")
+        key = body.lower()
+        if key in seen:
+            raise ModelFetchError(f"{source} holds {shown!r} twice; refusing to unpack it")
+        seen.add(key)
+
+
 def _model_root(names: list[str], source: str) -> str:
     """The folder inside the zip that holds the model ("" when the zip's top level is the model)."""
-    for name in names:
-        path = PurePosixPath(name)
-        if path.is_absolute() or ".." in path.parts or "\\" in name:
-            raise ModelFetchError(f"{source} holds an unsafe path {name!r}; refusing to unpack it")
     files = {n for n in names if not n.endswith("/")}
     for marker in sorted(f for f in files if f.endswith(REQUIRED_FILES[0])):
         root = marker[: -len(REQUIRED_FILES[0])]
@@ -163,6 +196,7 @@ def _unpack(zip_path: Path, into: Path, source: str) -> None:
     try:
         with zipfile.ZipFile(zip_path) as archive:
             infos = archive.infolist()
+            check_members(infos, source)
             root = _model_root([i.filename for i in infos], source)
             if sum(i.file_size for i in infos) > MAX_UNPACKED_BYTES:
                 raise ModelFetchError(f"{source} would unpack to more than {MAX_UNPACKED_BYTES >> 30} GiB")
@@ -173,6 +207,8 @@ def _unpack(zip_path: Path, into: Path, source: str) -> None:
                 if not info.filename.startswith(root) or info.is_dir():
                     continue
                 target = into / info.filename[len(root):]
+                if not target.resolve().is_relative_to(into.resolve()):  # after check_members: a last guard
+                    raise ModelFetchError(f"{source} member {info.filename[:80]!r} would land outside {into}")
                 target.parent.mkdir(parents=True, exist_ok=True)
                 with archive.open(info) as src, open(target, "wb") as dst:
                     shutil.copyfileobj(src, dst, _CHUNK_BYTES)

@@ -82,28 +82,101 @@ def _check_riff(path: Path, head: bytes) -> None:
         raise NotWavError(f"{path}: not a WAV file (no RIFF/WAVE header)")
 
 
-def read_wav_info(path: str | os.PathLike[str]) -> tuple[np.ndarray, int, WavInfo]:
-    """Read a WAV as stored: (samples, rate in Hz, info). Raises :class:`AudioFileError` subtypes."""
-    p = Path(path)
-    try:
-        data = p.read_bytes()
-    except IsADirectoryError as exc:
-        raise NotWavError(f"{p}: is a folder, not a WAV file") from exc
-    except FileNotFoundError as exc:
-        raise NotWavError(f"{p}: no such file") from exc
-    except OSError as exc:
-        raise CorruptWavError(f"{p}: cannot read: {exc.strerror or exc}") from exc
-    _check_riff(p, data[:12])
-    declared = struct.unpack("<I" if data[:4] == b"RIFF" else ">I", data[4:8])[0] + 8
-    if declared > len(data):
+#: Sample rates a WAV answer may have (hertz): telephone to studio.
+MIN_RATE_HZ = 8000
+MAX_RATE_HZ = 192000
+MAX_CHANNELS = 8
+#: Bytes of a WAV file read at most (about 6 minutes of 44.1 kHz stereo 16-bit).
+MAX_WAV_BYTES = 64 << 20
+_HEADER_BYTES = 1 << 16
+
+
+@dataclass(frozen=True)
+class WavHeader:
+    """What the RIFF chunks say, checked before any sample is allocated."""
+
+    rate_hz: int
+    channels: int
+    bits: int
+    data_bytes: int
+
+
+def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
+    """Walk the RIFF chunks of ``head`` (the file's first bytes) and check fmt and data.
+
+    Why before decoding: scipy trusts the header, so zero channels divided by zero and a 1 Hz rate
+    made the resampler allocate gigabytes. Refused here: channels outside 1..8, a rate outside
+    8..192 kHz, a sample width other than 8/16/24/32/64 bits, a data chunk longer than the file.
+    """
+    _check_riff(path, head[:12])
+    endian = "<" if head[:4] == b"RIFF" else ">"
+    declared = struct.unpack(endian + "I", head[4:8])[0] + 8
+    if declared > file_bytes:
         # A RIFF size larger than the file: the recording was cut off (a crashed writer, a partial copy).
-        raise CorruptWavError(f"{p}: truncated WAV (header says {declared} bytes, file has {len(data)})")
+        raise CorruptWavError(f"{path}: truncated WAV (header says {declared} bytes, file has {file_bytes})")
+    offset, fmt = 12, None
+    while offset + 8 <= min(len(head), file_bytes):
+        chunk, size = head[offset:offset + 4], struct.unpack(endian + "I", head[offset + 4:offset + 8])[0]
+        body = offset + 8
+        if chunk == b"fmt ":
+            if size < 16 or body + 16 > len(head):
+                raise CorruptWavError(f"{path}: corrupt WAV: its fmt chunk has {size} bytes, expected at least 16")
+            _, channels, rate, _, _, bits = struct.unpack(endian + "HHIIHH", head[body:body + 16])
+            if not 1 <= channels <= MAX_CHANNELS:
+                raise CorruptWavError(f"{path}: WAV header says {channels} channels, expected 1 to {MAX_CHANNELS}")
+            if not MIN_RATE_HZ <= rate <= MAX_RATE_HZ:
+                raise CorruptWavError(f"{path}: WAV header says a sample rate of {rate} Hz, expected "
+                                      f"{MIN_RATE_HZ} to {MAX_RATE_HZ} Hz")
+            if bits not in (8, 16, 24, 32, 64):
+                raise CorruptWavError(f"{path}: WAV header says {bits} bits per sample, expected 8, 16, 24, 32 or 64")
+            fmt = (rate, channels, bits)
+        elif chunk == b"data":
+            if fmt is None:
+                raise CorruptWavError(f"{path}: corrupt WAV: data comes before its fmt chunk")
+            if body + size > file_bytes:
+                raise CorruptWavError(f"{path}: truncated WAV (data chunk says {size} bytes, the file holds "
+                                      f"{max(0, file_bytes - body)})")
+            if size == 0:
+                raise EmptyAudioError(f"{path}: WAV holds no audio samples")
+            return WavHeader(fmt[0], fmt[1], fmt[2], size)
+        offset = body + size + (size & 1)
+    if fmt is None:
+        raise CorruptWavError(f"{path}: corrupt WAV: no fmt chunk")
+    raise CorruptWavError(f"{path}: corrupt WAV: no data chunk")
+
+
+def read_wav_info(path: str | os.PathLike[str], header_only: bool = False) -> tuple[np.ndarray, int, WavInfo]:
+    """Read a WAV as stored: (samples, rate in Hz, info). Raises :class:`AudioFileError` subtypes.
+
+    Only a regular file of at most :data:`MAX_WAV_BYTES` is read (:mod:`core.inputs`), and its
+    header is checked (:func:`check_wav_header`) before scipy decodes it. ``header_only`` stops
+    after the check (samples empty), for checking answers files before a run.
+    """
+    p = Path(path)
+    if header_only:
+        from core.inputs import check_regular_file
+
+        info_stat = check_regular_file(p, "WAV", NotWavError)
+        try:
+            with open(p, "rb", buffering=0) as handle:  # a regular file: open cannot block
+                head = handle.read(_HEADER_BYTES)
+        except OSError as exc:
+            raise CorruptWavError(f"{p}: cannot read: {exc.strerror or exc}") from exc
+        header = check_wav_header(p, head, info_stat.st_size)
+        frames = header.data_bytes // max(1, header.channels * header.bits // 8)
+        return (np.zeros(0, np.int16), header.rate_hz,
+                WavInfo(header.rate_hz, header.channels, header.bits // 8, frames / header.rate_hz))
+    from core.inputs import read_input_bytes
+
+    data = read_input_bytes(p, "WAV", max_bytes=MAX_WAV_BYTES, error=NotWavError)
+    check_wav_header(p, data[:_HEADER_BYTES], len(data))
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error")  # scipy only *warns* on a truncated data chunk
             rate, samples = wavfile.read(io.BytesIO(data))
-    except (ValueError, EOFError, struct.error, wavfile.WavFileWarning, TypeError, IndexError) as exc:
-        raise CorruptWavError(f"{p}: corrupt or unsupported WAV: {exc}") from exc
+    except (ValueError, EOFError, struct.error, wavfile.WavFileWarning, TypeError, IndexError,
+            ZeroDivisionError, MemoryError) as exc:
+        raise CorruptWavError(f"{p}: corrupt or unsupported WAV: {str(exc)[:80]}") from exc
     channels = 1 if samples.ndim == 1 else int(samples.shape[1])
     frames = int(samples.shape[0])
     if frames == 0 or rate <= 0:

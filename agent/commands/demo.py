@@ -13,10 +13,12 @@ import tempfile
 from dataclasses import replace
 from pathlib import Path
 
-from agent.commands.run import add_run_options, print_dialogue, print_outcome, settings_from
+from agent.commands import options
+from agent.commands.run import add_run_options, check_run_inputs, print_dialogue, print_outcome, settings_from
 from core.errors import BadInputError, TaskFailedError
 from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS, check, question_categories
 from core.atomic_io import atomic_write_text
+from core.inputs import check_output_dir
 from bt.tree_spec import ascii_tree
 
 
@@ -44,6 +46,9 @@ def handle(args: argparse.Namespace) -> int:
     from sim.scene import Scene, SceneError, demonstration_scene
     from speech.errors import SpeechError
 
+    check_run_inputs(args)
+    if args.demos_dir:
+        check_output_dir(args.demos_dir, "demonstrations", force=True)
     names = EXPERIMENT_NAMES if args.experiment == "all" else (args.experiment,)
     run_settings, user_settings = settings_from(args)  # the demo names one conversation file per experiment
     with tempfile.TemporaryDirectory(prefix="clarify-bt-demo-") as tmp:
@@ -116,7 +121,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("demo", help="teach, learn and run on the embedded defaults", description=__doc__)
     parser.add_argument("--experiment", choices=(*EXPERIMENT_NAMES, "all"), default="c",
                         help="which of the paper's experiments to run (default c: two bananas); all: each, with a table")
-    parser.add_argument("--demonstrations", type=int, default=3, metavar="N", help="demonstrations to record")
+    parser.add_argument("--demonstrations", type=options.count(50), default=3, metavar="N",
+                        help="demonstrations to record (1..50)")
     parser.add_argument("--demos-dir", metavar="DIR", help="keep the recorded demonstrations here")
     add_run_options(parser)
     parser.add_argument("--no-save-audio", action="store_true",

@@ -7,6 +7,7 @@ import sys
 
 from core.errors import BadInputError
 from core.atomic_io import atomic_write_text
+from core.inputs import check_output_file
 from bt.export import EXPORT_FORMATS, export_tree
 from bt.tree_spec import TreeFileError, load_tree
 
@@ -25,6 +26,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.output:
+        check_output_file(args.output, "exported tree")
     try:
         tree = load_tree(args.tree)
     except TreeFileError as exc:

@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import argparse
 
+from agent.commands import options
 from core.errors import BadInputError
+from core.inputs import check_output_file
 from core.demonstrations import DemonstrationError, load_demonstrations
 from bt.learning import FrameOptions, LearningOptions, PlanningError, learn_tree
 from bt.tree_spec import ascii_tree, save_tree
@@ -24,7 +26,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--no-disambiguation", action="store_true",
                         help="leave out the Scene Clear? / Disambiguate subtree")
     parser.add_argument("--render", metavar="FILE", help="also draw the tree (.svg, .png, .pdf or .dot)")
-    parser.add_argument("--eps", type=float, default=FrameOptions.eps_m,
+    parser.add_argument("--eps", type=options.eps_m, default=FrameOptions.eps_m,
                         help="DBSCAN eps in metres (default: %(default)s, the paper's)")
     parser.add_argument("--tolerance", choices=("paper", "spread"), default="paper",
                         help="paper: place 3 cm sphere, drop 10 cm cylinder; spread: the targets' max "
@@ -33,8 +35,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.eps <= 0:
-        raise BadInputError(f"--eps must be positive, got {args.eps}")
+    check_output_file(args.output, "tree")
+    if args.render:
+        check_output_file(args.render, "rendering")
     try:
         demo_set = load_demonstrations(args.demos_dir)
         options = LearningOptions(frames=FrameOptions(eps_m=args.eps, tolerance=args.tolerance))

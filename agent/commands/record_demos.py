@@ -10,10 +10,18 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
 from typing import TYPE_CHECKING
 
+from agent.commands import options
 from core.demonstrations import DemonstrationSet
 from core.errors import BadInputError, TaskFailedError
+from core.inputs import check_output_dir
 from core.robot import SkillError
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when recording starts
@@ -28,9 +36,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Record pick-and-drop demonstrations of the simulated YuMi in the paper's format.",
     )
     parser.add_argument("--scene", help="scene YAML (default: a built-in banana, bowl and apple)")
-    parser.add_argument("-n", type=int, default=3, help="number of demonstrations (default: 3)")
-    parser.add_argument("-o", "--output", required=True, metavar="DEMOS_DIR", help="folder to write")
-    parser.add_argument("--seed", type=int, default=0, help="random seed of the placements (default: 0)")
+    parser.add_argument("-n", type=options.count(100), default=3, help="number of demonstrations (1..100, default: 3)")
+    parser.add_argument("-o", "--output", required=True, metavar="DEMOS_DIR",
+                        help="folder to write: a new or empty one (written whole at the end, or not at all)")
+    parser.add_argument("--force", action="store_true", help="replace a DEMOS_DIR that holds something, whole")
+    parser.add_argument("--seed", type=options.seed, default=0, help="random seed of the placements (default: 0)")
     parser.add_argument("--object", default="banana", help="category to pick (default: banana)")
     parser.add_argument("--target", default="bowl", help="category to drop it in (default: bowl)")
     parser.add_argument("--action", choices=("drop", "place"), default="drop",
@@ -47,18 +57,20 @@ def run(args: argparse.Namespace) -> int:
     from sim.demonstrator import DemonstrationTask, record_demonstrations
     from sim.scene import SceneError, demonstration_scene, load_scene
 
-    if args.n < 1:
-        raise BadInputError(f"-n must be at least 1, got {args.n}")
+    check_output_dir(args.output, "demonstrations", force=args.force)
     args.robot_model = args.robot_model or ("yumi" if args.gui else "primitive")
     try:
         scene = load_scene(args.scene) if args.scene else demonstration_scene()
         task = DemonstrationTask(object_category=args.object.replace("_", " "),
                                  target_category=args.target.replace("_", " "), action=args.action)
-        if args.gui:
-            demo_set = _lead_through(scene, task, args)
-        else:
-            demo_set = record_demonstrations(scene, args.n, args.output, seed=args.seed,
-                                             robot_model=args.robot_model, task=task)
+        with staged_folder(args.output) as staging:
+            if args.gui:
+                demo_set = _lead_through(scene, task, args, staging)
+            else:
+                demo_set = record_demonstrations(scene, args.n, staging, seed=args.seed,
+                                                 robot_model=args.robot_model, task=task)
+            if not demo_set.demonstrations:
+                raise TaskFailedError(f"no demonstration was recorded; nothing written to {args.output}")
     except SceneError as exc:
         raise BadInputError(str(exc)) from exc
     except SkillError as exc:
@@ -66,14 +78,41 @@ def run(args: argparse.Namespace) -> int:
     except OSError as exc:
         raise BadInputError(f"cannot write {args.output}: {exc.strerror or exc}") from exc
     recorded = len(demo_set.demonstrations)
-    if recorded == 0:
-        raise TaskFailedError(f"no demonstration was recorded; nothing written to {args.output}")
     count = f"{recorded} of the {args.n} demonstrations asked for" if recorded < args.n else f"{recorded} demonstrations"
     print(f"recorded {count} in {args.output} (frames: {', '.join(demo_set.frames)})")
     return 0
 
 
-def _lead_through(scene: Scene, task: DemonstrationTask, args: argparse.Namespace) -> DemonstrationSet:
+@contextlib.contextmanager
+def staged_folder(final: str | os.PathLike[str]) -> Iterator[Path]:
+    """A fresh hidden folder beside ``final``, renamed into its place when the block ends normally.
+
+    Why: a demonstration set is one unit. Recording into ``final`` itself mixed a new set with an
+    old one (``-n 5`` then ``-n 3`` left five), and a crash left half of one. The block's folder
+    replaces ``final`` whole (the old one is moved aside first, then deleted); on an error it is
+    deleted and ``final`` is left as it was. Staging folders left by a killed run are hidden
+    (``.NAME.*.part``), ignored by ``learn``, and removed by the next recording.
+    """
+    target = Path(final)
+    parent = target.parent if str(target.parent) else Path(".")
+    parent.mkdir(parents=True, exist_ok=True)
+    for stale in parent.glob(f".{target.name}.*.part"):
+        shutil.rmtree(stale, ignore_errors=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".part", dir=parent))
+    try:
+        yield staging
+        old = None
+        if target.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".part", dir=parent))
+            os.replace(target, old / "old")
+        os.replace(staging, target)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def _lead_through(scene: Scene, task: DemonstrationTask, args: argparse.Namespace, out_dir: Path) -> DemonstrationSet:
     """The person teaches in PyBullet's window, paced by the wall clock."""
     from core.clock import RealtimeClock
     from sim.gui import require_display
@@ -82,6 +121,6 @@ def _lead_through(scene: Scene, task: DemonstrationTask, args: argparse.Namespac
     require_display()
     keys = ", ".join(f"{k} {v}" for k, v in KEYS.items())
     print(f"lead-through: drag the magenta handle with the mouse (the gripper follows), up/down "
-          f"arrows for height, the slider for yaw; keys: {keys}. Each demonstration is written to {args.output} when you press n.", flush=True)
-    return asyncio.run(lead_through_async(scene, args.n, args.output, RealtimeClock(), task=task, seed=args.seed,
+          f"arrows for height, the slider for yaw; keys: {keys}. The demonstrations are written to {args.output} when you finish.", flush=True)
+    return asyncio.run(lead_through_async(scene, args.n, out_dir, RealtimeClock(), task=task, seed=args.seed,
                                           robot_model=args.robot_model, gui=True, robot_visual="full"))

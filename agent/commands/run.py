@@ -6,8 +6,10 @@ import argparse
 import sys
 from typing import TYPE_CHECKING, TextIO
 
-from core.errors import BadInputError, TaskFailedError
+from agent.commands import options
 from agent.report import RunReport
+from core.errors import BadInputError, TaskFailedError
+from core.inputs import check_output_file
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, TreeFileError, load_tree
 
@@ -23,10 +25,10 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--answers", metavar="FILE", help="replay answers: one per line, text or a WAV path")
     parser.add_argument("--policy", choices=("paper", "split"), default="paper",
                         help="paper: one candidate per question; split: questions about groups")
-    parser.add_argument("--user-noise", type=float, default=0.0, metavar="P",
+    parser.add_argument("--user-noise", type=options.probability_below(0.5), default=0.0, metavar="P",
                         help="the simulated user's answers are flipped with probability P")
-    parser.add_argument("--seed", type=int, default=0, help="random seed (simulated user, world)")
-    parser.add_argument("--tick-hz", type=float, default=0.4, help="tree ticks per second (paper: 0.4)")
+    parser.add_argument("--seed", type=options.seed, default=0, help="random seed (simulated user, world)")
+    parser.add_argument("--tick-hz", type=options.tick_hz, default=0.4, help="tree ticks per second (paper: 0.4)")
     parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (always so with --user voice)")
     parser.add_argument("--gui", action="store_true", help="watch the run in PyBullet's window, paced to the wall clock (needs a display)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi",
@@ -34,28 +36,44 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
-    parser.add_argument("--listen-timeout", type=float, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S", help="seconds to wait for an answer")
     parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
                         help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
     parser.add_argument("--detector-checkpoint", metavar="DIR",
                         help="local transformers object-detection checkpoint for --detector detr (nothing is downloaded)")
     parser.add_argument("--detection-noise", action="store_true",
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
-    parser.add_argument("--slip-probability", type=float, default=0.0, metavar="P",
+    parser.add_argument("--slip-probability", type=options.probability_below(1.0), default=0.0, metavar="P",
                         help="fault injection: a carried object slips out of the gripper with probability P")
     parser.add_argument("--save-audio", metavar="FILE.wav",
                         help="sim-voice: save the whole spoken conversation (robot and person) as one WAV")
     parser.add_argument("--relations", choices=("analytic", "learned"), default="analytic",
                         help="relation models for the questions: analytic, or learned (the shipped networks, the paper's RPN and RIN)")
-    parser.add_argument("--risk", type=float, default=0.001, metavar="P",
+    parser.add_argument("--risk", type=options.probability_below(0.5), default=0.001, metavar="P",
                         help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")
-    parser.add_argument("--ambiguity-wait", type=float, default=120.0, metavar="S",
+    parser.add_argument("--ambiguity-wait", type=options.seconds, default=120.0, metavar="S",
                         help="a tree without disambiguation waits S seconds for an ambiguity to go away (default 120)")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
     parser.add_argument("--render", metavar="F.svg", help="draw the tree with each node's last status in colour")
 
 
+def check_run_inputs(args: argparse.Namespace) -> None:
+    """Before any work: the output paths can be written and the answers file can be replayed.
+
+    (Numeric options are checked by their argparse types, :mod:`agent.commands.options`.)
+    """
+    if args.report:
+        check_output_file(args.report, "report")
+    if getattr(args, "render", None):
+        check_output_file(args.render, "rendering")
+    if args.answers is not None:
+        from agent.users.answers import read_answers
+
+        read_answers(args.answers)
+
+
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
+    """Frozen settings from the parsed options (ranges already checked by :mod:`agent.commands.options`)."""
     from agent.runtime import RuntimeSettings
     from agent.simulation import RunSettings, check_detector
     from vision.noise import DetectionNoise
@@ -67,18 +85,6 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
             require_display()
         except DisplayError as exc:
             raise BadInputError(str(exc)) from exc
-    if not 0.0 <= args.slip_probability < 1.0:
-        raise BadInputError(f"--slip-probability must be in [0, 1), got {args.slip_probability}")
-    if args.tick_hz <= 0:
-        raise BadInputError(f"--tick-hz must be positive, got {args.tick_hz}")
-    if args.listen_timeout <= 0:
-        raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
-    if not 0.0 <= args.user_noise < 0.5:
-        raise BadInputError(f"--user-noise must be a probability in [0, 0.5), got {args.user_noise}")
-    if not 0.0 <= args.risk < 0.5:
-        raise BadInputError(f"--risk must be a probability in [0, 0.5), got {args.risk}")
-    if args.ambiguity_wait <= 0:
-        raise BadInputError(f"--ambiguity-wait must be positive, got {args.ambiguity_wait}")
     # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
     # A person at a microphone talks in wall-clock time: simulated time would stand still while the
@@ -176,6 +182,7 @@ def execute(tree: NodeSpec, scene: Scene, args: argparse.Namespace) -> int:
 def handle(args: argparse.Namespace) -> int:
     from sim.scene import SceneError, load_scene
 
+    check_run_inputs(args)
     try:
         tree = load_tree(args.tree)
         scene = load_scene(args.scene)

@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import asyncio
 
+from agent.commands import options
 from core.errors import BadInputError
+from core.inputs import check_output_file
 from speech.errors import AudioError, SpeechError
 
 
@@ -14,7 +16,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("text", metavar="TEXT")
     parser.add_argument("-o", "--output", metavar="WAV", help="write 16 kHz mono WAV here instead of playing")
     parser.add_argument("--voice", default=None, help="espeak-ng voice, e.g. en-us, en-gb-x-rp, en-us+f3")
-    parser.add_argument("--rate", type=int, default=None, help="words per minute (default 160)")
+    parser.add_argument("--rate", type=options.rate_wpm, default=None, help="words per minute (40..600, default 160)")
     parser.set_defaults(handler=run)
 
 
@@ -33,6 +35,10 @@ async def _say(args: argparse.Namespace) -> float:
 def run(args: argparse.Namespace) -> int:
     if not args.text.strip():
         raise BadInputError("nothing to say: TEXT is empty")
+    if len(args.text) > 2000:
+        raise BadInputError(f"TEXT has {len(args.text)} characters; say at most 2000 at a time")
+    if args.output:
+        check_output_file(args.output, "WAV")
     try:
         seconds = asyncio.run(_say(args))
     except AudioError as exc:

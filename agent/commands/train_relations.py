@@ -12,6 +12,8 @@ import argparse
 import time
 from pathlib import Path
 
+from agent.commands import options
+
 from core.errors import BadInputError, TaskFailedError
 
 
@@ -27,11 +29,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("-o", "--output-dir", default=str(WEIGHTS_DIR), help="where to write the .pt files "
                         "(default: the shipped weights, %(default)s)")
-    parser.add_argument("--presence-pairs", type=int, default=d.presence_pairs)
-    parser.add_argument("--informativeness-pairs", type=int, default=d.informativeness_pairs)
-    parser.add_argument("--epochs", type=int, default=d.epochs)
-    parser.add_argument("--seed", type=int, default=d.seed)
-    parser.add_argument("--min-agreement", type=float, default=0.95, help="refuse to save below this (0..1)")
+    parser.add_argument("--presence-pairs", type=options.count(1_000_000), default=d.presence_pairs)
+    parser.add_argument("--informativeness-pairs", type=options.count(1_000_000), default=d.informativeness_pairs)
+    parser.add_argument("--epochs", type=options.count(10_000), default=d.epochs)
+    parser.add_argument("--seed", type=options.seed, default=d.seed)
+    parser.add_argument("--min-agreement", type=options.fraction, default=0.95, help="refuse to save below this (0..1)")
     parser.set_defaults(handler=run)
 
 

@@ -172,7 +172,7 @@ class ReplayChannel:
             line = raw.strip()
             if line.startswith("#"):
                 continue
-            if _is_wav_line(line):
+            if _is_wav_line(line):  # checked whole here: the run replays it later
                 path = Path(line) if Path(line).is_absolute() else base / line
                 try:
                     read_wav_info(path)
@@ -187,20 +187,23 @@ class ReplayChannel:
     @classmethod
     def from_file(cls, path: str | Path, clock: Clock, stt: SpeechToText | None = None,
                   out: TextIO | None = None) -> ReplayChannel:
-        p = Path(path)
+        from agent.users.answers import AnswersFileError, read_answers
+
         try:
-            lines = p.read_text(encoding="utf-8").splitlines()
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ChannelSetupError(f"cannot read answers file {p}: {exc}") from exc
-        return cls(lines, clock, stt, base_dir=p.parent, out=out)
+            lines = read_answers(path)
+        except AnswersFileError as exc:
+            raise ChannelSetupError(str(exc)) from exc
+        return cls(lines, clock, stt, base_dir=Path(path).parent, out=out)
 
     @staticmethod
     def needs_recognizer(path: str | Path) -> bool:
         """Whether an answers file holds WAV lines (so the caller builds a recogniser only then)."""
+        from agent.users.answers import AnswersFileError, read_answers
+
         try:
-            return any(_is_wav_line(line.strip()) for line in Path(path).read_text(encoding="utf-8").splitlines())
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ChannelSetupError(f"cannot read answers file {path}: {exc}") from exc
+            return any(_is_wav_line(line) for line in read_answers(path))
+        except AnswersFileError as exc:
+            raise ChannelSetupError(str(exc)) from exc
 
     @property
     def remaining(self) -> int:

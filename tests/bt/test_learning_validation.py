@@ -73,8 +73,31 @@ def test_gap_in_action_numbering(demos: Path) -> None:
 
 def test_too_few_demonstrations_says_how_many(demos: Path) -> None:
     shutil.rmtree(demos / "demo3")
+    _edit(demos / "info.yaml", demonstrations=2)
     message = _error(demos)
     assert "2 demonstration(s)" in message and "at least 3" in message
+
+
+def test_a_folder_that_does_not_match_its_info_is_refused(demos: Path) -> None:
+    shutil.rmtree(demos / "demo3")
+    assert "info.yaml says 3 demonstrations, the folder holds 2" in _error(demos)
+    _edit(demos / "info.yaml", demonstrations=3)
+    shutil.copytree(demos / "demo2", demos / "demo4")
+    assert "demo3 is missing" in _error(demos)
+
+
+def test_a_frame_info_does_not_list_is_refused(demos: Path) -> None:
+    path = demos / "demo1" / "data_1.yaml"
+    data = yaml.safe_load(path.read_text())
+    data["vec_pos"]["cup"] = [0.0, 0.0, 0.0]
+    path.write_text(yaml.safe_dump(data))
+    assert "vec_pos.cup: a frame info.yaml does not list" in _error(demos)
+
+
+def test_stale_temporary_files_are_ignored(demos: Path) -> None:
+    (demos / "demo1" / ".data_3.yaml.abc.tmp").write_text("half a fi")
+    (demos / ".demos.xyz.part").mkdir()
+    assert len(load_demonstrations(demos).demonstrations) == 3
 
 
 def test_learn_command_exits_2_with_one_line(demos: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -45,10 +45,12 @@ def test_default_scene_is_ambiguous_and_reachable() -> None:
          "overlaps"),
         ("objects: [{category: banana, position: [1.5, 0.0]}]", "off the table"),
         ("objects: [{category: apple, position: [0.75, 0.0]}]", "out of both arms' reach"),
-        ("objects: [{category: banana}]", "has no position"),
-        ("objects: [{category: banana, position: [0.4]}]", "must be [x, y]"),
-        ("objects: []", "non-empty list"),
+        ("objects: [{category: banana}]", "objects[0]: missing key 'position'"),
+        ("objects: [{category: banana, position: [0.4]}]", "objects[0].position: too few items"),
+        ("objects: []", "objects: list should have at least 1 item"),
         ("- just a list", "expected a mapping"),
+        ("objects: [{category: banana, position: [0.4, 0.0], category: apple}]", "key 'category' given twice"),
+        ("objects: [{category: banana, position: [0.4, 0.0]}]\nevent: []", "did you mean 'events'?"),
     ],
 )
 def test_bad_scene_gives_one_clear_error(tmp_path: Path, text: str, needle: str) -> None:
@@ -60,7 +62,7 @@ def test_bad_scene_gives_one_clear_error(tmp_path: Path, text: str, needle: str)
 
 
 def test_missing_file(tmp_path: Path) -> None:
-    with pytest.raises(SceneError, match="scene file not found"):
+    with pytest.raises(SceneError, match="no such file"):
         load_scene(tmp_path / "nope.yaml")
 
 

@@ -73,7 +73,7 @@ def test_replay_channel_replays_text_and_wavs_then_closes(tmp_path: Path) -> Non
 def test_replay_channel_rejects_a_bad_wav_before_starting(tmp_path: Path) -> None:
     (tmp_path / "bad.wav").write_bytes(b"not audio")
     (tmp_path / "a.txt").write_text("bad.wav\n")
-    with pytest.raises(ChannelSetupError, match="answer 1: .*not a WAV"):
+    with pytest.raises(ChannelSetupError, match=r"a.txt: line 1: .*bad.wav: not a WAV"):
         ReplayChannel.from_file(tmp_path / "a.txt", SimClock(), make_recognizer("pocketsphinx"))
 
 

@@ -1,0 +1,141 @@
+"""The tree file's schema (pydantic): every node kind with exactly its parameters, checked on load.
+
+Why: a tree file is edited by people and exported to other tools; a pick position given as a
+string, an all-zero orientation or a negative tolerance used to surface as a crash after the
+simulator had started, and an unknown parameter was silently ignored. Each node kind is one model
+(``type`` picks it: a discriminated union), with finite numbers in physical ranges; the models
+export as ``docs/tree.schema.json`` for editors.
+
+Format (``format: clarify-bt-tree/1``; ``children`` only on ``sequence`` and ``fallback``)::
+
+    root: {type: sequence, children: [{type: fallback, children: [{type: scene_clear}, ...]}, ...]}
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal, Union
+
+from pydantic import AfterValidator, Field
+
+from core.validation import FiniteFloat, StrictModel, Text
+
+FORMAT = "clarify-bt-tree/1"
+#: Positions further than this from their frame's origin are no tree of ours (metres).
+MAX_OFFSET_M = 5.0
+#: A composite's most children (learned trees have a handful).
+MAX_CHILDREN = 256
+
+
+def _name(value: str) -> str:
+    if not value.strip() or any(c in value for c in "\n\r\t"):
+        raise ValueError(f"expected a frame or object name, got {value[:40]!r}")
+    return value
+
+
+def _quaternion(value: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+    norm = math.sqrt(sum(v * v for v in value))
+    if not 0.5 <= norm <= 2.0:
+        raise ValueError(f"expected a unit quaternion [x, y, z, w], got one of length {norm:.3g}")
+    return value
+
+
+Name = Annotated[Text, AfterValidator(_name), Field(max_length=64)]
+Offset = Annotated[FiniteFloat, Field(ge=-MAX_OFFSET_M, le=MAX_OFFSET_M)]
+Position = Annotated[tuple[Offset, Offset, Offset],
+                     Field(description="[x, y, z] in metres in the node's frame")]
+Orientation = Annotated[tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat], AfterValidator(_quaternion),
+                        Field(description="[x, y, z, w] unit quaternion of the end effector")]
+Tolerance = Annotated[FiniteFloat, Field(gt=0.0, le=1.0, description="radius in metres")]
+
+
+class SequenceNode(StrictModel):
+    """Ticks its children in order (reactive: memory=False); fails at the first failure."""
+
+    type: Literal["sequence"]
+    children: list[Node] = Field(min_length=1, max_length=MAX_CHILDREN)
+
+
+class FallbackNode(StrictModel):
+    """Ticks its children in order; succeeds at the first success."""
+
+    type: Literal["fallback"]
+    children: list[Node] = Field(min_length=1, max_length=MAX_CHILDREN)
+
+
+class SceneClearNode(StrictModel):
+    type: Literal["scene_clear"]
+
+
+class DisambiguateNode(StrictModel):
+    type: Literal["disambiguate"]
+
+
+class GripperOpenNode(StrictModel):
+    type: Literal["gripper_open"]
+
+
+class OpenGripperNode(StrictModel):
+    type: Literal["open_gripper"]
+
+
+class InGripperNode(StrictModel):
+    """``object: none`` means the gripper holds nothing."""
+
+    type: Literal["in_gripper"]
+    object: Name
+
+
+class ObjectRoughlyAtNode(StrictModel):
+    type: Literal["object_roughly_at"]
+    object: Name
+    frame: Name
+    position: Position
+    tolerance_m: Tolerance
+    shape: Literal["sphere", "cylinder"]
+
+
+class PickNode(StrictModel):
+    type: Literal["pick"]
+    object: Name
+    position: Position
+    orientation: Orientation
+
+
+class PlaceNode(StrictModel):
+    type: Literal["place"]
+    object: Name
+    frame: Name
+    position: Position
+    orientation: Orientation
+
+
+class DropNode(StrictModel):
+    type: Literal["drop"]
+    object: Name
+    frame: Name
+    position: Position
+    orientation: Orientation
+
+
+Node = Annotated[
+    Union[SequenceNode, FallbackNode, SceneClearNode, DisambiguateNode, GripperOpenNode, OpenGripperNode,
+          InGripperNode, ObjectRoughlyAtNode, PickNode, PlaceNode, DropNode],
+    Field(discriminator="type"),
+]
+
+SequenceNode.model_rebuild()
+FallbackNode.model_rebuild()
+
+
+class TreeFile(StrictModel):
+    """A learned tree as ``clarify-bt learn`` saves it."""
+
+    format: Literal["clarify-bt-tree/1"]
+    root: Node
+
+
+class NodeDocument(StrictModel):
+    """One node on its own (``NodeSpec.from_dict``)."""
+
+    node: Node

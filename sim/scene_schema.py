@@ -1,0 +1,82 @@
+"""The scene file's schema (pydantic): what a scene may say, checked before anything starts.
+
+Why a schema apart from :mod:`sim.scene`'s checks: the schema says what a *document* may hold
+(keys, types, finite numbers in physical ranges), the same for every reader, and exports as JSON
+Schema (``docs/scene.schema.json``) so editors check a scene as it is written. :mod:`sim.scene`
+then checks what the *world* allows (on the table, no overlaps, reachable, seen by the camera).
+
+Keys (metres and degrees, base frame; the person's position defines left and right)::
+
+    objects:   [{category, position: [x, y], yaw: 0, intended: false}, ...]   1 to MAX_OBJECTS
+    user:      {position: [x, y]}                                               optional
+    events:    [{at_question: N, remove: INDEX}, ...]                           optional (agent.scenario)
+"""
+
+from __future__ import annotations
+
+import difflib
+from typing import Annotated
+
+from pydantic import AfterValidator, Field
+
+from core.validation import FiniteFloat, Flag, StrictInteger, StrictModel, Text
+from sim.objects import CATEGORIES
+
+#: The most objects a scene may have (the table holds about a dozen).
+MAX_OBJECTS = 32
+#: Coordinates further than this from the base are no scene of ours (metres).
+MAX_COORDINATE_M = 5.0
+#: The person may stand anywhere in the room, not in another one (metres).
+MAX_USER_COORDINATE_M = 20.0
+
+
+def normal_category(name: str) -> str:
+    """``"Sports_Ball "`` -> ``"sports ball"``: how a category is written does not matter."""
+    return name.strip().lower().replace("_", " ")
+
+
+def _known_category(name: str) -> str:
+    category = normal_category(name)
+    if category not in CATEGORIES:
+        guess = difflib.get_close_matches(category, list(CATEGORIES), n=1, cutoff=0.6)
+        hint = f"; did you mean {guess[0]!r}?" if guess else ""
+        raise ValueError(f"unknown category {name[:40]!r}{hint} (known: {', '.join(sorted(CATEGORIES))})")
+    return category
+
+
+Category = Annotated[Text, AfterValidator(_known_category),
+                     Field(description="a COCO category: " + ", ".join(sorted(CATEGORIES)))]
+Coordinate = Annotated[FiniteFloat, Field(ge=-MAX_COORDINATE_M, le=MAX_COORDINATE_M,
+                                          description="metres in the robot base frame")]
+UserCoordinate = Annotated[FiniteFloat, Field(ge=-MAX_USER_COORDINATE_M, le=MAX_USER_COORDINATE_M)]
+YawDeg = Annotated[FiniteFloat, Field(ge=-360.0, le=360.0, description="degrees about z, counter-clockwise")]
+
+
+class ObjectSpec(StrictModel):
+    """One object on the table."""
+
+    category: Category
+    position: tuple[Coordinate, Coordinate] = Field(description="[x, y] in metres, base frame")
+    yaw: YawDeg = 0.0
+    intended: Flag = Field(False, description="the instance a simulated person means")
+
+
+class UserSpec(StrictModel):
+    """Where the person stands; defines their left, right, front and behind."""
+
+    position: tuple[UserCoordinate, UserCoordinate] = (1.2, 0.0)
+
+
+class EventSpec(StrictModel):
+    """Instead of answering question ``at_question`` (1-based), the person takes ``objects[remove]`` away."""
+
+    at_question: Annotated[StrictInteger, Field(ge=1, le=1000)]
+    remove: Annotated[StrictInteger, Field(ge=0, lt=MAX_OBJECTS)]
+
+
+class SceneFile(StrictModel):
+    """A scene: objects on the table, where the person stands, what the person does (DESIGN.md)."""
+
+    objects: list[ObjectSpec] = Field(min_length=1, max_length=MAX_OBJECTS)
+    user: UserSpec | None = None
+    events: list[EventSpec] | None = Field(None, max_length=100)
