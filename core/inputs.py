@@ -51,6 +51,11 @@ def excerpt(value: object, limit: int = EXCERPT_CHARS) -> str:
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
+def _a(what: str) -> str:
+    """``"a scene"``, ``"an answers"``: the article for a file kind."""
+    return f"an {what}" if what[:1].lower() in "aeiou" else f"a {what}"
+
+
 def _kind(mode: int) -> str:
     if stat.S_ISDIR(mode):
         return "a folder"
@@ -72,7 +77,7 @@ def check_regular_file(path: str | os.PathLike[str], what: str,
     try:
         info = os.stat(name)
     except FileNotFoundError as exc:
-        raise error(f"{name}: no such file (expected a {what} file)") from exc
+        raise error(f"{name}: no such file (expected {_a(what)} file)") from exc
     except NotADirectoryError as exc:
         raise error(f"{name}: no such file (a part of the path is not a folder)") from exc
     except PermissionError as exc:
@@ -80,7 +85,7 @@ def check_regular_file(path: str | os.PathLike[str], what: str,
     except (OSError, ValueError) as exc:  # ENAMETOOLONG, ELOOP, an embedded NUL
         raise error(f"{name}: cannot read the {what} file ({exc.__class__.__name__})") from exc
     if not stat.S_ISREG(info.st_mode):
-        raise error(f"{name}: is {_kind(info.st_mode)}, not a {what} file")
+        raise error(f"{name}: is {_kind(info.st_mode)}, not {_a(what)} file")
     return info
 
 
@@ -91,7 +96,7 @@ def read_input_bytes(path: str | os.PathLike[str], what: str, max_bytes: int | N
     cap = max_bytes if max_bytes is not None else MAX_BYTES.get(what, 1 << 20)
     info = check_regular_file(name, what, error)
     if info.st_size > cap:
-        raise error(f"{name}: {info.st_size} bytes, more than a {what} file may have ({cap} bytes)")
+        raise error(f"{name}: {info.st_size} bytes, more than {_a(what)} file may have ({cap} bytes)")
     try:
         fd = os.open(name, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
     except OSError as exc:
@@ -99,7 +104,7 @@ def read_input_bytes(path: str | os.PathLike[str], what: str, max_bytes: int | N
     try:
         opened = os.fstat(fd)
         if not stat.S_ISREG(opened.st_mode):  # swapped between stat and open
-            raise error(f"{name}: is {_kind(opened.st_mode)}, not a {what} file")
+            raise error(f"{name}: is {_kind(opened.st_mode)}, not {_a(what)} file")
         chunks, total = [], 0
         while True:
             chunk = os.read(fd, min(1 << 20, cap + 1 - total))
@@ -108,7 +113,7 @@ def read_input_bytes(path: str | os.PathLike[str], what: str, max_bytes: int | N
             chunks.append(chunk)
             total += len(chunk)
             if total > cap:
-                raise error(f"{name}: more than a {what} file may have ({cap} bytes)")
+                raise error(f"{name}: more than {_a(what)} file may have ({cap} bytes)")
         return b"".join(chunks)
     except OSError as exc:
         raise error(f"{name}: cannot read the {what} file ({exc.strerror or exc.__class__.__name__})") from exc
@@ -123,9 +128,9 @@ def read_input_text(path: str | os.PathLike[str], what: str, max_bytes: int | No
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise error(f"{os.fspath(path)}: not UTF-8 text (byte {exc.start}); a {what} file is text") from exc
+        raise error(f"{os.fspath(path)}: not UTF-8 text (byte {exc.start}); {_a(what)} file is text") from exc
     if "\x00" in text:
-        raise error(f"{os.fspath(path)}: holds a NUL byte; a {what} file is text")
+        raise error(f"{os.fspath(path)}: holds a NUL byte; {_a(what)} file is text")
     return text
 
 

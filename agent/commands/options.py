@@ -8,7 +8,8 @@ one line (:class:`OneLineParser`) and exit status 2.
 Ranges:
 
 =====================  =========================================================
-``--tick-hz``          (0, 50] ticks per second (a tick is pure logic; 50 Hz is plenty)
+``--tick-hz``          [0.01, 50] ticks per second (50 Hz is plenty for pure logic; below
+                       0.01 Hz one tick period, 100 s, outlasts a run: 1e-9 Hz simulated for ever)
 timeouts (seconds)     finite, in (0, 3600]
 ``--seed``             an integer in [0, 2**32)
 probabilities          finite, in [0, 1) (``--user-noise``: [0, 0.5))
@@ -28,6 +29,7 @@ from typing import NoReturn
 
 from core.inputs import excerpt
 
+MIN_TICK_HZ = 0.01
 MAX_TICK_HZ = 50.0
 MAX_TIMEOUT_S = 3600.0
 MAX_SEED = 2**32
@@ -61,8 +63,9 @@ def _int(text: str) -> int:
 
 def tick_hz(text: str) -> float:
     value = _float(text)
-    if not 0.0 < value <= MAX_TICK_HZ:
-        raise argparse.ArgumentTypeError(f"expected ticks per second in (0, {MAX_TICK_HZ:g}], got {excerpt(text)}")
+    if not MIN_TICK_HZ <= value <= MAX_TICK_HZ:
+        raise argparse.ArgumentTypeError(
+            f"expected ticks per second in [{MIN_TICK_HZ:g}, {MAX_TICK_HZ:g}], got {excerpt(text)}")
     return value
 
 

@@ -53,6 +53,9 @@ def read_answers(path: str | os.PathLike[str]) -> list[str]:
     base = Path(name).parent
     answers = []
     for number, raw in enumerate(lines, start=1):
+        if len(raw.strip()) > MAX_ANSWER_CHARS:
+            raise AnswersFileError(f"{name}: line {number}: an answer of {len(raw.strip())} characters, "
+                                   f"expected at most {MAX_ANSWER_CHARS}")
         line = validate_document(Answer, {"text": raw.strip()}, f"{name}: line {number}", AnswersFileError).text
         if line.startswith("#"):
             continue

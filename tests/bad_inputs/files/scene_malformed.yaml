@@ -1,0 +1,1 @@
+objects: [ {category: banana, position: [0.4, 0.0]

@@ -1,0 +1,2 @@
+objects:
+  - {category: banana, position: [1.5, 0.0]}

@@ -1,0 +1,2 @@
+objects:
+  - {category: bananna, position: [0.4, 0.0]}

@@ -1,0 +1,2 @@
+format: clarify-bt-tree/1
+root: &r {type: sequence, children: [*r]}
