@@ -57,8 +57,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         status = 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, not a traceback
         status = exit_status_of(exc)
-        if status != EXIT_INTERNAL_ERROR:
-            print(f"clarify-bt {args.command}: {exc}", file=sys.stderr)
+        if status != EXIT_INTERNAL_ERROR:  # the contract: one line, however the message was made
+            line = " ".join(str(exc).replace("\r", " ").split("\n"))
+            print(f"clarify-bt {args.command}: {line[:600]}", file=sys.stderr)
         elif args.debug:
             raise
         else:

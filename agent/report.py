@@ -11,7 +11,14 @@ import os
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from typing import Annotated
+
+from pydantic import Field
+
 from core.atomic_io import atomic_write_text
+from core.errors import BadInputError
+from core.inputs import read_input_text
+from core.validation import FiniteFloat, Flag, StrictModel, validate_document
 
 
 @dataclass(frozen=True)
@@ -53,4 +60,59 @@ class RunReport:
         return json.dumps(asdict(self), indent=2)
 
     def save(self, path: str | os.PathLike[str]) -> None:
-        atomic_write_text(path, self.to_json() + "\n")
+        """Write the report atomically; it is checked against :class:`ReportFile` first (a report that
+        breaks its own schema is a bug of ours, and must not reach the reader)."""
+        body = asdict(self)
+        ReportFile.model_validate(body)
+        atomic_write_text(path, json.dumps(body, indent=2) + "\n")
+
+
+class ReportError(BadInputError, ValueError):
+    """A report file that does not follow the format."""
+
+
+_Position = Annotated[list[FiniteFloat], Field(min_length=2, max_length=3)]
+_Count = Annotated[int, Field(ge=0)]
+_Seconds = Annotated[FiniteFloat, Field(ge=0.0)]
+
+
+class QuestionRecord(StrictModel):
+    text: str
+    candidates: list[str]
+    heard: str
+    intent: str
+
+
+class ObjectRecord(StrictModel):
+    category: str
+    start: _Position
+    end: _Position
+
+
+class ReportFile(StrictModel):
+    """The report's schema (DESIGN.md, contract): what ``run --report`` writes and readers may rely on."""
+
+    success: Flag
+    error: str | None
+    questions: list[QuestionRecord]
+    resolved: dict[str, str]
+    picked: str | None
+    placed_in: str | None
+    objects: list[ObjectRecord]
+    ticks: _Count
+    sim_time_s: _Seconds
+    wall_s: _Seconds
+    transcript: list[dict[str, Any]] = []
+    events: list[dict[str, Any]] = []
+    tree_status: dict[str, str] = {}
+
+
+def load_report(path: str | os.PathLike[str]) -> ReportFile:
+    """Read a report written by ``run --report`` (regular JSON file under 64 MiB, checked against the schema)."""
+    text = read_input_text(path, "report", error=ReportError)
+    try:
+        data = json.loads(text)
+    except (json.JSONDecodeError, RecursionError) as exc:
+        where = f"line {exc.lineno}: " if isinstance(exc, json.JSONDecodeError) else ""
+        raise ReportError(f"{os.fspath(path)}: {where}not JSON") from None
+    return validate_document(ReportFile, data, os.fspath(path), ReportError)

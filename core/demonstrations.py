@@ -25,6 +25,7 @@ from pydantic import BaseModel, Field
 
 from core.atomic_io import atomic_write_text
 from core.errors import BadInputError
+from core.inputs import excerpt
 from core.pose import Pose
 from core.safe_yaml import load_yaml_file
 from core.validation import FiniteFloat, StrictInteger, StrictModel, Text, validate_document
@@ -108,7 +109,7 @@ def load_action(path: Path, frames: Iterable[str]) -> DemonstratedAction:
             raise DemonstrationError(f"{path}: {field_name}: frame {missing[0]!r} of info.yaml is missing")
         extra = [f for f in given if f not in wanted]
         if extra:
-            raise DemonstrationError(f"{path}: {field_name}.{extra[0][:40]}: a frame info.yaml does not list "
+            raise DemonstrationError(f"{path}: {field_name}: {excerpt(extra[0])} is a frame info.yaml does not list "
                                      f"(frames: {', '.join(wanted)})")
     for frame in wanted:
         quat = np.array(data.vec_quat[frame])

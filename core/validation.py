@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import types
 from collections.abc import Sequence
 from typing import Annotated, Any, Literal, TypeVar, Union, get_args, get_origin
@@ -106,6 +107,9 @@ def _tag_of(model: type[BaseModel], discriminator: str = "type") -> tuple[str, .
     return tuple(str(v) for v in get_args(annotation)) if get_origin(annotation) is Literal else ()
 
 
+_PLAIN_KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_ .-]{0,60}")
+
+
 def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[str]]:
     """(the path as a person reads it, the keys known where the path ends)."""
     path = ""
@@ -131,7 +135,11 @@ def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[st
             else:
                 current = Any
             continue
-        path += f".{part}" if path else str(part)
+        name = str(part)
+        if not _PLAIN_KEY.fullmatch(name):  # a key with a newline, a quote, 200 characters: quoted, cut
+            path += f"[{excerpt(name)}]"
+        else:
+            path += f".{name}" if path else name
         if _is_model(current):
             field = current.model_fields.get(str(part))
             current = field.annotation if field is not None else Any
@@ -196,6 +204,12 @@ def describe(error: dict[str, Any], root: type[BaseModel]) -> str:
     return f"{where}: {message}{got}"
 
 
+def one_line(message: str, limit: int = 300) -> str:
+    """``message`` with line breaks escaped and cut to ``limit`` characters (the contract: one short line)."""
+    text = message.replace("\r", "\\r").replace("\n", "\\n")
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
 def validate_document(model: type[M], data: Any, source: str, error: type[BadInputError]) -> M:
     """``model`` validated from ``data``; else ``error('SOURCE: PATH: expected …')`` for the first problem."""
     if data is None:
@@ -205,7 +219,7 @@ def validate_document(model: type[M], data: Any, source: str, error: type[BadInp
     except ValidationError as exc:
         errors = exc.errors(include_url=False)
         errors.sort(key=lambda e: _order(e, data))
-        raise error(f"{source}: {describe(errors[0], model)}") from None
+        raise error(one_line(f"{source}: {describe(errors[0], model)}")) from None
     except RecursionError:  # nesting is bounded by the loader; kept so no input can reach exit 3
         raise error(f"{source}: nested too deeply") from None
 
@@ -227,9 +241,22 @@ def _order(error: dict[str, Any], data: Any) -> tuple[int, ...]:
     return tuple(key)
 
 
+_BOUNDS = {"ge": "minimum", "le": "maximum", "gt": "exclusiveMinimum", "lt": "exclusiveMaximum"}
+
+
+def _json_schema_keywords(node: Any) -> Any:
+    """pydantic writes a bound behind a BeforeValidator as ``ge``/``le``; JSON Schema says ``minimum``…"""
+    if isinstance(node, list):
+        return [_json_schema_keywords(v) for v in node]
+    if not isinstance(node, dict):
+        return node
+    numeric = node.get("type") in ("number", "integer")
+    return {(_BOUNDS.get(k, k) if numeric else k): _json_schema_keywords(v) for k, v in node.items()}
+
+
 def schema_of(model: type[BaseModel], title: str, description: str) -> dict[str, Any]:
     """The JSON Schema (draft 2020-12) of ``model`` for editors, with a title and a description."""
-    schema = model.model_json_schema(mode="validation")
+    schema = _json_schema_keywords(model.model_json_schema(mode="validation"))
     schema = {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": title,
               "description": description, **{k: v for k, v in schema.items() if k not in ("title", "description")}}
     return schema

@@ -45,7 +45,8 @@ def _known_category(name: str) -> str:
 
 
 Category = Annotated[Text, AfterValidator(_known_category),
-                     Field(description="a COCO category: " + ", ".join(sorted(CATEGORIES)))]
+                     Field(description="a COCO category (case and _ for space do not matter): "
+                           + ", ".join(sorted(CATEGORIES)), examples=sorted(CATEGORIES))]
 Coordinate = Annotated[FiniteFloat, Field(ge=-MAX_COORDINATE_M, le=MAX_COORDINATE_M,
                                           description="metres in the robot base frame")]
 UserCoordinate = Annotated[FiniteFloat, Field(ge=-MAX_USER_COORDINATE_M, le=MAX_USER_COORDINATE_M)]

@@ -15,8 +15,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from core.clock import SimClock
 from sim.camera import CameraMount, SimCamera
 from sim.scene import Scene, PlacedObject
@@ -36,43 +34,64 @@ class Unseen:
     reason: str
 
 
+class ViewChecker:
+    """One world, kept for several checks of scenes with the same objects (a test walks the table with it)."""
+
+    def __init__(self, scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE,
+                 mount: CameraMount | None = None, min_pixels: int = MIN_VISIBLE_PIXELS) -> None:
+        from sim.world import SimWorld
+
+        self.scene = scene
+        self.min_pixels = min_pixels
+        self.world = SimWorld.create(scene, robot_model=robot_model, camera_size=camera_size)
+        try:
+            self.camera = SimCamera(self.world, SimClock(), size=camera_size, mount=mount)
+        except BaseException:
+            self.world.close()
+            raise
+        self._detector = SegmentationDetector()
+
+    def close(self) -> None:
+        self.world.close()
+
+    def pixels(self, scene: Scene | None = None) -> list[int]:
+        """Pixels of each object in the first frame of ``scene`` (default: the one it was built with)."""
+        frame = self._frame(scene)
+        return [int((frame.segmentation == k).sum()) for k in range(len(self.scene.objects))]
+
+    def unseen(self, scene: Scene | None = None) -> list[Unseen]:
+        """The objects of ``scene`` the camera would not detect at the start of a run (blocking)."""
+        frame = self._frame(scene)
+        height, width = frame.segmentation.shape
+        unseen = []
+        for k, obj in enumerate(self.scene.objects):
+            mask = frame.segmentation == k
+            pixels = int(mask.sum())
+            if pixels < self.min_pixels:
+                where = "outside the camera's view" if pixels == 0 else "barely in the camera's view"
+                unseen.append(Unseen(obj, f"{where} from the robot's home pose ({pixels} pixels, needs "
+                                          f"{self.min_pixels})"))
+                continue
+            u0, v0, u1, v1 = mask_bbox(mask)
+            if u0 == 0 or v0 == 0 or u1 == width - 1 or v1 == height - 1:
+                unseen.append(Unseen(obj, "partly outside the camera's view (its image touches the border)"))
+                continue
+            if detection_from_mask(frame, obj.category, mask, 1.0, (u0, v0, u1, v1), self._detector.grasp) is None:
+                unseen.append(Unseen(obj, "seen, but the camera's view of it gives no grasp frame"))
+        return unseen
+
+    def _frame(self, scene: Scene | None):
+        if scene is not None and scene is not self.scene:
+            self.world.physics.call_sync(self.world.reset_scene, scene)
+            self.scene = scene
+        return self.camera.capture_sync()
+
+
 def unseen_objects(scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE,
                    mount: CameraMount | None = None, min_pixels: int = MIN_VISIBLE_PIXELS) -> list[Unseen]:
-    """The objects of ``scene`` the camera would not detect at the start of a run (blocking, ~1 s)."""
-    from sim.world import SimWorld
-
-    world = SimWorld.create(scene, robot_model=robot_model, camera_size=camera_size)
+    """The objects of ``scene`` the camera would not detect at the start of a run (blocking, about 1 s)."""
+    checker = ViewChecker(scene, robot_model, camera_size, mount, min_pixels)
     try:
-        frame = SimCamera(world, SimClock(), size=camera_size, mount=mount).capture_sync()
+        return checker.unseen()
     finally:
-        world.close()
-    detector = SegmentationDetector()
-    height, width = frame.segmentation.shape
-    unseen = []
-    for k, obj in enumerate(scene.objects):
-        mask = frame.segmentation == k
-        pixels = int(mask.sum())
-        if pixels < min_pixels:
-            where = "outside the camera's view" if pixels == 0 else "barely in the camera's view"
-            unseen.append(Unseen(obj, f"{where} from the robot's home pose ({pixels} pixels, needs {min_pixels})"))
-            continue
-        u0, v0, u1, v1 = mask_bbox(mask)
-        if u0 == 0 or v0 == 0 or u1 == width - 1 or v1 == height - 1:
-            unseen.append(Unseen(obj, "partly outside the camera's view (its image touches the border)"))
-            continue
-        if detection_from_mask(frame, obj.category, mask, 1.0, (u0, v0, u1, v1), detector.grasp) is None:
-            unseen.append(Unseen(obj, "seen, but the camera's view of it gives no grasp frame"))
-    return unseen
-
-
-def visible_pixels(scene: Scene, robot_model: str = "yumi",
-                   camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE) -> np.ndarray:
-    """Pixels of each object in the first camera frame (for tests and benchmarks)."""
-    from sim.world import SimWorld
-
-    world = SimWorld.create(scene, robot_model=robot_model, camera_size=camera_size)
-    try:
-        frame = SimCamera(world, SimClock(), size=camera_size).capture_sync()
-    finally:
-        world.close()
-    return np.array([int((frame.segmentation == k).sum()) for k in range(len(scene.objects))])
+        checker.close()

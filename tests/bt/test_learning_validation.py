@@ -91,7 +91,7 @@ def test_a_frame_info_does_not_list_is_refused(demos: Path) -> None:
     data = yaml.safe_load(path.read_text())
     data["vec_pos"]["cup"] = [0.0, 0.0, 0.0]
     path.write_text(yaml.safe_dump(data))
-    assert "vec_pos.cup: a frame info.yaml does not list" in _error(demos)
+    assert "vec_pos: 'cup' is a frame info.yaml does not list" in _error(demos)
 
 
 def test_stale_temporary_files_are_ignored(demos: Path) -> None:
