@@ -52,3 +52,17 @@ def test_a_saved_report_loads_back_and_a_bad_one_is_one_line(tmp_path: Path) -> 
     (tmp_path / "bad.json").write_text(json.dumps(body))
     with pytest.raises(ReportError, match=r"bad.json: ticks: expected greater than or equal to 0"):
         load_report(tmp_path / "bad.json")
+
+
+def test_the_tree_schema_has_every_node_kind_with_exactly_its_parameters() -> None:
+    from typing import get_args
+
+    from bt.node_kinds import NODE_KINDS
+    from bt.tree_schema import Node
+
+    union = get_args(Node)[0]
+    by_kind = {get_args(m.model_fields["type"].annotation)[0]: m for m in get_args(union)}
+    assert set(by_kind) == {k.value for k in NODE_KINDS}
+    for kind, info in NODE_KINDS.items():
+        fields = [f for f in by_kind[kind.value].model_fields if f not in ("type", "children")]
+        assert fields == list(info.params), kind

@@ -17,14 +17,14 @@ import pytest
 from sim.camera import CameraMount
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.reach import ReachChecker
-from sim.scene import (TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene, SceneError, SceneObject, check_in_view,
+from sim.scene import (TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene, SceneError, PlacedObject, check_in_view,
                        default_scene)
 from sim.visibility import ViewChecker
 
 
 def _one(category: str, x: float, y: float, yaw: float) -> Scene:
     """One object, not validated (the walk asks the table, reach and view questions itself)."""
-    return Scene((SceneObject("obj0", category, x, y, yaw),), source="<walk>")
+    return Scene((PlacedObject("obj0", category, x, y, yaw),), source="<walk>")
 
 
 def _on_table(scene: Scene) -> bool:

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 from speech.recognizers.factory import is_vosk_model
-from tests.test_speech_fetch_model import MODEL_FILES, NAME, Server, _fails, dest, fake_home, fetch, make_zip, server
+from tests.speech.test_speech_fetch_model import MODEL_FILES, NAME, Server, _fails, dest, fake_home, fetch, make_zip, server
 
 __all__ = ["dest", "fake_home", "server"]  # fixtures, used by name
 
