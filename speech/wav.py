@@ -115,7 +115,8 @@ def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
         # A RIFF size larger than the file: the recording was cut off (a crashed writer, a partial copy).
         raise CorruptWavError(f"{path}: truncated WAV (header says {declared} bytes, file has {file_bytes})")
     offset, fmt = 12, None
-    while offset + 8 <= min(len(head), file_bytes):
+    end = min(declared, file_bytes)  # decoders stop where the RIFF size says the file ends
+    while offset + 8 <= min(len(head), end):
         chunk, size = head[offset:offset + 4], struct.unpack(endian + "I", head[offset + 4:offset + 8])[0]
         body = offset + 8
         if chunk == b"fmt ":
@@ -136,6 +137,9 @@ def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
             if body + size > file_bytes:
                 raise CorruptWavError(f"{path}: truncated WAV (data chunk says {size} bytes, the file holds "
                                       f"{max(0, file_bytes - body)})")
+            if body + size > declared:
+                raise CorruptWavError(f"{path}: corrupt WAV: the RIFF header says {declared} bytes, its data "
+                                      f"chunk ends at byte {body + size}")
             if size == 0:
                 raise EmptyAudioError(f"{path}: WAV holds no audio samples")
             return WavHeader(fmt[0], fmt[1], fmt[2], size)
@@ -177,6 +181,9 @@ def read_wav_info(path: str | os.PathLike[str], header_only: bool = False) -> tu
     except (ValueError, EOFError, struct.error, wavfile.WavFileWarning, TypeError, IndexError,
             ZeroDivisionError, MemoryError) as exc:
         raise CorruptWavError(f"{p}: corrupt or unsupported WAV: {str(exc)[:80]}") from exc
+    except Exception as exc:  # noqa: BLE001 - scipy's own bugs on odd headers (UnboundLocalError): still bad input
+        log.debug("scipy failed on %s", p, exc_info=True)
+        raise CorruptWavError(f"{p}: corrupt or unsupported WAV ({exc.__class__.__name__} in the decoder)") from exc
     channels = 1 if samples.ndim == 1 else int(samples.shape[1])
     frames = int(samples.shape[0])
     if frames == 0 or rate <= 0:

@@ -242,7 +242,13 @@ TREE_EXAMPLES = ("format: clarify-bt-tree/1\nroot: &r {type: sequence, children:
 ACTION_EXAMPLES = (  # found by the slow run: a key with a line break made a two-line message
     {**ACTION, "vec_pos": {**ACTION["vec_pos"], "\n": None}},
 )
-WAV_EXAMPLES = (open(FILES / "wav_zero_channels.wav", "rb").read(), open(FILES / "wav_rate_1hz.wav", "rb").read())
+WAV_EXAMPLES = (
+    (FILES / "wav_zero_channels.wav").read_bytes(),  # ZeroDivisionError once
+    (FILES / "wav_rate_1hz.wav").read_bytes(),  # 2.4 GiB once
+    # found by the slow run: a RIFF size of 0 before valid chunks made scipy raise UnboundLocalError
+    b"RIFF\x00\x00\x00\x00WAVEfmt \x10\x00\x00\x00\x01\x00\x01\x00@\x1f\x00\x00@\x1f\x00\x00\x01\x00\x08\x00"
+    b"data\x01\x00\x00\x00\x00",
+)
 
 
 def _all_properties(budget: int, tmp: Path) -> None:

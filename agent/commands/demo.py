@@ -14,6 +14,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from agent.commands import options
+from agent.commands.record_demos import staged_folder
 from agent.commands.run import add_run_options, check_run_inputs, print_dialogue, print_outcome, settings_from
 from core.errors import BadInputError, TaskFailedError
 from agent.experiments import EXPERIMENT_NAMES, EXPERIMENTS, check, question_categories
@@ -48,14 +49,19 @@ def handle(args: argparse.Namespace) -> int:
 
     check_run_inputs(args)
     if args.demos_dir:
-        check_output_dir(args.demos_dir, "demonstrations", force=True)
+        check_output_dir(args.demos_dir, "demonstrations")
     names = EXPERIMENT_NAMES if args.experiment == "all" else (args.experiment,)
     run_settings, user_settings = settings_from(args)  # the demo names one conversation file per experiment
     with tempfile.TemporaryDirectory(prefix="clarify-bt-demo-") as tmp:
         demos_dir = Path(args.demos_dir) if args.demos_dir else Path(tmp) / "demos"
         print(f"1. teaching: {args.demonstrations} scripted demonstrations (put the banana in the bowl) -> {demos_dir}")
-        record_demonstrations(demonstration_scene(), n=args.demonstrations, out_dir=demos_dir, seed=args.seed,
-                              robot_model=args.robot_model)
+        if args.demos_dir:  # a whole new set, or nothing (as record-demos)
+            with staged_folder(demos_dir) as staging:
+                record_demonstrations(demonstration_scene(), n=args.demonstrations, out_dir=staging, seed=args.seed,
+                                      robot_model=args.robot_model)
+        else:
+            record_demonstrations(demonstration_scene(), n=args.demonstrations, out_dir=demos_dir, seed=args.seed,
+                                  robot_model=args.robot_model)
         demos = load_demonstrations(demos_dir)
         trees = {True: learn_tree(demos).tree}
         if any(not EXPERIMENTS[n].disambiguation for n in names):
@@ -123,7 +129,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         help="which of the paper's experiments to run (default c: two bananas); all: each, with a table")
     parser.add_argument("--demonstrations", type=options.count(50), default=3, metavar="N",
                         help="demonstrations to record (1..50)")
-    parser.add_argument("--demos-dir", metavar="DIR", help="keep the recorded demonstrations here")
+    parser.add_argument("--demos-dir", metavar="DIR", help="keep the recorded demonstrations here (a new or empty folder)")
     add_run_options(parser)
     parser.add_argument("--no-save-audio", action="store_true",
                         help=f"do not keep the spoken conversation (default: {DEFAULT_CONVERSATION} for sim-voice)")

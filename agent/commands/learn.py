@@ -36,7 +36,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     check_output_file(args.output, "tree")
-    if args.render:
+    if args.render is not None:
         check_output_file(args.render, "rendering")
     try:
         demo_set = load_demonstrations(args.demos_dir)

@@ -58,6 +58,8 @@ def run(args: argparse.Namespace) -> int:
     from sim.scene import SceneError, demonstration_scene, load_scene
 
     check_output_dir(args.output, "demonstrations", force=args.force)
+    if args.object.replace("_", " ").strip().lower() == args.target.replace("_", " ").strip().lower():
+        raise BadInputError(f"--object and --target are both {args.object!r}; the object goes into something else")
     args.robot_model = args.robot_model or ("yumi" if args.gui else "primitive")
     try:
         scene = load_scene(args.scene) if args.scene else demonstration_scene()

@@ -62,9 +62,9 @@ def check_run_inputs(args: argparse.Namespace) -> None:
 
     (Numeric options are checked by their argparse types, :mod:`agent.commands.options`.)
     """
-    if args.report:
+    if args.report is not None:
         check_output_file(args.report, "report")
-    if getattr(args, "render", None):
+    if getattr(args, "render", None) is not None:
         check_output_file(args.render, "rendering")
     if args.answers is not None:
         from agent.users.answers import read_answers

@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
         raise BadInputError("nothing to say: TEXT is empty")
     if len(args.text) > 2000:
         raise BadInputError(f"TEXT has {len(args.text)} characters; say at most 2000 at a time")
-    if args.output:
+    if args.output is not None:
         check_output_file(args.output, "WAV")
     try:
         seconds = asyncio.run(_say(args))

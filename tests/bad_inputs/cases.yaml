@@ -134,3 +134,5 @@
 - {name: record-demos into a folder that holds something, argv: [record-demos, -o, "{nonempty}"], message: 'is not empty; choose a new folder, or --force to replace it whole'}
 - {name: record-demos into a file, argv: [record-demos, -o, "{tree}"], message: 'is not a folder; give the demonstrations a folder name'}
 - {name: learn a file, argv: [learn, "{tree}"], message: 'not a folder of demonstrations'}
+- {name: an empty output path, argv: [export, "{tree}", --format, paper, -o, ""], message: 'no exported tree file given \(an empty path\)'}
+- {name: record-demos into the object itself, argv: [record-demos, --target, banana, -o, "{tmp}/d"], message: "--object and --target are both 'banana'"}
