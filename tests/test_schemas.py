@@ -28,7 +28,7 @@ def test_the_schemas_are_json_schema_with_only_standard_bounds(name: str) -> Non
 
 
 def test_a_valid_scene_and_tree_pass_the_exported_schema_too() -> None:
-    jsonschema = pytest.importorskip("jsonschema")
+    import jsonschema  # a test dependency (pyproject: test extra)
     for schema_name, document in (("scene.schema.json", "tests/data/two_bananas_right.yaml"),
                                   ("tree.schema.json", "tests/bad_inputs/files/tree.yaml")):
         schema = json.loads((REPO / "docs" / schema_name).read_text())
