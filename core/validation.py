@@ -22,7 +22,7 @@ import difflib
 import math
 import re
 import types
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Annotated, Any, Literal, TypeVar, Union, get_args, get_origin
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
@@ -118,8 +118,7 @@ def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[st
         current = _unwrap(current)
         members = _union_members(current)
         if members:
-            models = [m for m in members if _is_model(m)]
-            tagged = [m for m in models if str(part) in _tag_of(m)]
+            tagged = [m for m in members if _is_model(m) and str(part) in _tag_of(m)]
             if tagged:  # a discriminated union: pydantic puts the tag in the path; people do not
                 current = tagged[0]
                 continue
@@ -148,9 +147,9 @@ def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[st
         else:
             current = Any
     current = _unwrap(current)
-    members = [m for m in _union_members(current) if _is_model(m)]
-    if len(members) == 1:
-        current = members[0]
+    models = [m for m in _union_members(current) if _is_model(m)]
+    if len(models) == 1:
+        current = models[0]
     known: list[str] = list(current.model_fields) if _is_model(current) else []
     return path, known
 
@@ -168,7 +167,7 @@ def _expected(message: str) -> str:
     return message[:1].lower() + message[1:]
 
 
-def describe(error: dict[str, Any], root: type[BaseModel]) -> str:
+def describe(error: Mapping[str, Any], root: type[BaseModel]) -> str:
     """One pydantic error as ``PATH: what was expected`` (no file name)."""
     loc = tuple(error.get("loc", ()))
     kind = error.get("type", "")
@@ -224,7 +223,7 @@ def validate_document(model: type[M], data: Any, source: str, error: type[BadInp
         raise error(f"{source}: nested too deeply") from None
 
 
-def _order(error: dict[str, Any], data: Any) -> tuple[int, ...]:
+def _order(error: Mapping[str, Any], data: Any) -> tuple[int, ...]:
     """Errors in document order: the first in the file is reported (pydantic's own order is by field)."""
     key: list[int] = []
     node = data
