@@ -10,7 +10,8 @@ Ranges:
 =====================  =========================================================
 ``--tick-hz``          [0.01, 50] ticks per second (50 Hz is plenty for pure logic; below
                        0.01 Hz one tick period, 100 s, outlasts a run: 1e-9 Hz simulated for ever)
-timeouts (seconds)     finite, in (0, 3600]
+timeouts (seconds)     finite, in (0, 3600]; a run's ``--duration`` in (0, 86400]
+sensor rates (hertz)   finite, in (0, 100] (``ros sim --camera-hz``)
 ``--seed``             an integer in [0, 2**32)
 probabilities          finite, in [0, 1) (``--user-noise``: [0, 0.5))
 counts                 integers >= 1 with a per-option ceiling
@@ -73,6 +74,22 @@ def seconds(text: str) -> float:
     value = _float(text)
     if not 0.0 < value <= MAX_TIMEOUT_S:
         raise argparse.ArgumentTypeError(f"expected seconds in (0, {MAX_TIMEOUT_S:g}], got {excerpt(text)}")
+    return value
+
+
+def rate_hz(text: str) -> float:
+    """A rate of a sensor or a loop, in (0, 100] hertz."""
+    value = _float(text)
+    if not 0.0 < value <= 100.0:
+        raise argparse.ArgumentTypeError(f"expected a rate in (0, 100] Hz, got {excerpt(text)}")
+    return value
+
+
+def duration_s(text: str) -> float:
+    """A run's length, in (0, 1 day] seconds."""
+    value = _float(text)
+    if not 0.0 < value <= 86400.0:
+        raise argparse.ArgumentTypeError(f"expected seconds in (0, 86400], got {excerpt(text)}")
     return value
 
 

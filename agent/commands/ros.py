@@ -14,7 +14,9 @@ import signal
 import sys
 from typing import Any
 
+from agent.commands import options
 from core.errors import BadInputError, TaskFailedError
+from core.inputs import check_output_file
 
 ROLES = ("sim", "agent", "voice")
 AGENT_USERS = ("sim", "text", "ros")
@@ -44,6 +46,9 @@ def handle_sim(args: argparse.Namespace) -> int:
     require_rclpy()
     from agent.report import ObjectEntry, RunReport
     from sim.ros_node import SimNode, SimNodeSettings
+
+    if args.report is not None:
+        check_output_file(args.report, "report")
 
     scene = _load_scene(args.scene)
     if args.camera_frames is not None and args.camera_frames < 0:
@@ -115,6 +120,10 @@ def handle_agent(args: argparse.Namespace) -> int:
 
     require_rclpy()
     import numpy as np
+
+    for path, what in ((args.report, "report"), (args.stats, "link statistics")):
+        if path is not None:
+            check_output_file(path, what)
 
     from agent.commands.run import (
         check_intended_marks,
@@ -197,6 +206,11 @@ def handle_voice(args: argparse.Namespace) -> int:
 
     require_rclpy()
     from agent.ros.voice import VoiceNodeSettings, serve_voice
+
+    if args.answers is not None:
+        from agent.users.answers import read_answers
+
+        read_answers(args.answers)
     from agent.users.voice import ChannelSetupError, SpeechSettings
     from speech.errors import SpeechError
 
@@ -242,12 +256,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--realtime", action="store_true", help="pace to the wall clock (no /clock is published)")
     sim.add_argument("--report", metavar="FILE", help="on exit, write every object's start and end (JSON)")
     sim.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi")
-    sim.add_argument("--seed", type=int, default=0)
-    sim.add_argument("--slip-probability", type=float, default=0.0, metavar="P")
-    sim.add_argument("--camera-hz", type=float, default=2.0, help="camera frames per second of the node's clock")
+    sim.add_argument("--seed", type=options.seed, default=0)
+    sim.add_argument("--slip-probability", type=options.probability_below(1.0), default=0.0, metavar="P")
+    sim.add_argument("--camera-hz", type=options.rate_hz, default=2.0, help="camera frames per second of the node's clock")
     sim.add_argument("--camera-frames", type=int, metavar="N",
                      help="fault injection: the camera stops after N frames to a subscriber")
-    sim.add_argument("--duration", type=float, metavar="S", help="end after S wall seconds (default: on a signal)")
+    sim.add_argument("--duration", type=options.duration_s, metavar="S", help="end after S wall seconds (default: on a signal)")
     sim.set_defaults(handler=handle)
 
     agent = roles.add_parser("agent", help="the learned tree, acting and asking over ROS 2")
@@ -256,12 +270,12 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help="sim: a simulated person (needs --scene); text: the keyboard; ros: the dialogue topics")
     agent.add_argument("--scene", help="the scene file the simulated person reads the meant objects from")
     agent.add_argument("--policy", choices=("paper", "split"), default="paper")
-    agent.add_argument("--seed", type=int, default=0)
-    agent.add_argument("--tick-hz", type=float, default=0.4)
-    agent.add_argument("--listen-timeout", type=float, default=8.0, metavar="S")
-    agent.add_argument("--connect-timeout", type=float, default=60.0, metavar="S",
+    agent.add_argument("--seed", type=options.seed, default=0)
+    agent.add_argument("--tick-hz", type=options.tick_hz, default=0.4)
+    agent.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    agent.add_argument("--connect-timeout", type=options.seconds, default=60.0, metavar="S",
                        help="wall seconds to wait for the robot node")
-    agent.add_argument("--link-timeout", type=float, default=5.0, metavar="S",
+    agent.add_argument("--link-timeout", type=options.seconds, default=5.0, metavar="S",
                        help="wall seconds of silence after which the robot node is taken for gone")
     agent.add_argument("--detector", choices=("sim", "detr"), default="sim",
                        help="sim: the segmentation topic (a simulator's); detr: a DETR checkpoint on the colour image")
@@ -276,5 +290,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     voice.add_argument("--answers", metavar="FILE", help="replay answers (one per line, text or WAV paths)")
     voice.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto")
     voice.add_argument("--vosk-model", metavar="DIR")
-    voice.add_argument("--listen-timeout", type=float, default=8.0, metavar="S")
+    voice.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
     voice.set_defaults(handler=handle)
