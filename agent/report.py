@@ -7,18 +7,22 @@
 from __future__ import annotations
 
 import json
+import logging
 import os
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from typing import Annotated
+from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import Field, ValidationError
 
 from core.atomic_io import atomic_write_text
 from core.errors import BadInputError
 from core.inputs import read_input_text
 from core.validation import FiniteFloat, Flag, StrictModel, validate_document
+
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -61,9 +65,12 @@ class RunReport:
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the report atomically; it is checked against :class:`ReportFile` first (a report that
-        breaks its own schema is a bug of ours, and must not reach the reader)."""
+        breaks its own schema is a bug of ours: logged, and tests/test_schemas.py keeps the two in step)."""
         body = asdict(self)
-        ReportFile.model_validate(body)
+        try:
+            ReportFile.model_validate(body)
+        except ValidationError as exc:  # a bug of ours; the run's result is still written, not lost
+            log.error("the report breaks its schema (agent.report.ReportFile): %s", str(exc).splitlines()[0])
         atomic_write_text(path, json.dumps(body, indent=2) + "\n")
 
 
@@ -105,6 +112,8 @@ class ReportFile(StrictModel):
     transcript: list[dict[str, Any]] = []
     events: list[dict[str, Any]] = []
     tree_status: dict[str, str] = {}
+    relations: Literal["analytic", "learned"] = "analytic"
+    beliefs: list[dict[str, Any]] = []
 
 
 def load_report(path: str | os.PathLike[str]) -> ReportFile:

@@ -66,3 +66,11 @@ def test_the_tree_schema_has_every_node_kind_with_exactly_its_parameters() -> No
     for kind, info in NODE_KINDS.items():
         fields = [f for f in by_kind[kind.value].model_fields if f not in ("type", "children")]
         assert fields == list(info.params), kind
+
+
+def test_the_report_schema_has_every_field_the_run_report_writes() -> None:
+    from dataclasses import fields
+
+    from agent.report import ReportFile, RunReport
+
+    assert [f.name for f in fields(RunReport)] == list(ReportFile.model_fields)
