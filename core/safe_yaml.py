@@ -87,13 +87,20 @@ class _StrictLoader(yaml.SafeLoader):
 
 def load_yaml(text: str, source: str, error: type[BadInputError] = YamlError, max_depth: int = MAX_DEPTH) -> Any:
     """Parse ``text`` (from ``source``, for messages) with the strict loader; ``error`` on any problem."""
-    loader = _StrictLoader(text)
+    try:
+        loader = _StrictLoader(text)  # the reader checks every character here, before parsing
+    except yaml.reader.ReaderError as exc:
+        raise error(f"{source}: character {exc.position}: #x{exc.character:04x} is a control character YAML "
+                    "does not allow") from None
     loader.max_depth = max_depth
     try:
         return loader.get_single_data()
     except _Refused as exc:
         where = f"line {exc.line}: " if exc.line else ""
         raise error(f"{source}: {where}{exc.message}") from None
+    except yaml.reader.ReaderError as exc:
+        raise error(f"{source}: character {exc.position}: #x{exc.character:04x} is a control character YAML "
+                    "does not allow") from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}: " if mark is not None else ""

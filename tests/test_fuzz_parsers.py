@@ -241,6 +241,7 @@ SCENE_EXAMPLES = (
 TREE_EXAMPLES = ("format: clarify-bt-tree/1\nroot: &r {type: sequence, children: [*r]}\n",)
 ACTION_EXAMPLES = (  # found by the slow run: a key with a line break made a two-line message
     {**ACTION, "vec_pos": {**ACTION["vec_pos"], "\n": None}},
+    "\x1f",  # found by the slow run: a control character made PyYAML's reader raise outside the guard (exit 3)
 )
 WAV_EXAMPLES = (
     (FILES / "wav_zero_channels.wav").read_bytes(),  # ZeroDivisionError once

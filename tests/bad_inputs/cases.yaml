@@ -136,3 +136,5 @@
 - {name: learn a file, argv: [learn, "{tree}"], message: 'not a folder of demonstrations'}
 - {name: an empty output path, argv: [export, "{tree}", --format, paper, -o, ""], message: 'no exported tree file given \(an empty path\)'}
 - {name: record-demos into the object itself, argv: [record-demos, --target, banana, -o, "{tmp}/d"], message: "--object and --target are both 'banana'"}
+- {name: a control character in a scene (found by fuzzing), argv: [run, --tree, "{tree}", --scene, "{files}/scene_control_char.yaml"],
+   message: 'scene_control_char.yaml: character 30: #x001f is a control character YAML does not allow'}
