@@ -118,7 +118,7 @@ def _parse(data: object, source: str) -> Scene:
             if event.remove >= len(objects):
                 raise SceneError(f"{source}: events[{i}].remove: expected the index of an object "
                                  f"(0..{len(objects) - 1}), got {event.remove}")
-        extra["events"] = [e.model_dump() for e in doc.events]
+        extra["events"] = [e.model_dump(exclude_none=True) for e in doc.events]
     return Scene(objects, (float(user_xy[0]), float(user_xy[1])), source, extra)
 
 

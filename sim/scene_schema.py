@@ -9,7 +9,7 @@ Keys (metres and degrees, base frame; the person's position defines left and rig
 
     objects:   [{category, position: [x, y], yaw: 0, intended: false}, ...]   1 to MAX_OBJECTS
     user:      {position: [x, y]}                                               optional
-    events:    [{at_question: N, remove: INDEX}, ...]                           optional (agent.scenario)
+    events:    [{at_s: S | during_question: N | at_question: N, remove: INDEX}]  optional (agent.scenario)
 """
 
 from __future__ import annotations
@@ -17,11 +17,13 @@ from __future__ import annotations
 import difflib
 from typing import Annotated
 
-from pydantic import AfterValidator, Field
+from pydantic import AfterValidator, Field, model_validator
 
 from core.validation import FiniteFloat, Flag, StrictInteger, StrictModel, Text
 from sim.objects import CATEGORIES
 
+#: The moments an event may be tied to (agent.scenario.WHEN_KEYS; exactly one per event).
+WHEN_KEYS = ("at_s", "during_question", "at_question")
 #: The most objects a scene may have (the table holds about a dozen).
 MAX_OBJECTS = 32
 #: Coordinates further than this from the base are no scene of ours (metres).
@@ -69,10 +71,22 @@ class UserSpec(StrictModel):
 
 
 class EventSpec(StrictModel):
-    """Instead of answering question ``at_question`` (1-based), the person takes ``objects[remove]`` away."""
+    """The person takes ``objects[remove]`` away at one moment (agent.scenario): ``at_s`` clock seconds
+    into the run, ``during_question`` N (while it is asked, then answers it) or ``at_question`` N
+    (instead of answering it); questions count from 1."""
 
-    at_question: Annotated[StrictInteger, Field(ge=1, le=1000)]
+    at_s: Annotated[FiniteFloat, Field(ge=0.0, lt=1e6)] | None = None
+    during_question: Annotated[StrictInteger, Field(ge=1, le=1000)] | None = None
+    at_question: Annotated[StrictInteger, Field(ge=1, le=1000)] | None = None
     remove: Annotated[StrictInteger, Field(ge=0, lt=MAX_OBJECTS)]
+
+    @model_validator(mode="after")
+    def _one_moment(self) -> EventSpec:
+        given = [k for k in WHEN_KEYS if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(f"expected exactly one of {', '.join(WHEN_KEYS)}, got "
+                             f"{', '.join(given) if given else 'none'}")
+        return self
 
 
 class SceneFile(StrictModel):

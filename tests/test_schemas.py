@@ -74,3 +74,10 @@ def test_the_report_schema_has_every_field_the_run_report_writes() -> None:
     from agent.report import ReportFile, RunReport
 
     assert [f.name for f in fields(RunReport)] == list(ReportFile.model_fields)
+
+
+def test_the_scene_schema_knows_the_moments_the_scenario_knows() -> None:
+    from agent.scenario import WHEN_KEYS
+    from sim import scene_schema
+
+    assert scene_schema.WHEN_KEYS == WHEN_KEYS
