@@ -41,8 +41,10 @@ from typing import Any
 
 import numpy as np
 
+from agent.commands import options
 from core.atomic_io import atomic_write_text
 from core.errors import BadInputError
+from core.inputs import check_output_file
 
 EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
 USER_AXIS = ("sim", "sim-voice")
@@ -208,10 +210,9 @@ def handle(args: argparse.Namespace) -> int:
     from sim.demonstrator import record_demonstrations
     from sim.scene import demonstration_scene
 
-    if args.rounds < 1:
-        raise BadInputError(f"--rounds must be at least 1, got {args.rounds}")
-    if args.jobs < 1:
-        raise BadInputError(f"--jobs must be at least 1, got {args.jobs}")
+    for path, what in ((args.json, "benchmark JSON"), (args.plot, "plot")):
+        if path is not None:
+            check_output_file(path, what)
     experiments = _axis(args.experiment, EXPERIMENT_AXIS, "experiment")
     users = _axis(args.user, USER_AXIS, "user")
     policies = _axis(args.policy, POLICY_AXIS, "policy")
@@ -349,15 +350,15 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
 def register(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("bench", help="the paper's experiments over many random scenes", description=__doc__,
                             formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--rounds", type=int, default=2, help="random scenes per experiment (default 2)")
+    parser.add_argument("--rounds", type=options.count(1000), default=2, help="random scenes per experiment (default 2)")
     parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
     parser.add_argument("--user", metavar="LIST", help="comma-separated, of sim, sim-voice (default both)")
     parser.add_argument("--policy", metavar="LIST", help="comma-separated, of paper, split (default both)")
     parser.add_argument("--relations", metavar="LIST", help="comma-separated, of analytic, learned (default both)")
     parser.add_argument("--noise", metavar="LIST", help="answer noise levels, comma-separated (default 0,0.1)")
-    parser.add_argument("--jobs", type=int, default=1, help="processes to run rounds in (default 1)")
+    parser.add_argument("--jobs", type=options.count(64), default=1, help="processes to run rounds in (default 1)")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=options.seed, default=0)
     parser.add_argument("--no-demo-run", dest="demo_run", action="store_false",
                         help="skip the run of the built-in experiment c that demo_wall_s needs")
     parser.add_argument("--json", metavar="F", help='write {"rows": [...], "figures": {...}} here')
