@@ -88,6 +88,7 @@ class QuestionRecord(StrictModel):
     candidates: list[str]
     heard: str
     intent: str
+    heard_by: str = ""
 
 
 class ObjectRecord(StrictModel):

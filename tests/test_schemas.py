@@ -73,7 +73,10 @@ def test_the_report_schema_has_every_field_the_run_report_writes() -> None:
 
     from agent.report import ReportFile, RunReport
 
-    assert [f.name for f in fields(RunReport)] == list(ReportFile.model_fields)
+    from agent.report import ObjectEntry, ObjectRecord, QuestionEntry, QuestionRecord
+
+    for dataclass_, model in ((RunReport, ReportFile), (QuestionEntry, QuestionRecord), (ObjectEntry, ObjectRecord)):
+        assert [f.name for f in fields(dataclass_)] == list(model.model_fields), model
 
 
 def test_the_scene_schema_knows_the_moments_the_scenario_knows() -> None:
