@@ -34,7 +34,7 @@ class YamlError(BadInputError, ValueError):
     """A YAML text that is malformed or uses what our formats refuse (aliases, duplicate keys)."""
 
 
-class _Refused(Exception):
+class _RefusedError(Exception):
     """Raised inside the loader; turned into the caller's error with the file name."""
 
     def __init__(self, line: int | None, message: str) -> None:
@@ -55,13 +55,13 @@ class _StrictLoader(yaml.SafeLoader):
     def compose_node(self, parent: yaml.Node | None, index: int) -> yaml.Node | None:
         if self.check_event(yaml.AliasEvent):
             event = self.peek_event()  # type: ignore[no-untyped-call]
-            raise _Refused(event.start_mark.line + 1,
+            raise _RefusedError(event.start_mark.line + 1,
                            f"aliases (*{str(event.anchor)[:20]}) are not accepted; write the value out")
         if self.check_event(yaml.MappingStartEvent, yaml.SequenceStartEvent):
             self._depth += 1
             if self._depth > self.max_depth:
                 event = self.peek_event()  # type: ignore[no-untyped-call]
-                raise _Refused(event.start_mark.line + 1, f"nested more than {self.max_depth} levels deep")
+                raise _RefusedError(event.start_mark.line + 1, f"nested more than {self.max_depth} levels deep")
             try:
                 return super().compose_node(parent, index)
             finally:
@@ -73,14 +73,14 @@ class _StrictLoader(yaml.SafeLoader):
         for key_node, _ in node.value:
             line = key_node.start_mark.line + 1
             if key_node.tag == "tag:yaml.org,2002:merge":
-                raise _Refused(line, "merge keys (<<) are not accepted; write the keys out")
+                raise _RefusedError(line, "merge keys (<<) are not accepted; write the keys out")
             key = self.construct_object(key_node, deep=True)
             try:
                 hash(key)
             except TypeError:
-                raise _Refused(line, "a mapping key must be a plain value, not a list or mapping") from None
+                raise _RefusedError(line, "a mapping key must be a plain value, not a list or mapping") from None
             if key in seen:
-                raise _Refused(line, f"key {excerpt(key)} given twice (lines {seen[key]} and {line})")
+                raise _RefusedError(line, f"key {excerpt(key)} given twice (lines {seen[key]} and {line})")
             seen[key] = line
         return super().construct_mapping(node, deep=deep)
 
@@ -95,7 +95,7 @@ def load_yaml(text: str, source: str, error: type[BadInputError] = YamlError, ma
     loader.max_depth = max_depth
     try:
         return loader.get_single_data()
-    except _Refused as exc:
+    except _RefusedError as exc:
         where = f"line {exc.line}: " if exc.line else ""
         raise error(f"{source}: {where}{exc.message}") from None
     except yaml.reader.ReaderError as exc:

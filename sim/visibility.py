@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from core.clock import SimClock
 from sim.camera import CameraMount, SimCamera
 from sim.scene import Scene, PlacedObject
+from vision.camera import CameraFrame
 from vision.detectors import SegmentationDetector, detection_from_mask, mask_bbox
 
 #: The run's camera image (agent.runtime.RunSettings.camera_size).
@@ -80,7 +81,7 @@ class ViewChecker:
                 unseen.append(Unseen(obj, "seen, but the camera's view of it gives no grasp frame"))
         return unseen
 
-    def _frame(self, scene: Scene | None):
+    def _frame(self, scene: Scene | None) -> CameraFrame:
         if scene is not None and scene is not self.scene:
             self.world.physics.call_sync(self.world.reset_scene, scene)
             self.scene = scene

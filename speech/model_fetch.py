@@ -27,7 +27,7 @@ import urllib.request
 import zipfile
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path, PurePosixPath
+from pathlib import Path
 
 from speech.errors import ModelFetchError
 from speech.recognizers.factory import VOSK_MODEL_NAME, is_vosk_model, vosk_cache_dir
