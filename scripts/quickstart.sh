@@ -78,4 +78,8 @@ say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 "$venv/bin/mypy"
 jobs="${CLARIFY_BT_TEST_JOBS:-auto}"
 "$venv/bin/python" -m pytest -n "$jobs" -m "not slow" -q "$@"
-"$venv/bin/python" -m pytest -n "$jobs" -m slow -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
+# PyBullet's window tests play a person's mouse and keys with xdotool: alone, so the window keeps its
+# frame rate (beside another worker, key taps were missed).
+window_tests=tests/sim/test_sim_leadthrough_window.py
+"$venv/bin/python" -m pytest -n "$jobs" -m slow -q --ignore="$window_tests" "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
+"$venv/bin/python" -m pytest -m slow -q "$window_tests" "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
