@@ -161,6 +161,11 @@ def check_output_file(path: str | os.PathLike[str], what: str,
         ancestor = _nearest_existing(target.parent if str(target.parent) else Path("."))
     except OSError as exc:
         raise error(f"{name}: cannot write the {what} there ({exc.__class__.__name__})") from exc
+    _require_writable_folder(name, ancestor, what, error)
+
+
+def _require_writable_folder(name: str, ancestor: Path, what: str, error: type[BadInputError]) -> None:
+    """The nearest existing ancestor of an output path must be a folder we may write in."""
     if not ancestor.is_dir():
         raise error(f"{name}: {ancestor} is not a folder, so the {what} cannot be written there")
     if not os.access(ancestor, os.W_OK | os.X_OK):
@@ -183,7 +188,4 @@ def check_output_dir(path: str | os.PathLike[str], what: str, force: bool = Fals
         ancestor = _nearest_existing(target.parent if str(target.parent) else Path("."))
     except OSError as exc:
         raise error(f"{name}: cannot write the {what} there ({exc.__class__.__name__})") from exc
-    if not ancestor.is_dir():
-        raise error(f"{name}: {ancestor} is not a folder, so the {what} cannot be written there")
-    if not os.access(ancestor, os.W_OK | os.X_OK):
-        raise error(f"{name}: cannot write in {ancestor} (permission denied)")
+    _require_writable_folder(name, ancestor, what, error)
