@@ -10,16 +10,14 @@ import json
 import logging
 import os
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import Annotated, Any, Literal
 
-from typing import Annotated, Literal
-
-from pydantic import Field, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
 
 from core.atomic_io import atomic_write_text
 from core.errors import BadInputError
 from core.inputs import read_input_text
-from core.validation import FiniteFloat, Flag, StrictModel, validate_document
+from core.validation import flag, real_number, validate_document
 
 
 log = logging.getLogger(__name__)
@@ -78,12 +76,19 @@ class ReportError(BadInputError, ValueError):
     """A report file that does not follow the format."""
 
 
-_Position = Annotated[list[FiniteFloat], Field(min_length=2, max_length=3)]
+class ReportModel(BaseModel):
+    """A part of the report: unknown keys refused, nothing coerced, frozen."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+_Number = Annotated[float, BeforeValidator(real_number), Field(allow_inf_nan=False)]
+_Position = Annotated[list[_Number], Field(min_length=2, max_length=3)]
 _Count = Annotated[int, Field(ge=0)]
-_Seconds = Annotated[FiniteFloat, Field(ge=0.0)]
+_Seconds = Annotated[_Number, Field(ge=0.0)]
 
 
-class QuestionRecord(StrictModel):
+class QuestionRecord(ReportModel):
     text: str
     candidates: list[str]
     heard: str
@@ -91,16 +96,16 @@ class QuestionRecord(StrictModel):
     heard_by: str = ""
 
 
-class ObjectRecord(StrictModel):
+class ObjectRecord(ReportModel):
     category: str
     start: _Position
     end: _Position
 
 
-class ReportFile(StrictModel):
+class ReportFile(ReportModel):
     """The report's schema (DESIGN.md, contract): what ``run --report`` writes and readers may rely on."""
 
-    success: Flag
+    success: Annotated[bool, BeforeValidator(flag)]
     error: str | None
     questions: list[QuestionRecord]
     resolved: dict[str, str]

@@ -16,9 +16,9 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal, Union
 
-from pydantic import AfterValidator, Field
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field
 
-from core.validation import FiniteFloat, StrictModel, Text
+from core.validation import real_number, text
 
 FORMAT = "clarify-bt-tree/1"
 #: Positions further than this from their frame's origin are no tree of ours (metres).
@@ -40,6 +40,15 @@ def _quaternion(value: tuple[float, float, float, float]) -> tuple[float, float,
     return value
 
 
+class TreeModel(BaseModel):
+    """A part of a tree file: unknown keys refused, nothing coerced, frozen."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+# The value types (core.validation's checks, run before pydantic's own: no string as a number).
+FiniteFloat = Annotated[float, BeforeValidator(real_number), Field(allow_inf_nan=False)]
+Text = Annotated[str, BeforeValidator(text), Field(max_length=200)]
 Name = Annotated[Text, AfterValidator(_name), Field(max_length=64)]
 Offset = Annotated[FiniteFloat, Field(ge=-MAX_OFFSET_M, le=MAX_OFFSET_M)]
 Position = Annotated[tuple[Offset, Offset, Offset],
@@ -49,44 +58,44 @@ Orientation = Annotated[tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat
 Tolerance = Annotated[FiniteFloat, Field(gt=0.0, le=1.0, description="radius in metres")]
 
 
-class SequenceNode(StrictModel):
+class SequenceNode(TreeModel):
     """Ticks its children in order (reactive: memory=False); fails at the first failure."""
 
     type: Literal["sequence"]
     children: list[Node] = Field(min_length=1, max_length=MAX_CHILDREN)
 
 
-class FallbackNode(StrictModel):
+class FallbackNode(TreeModel):
     """Ticks its children in order; succeeds at the first success."""
 
     type: Literal["fallback"]
     children: list[Node] = Field(min_length=1, max_length=MAX_CHILDREN)
 
 
-class SceneClearNode(StrictModel):
+class SceneClearNode(TreeModel):
     type: Literal["scene_clear"]
 
 
-class DisambiguateNode(StrictModel):
+class DisambiguateNode(TreeModel):
     type: Literal["disambiguate"]
 
 
-class GripperOpenNode(StrictModel):
+class GripperOpenNode(TreeModel):
     type: Literal["gripper_open"]
 
 
-class OpenGripperNode(StrictModel):
+class OpenGripperNode(TreeModel):
     type: Literal["open_gripper"]
 
 
-class InGripperNode(StrictModel):
+class InGripperNode(TreeModel):
     """``object: none`` means the gripper holds nothing."""
 
     type: Literal["in_gripper"]
     object: Name
 
 
-class ObjectRoughlyAtNode(StrictModel):
+class ObjectRoughlyAtNode(TreeModel):
     type: Literal["object_roughly_at"]
     object: Name
     frame: Name
@@ -95,14 +104,14 @@ class ObjectRoughlyAtNode(StrictModel):
     shape: Literal["sphere", "cylinder"]
 
 
-class PickNode(StrictModel):
+class PickNode(TreeModel):
     type: Literal["pick"]
     object: Name
     position: Position
     orientation: Orientation
 
 
-class PlaceNode(StrictModel):
+class PlaceNode(TreeModel):
     type: Literal["place"]
     object: Name
     frame: Name
@@ -110,7 +119,7 @@ class PlaceNode(StrictModel):
     orientation: Orientation
 
 
-class DropNode(StrictModel):
+class DropNode(TreeModel):
     type: Literal["drop"]
     object: Name
     frame: Name
@@ -128,14 +137,14 @@ SequenceNode.model_rebuild()
 FallbackNode.model_rebuild()
 
 
-class TreeFile(StrictModel):
+class TreeFile(TreeModel):
     """A learned tree as ``clarify-bt learn`` saves it."""
 
     format: Literal["clarify-bt-tree/1"]
     root: Node
 
 
-class NodeDocument(StrictModel):
+class NodeDocument(TreeModel):
     """One node on its own (``NodeSpec.from_dict``)."""
 
     node: Node

@@ -14,23 +14,22 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Literal, TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, Field
 
 from core.atomic_io import atomic_write_text
 from core.errors import BadInputError
 from core.inputs import excerpt
 from core.pose import Pose
 from core.safe_yaml import load_yaml_file
-from core.validation import FiniteFloat, StrictInteger, StrictModel, Text, validate_document
+from core.validation import integer, one_line, path_text, real_number, text, unknown_key
 
-M = TypeVar("M", bound=BaseModel)
+T = TypeVar("T")
 
 ACTION_TYPES = ("pick", "place", "drop")
 _DEMO_DIR = re.compile(r"^demo(\d+)$")
@@ -71,36 +70,161 @@ class DemonstrationSet:
 MAX_DEMONSTRATIONS = 1000
 MAX_ACTIONS = 100
 MAX_FRAMES = 64
-
-_Name = Annotated[Text, Field(min_length=1, max_length=100)]
-_Position = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
-_Quaternion = tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat]
+#: The longest frame name (characters).
+MAX_NAME_CHARS = 100
 
 
-class InfoFile(StrictModel):
+# -- the two documents, checked by plain code ---------------------------------------------------
+# Why no schema library: the format is two small mappings, and core stands on stdlib, numpy and
+# PyYAML only. The messages are the other formats' (core.validation): ``FILE: PATH: expected …`` for
+# the first problem in the document's own order, a missing key after the keys that are there.
+
+Loc = tuple[int | str, ...]
+Check = Callable[[object, Loc], Any]
+
+
+class _DocumentError(Exception):
+    """Where in a document ("" when the message says it) and what was expected; one DemonstrationError."""
+
+    def __init__(self, where: str, message: str) -> None:
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+def _at(loc: Loc) -> str:
+    return path_text(loc) or "top level"
+
+
+def _checked(check: Callable[[object], T], value: object, loc: Loc) -> T:
+    try:
+        return check(value)
+    except ValueError as exc:
+        raise _DocumentError(_at(loc), str(exc)) from None
+
+
+def _sized(value: list[Any] | dict[Any, Any], loc: Loc, kind: str, low: int, high: int) -> None:
+    if len(value) < low:
+        items = "item" if low == 1 else "items"
+        raise _DocumentError(_at(loc), f"{kind} should have at least {low} {items}, not {len(value)}, got {excerpt(value)}")
+    if len(value) > high:
+        raise _DocumentError(_at(loc), f"{kind} should have at most {high} items, not {len(value)}, got {excerpt(value)}")
+
+
+def _mapping(data: object, loc: Loc, fields: Mapping[str, Check], required: tuple[str, ...]) -> dict[str, Any]:
+    """The checked values of a mapping that may hold only the keys of ``fields``, and must hold ``required``."""
+    if not isinstance(data, dict):
+        raise _DocumentError(_at(loc), f"expected a mapping, got {excerpt(data)}")
+    values: dict[str, Any] = {}
+    for key, value in data.items():
+        if not isinstance(key, str) or key not in fields:
+            raise _DocumentError(path_text(loc), unknown_key(key, list(fields)))
+        values[key] = fields[key](value, (*loc, key))
+    for key in required:
+        if key not in data:
+            raise _DocumentError(_at(loc), f"missing key {key!r}")
+    return values
+
+
+def _name(value: object, loc: Loc) -> str:
+    name = _checked(text, value, loc)
+    if not 1 <= len(name) <= MAX_NAME_CHARS:
+        raise _DocumentError(_at(loc), f"expected a name of 1 to {MAX_NAME_CHARS} characters, got {excerpt(name)}")
+    return name
+
+
+def _optional(check: Check) -> Check:
+    return lambda value, loc: None if value is None else check(value, loc)
+
+
+def _names(value: object, loc: Loc) -> tuple[str, ...]:
+    if not isinstance(value, list):
+        raise _DocumentError(_at(loc), f"expected a list, got {excerpt(value)}")
+    _sized(value, loc, "list", 1, MAX_FRAMES)
+    return tuple(_name(item, (*loc, k)) for k, item in enumerate(value))
+
+
+def _count(value: object, loc: Loc) -> int:
+    count = _checked(integer, value, loc)
+    if count < 1:
+        raise _DocumentError(_at(loc), f"expected greater than or equal to 1, got {count}")
+    if count > MAX_DEMONSTRATIONS:
+        raise _DocumentError(_at(loc), f"expected less than or equal to {MAX_DEMONSTRATIONS}, got {count}")
+    return count
+
+
+def _action_type(value: object, loc: Loc) -> str:
+    if not isinstance(value, str) or value not in ACTION_TYPES:
+        raise _DocumentError(_at(loc), f"expected 'pick', 'place' or 'drop', got {excerpt(value)}")
+    return value
+
+
+def _vectors(size: int) -> Check:
+    """A mapping frame name -> ``size`` finite numbers (a position, or a quaternion)."""
+
+    def vector(value: object, loc: Loc) -> tuple[float, ...]:
+        if not isinstance(value, list | tuple):
+            raise _DocumentError(_at(loc), f"expected a list, got {excerpt(value)}")
+        if len(value) > size:
+            raise _DocumentError(_at(loc), f"tuple should have at most {size} items, not {len(value)}, got {excerpt(value)}")
+        if len(value) < size:
+            raise _DocumentError(_at(loc), f"too few items (item [{len(value)}] is missing)")
+        return tuple(_checked(real_number, item, (*loc, k)) for k, item in enumerate(value))
+
+    def vectors(value: object, loc: Loc) -> dict[str, tuple[float, ...]]:
+        if not isinstance(value, dict):
+            raise _DocumentError(_at(loc), f"expected a mapping, got {excerpt(value)}")
+        _sized(value, loc, "dictionary", 0, MAX_FRAMES)
+        checked: dict[str, tuple[float, ...]] = {}
+        for frame, given in value.items():
+            if not isinstance(frame, str) or not 1 <= len(frame) <= MAX_NAME_CHARS:
+                raise _DocumentError(_at(loc), f"{excerpt(frame)} is not a frame name (expected text of 1 to "
+                                         f"{MAX_NAME_CHARS} characters)")
+            checked[frame] = vector(given, (*loc, frame))
+        return checked
+
+    return vectors
+
+
+@dataclass(frozen=True)
+class InfoFile:
     """``info.yaml``: the candidate frames; ``demonstrations`` (written by clarify-bt) is how many demoN
     folders belong to the set, so a folder mixed from two recordings is refused."""
 
-    frames: list[_Name] = Field(min_length=1, max_length=MAX_FRAMES)
-    default_frame: _Name | None = None
-    demonstrations: Annotated[StrictInteger, Field(ge=1, le=MAX_DEMONSTRATIONS)] | None = None
+    frames: tuple[str, ...]
+    default_frame: str | None = None
+    demonstrations: int | None = None
+
+    @staticmethod
+    def check(data: object) -> InfoFile:
+        return InfoFile(**_mapping(data, (), {"frames": _names, "default_frame": _optional(_name),
+                                              "demonstrations": _optional(_count)}, ("frames",)))
 
 
-class ActionFile(StrictModel):
+@dataclass(frozen=True)
+class ActionFile:
     """``demoN/data_K.yaml``: one action, the end effector in every frame (metres; x, y, z, w)."""
 
-    type: Literal["pick", "place", "drop"]
-    vec_pos: dict[_Name, _Position] = Field(max_length=MAX_FRAMES)
-    vec_quat: dict[_Name, _Quaternion] = Field(max_length=MAX_FRAMES)
+    type: str
+    vec_pos: dict[str, tuple[float, ...]]
+    vec_quat: dict[str, tuple[float, ...]]
+
+    @staticmethod
+    def check(data: object) -> ActionFile:
+        return ActionFile(**_mapping(data, (), {"type": _action_type, "vec_pos": _vectors(3),
+                                                "vec_quat": _vectors(4)}, ("type", "vec_pos", "vec_quat")))
 
 
-def _read_yaml(path: Path, model: type[M]) -> M:
-    return validate_document(model, load_yaml_file(path, "demonstration", DemonstrationError), str(path),
-                             DemonstrationError)
+def _read_yaml(path: Path, check: Callable[[object], T]) -> T:
+    data = load_yaml_file(path, "demonstration", DemonstrationError)
+    if data is None:
+        raise DemonstrationError(f"{path}: the document is empty; expected a mapping")
+    try:
+        return check(data)
+    except _DocumentError as exc:
+        raise DemonstrationError(one_line(f"{path}: {exc}")) from None
 
 
 def load_action(path: Path, frames: Iterable[str]) -> DemonstratedAction:
-    data = _read_yaml(path, ActionFile)
+    data = _read_yaml(path, ActionFile.check)
     wanted = list(frames)
     poses: dict[str, Pose] = {}
     for field_name, given in (("vec_pos", data.vec_pos), ("vec_quat", data.vec_quat)):
@@ -129,7 +253,7 @@ def load_demonstrations(root: str | os.PathLike[str]) -> DemonstrationSet:
     root_path = Path(root)
     if not root_path.is_dir():
         raise DemonstrationError(f"{root_path}: not a folder of demonstrations")
-    info = _read_yaml(root_path / "info.yaml", InfoFile)
+    info = _read_yaml(root_path / "info.yaml", InfoFile.check)
     frames = tuple(info.frames)
     duplicated = sorted({f for f in frames if frames.count(f) > 1})
     if duplicated:

@@ -1,19 +1,24 @@
-"""Schemas for our file formats: shared field types, and pydantic errors turned into one line.
+"""Checks and messages the file formats share: value checks, one-line errors, JSON Schema tidy-up.
 
-Why pydantic 2: it is the ecosystem's default validation library, its models export JSON Schema
-(``docs/*.schema.json``, so editors check a scene or a tree as it is written), and its errors carry
-the path inside the document. Each format keeps its model next to its parser (``sim/scene_schema.py``,
-``bt/tree_schema.py``, ``core/demonstrations.py``, ``agent/report.py``); this module holds what they
-share:
+Why stdlib only: core stands on stdlib, numpy and PyYAML (DESIGN.md), so every package may import
+it without pulling in a validation library. The formats whose schemas are pydantic 2 models
+(``sim/scene_schema.py``, ``bt/tree_schema.py``, ``agent/report.py``: pydantic because its models
+export JSON Schema, ``docs/*.schema.json``, and its errors carry the path inside the document)
+import pydantic themselves and wrap the checks here in a line each
+(``Annotated[float, BeforeValidator(real_number), ...]``). This module reads pydantic's documented
+results duck-typed and never imports it: a *model* is a class with ``model_fields`` and
+``model_validate``, an *error* is one of the dicts ``ValidationError.errors()`` returns. The
+demonstration format (:mod:`core.demonstrations`) is small and checked by plain code with the same
+value checks and the same message style.
 
-- :data:`FiniteFloat` and friends: a real number, never a bool or a string, never NaN or infinite
-  (an integer of 400 digits is "out of range", not an ``OverflowError``);
-- :class:`StrictModel`: unknown keys refused (with the nearest known key), nothing coerced;
+- :func:`real_number`, :func:`integer`, :func:`text`, :func:`flag`: a real number, never a bool or a
+  string, never NaN or infinite (an integer of 400 digits is "out of range", not an
+  ``OverflowError``); an integer, never a bool; text, never a number; true or false, never 0/1;
 - :func:`validate_document`: validate parsed data against a model and raise the caller's
   :class:`core.errors.BadInputError` with one line: ``FILE: PATH: what was expected``, where PATH
-  is written as a person reads it (``objects[2].position[0]``; discriminator tags left out).
-
-pydantic is therefore one of core's allowed third-party imports (with numpy and PyYAML).
+  is written as a person reads it (:func:`path_text`: ``objects[2].position[0]``; discriminator tags
+  left out), for the problem that comes first in the document (:func:`document_order`);
+- :func:`schema_of`: a model's JSON Schema with standard keywords, a title and a description.
 """
 
 from __future__ import annotations
@@ -22,19 +27,19 @@ import difflib
 import math
 import re
 import types
-from collections.abc import Mapping, Sequence
-from typing import Annotated, Any, Literal, TypeVar, Union, get_args, get_origin
-
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Annotated, Any, Literal, TypeVar, Union, cast, get_args, get_origin
 
 from core.errors import BadInputError
 from core.inputs import excerpt
 
-M = TypeVar("M", bound=BaseModel)
+M = TypeVar("M")
 
 
-def _real_number(value: Any) -> float:
-    """A YAML/JSON number as float; bools, strings and huge integers refused (before pydantic)."""
+# -- value checks (a ValueError carries what was expected) ----------------------------------------
+
+def real_number(value: object) -> float:
+    """A YAML/JSON number as float; bools, strings, NaN, infinities and huge integers refused."""
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise ValueError(f"expected a number, got {excerpt(value)}")
     try:
@@ -46,41 +51,63 @@ def _real_number(value: Any) -> float:
     return number
 
 
-def _integer(value: Any) -> int:
+def integer(value: object) -> int:
+    """An integer, never a bool (YAML's ``true`` is not 1)."""
     if isinstance(value, bool) or not isinstance(value, int):
         raise ValueError(f"expected an integer, got {excerpt(value)}")
     return value
 
 
-def _text(value: Any) -> str:
+def text(value: object) -> str:
+    """A string, never a number."""
     if not isinstance(value, str):
         raise ValueError(f"expected text, got {excerpt(value)}")
     return value
 
 
-def _flag(value: Any) -> bool:
+def flag(value: object) -> bool:
+    """true or false, never 0/1/"yes"."""
     if not isinstance(value, bool):
         raise ValueError(f"expected true or false, got {excerpt(value)}")
     return value
 
 
-#: A finite real number (int or float in the file), never a bool or a string.
-FiniteFloat = Annotated[float, BeforeValidator(_real_number), Field(allow_inf_nan=False)]
-#: An integer, never a bool.
-StrictInteger = Annotated[int, BeforeValidator(_integer)]
-#: A string, never a number.
-Text = Annotated[str, BeforeValidator(_text), Field(max_length=200)]
-#: true or false, never 0/1/"yes".
-Flag = Annotated[bool, BeforeValidator(_flag)]
+# -- paths and messages -------------------------------------------------------------------------
+
+_PLAIN_KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_ .-]{0,60}")
 
 
-class StrictModel(BaseModel):
-    """A file-format model: unknown keys refused, frozen, validated on assignment."""
+def _step(path: str, part: int | str) -> str:
+    """``path`` one level deeper: ``[2]`` for an index, ``.key`` for a plain key, ``['…']`` for any other."""
+    if isinstance(part, int):
+        return f"{path}[{part}]"
+    if not _PLAIN_KEY.fullmatch(part):  # a key with a newline, a quote, 200 characters: quoted, cut
+        return f"{path}[{excerpt(part)}]"
+    return f"{path}.{part}" if path else part
 
-    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+def path_text(loc: Iterable[int | str]) -> str:
+    """A location in a document as a person reads it: ``objects[2].position[0]`` ("" for the top)."""
+    path = ""
+    for part in loc:
+        path = _step(path, part)
+    return path
 
 
-# -- error formatting ---------------------------------------------------------------------------
+def unknown_key(key: object, known: Sequence[str]) -> str:
+    """``unknown key 'usr'; did you mean 'user'? (known: objects, user, events)``."""
+    guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6) if isinstance(key, str) else []
+    hint = f"; did you mean {guess[0]!r}?" if guess else ""
+    return f"unknown key {excerpt(key)}{hint} (known: {', '.join(known)})"
+
+
+def one_line(message: str, limit: int = 300) -> str:
+    """``message`` with line breaks escaped and cut to ``limit`` characters (the contract: one short line)."""
+    line = message.replace("\r", "\\r").replace("\n", "\\n")
+    return line if len(line) <= limit else line[: limit - 1] + "…"
+
+
+# -- pydantic's errors, read duck-typed ---------------------------------------------------------
 
 def _unwrap(annotation: Any) -> Any:
     while get_origin(annotation) is Annotated:
@@ -89,7 +116,13 @@ def _unwrap(annotation: Any) -> Any:
 
 
 def _is_model(annotation: Any) -> bool:
-    return isinstance(annotation, type) and issubclass(annotation, BaseModel)
+    """A pydantic model class (what it is for us: a class with ``model_fields`` and ``model_validate``)."""
+    return isinstance(annotation, type) and hasattr(annotation, "model_fields") and hasattr(annotation,
+                                                                                           "model_validate")
+
+
+def _fields(model: Any) -> Mapping[str, Any]:
+    return cast(Mapping[str, Any], model.model_fields)
 
 
 def _union_members(annotation: Any) -> tuple[Any, ...]:
@@ -99,18 +132,15 @@ def _union_members(annotation: Any) -> tuple[Any, ...]:
     return ()
 
 
-def _tag_of(model: type[BaseModel], discriminator: str = "type") -> tuple[str, ...]:
-    field = model.model_fields.get(discriminator)
+def _tag_of(model: Any, discriminator: str = "type") -> tuple[str, ...]:
+    field = _fields(model).get(discriminator)
     if field is None:
         return ()
     annotation = _unwrap(field.annotation)
     return tuple(str(v) for v in get_args(annotation)) if get_origin(annotation) is Literal else ()
 
 
-_PLAIN_KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_ .-]{0,60}")
-
-
-def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[str]]:
+def _walk(root: Any, loc: Sequence[int | str]) -> tuple[str, list[str]]:
     """(the path as a person reads it, the keys known where the path ends)."""
     path = ""
     current: Any = root
@@ -126,7 +156,7 @@ def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[st
             current = non_none[0] if len(non_none) == 1 else Any
             current = _unwrap(current)
         if isinstance(part, int):
-            path += f"[{part}]"
+            path = _step(path, part)
             origin = get_origin(current)
             args = get_args(current)
             if origin in (list, tuple, Sequence) and args:
@@ -134,13 +164,9 @@ def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[st
             else:
                 current = Any
             continue
-        name = str(part)
-        if not _PLAIN_KEY.fullmatch(name):  # a key with a newline, a quote, 200 characters: quoted, cut
-            path += f"[{excerpt(name)}]"
-        else:
-            path += f".{name}" if path else name
+        path = _step(path, str(part))
         if _is_model(current):
-            field = current.model_fields.get(str(part))
+            field = _fields(current).get(str(part))
             current = field.annotation if field is not None else Any
         elif get_origin(current) is dict:
             current = get_args(current)[1] if get_args(current) else Any
@@ -150,12 +176,8 @@ def _walk(root: type[BaseModel], loc: Sequence[int | str]) -> tuple[str, list[st
     models = [m for m in _union_members(current) if _is_model(m)]
     if len(models) == 1:
         current = models[0]
-    known: list[str] = list(current.model_fields) if _is_model(current) else []
+    known: list[str] = list(_fields(current)) if _is_model(current) else []
     return path, known
-
-
-def _known_at(root: type[BaseModel], loc: Sequence[int | str]) -> list[str]:
-    return _walk(root, loc)[1]
 
 
 def _expected(message: str) -> str:
@@ -167,18 +189,15 @@ def _expected(message: str) -> str:
     return message[:1].lower() + message[1:]
 
 
-def describe(error: Mapping[str, Any], root: type[BaseModel]) -> str:
-    """One pydantic error as ``PATH: what was expected`` (no file name)."""
+def describe(error: Mapping[str, Any], root: type) -> str:
+    """One pydantic error dict (``ValidationError.errors()``) as ``PATH: what was expected`` (no file name)."""
     loc = tuple(error.get("loc", ()))
     kind = error.get("type", "")
     ctx = error.get("ctx") or {}
     if kind == "extra_forbidden":
         parent, known = _walk(root, loc[:-1])
-        key = str(loc[-1])
-        guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
-        hint = f"; did you mean {guess[0]!r}?" if guess else ""
         where = f"{parent}: " if parent else ""
-        return f"{where}unknown key {excerpt(key)}{hint} (known: {', '.join(known)})"
+        return f"{where}{unknown_key(str(loc[-1]), known)}"
     path, _ = _walk(root, loc)
     where = path or "top level"
     if kind == "missing":
@@ -203,28 +222,9 @@ def describe(error: Mapping[str, Any], root: type[BaseModel]) -> str:
     return f"{where}: {message}{got}"
 
 
-def one_line(message: str, limit: int = 300) -> str:
-    """``message`` with line breaks escaped and cut to ``limit`` characters (the contract: one short line)."""
-    text = message.replace("\r", "\\r").replace("\n", "\\n")
-    return text if len(text) <= limit else text[: limit - 1] + "…"
-
-
-def validate_document(model: type[M], data: Any, source: str, error: type[BadInputError]) -> M:
-    """``model`` validated from ``data``; else ``error('SOURCE: PATH: expected …')`` for the first problem."""
-    if data is None:
-        raise error(f"{source}: the document is empty; expected a mapping")
-    try:
-        return model.model_validate(data)
-    except ValidationError as exc:
-        errors = exc.errors(include_url=False)
-        errors.sort(key=lambda e: _order(e, data))
-        raise error(one_line(f"{source}: {describe(errors[0], model)}")) from None
-    except RecursionError:  # nesting is bounded by the loader; kept so no input can reach exit 3
-        raise error(f"{source}: nested too deeply") from None
-
-
-def _order(error: Mapping[str, Any], data: Any) -> tuple[int, ...]:
-    """Errors in document order: the first in the file is reported (pydantic's own order is by field)."""
+def document_order(error: Mapping[str, Any], data: object) -> tuple[int, ...]:
+    """Where an error's location stands in ``data``: sorting by it reports the first problem in the file
+    (pydantic's own order is by field); a missing key sorts after the keys that are there."""
     key: list[int] = []
     node = data
     for part in error.get("loc", ()):
@@ -240,6 +240,29 @@ def _order(error: Mapping[str, Any], data: Any) -> tuple[int, ...]:
     return tuple(key)
 
 
+def validate_document(model: type[M], data: object, source: str, error: type[BadInputError]) -> M:
+    """``model`` (a pydantic model class) validated from ``data``; else ``error('SOURCE: PATH: expected …')``
+    for the first problem in the document."""
+    if data is None:
+        raise error(f"{source}: the document is empty; expected a mapping")
+    validate = cast(Callable[[object], M], cast(Any, model).model_validate)
+    try:
+        return validate(data)
+    except ValueError as exc:  # pydantic's ValidationError is a ValueError that lists its errors
+        errors_of = getattr(exc, "errors", None)
+        if not callable(errors_of):
+            raise
+        errors = list(errors_of(include_url=False))
+        if not errors:
+            raise
+        errors.sort(key=lambda e: document_order(e, data))
+        raise error(one_line(f"{source}: {describe(errors[0], model)}")) from None
+    except RecursionError:  # nesting is bounded by the loader; kept so no input can reach exit 3
+        raise error(f"{source}: nested too deeply") from None
+
+
+# -- JSON Schema --------------------------------------------------------------------------------
+
 _BOUNDS = {"ge": "minimum", "le": "maximum", "gt": "exclusiveMinimum", "lt": "exclusiveMaximum"}
 
 
@@ -253,13 +276,13 @@ def _json_schema_keywords(node: Any) -> Any:
     return {(_BOUNDS.get(k, k) if numeric else k): _json_schema_keywords(v) for k, v in node.items()}
 
 
-def schema_of(model: type[BaseModel], title: str, description: str) -> dict[str, Any]:
-    """The JSON Schema (draft 2020-12) of ``model`` for editors, with a title and a description."""
-    schema = _json_schema_keywords(model.model_json_schema(mode="validation"))
-    schema = {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": title,
-              "description": description, **{k: v for k, v in schema.items() if k not in ("title", "description")}}
-    return schema
+def schema_of(model: type, title: str, description: str) -> dict[str, Any]:
+    """The JSON Schema (draft 2020-12) of ``model`` (a pydantic model class) for editors, titled."""
+    raw = cast(dict[str, Any], cast(Any, model).model_json_schema(mode="validation"))
+    schema = cast(dict[str, Any], _json_schema_keywords(raw))
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": title,
+            "description": description, **{k: v for k, v in schema.items() if k not in ("title", "description")}}
 
 
-__all__ = ["FiniteFloat", "StrictInteger", "Text", "Flag", "StrictModel", "describe", "validate_document",
-           "schema_of"]
+__all__ = ["real_number", "integer", "text", "flag", "path_text", "unknown_key", "one_line", "describe",
+           "document_order", "validate_document", "schema_of"]

@@ -17,10 +17,16 @@ from __future__ import annotations
 import difflib
 from typing import Annotated
 
-from pydantic import AfterValidator, Field, model_validator
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
-from core.validation import FiniteFloat, Flag, StrictInteger, StrictModel, Text
+from core.validation import flag, integer, real_number, text
 from sim.objects import CATEGORIES
+
+# The value types (core.validation's checks, run before pydantic's own: no bool as a number, no 1 as true).
+FiniteFloat = Annotated[float, BeforeValidator(real_number), Field(allow_inf_nan=False)]
+StrictInteger = Annotated[int, BeforeValidator(integer)]
+Text = Annotated[str, BeforeValidator(text), Field(max_length=200)]
+Flag = Annotated[bool, BeforeValidator(flag)]
 
 #: The moments an event may be tied to (agent.scenario.WHEN_KEYS; exactly one per event).
 WHEN_KEYS = ("at_s", "during_question", "at_question")
@@ -46,6 +52,12 @@ def _known_category(name: str) -> str:
     return category
 
 
+class SceneModel(BaseModel):
+    """A part of a scene file: unknown keys refused, nothing coerced, frozen."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
 Category = Annotated[Text, AfterValidator(_known_category),
                      Field(description="a COCO category (case and _ for space do not matter): "
                            + ", ".join(sorted(CATEGORIES)), examples=sorted(CATEGORIES))]
@@ -55,7 +67,7 @@ UserCoordinate = Annotated[FiniteFloat, Field(ge=-MAX_USER_COORDINATE_M, le=MAX_
 YawDeg = Annotated[FiniteFloat, Field(ge=-360.0, le=360.0, description="degrees about z, counter-clockwise")]
 
 
-class ObjectSpec(StrictModel):
+class ObjectSpec(SceneModel):
     """One object on the table."""
 
     category: Category
@@ -64,13 +76,13 @@ class ObjectSpec(StrictModel):
     intended: Flag = Field(False, description="the instance a simulated person means")
 
 
-class UserSpec(StrictModel):
+class UserSpec(SceneModel):
     """Where the person stands; defines their left, right, front and behind."""
 
     position: tuple[UserCoordinate, UserCoordinate] = (1.2, 0.0)
 
 
-class EventSpec(StrictModel):
+class EventSpec(SceneModel):
     """The person takes ``objects[remove]`` away at one moment (agent.scenario): ``at_s`` clock seconds
     into the run, ``during_question`` N (while it is asked, then answers it) or ``at_question`` N
     (instead of answering it); questions count from 1."""
@@ -89,7 +101,7 @@ class EventSpec(StrictModel):
         return self
 
 
-class SceneFile(StrictModel):
+class SceneFile(SceneModel):
     """A scene: objects on the table, where the person stands, what the person does (DESIGN.md)."""
 
     objects: list[ObjectSpec] = Field(min_length=1, max_length=MAX_OBJECTS)
