@@ -1,8 +1,9 @@
 """The answers file (``--answers FILE``): one answer per line, text or the path of a WAV recording.
 
-Why a schema and a reader of its own: the file is read before the run starts, so a missing file,
-a folder, a FIFO, a binary file or a WAV line naming something unreadable is one line and exit 2
-before the simulator starts, not a crash or a hang in the middle of a dialogue.
+Why a reader of its own: the file is read before the run starts, so a missing file, a folder, a
+FIFO, a binary file or a WAV line naming something unreadable is one line and exit 2 before the
+simulator starts, not a crash or a hang in the middle of a dialogue. Plain code, no schema: every
+line is text once the file is decoded, so a schema would check nothing the length check does not.
 
 Rules: a regular UTF-8 text file of at most 1 MiB and :data:`MAX_ANSWERS` lines; blank lines are
 silence, ``#`` starts a comment line; an answer is at most :data:`MAX_ANSWER_CHARS` characters; a
@@ -14,13 +15,9 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Annotated
-
-from pydantic import Field
 
 from core.errors import BadInputError
 from core.inputs import read_input_text
-from core.validation import StrictModel, Text, validate_document
 
 MAX_ANSWERS = 1000
 MAX_ANSWER_CHARS = 200
@@ -28,12 +25,6 @@ MAX_ANSWER_CHARS = 200
 
 class AnswersFileError(BadInputError, ValueError):
     """An answers file that cannot be replayed; the message names the file and the line."""
-
-
-class Answer(StrictModel):
-    """One line of the answers file: text, silence (empty) or a WAV path."""
-
-    text: Annotated[Text, Field(max_length=MAX_ANSWER_CHARS)]
 
 
 def is_wav_line(line: str) -> bool:
@@ -53,10 +44,10 @@ def read_answers(path: str | os.PathLike[str]) -> list[str]:
     base = Path(name).parent
     answers = []
     for number, raw in enumerate(lines, start=1):
-        if len(raw.strip()) > MAX_ANSWER_CHARS:
-            raise AnswersFileError(f"{name}: line {number}: an answer of {len(raw.strip())} characters, "
+        line = raw.strip()
+        if len(line) > MAX_ANSWER_CHARS:
+            raise AnswersFileError(f"{name}: line {number}: an answer of {len(line)} characters, "
                                    f"expected at most {MAX_ANSWER_CHARS}")
-        line = validate_document(Answer, {"text": raw.strip()}, f"{name}: line {number}", AnswersFileError).text
         if line.startswith("#"):
             continue
         if is_wav_line(line):
