@@ -34,7 +34,8 @@ from core.clock import Clock
 from agent.disambiguation.intents import Understanding, understand
 from agent.disambiguation.policies import LIVE_BELIEF, DialogueState, Policy, make_policy, order_by_informativeness
 from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
-from agent.disambiguation.relations import SceneObject, Viewpoint, depth_order, lateral_order, view_boxes
+from agent.disambiguation.relations import (RelationError, SceneObject, Viewpoint, depth_order, lateral_order,
+                                            view_boxes)
 
 __all__ = ["DEFAULT_RISK", "DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Resolution",
            "SceneObject"]
@@ -157,7 +158,7 @@ class DialogueManager:
             return candidates[0].name
         try:
             state = self._new_state(category, candidates, others, user_position_m)
-        except ValueError as exc:  # RelationError: a bad user position or object position
+        except RelationError as exc:  # a bad user position or object position
             raise DisambiguationFailedError(str(exc)) from exc
         log.info("disambiguating %s among %s (%s policy)", category, ", ".join(state.order), self.policy.name)
         try:

@@ -3,6 +3,11 @@
 Reads ``target`` from the blackboard, runs the dialogue as a task, renames the chosen instance to
 the plain category name and sets ``scene_clear`` again. If the scene becomes unambiguous on its own
 (the person took a banana away), the dialogue is cancelled and the tree goes on without a guess.
+
+A dialogue that fails on purpose (a :class:`core.errors.ClarifyError` with an exit status: no clear
+answer, the person's side closed, an unreadable recording) or times out fails the run with its
+reason. Any other exception is a bug: it is raised from the tick, so the command line reports an
+internal error (exit 3) instead of a task failure that blames the person's answers.
 """
 
 from __future__ import annotations
@@ -15,9 +20,15 @@ import py_trees
 from py_trees.common import Status
 
 from bt.behaviours.context import EventKind, ExecutionContext
+from core.errors import EXIT_INTERNAL_ERROR, exit_status_of
 from vision.registry import FrameError
 
 log = logging.getLogger(__name__)
+
+
+def _expected(error: BaseException) -> bool:
+    """A way a dialogue ends on purpose (or times out), not a bug of ours."""
+    return isinstance(error, TimeoutError) or exit_status_of(error) != EXIT_INTERNAL_ERROR
 
 
 class Disambiguate(py_trees.behaviour.Behaviour):
@@ -58,6 +69,8 @@ class Disambiguate(py_trees.behaviour.Behaviour):
             return Status.FAILURE
         error = task.exception()
         if error is not None:
+            if not _expected(error):
+                raise error
             self.context.abort_reason = f"could not tell which {category} is meant: {error}"
             self.context.record(EventKind.DISAMBIGUATION_FAILED, category=category, reason=str(error))
             return Status.FAILURE

@@ -114,6 +114,29 @@ def test_an_unreachable_banana_fails_the_run_with_the_skill_reason(learned_tree)
     assert not outcome.questions
 
 
+class _BuggyChannel:
+    """A person's channel with a bug in it: every question raises ZeroDivisionError."""
+
+    async def say(self, text: str) -> None:
+        pass
+
+    async def ask(self, question, listen_timeout_s: float):
+        raise ZeroDivisionError("a bug in the channel")
+
+    async def close(self) -> None:
+        pass
+
+
+def test_a_bug_in_the_dialogue_reaches_the_caller_instead_of_a_task_failure(learned_tree) -> None:
+    """run_tree raises it, so the command line reports an internal error (exit 3), not exit 1."""
+    table = FakeTable.from_scene(TWO_BANANAS)
+    clock = SimClock()
+    world = World(robot=FakeRobot(table, clock), perception=FakeCamera(table, clock), clock=clock,
+                  channel=_BuggyChannel(), user_position_m=USER_M, table_centre_m=TABLE_CENTRE_M)
+    with pytest.raises(ZeroDivisionError, match="a bug in the channel"):
+        asyncio.run(run_tree(learned_tree, world, RuntimeSettings()))
+
+
 def test_the_runtime_and_its_world_import_no_pybullet() -> None:
     code = ("import sys, agent.runtime, tests.fakes, agent.users.simulated, bt.learning; "
             "print(__import__('json').dumps(sorted(m for m in sys.modules if m.startswith('pybullet') or m == 'sim')))")

@@ -9,12 +9,14 @@ dialogue cannot say which instance is meant — the run stops rather than guess.
 from __future__ import annotations
 
 import py_trees
+import pytest
 from py_trees.common import Status
 
 from agent.disambiguation.dialogue import DisambiguationFailedError
 from bt.behaviours.conditions import ObjectRoughlyAt, SceneClear
 from bt.behaviours.context import EventKind, ExecutionContext
 from bt.behaviours.disambiguate import Disambiguate
+from core.errors import BadInputError
 from tests.bt.ticking import async_test, context, settle, tick
 from tests.fakes import ManualDialogue, ManualRobot, see, sighting
 from vision.registry import FrameRegistry
@@ -73,6 +75,31 @@ async def test_a_failed_dialogue_fails_and_aborts_the_run_without_a_guess() -> N
     assert ctx.abort_reason == "could not tell which banana is meant: no clear answer after 2 tries"
     assert ctx.events[-1].kind == EventKind.DISAMBIGUATION_FAILED
     assert registry.is_ambiguous("banana") and ctx.blackboard.scene_clear is False
+
+
+@async_test
+async def test_a_channel_error_or_a_timeout_fails_the_run_with_its_reason() -> None:
+    for error, reason in ((BadInputError("answers.wav: not a WAV file"), "answers.wav: not a WAV file"),
+                          (TimeoutError("no answer in time"), "no answer in time")):
+        ctx, dialogue, action = asked_about_bananas(two_bananas())
+        await tick(action, ctx)
+        dialogue.fail(error)
+        await settle()
+        assert await tick(action, ctx) == Status.FAILURE
+        assert ctx.abort_reason == f"could not tell which banana is meant: {reason}"
+
+
+@async_test
+async def test_a_bug_in_the_dialogue_is_raised_from_the_tick_not_blamed_on_the_answers() -> None:
+    ctx, dialogue, action = asked_about_bananas(two_bananas())
+    await tick(action, ctx)
+    dialogue.fail(KeyError("belief"))
+    await settle()
+    ctx.begin_tick()
+    with pytest.raises(KeyError, match="belief"):
+        action.tick_once()
+    assert ctx.abort_reason is None
+    assert all(e.kind != EventKind.DISAMBIGUATION_FAILED for e in ctx.events)
 
 
 @async_test
