@@ -39,13 +39,11 @@ def conversation_path(args: argparse.Namespace, experiment: str, n_experiments: 
 
 def handle(args: argparse.Namespace) -> int:
     from agent.simulation import run_task
-    from agent.scenario import ScenarioError
     from agent.users import channel_factory
     from core.demonstrations import load_demonstrations
     from bt.learning import learn_tree
     from sim.demonstrator import record_demonstrations
     from sim.scene import Scene, SceneError, demonstration_scene
-    from speech.errors import SpeechError
 
     check_run_inputs(args)
     if args.demos_dir:
@@ -79,11 +77,8 @@ def handle(args: argparse.Namespace) -> int:
             print(f"3. experiment {name} ({experiment.title}; {subtree} the disambiguation subtree): "
                   f"{', '.join(o.category for o in scene.objects)}")
             audio_path = conversation_path(args, name, len(names))
-            try:
-                report = run_task(trees[experiment.disambiguation], scene, run_settings,
-                                  channel_factory(replace(user_settings, save_audio=audio_path)))
-            except (SpeechError, ScenarioError) as exc:
-                raise BadInputError(str(exc)) from exc
+            report = run_task(trees[experiment.disambiguation], scene, run_settings,
+                              channel_factory(replace(user_settings, save_audio=audio_path)))
             print_dialogue(report)
             print_outcome(report)
             if audio_path is not None and Path(audio_path).is_file():

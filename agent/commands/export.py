@@ -9,7 +9,7 @@ from core.errors import BadInputError
 from core.atomic_io import atomic_write_text
 from core.inputs import check_output_file
 from bt.export import EXPORT_FORMATS, export_tree
-from bt.tree_spec import TreeFileError, load_tree
+from bt.tree_spec import load_tree
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -28,10 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.output is not None:
         check_output_file(args.output, "exported tree")
-    try:
-        tree = load_tree(args.tree)
-    except TreeFileError as exc:
-        raise BadInputError(str(exc)) from exc
+    tree = load_tree(args.tree)
     text = export_tree(tree, args.format)
     if args.output:
         try:

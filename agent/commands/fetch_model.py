@@ -11,8 +11,6 @@ from __future__ import annotations
 import argparse
 import sys
 
-from core.errors import BadInputError
-from speech.errors import ModelFetchError
 from speech.recognizers.factory import VOSK_MODEL_NAME
 
 
@@ -50,11 +48,8 @@ class _Progress:
 def run(args: argparse.Namespace) -> int:
     from speech.model_fetch import fetch_model
 
-    try:
-        result = fetch_model(args.name, dest=args.dest, url=args.url, force=args.force, sha256=args.sha256,
-                             progress=_Progress())
-    except ModelFetchError as exc:
-        raise BadInputError(str(exc)) from exc
+    result = fetch_model(args.name, dest=args.dest, url=args.url, force=args.force, sha256=args.sha256,
+                         progress=_Progress())
     if result.downloaded:
         print(f"{result.path} ({result.size_bytes / 1e6:.1f} MB zip, sha256 {result.sha256})")
     else:

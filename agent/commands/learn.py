@@ -10,7 +10,7 @@ import argparse
 from agent.commands import options
 from core.errors import BadInputError
 from core.inputs import check_output_file
-from core.demonstrations import DemonstrationError, load_demonstrations
+from core.demonstrations import load_demonstrations
 from bt.learning import FrameOptions, LearningOptions, PlanningError, learn_tree
 from bt.tree_spec import ascii_tree, save_tree
 
@@ -42,8 +42,6 @@ def run(args: argparse.Namespace) -> int:
         demo_set = load_demonstrations(args.demos_dir)
         options = LearningOptions(frames=FrameOptions(eps_m=args.eps, tolerance=args.tolerance))
         task = learn_tree(demo_set, disambiguation=not args.no_disambiguation, options=options)
-    except DemonstrationError as exc:
-        raise BadInputError(str(exc)) from exc
     except PlanningError as exc:  # the demonstrations do not reach their own goal: bad input too
         raise BadInputError(f"cannot build a tree from {args.demos_dir}: {exc}") from exc
     try:
@@ -55,11 +53,8 @@ def run(args: argparse.Namespace) -> int:
     print(task.describe())
     print(f"saved {args.output}")
     if args.render:
-        from bt.render import RenderError, render
+        from bt.render import render
 
-        try:
-            render(task.tree, None, args.render)
-        except RenderError as exc:
-            raise BadInputError(str(exc)) from exc
+        render(task.tree, None, args.render)
         print(f"rendered {args.render}")
     return 0

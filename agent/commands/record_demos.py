@@ -55,7 +55,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from sim.demonstrator import DemonstrationTask, record_demonstrations
-    from sim.scene import SceneError, demonstration_scene, load_scene
+    from sim.scene import demonstration_scene, load_scene
 
     check_output_dir(args.output, "demonstrations", force=args.force)
     if args.object.replace("_", " ").strip().lower() == args.target.replace("_", " ").strip().lower():
@@ -73,8 +73,6 @@ def run(args: argparse.Namespace) -> int:
                                                  robot_model=args.robot_model, task=task)
             if not demo_set.demonstrations:
                 raise TaskFailedError(f"no demonstration was recorded; nothing written to {args.output}")
-    except SceneError as exc:
-        raise BadInputError(str(exc)) from exc
     except SkillError as exc:
         raise TaskFailedError(f"the demonstrator failed: {exc}") from exc
     except OSError as exc:

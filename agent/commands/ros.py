@@ -29,12 +29,9 @@ def _stop_on_signals(stop: asyncio.Event) -> None:
 
 
 def _load_scene(path: str) -> Any:
-    from sim.scene import SceneError, load_scene
+    from sim.scene import load_scene
 
-    try:
-        return load_scene(path)
-    except SceneError as exc:
-        raise BadInputError(str(exc)) from exc
+    return load_scene(path)
 
 
 # -- sim ------------------------------------------------------------------------------------------
@@ -139,13 +136,10 @@ def handle_agent(args: argparse.Namespace) -> int:
         report_from_outcome,
         scene_object_label,
     )
-    from bt.tree_spec import TreeFileError, load_tree
+    from bt.tree_spec import load_tree
     from sim.scene import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
 
-    try:
-        tree = load_tree(args.tree)
-    except TreeFileError as exc:
-        raise BadInputError(str(exc)) from exc
+    tree = load_tree(args.tree)
     scene = _load_scene(args.scene) if args.scene else None
     if args.user == "sim" and scene is None:
         raise BadInputError("--user sim needs --scene FILE: the simulated person reads the meant objects from it")

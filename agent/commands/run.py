@@ -11,7 +11,7 @@ from agent.report import RunReport
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
 from agent.users import USER_KINDS, UserSettings, channel_factory
-from bt.tree_spec import NodeSpec, TreeFileError, load_tree
+from bt.tree_spec import NodeSpec, load_tree
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when a run starts
     from agent.simulation import RunSettings
@@ -79,12 +79,9 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     from vision.noise import DetectionNoise
 
     if args.gui:
-        from sim.gui import DisplayError, require_display
+        from sim.gui import require_display
 
-        try:
-            require_display()
-        except DisplayError as exc:
-            raise BadInputError(str(exc)) from exc
+        require_display()
     # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
     # A person at a microphone talks in wall-clock time: simulated time would stand still while the
@@ -152,42 +149,30 @@ def execute(tree: NodeSpec, scene: Scene, args: argparse.Namespace) -> int:
     if args.user in ("sim", "sim-voice") and not args.answers:
         check_intended_marks(scene)
     from agent.simulation import run_task
-    from speech.errors import SpeechError
 
     run_settings, user_settings = settings_from(args)
     factory = channel_factory(user_settings)
-    from agent.scenario import ScenarioError
-    from agent.users.voice import ChannelSetupError
 
-    try:
-        report = run_task(tree, scene, run_settings, factory)
-    except (SpeechError, ScenarioError, ChannelSetupError) as exc:
-        raise BadInputError(str(exc)) from exc
+    report = run_task(tree, scene, run_settings, factory)
     print_dialogue(report)
     print_outcome(report)
     if args.report:
         report.save(args.report)
     if args.render:
-        from bt.render import RenderError, render
+        from bt.render import render
 
-        try:
-            render(tree, report.tree_status, args.render)
-        except RenderError as exc:
-            raise BadInputError(str(exc)) from exc
+        render(tree, report.tree_status, args.render)
     if not report.success:
         raise TaskFailedError(report.error or "the task failed")
     return 0
 
 
 def handle(args: argparse.Namespace) -> int:
-    from sim.scene import SceneError, load_scene
+    from sim.scene import load_scene
 
     check_run_inputs(args)
-    try:
-        tree = load_tree(args.tree)
-        scene = load_scene(args.scene)
-    except (TreeFileError, SceneError) as exc:
-        raise BadInputError(str(exc)) from exc
+    tree = load_tree(args.tree)
+    scene = load_scene(args.scene)
     return execute(tree, scene, args)
 
 

@@ -8,7 +8,7 @@ import asyncio
 from agent.commands import options
 from core.errors import BadInputError
 from core.inputs import check_output_file
-from speech.errors import AudioError, SpeechError
+from speech.errors import AudioError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -43,8 +43,6 @@ def run(args: argparse.Namespace) -> int:
         seconds = asyncio.run(_say(args))
     except AudioError as exc:
         raise BadInputError(f"{exc} (use -o out.wav to write a file instead)") from exc
-    except SpeechError as exc:
-        raise BadInputError(str(exc)) from exc
     if args.output:
         print(f"wrote {args.output} ({seconds:.2f} s)")
     return 0

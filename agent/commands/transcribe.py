@@ -17,8 +17,6 @@ import asyncio
 import json
 import os
 
-from core.errors import BadInputError
-from speech.errors import AudioFileError, SpeechError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -56,15 +54,8 @@ async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
 def run(args: argparse.Namespace) -> int:
     from speech.wav import read_wav
 
-    audios = []
-    try:
-        for path in args.wavs:
-            audios.append((path, read_wav(os.fspath(path))))
-        rows = asyncio.run(_transcribe(args, audios))
-    except AudioFileError as exc:
-        raise BadInputError(str(exc)) from exc
-    except SpeechError as exc:
-        raise BadInputError(str(exc)) from exc
+    audios = [(path, read_wav(os.fspath(path))) for path in args.wavs]
+    rows = asyncio.run(_transcribe(args, audios))
     for row in rows:
         if args.json:
             print(json.dumps(row), flush=True)
