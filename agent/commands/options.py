@@ -26,7 +26,7 @@ import argparse
 import math
 import sys
 from collections.abc import Callable
-from typing import NoReturn
+from typing import NoReturn, TypeVar
 
 from core.inputs import excerpt
 
@@ -34,6 +34,8 @@ MIN_TICK_HZ = 0.01
 MAX_TICK_HZ = 50.0
 MAX_TIMEOUT_S = 3600.0
 MAX_SEED = 2**32
+
+N = TypeVar("N", int, float)
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -62,87 +64,50 @@ def _int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected an integer, got {excerpt(text)}") from None
 
 
-def tick_hz(text: str) -> float:
-    value = _float(text)
-    if not MIN_TICK_HZ <= value <= MAX_TICK_HZ:
-        raise argparse.ArgumentTypeError(
-            f"expected ticks per second in [{MIN_TICK_HZ:g}, {MAX_TICK_HZ:g}], got {excerpt(text)}")
-    return value
+def _number_text(value: float) -> str:
+    return str(value) if isinstance(value, int) else f"{value:g}"
 
 
-def seconds(text: str) -> float:
-    value = _float(text)
-    if not 0.0 < value <= MAX_TIMEOUT_S:
-        raise argparse.ArgumentTypeError(f"expected seconds in (0, {MAX_TIMEOUT_S:g}], got {excerpt(text)}")
-    return value
+def _in_range(number: Callable[[str], N], what: str, low: N, high: N, *, name: str, open_low: bool = False,
+              open_high: bool = False, unit: str = "", high_text: str = "") -> Callable[[str], N]:
+    """The parser of an option whose value is a ``number`` in an interval (written as in the table above).
+
+    Why one factory: each option differs only in its interval and its words, so the check and the
+    message are written once (``expected seconds in (0, 3600], got '0'``).
+    """
+    interval = (f"{'(' if open_low else '['}{_number_text(low)}, {high_text or _number_text(high)}"
+                f"{')' if open_high else ']'}{unit}")
+
+    def parse(text: str) -> N:
+        value = number(text)
+        above = value > low if open_low else value >= low
+        below = value < high if open_high else value <= high
+        if not (above and below):
+            raise argparse.ArgumentTypeError(f"expected {what} in {interval}, got {excerpt(text)}")
+        return value
+
+    parse.__name__ = name
+    parse.__doc__ = f"{what} in {interval}"
+    return parse
 
 
-def rate_hz(text: str) -> float:
-    """A rate of a sensor or a loop, in (0, 100] hertz."""
-    value = _float(text)
-    if not 0.0 < value <= 100.0:
-        raise argparse.ArgumentTypeError(f"expected a rate in (0, 100] Hz, got {excerpt(text)}")
-    return value
-
-
-def duration_s(text: str) -> float:
-    """A run's length, in (0, 1 day] seconds."""
-    value = _float(text)
-    if not 0.0 < value <= 86400.0:
-        raise argparse.ArgumentTypeError(f"expected seconds in (0, 86400], got {excerpt(text)}")
-    return value
-
-
-def seed(text: str) -> int:
-    value = _int(text)
-    if not 0 <= value < MAX_SEED:
-        raise argparse.ArgumentTypeError(f"expected a seed in [0, 2**32), got {excerpt(text)}")
-    return value
+tick_hz = _in_range(_float, "ticks per second", MIN_TICK_HZ, MAX_TICK_HZ, name="tick_hz")
+seconds = _in_range(_float, "seconds", 0.0, MAX_TIMEOUT_S, name="seconds", open_low=True)
+#: A rate of a sensor or a loop, in hertz.
+rate_hz = _in_range(_float, "a rate", 0.0, 100.0, name="rate_hz", open_low=True, unit=" Hz")
+#: A run's length: up to a day.
+duration_s = _in_range(_float, "seconds", 0.0, 86400.0, name="duration_s", open_low=True)
+seed = _in_range(_int, "a seed", 0, MAX_SEED, name="seed", open_high=True, high_text="2**32")
+fraction = _in_range(_float, "a number", 0.0, 1.0, name="fraction")
+eps_m = _in_range(_float, "metres", 0.0, 1.0, name="eps_m", open_low=True)
+rate_wpm = _in_range(_int, "words per minute", 40, 600, name="rate_wpm")
 
 
 def probability_below(limit: float) -> Callable[[str], float]:
     """A probability in [0, limit)."""
-
-    def parse(text: str) -> float:
-        value = _float(text)
-        if not 0.0 <= value < limit:
-            raise argparse.ArgumentTypeError(f"expected a probability in [0, {limit:g}), got {excerpt(text)}")
-        return value
-
-    parse.__name__ = "probability"
-    return parse
+    return _in_range(_float, "a probability", 0.0, limit, name="probability", open_high=True)
 
 
 def count(maximum: int) -> Callable[[str], int]:
     """An integer in [1, maximum]."""
-
-    def parse(text: str) -> int:
-        value = _int(text)
-        if not 1 <= value <= maximum:
-            raise argparse.ArgumentTypeError(f"expected a count in [1, {maximum}], got {excerpt(text)}")
-        return value
-
-    parse.__name__ = "count"
-    return parse
-
-
-def fraction(text: str) -> float:
-    """A number in [0, 1]."""
-    value = _float(text)
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"expected a number in [0, 1], got {excerpt(text)}")
-    return value
-
-
-def eps_m(text: str) -> float:
-    value = _float(text)
-    if not 0.0 < value <= 1.0:
-        raise argparse.ArgumentTypeError(f"expected metres in (0, 1], got {excerpt(text)}")
-    return value
-
-
-def rate_wpm(text: str) -> int:
-    value = _int(text)
-    if not 40 <= value <= 600:
-        raise argparse.ArgumentTypeError(f"expected words per minute in [40, 600], got {excerpt(text)}")
-    return value
+    return _in_range(_int, "a count", 1, maximum, name="count")

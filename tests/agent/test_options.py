@@ -1,0 +1,38 @@
+"""Numeric options (agent/commands/options.py): each interval's ends, open or closed, and its one-line message."""
+
+from __future__ import annotations
+
+import argparse
+
+import pytest
+
+from agent.commands import options
+
+
+@pytest.mark.parametrize(("parse", "accepted", "refused", "message"), [
+    (options.tick_hz, ["0.01", "50"], ["0.009", "50.1", "nan"], "expected ticks per second in [0.01, 50], got"),
+    (options.seconds, ["1e-9", "3600"], ["0", "3600.1", "inf"], "expected seconds in (0, 3600], got"),
+    (options.rate_hz, ["100"], ["0", "100.1"], "expected a rate in (0, 100] Hz, got"),
+    (options.duration_s, ["86400"], ["0", "86401"], "expected seconds in (0, 86400], got"),
+    (options.seed, ["0", "4294967295"], ["-1", "4294967296"], "expected a seed in [0, 2**32), got"),
+    (options.probability_below(0.5), ["0", "0.4999"], ["0.5", "-0.1"], "expected a probability in [0, 0.5), got"),
+    (options.count(1_000_000), ["1", "1000000"], ["0", "1000001"], "expected a count in [1, 1000000], got"),
+    (options.fraction, ["0", "1"], ["1.01"], "expected a number in [0, 1], got"),
+    (options.eps_m, ["1"], ["0"], "expected metres in (0, 1], got"),
+    (options.rate_wpm, ["40", "600"], ["39", "601"], "expected words per minute in [40, 600], got"),
+])
+def test_each_interval_keeps_its_ends_and_says_so(parse, accepted, refused, message) -> None:
+    for text in accepted:
+        parse(text)
+    for text in refused:
+        with pytest.raises(argparse.ArgumentTypeError) as info:
+            parse(text)
+        error = str(info.value)
+        assert error.startswith(message) or "finite" in error, error
+
+
+def test_a_value_that_is_not_a_number_is_named() -> None:
+    with pytest.raises(argparse.ArgumentTypeError, match="expected an integer, got 'one'"):
+        options.seed("one")
+    with pytest.raises(argparse.ArgumentTypeError, match="expected a finite number, got 'nan'"):
+        options.seconds("nan")
