@@ -34,7 +34,7 @@ from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
 from sim.world import SimWorld
 from vision.detectors import Detector, SegmentationDetector
 from vision.noise import DetectionNoise
-from vision.registry import FrameRegistry
+from vision.registry import FrameError, FrameRegistry
 from vision.tracking import absent_frames_for
 
 #: The detectors a run can use: the simulator's segmentation, or DETR from a local checkpoint.
@@ -221,8 +221,16 @@ def scene_index_at(scene: Scene, position: np.ndarray, poses: dict[int, np.ndarr
 def is_intended_in(scene: Scene, registry: FrameRegistry, positions: dict[int, np.ndarray], instance_name: str,
                    radius_m: float = SimulatedRun.SAME_OBJECT_RADIUS_M) -> bool:
     """The simulated person's oracle: does the registry instance ``instance_name`` stand for the scene
-    object marked ``intended``, given where the scene objects are (``positions``, by index)?"""
-    obj = registry.lookup(instance_name)
+    object marked ``intended``, given where the scene objects are (``positions``, by index)?
+
+    The name is the one the question used: it stands for the object last called so
+    (:meth:`~vision.registry.FrameRegistry.last_known`), even while the detector misses it — a
+    person sees the table, not our detector. An object the registry no longer knows is not meant.
+    """
+    try:
+        obj = registry.last_known(instance_name)
+    except FrameError:
+        return False
     index = scene_index_at(scene, obj.position, positions, obj.category)
     if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > radius_m:
         return False  # e.g. the object was taken away: nobody means what is no longer there

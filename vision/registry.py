@@ -90,6 +90,7 @@ class FrameRegistry:
         self.tracker = Tracker(settings, self.names, pinned=self.names.is_pinned)
         self.names.tracker = self.tracker
         self._listeners: list[Callable[[NameChange], None]] = []
+        self._last_holder: dict[str, int] = {}  # name -> the instance that had it last
 
     # -- settings read by the runtime and the tests ------------------------------------------------
 
@@ -150,6 +151,7 @@ class FrameRegistry:
 
     def _announce(self, before: dict[str, int]) -> bool:
         after = self.name_map()
+        self._last_holder.update(after)
         if after == before:
             return False
         log.info("frames renamed: %s -> %s", sorted(before), sorted(after))
@@ -192,6 +194,20 @@ class FrameRegistry:
     def lookup(self, name: str) -> TrackedObject:
         """The object called ``name``: a plain category, or an instance name such as ``banana_2``."""
         return self.names.lookup(name)
+
+    def last_known(self, name: str) -> TrackedObject:
+        """The object last called ``name``, whether the camera sees it now or not.
+
+        Why: a question describes an object by the name it had when it was asked; a person answers
+        about that object, which does not leave the table when our detector misses it for a frame or
+        two (its track is *absent*, and nameless, meanwhile). A simulated person's oracle looks here.
+        Raises :class:`UnknownFrameError` once the track is forgotten, or never had the name.
+        """
+        instance_id = self.name_map().get(name, self._last_holder.get(name))
+        obj = self.tracker.get(instance_id) if instance_id is not None else None
+        if obj is None or not obj.confirmed:
+            raise UnknownFrameError(name, sorted(self.name_map()))
+        return obj
 
     def locate(self, name: str) -> TrackedObject:
         """Like :meth:`lookup`, for a use that needs the pose (a grasp, "is it in the bowl?").

@@ -6,6 +6,11 @@ instance is meant (``is_intended``, asked by registry name, from the runtime or 
 flips the answer with probability ``flip_p`` and says "I don't know" with probability
 ``unknown_p``. A ``delay_s`` makes it think before answering, in the injected clock's time; an
 answer later than the listening timeout is silence, as it would be for a microphone.
+
+The person answers about the object the question described, as it was when they heard it: the
+truth is taken when the question comes, before thinking (``is_intended`` is asked then, by the
+names the question used; the runtime's oracle finds an object by its last name even while the
+detector misses it — a real person sees the table, not our detector).
 """
 
 from __future__ import annotations
@@ -84,13 +89,14 @@ class SimulatedUser:
         if self.closed:
             raise ChannelClosedError("the simulated user was closed")
         self.asked.append(question)
+        truth = self.truth(question)  # about what was described, as it was when heard
         if self.delay_s and self.clock is not None:
             await self.clock.sleep(min(self.delay_s, listen_timeout_s))
             if self.delay_s > listen_timeout_s:
                 return Heard("")  # answered after the robot stopped listening
         if self.unknown_p and self.rng is not None and self.rng.random() < self.unknown_p:
             return Heard(self._pick(UNKNOWN_PHRASES))
-        answer = self.truth(question)
+        answer = truth
         if self.flip_p and self.rng is not None and self.rng.random() < self.flip_p:
             answer = not answer
             self.flipped += 1

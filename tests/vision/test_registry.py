@@ -343,3 +343,23 @@ def test_when_the_chosen_instance_vanishes_the_other_never_takes_its_name_until_
     see(reg, [BANANAS[1], BOWL, ("banana", 0.51, 0.24)], t)  # seen again in the bowl
     assert reg.lookup("banana").position[0] == pytest.approx(0.51)
     assert reg.lookup("banana").instance_id != reg.lookup("banana_2").instance_id
+
+
+def test_last_known_finds_a_blinking_object_by_the_name_it_had_until_it_is_forgotten():
+    """A question's name stands for the object it described, even while the detector misses it."""
+    reg = FrameRegistry(miss_limit=4)
+    t = see(reg, BANANAS)
+    second = reg.lookup("banana_2").instance_id
+    for k in range(2):
+        reg.update([det(*BANANAS[0])], t + k)
+    assert "banana_2" not in reg.name_map()  # absent: no name, no candidate
+    with pytest.raises(UnknownFrameError):
+        reg.lookup("banana_2")
+    assert reg.last_known("banana_2").instance_id == second
+    assert reg.last_known("banana").instance_id == reg.name_map()["banana"]  # present: by its name now
+    for k in range(2, 5):
+        reg.update([det(*BANANAS[0])], t + k)
+    with pytest.raises(UnknownFrameError):  # forgotten after miss_limit misses
+        reg.last_known("banana_2")
+    with pytest.raises(UnknownFrameError):
+        reg.last_known("banana_7")

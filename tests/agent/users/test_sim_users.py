@@ -80,3 +80,22 @@ def test_noise_p_sets_the_flip_rate_with_occasional_dont_know() -> None:
     a = [ask(user, Q1) for _ in range(2000)]
     assert 0.06 < a.count("no") / len(a) < 0.14
     assert 0.02 < a.count("I don't know") / len(a) < 0.08
+
+
+def test_the_person_answers_about_what_the_question_described_when_it_was_asked() -> None:
+    """The truth is taken when the question is heard: the oracle is asked then, not after thinking."""
+    clock = SimClock()
+    meant = {"banana_1"}
+    user = SimulatedUser(lambda name: name in meant, clock=clock, delay_s=3.0)
+    question = Question("Is it the banana on your left?", "banana", ("banana_1",), ("banana_1", "banana_2"))
+
+    async def blink() -> None:
+        await clock.sleep(1.0)
+        meant.clear()  # what the name stands for changes while they think (the robot's view blinked)
+
+    async def main() -> str:
+        answer = clock.create_task(user.ask(question, 8.0), "person")
+        await clock.create_task(blink(), "blink")
+        return (await answer).text
+
+    assert asyncio.run(main()) == "yes"
