@@ -44,7 +44,7 @@ from core.clock import Clock
 from core.robot import Robot
 from vision.camera import Camera
 from vision.detectors import Detector
-from vision.registry import Detection, FrameRegistry
+from vision.registry import Detection, FrameError, FrameRegistry
 
 log = logging.getLogger(__name__)
 
@@ -319,9 +319,11 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
 
 
 def _scene_objects(registry: FrameRegistry, category: str) -> tuple[list[SceneObject], list[SceneObject]]:
-    """The candidates of ``category`` and every other object, as the question generator sees them."""
-    candidates = [SceneObject(name, o.category, o.position.copy()) for name, o in registry.candidates(category)]
-    others = [SceneObject(registry.name_of(o), o.category, o.position.copy())
+    """The candidates of ``category`` and every other object, as the question generator sees them,
+    each with its track's identity (the dialogue's belief is about tracks, not names)."""
+    candidates = [SceneObject(name, o.category, o.position.copy(), instance_id=o.instance_id)
+                  for name, o in registry.candidates(category)]
+    others = [SceneObject(registry.name_of(o), o.category, o.position.copy(), instance_id=o.instance_id)
               for o in registry.objects() if o.category != category]
     return candidates, others
 
@@ -354,8 +356,17 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
                                max_unclear=settings.max_unclear, transcript=transcript)
 
     async def disambiguate(category: str) -> str:
+        """One round about ``category``: the dialogue watches the registry's candidates as it goes
+        and resolves the chosen track itself, in the same step as its last look at them."""
         candidates, others = _scene_objects(registry, category)
-        return await dialogue.disambiguate(category, candidates, others, world.user_position_m)
+
+        def commit(chosen: SceneObject) -> None:
+            if chosen.instance_id is None:  # every candidate from _scene_objects has one
+                raise FrameError(f"{chosen.name} has no track")
+            registry.resolve(category, chosen.instance_id)
+
+        return await dialogue.disambiguate(category, candidates, others, world.user_position_m,
+                                           watch=lambda: _scene_objects(registry, category), commit=commit)
 
     ctx = ExecutionContext(world.robot, registry, clock, disambiguate)
     ctx_box.append(ctx)

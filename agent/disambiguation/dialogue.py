@@ -12,6 +12,15 @@ on, for the run report. It never guesses: when answers stay unclear, contradict 
 repair, or the questions run out, it raises :class:`DisambiguationFailedError` with a one-line
 reason, after telling the person why the robot will not move.
 
+Stale evidence (issue 13): in a run the candidates are tracks, and a detector blinks. Given a
+``watch`` (what the candidates are now), the round's belief is about the objects it started with,
+by track identity (a state's names are bound to ``instance_id``; a rename is a change). It never
+acts — on a "yes" or by elimination — while a candidate it holds a belief about is unseen: it waits
+up to ``blink_wait_s`` for the track to come back (a blink keeps the identity). When the candidates
+change for real (one gone, a new one, a rename), the answers so far were about another set: it asks
+again from the current candidates, never infers. ``commit`` is called with the chosen candidate
+right after that last look, with no await between, so nobody acts on a set that changed meanwhile.
+
 It blocks only on the channel, awaited in its own task (the channel keeps its listen timeout
 in clock time), so under :class:`core.clock.SimClock` a round with a simulated user takes
 simulated seconds and a recogniser's thread work takes none. Cancelling
@@ -21,10 +30,9 @@ running; the transcript notes it.
 
 from __future__ import annotations
 
-from core.errors import TaskFailedError
 import asyncio
 import logging
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,14 +44,21 @@ from agent.disambiguation.policies import LIVE_BELIEF, DialogueState, Policy, ma
 from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
 from agent.disambiguation.relations import (RelationError, SceneObject, Viewpoint, depth_order, lateral_order,
                                             view_boxes)
+from core.errors import TaskFailedError
 
-__all__ = ["DEFAULT_RISK", "DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Resolution",
-           "SceneObject"]
+__all__ = ["DEFAULT_RISK", "Commit", "DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Resolution",
+           "SceneObject", "SceneWatch"]
 
 #: The chance of acting on the wrong candidate the dialogue accepts by default (0.1 %).
 DEFAULT_RISK = 0.001
 
 log = logging.getLogger(__name__)
+
+#: What the candidates and the other objects are now (a frame registry's present objects).
+SceneWatch = Callable[[], tuple[Sequence[SceneObject], Sequence[SceneObject]]]
+#: Acts on the chosen candidate (the runtime resolves it in the registry); called with no await
+#: after the dialogue's last look at the scene. A :class:`TaskFailedError` it raises fails the round.
+Commit = Callable[[SceneObject], None]
 
 
 def _heard_line(heard: Heard) -> str:
@@ -96,7 +111,9 @@ class DialogueManager:
     0.1 for a noisy user); a candidate is accepted when its belief reaches ``1 - risk``.
     ``max_unclear`` unclear answers in a row (silence, "I don't know", gibberish, "repeat") are
     tolerated per question; one more fails the round. ``speak_allowance_s`` bounds the time the
-    channel may take to say a question, on top of ``listen_timeout_s``.
+    channel may take to say a question, on top of ``listen_timeout_s``. ``blink_wait_s`` (clock
+    seconds) is how long a round with a ``watch`` waits for an unseen candidate before it asks
+    again from the candidates in view, looking every ``watch_poll_s``.
     """
 
     def __init__(
@@ -114,6 +131,8 @@ class DialogueManager:
         max_questions: int = 25,
         speak_allowance_s: float = 30.0,
         announce: bool = True,
+        blink_wait_s: float = 10.0,
+        watch_poll_s: float = 0.5,
     ) -> None:
         if not 0.0 <= answer_error_rate < 0.5:
             raise ValueError(f"answer_error_rate must be in [0, 0.5), got {answer_error_rate}")
@@ -121,6 +140,8 @@ class DialogueManager:
             raise ValueError(f"risk must be in [0, 0.5), got {risk}")
         if listen_timeout_s <= 0 or max_unclear < 0 or max_questions < 1:
             raise ValueError("listen_timeout_s must be > 0, max_unclear >= 0 and max_questions >= 1")
+        if blink_wait_s < 0 or watch_poll_s <= 0:
+            raise ValueError("blink_wait_s must be >= 0 and watch_poll_s > 0")
         self.channel = channel
         self.clock = clock
         self.policy: Policy = make_policy(policy)
@@ -135,6 +156,8 @@ class DialogueManager:
         self.max_questions = max_questions
         self.speak_allowance_s = speak_allowance_s
         self.announce = announce
+        self.blink_wait_s = blink_wait_s
+        self.watch_poll_s = watch_poll_s
         self.records: list[QuestionRecord] = []
 
     # -- the round ---------------------------------------------------------------------------
@@ -145,24 +168,30 @@ class DialogueManager:
         candidates: Sequence[SceneObject],
         others: Sequence[SceneObject],
         user_position_m: Sequence[float],
+        *,
+        watch: SceneWatch | None = None,
+        commit: Commit | None = None,
     ) -> str:
-        """The name of the candidate the person means; raises :class:`DisambiguationFailedError`."""
-        if not candidates:
-            raise DisambiguationFailedError(f"no {category} in the scene to choose from")
-        if any(c.category != category for c in candidates):
-            raise DisambiguationFailedError(f"candidates for {category!r} include other categories")
-        if len({c.name for c in candidates}) != len(candidates):
-            raise DisambiguationFailedError(f"candidate names for {category!r} repeat")
-        if len(candidates) == 1:
+        """The name of the candidate the person means; raises :class:`DisambiguationFailedError`.
+
+        ``watch`` tells what the candidates are now (see the module docstring): without one the
+        candidates are taken to stay as given. ``commit`` acts on the choice before the round
+        thanks the person.
+        """
+        if watch is None or candidates:
+            self._check_candidates(category, candidates)
+        if len(candidates) == 1 and watch is None:
+            if commit is not None:
+                self._commit(commit, candidates[0])
             self.resolutions.append(Resolution(category, candidates[0].name, 1.0, 0))
             return candidates[0].name
         try:
-            state = self._new_state(category, candidates, others, user_position_m)
-        except RelationError as exc:  # a bad user position or object position
-            raise DisambiguationFailedError(str(exc)) from exc
-        log.info("disambiguating %s among %s (%s policy)", category, ", ".join(state.order), self.policy.name)
-        try:
-            chosen = await self._run(state)
+            if len(candidates) < 2:
+                assert watch is not None
+                candidates, others = await self._two_in_view(category, watch)
+            state = self._state_for(category, candidates, others, user_position_m)
+            log.info("disambiguating %s among %s (%s policy)", category, ", ".join(state.order), self.policy.name)
+            state, chosen = await self._run(state, watch)
         except asyncio.CancelledError:
             self._note("dialogue cancelled")
             log.info("dialogue about %s cancelled", category)
@@ -171,6 +200,9 @@ class DialogueManager:
             self._note(f"failed: {exc.reason}")
             await self._say(f"Sorry, I could not tell which {category.replace('_', ' ')} you mean, so I will not move.")
             raise
+        # No await from the last look at the scene (in _run) to the commit: nothing changes between.
+        if commit is not None:
+            self._commit(commit, next(c for c in state.candidates if c.name == chosen))
         belief = state.belief[chosen]
         self.resolutions.append(Resolution(category, chosen, belief, state.questions))
         self._note(f"resolved {category} as {chosen} (belief {belief:.4%})")
@@ -178,18 +210,45 @@ class DialogueManager:
             await self._say(f"Thank you. I will use that {category.replace('_', ' ')}.")
         return chosen
 
-    async def _run(self, state: DialogueState) -> str:
+    @staticmethod
+    def _check_candidates(category: str, candidates: Sequence[SceneObject]) -> None:
+        if not candidates:
+            raise DisambiguationFailedError(f"no {category} in the scene to choose from")
+        if any(c.category != category for c in candidates):
+            raise DisambiguationFailedError(f"candidates for {category!r} include other categories")
+        if len({c.name for c in candidates}) != len(candidates):
+            raise DisambiguationFailedError(f"candidate names for {category!r} repeat")
+
+    def _commit(self, commit: Commit, chosen: SceneObject) -> None:
+        try:
+            commit(chosen)
+        except TaskFailedError as exc:
+            self._note(f"could not act on {chosen.name}: {exc}")
+            raise DisambiguationFailedError(f"the chosen {chosen.category} cannot be used: {exc}") from exc
+
+    async def _run(self, state: DialogueState, watch: SceneWatch | None) -> tuple[DialogueState, str]:
         restarted = False
         asked_count = 0
         while True:
             best = max(state.order, key=lambda n: state.belief[n])
             state.questions = asked_count
             if state.belief[best] >= self.accept_belief - 1e-12:
-                return best
+                if watch is None:
+                    return state, best
+                fresh = await self._look_again(state, watch)
+                if fresh is None:
+                    return state, best  # every candidate in view, as when asked: act now (no await)
+                state, restarted = fresh, False
+                continue
             if asked_count >= self.max_questions:
                 raise DisambiguationFailedError(
                     f"still unsure which {state.category} after {asked_count} questions"
                 )
+            if watch is not None:
+                fresh = await self._if_changed(state, watch)
+                if fresh is not None:
+                    state, restarted = fresh, False
+                    continue
             question = self.policy.next_question(state, self.generator)
             if question is None and state.asked:
                 # Every wording was asked and the belief is still short of 1 - risk: ask them again
@@ -201,6 +260,12 @@ class DialogueManager:
             state.asked.add(question.text)
             asked_count += 1
             understood, confidence = await self._ask_until_clear(question, state)
+            if watch is not None:
+                fresh = await self._if_changed(state, watch)
+                if fresh is not None:  # the answer was about a set of candidates that is gone
+                    state, restarted = fresh, False
+                    state.questions = asked_count
+                    continue
             if not self._update(state, question, understood, confidence):
                 if restarted:
                     raise DisambiguationFailedError(f"the answers contradict each other about every {state.category}")
@@ -208,6 +273,87 @@ class DialogueManager:
                 self._note("answers contradict each other: starting over")
                 await self._say("I am confused by the answers. Let me ask again.")
                 state.belief = {n: 1.0 / len(state.order) for n in state.order}
+
+    # -- the candidates as they are now ------------------------------------------------------------
+
+    @staticmethod
+    def _identities(candidates: Sequence[SceneObject]) -> dict[object, str]:
+        """Candidate identity -> name; the identity is the track's, or the name without one."""
+        return {c.name if c.instance_id is None else c.instance_id: c.name for c in candidates}
+
+    def _compare(self, state: DialogueState, now: Sequence[SceneObject]) -> tuple[str, list[str]]:
+        """("same" | "unseen" | "changed", what differs): "unseen" when candidates are only missing."""
+        before, after = self._identities(state.candidates), self._identities(now)
+        if before == after:
+            return "same", []
+        if all(before.get(k) == v for k, v in after.items()):
+            return "unseen", [n for k, n in before.items() if k not in after]
+        gone = [n for k, n in before.items() if k not in after]
+        new = [n for k, n in after.items() if k not in before]
+        renamed = [f"{before[k]} -> {n}" for k, n in after.items() if k in before and before[k] != n]
+        return "changed", [*(f"{n} gone" for n in gone), *(f"{n} new" for n in new), *renamed]
+
+    async def _if_changed(self, state: DialogueState, watch: SceneWatch) -> DialogueState | None:
+        """A fresh round when the candidates changed for real; None when they are the same or only unseen."""
+        candidates, others = watch()
+        how, what = self._compare(state, candidates)
+        if how != "changed":
+            return None
+        return await self._start_again(state, watch, candidates, others, what)
+
+    async def _look_again(self, state: DialogueState, watch: SceneWatch) -> DialogueState | None:
+        """None when every candidate is in view as the round knows it (act now); a fresh round when
+        they changed, or an unseen one stayed unseen for ``blink_wait_s``."""
+        deadline = self.clock.now() + self.blink_wait_s
+        waiting = False
+        while True:
+            candidates, others = watch()
+            how, what = self._compare(state, candidates)
+            if how == "same":
+                if waiting:
+                    self._note(f"all the {state.category} candidates are seen again")
+                return None
+            if how == "changed" or self.clock.now() >= deadline:
+                if how == "unseen":
+                    what = [f"{n} not seen for {self.blink_wait_s:.0f} s" for n in what]
+                return await self._start_again(state, watch, candidates, others, what)
+            if not waiting:
+                waiting = True
+                self._note(f"{', '.join(what)} not seen right now: waiting before acting")
+            await self.clock.sleep(self.watch_poll_s)
+
+    async def _start_again(self, state: DialogueState, watch: SceneWatch, candidates: Sequence[SceneObject],
+                           others: Sequence[SceneObject], what: list[str]) -> DialogueState:
+        category = state.category
+        self._note(f"the {category} candidates changed ({', '.join(what)}): asking again, inferring nothing")
+        log.info("candidates for %s changed (%s): asking again", category, ", ".join(what))
+        await self._say("Something changed on the table. Let me ask again.")
+        if len(candidates) < 2:
+            candidates, others = await self._two_in_view(category, watch)
+        fresh = self._state_for(category, candidates, others, state.user_position_m)
+        fresh.questions = state.questions
+        return fresh
+
+    def _state_for(self, category: str, candidates: Sequence[SceneObject], others: Sequence[SceneObject],
+                   user_position_m: Sequence[float]) -> DialogueState:
+        self._check_candidates(category, candidates)
+        try:
+            return self._new_state(category, candidates, others, user_position_m)
+        except RelationError as exc:  # a bad user position or object position
+            raise DisambiguationFailedError(str(exc)) from exc
+
+    async def _two_in_view(self, category: str, watch: SceneWatch) -> tuple[Sequence[SceneObject],
+                                                                             Sequence[SceneObject]]:
+        """Wait up to ``blink_wait_s`` until at least two candidates are seen (one is no question)."""
+        deadline = self.clock.now() + self.blink_wait_s
+        while True:
+            candidates, others = watch()
+            if len(candidates) >= 2:
+                return candidates, others
+            if self.clock.now() >= deadline:
+                raise DisambiguationFailedError(
+                    f"only {len(candidates)} {category} in view for {self.blink_wait_s:.0f} s: nothing to ask about")
+            await self.clock.sleep(self.watch_poll_s)
 
     async def _ask_until_clear(self, question: Question, state: DialogueState) -> tuple[Understanding, float]:
         """Ask ``question`` (again after silence, "repeat" or an unclear answer) until it is answered."""

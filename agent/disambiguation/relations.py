@@ -97,12 +97,18 @@ class RelationError(BadInputError, ValueError):
 
 @dataclass(frozen=True)
 class SceneObject:
-    """An object as the dialogue sees it: registry name (e.g. ``banana_1``), category, base-frame position."""
+    """An object as the dialogue sees it: registry name (e.g. ``banana_1``), category, base-frame position.
+
+    ``instance_id`` is the tracker's identity of the object, when it comes from a frame registry:
+    the dialogue's belief is about that object, whatever it is called (see
+    :class:`agent.disambiguation.dialogue.DialogueManager`).
+    """
 
     name: str
     category: str
     position_m: np.ndarray = field(compare=False)
     size_m: float = DEFAULT_SIZE_M  # footprint side, metres
+    instance_id: int | None = None
 
 
 @dataclass(frozen=True)

@@ -8,6 +8,12 @@ A dialogue that fails on purpose (a :class:`core.errors.ClarifyError` with an ex
 answer, the person's side closed, an unreadable recording) or times out fails the run with its
 reason. Any other exception is a bug: it is raised from the tick, so the command line reports an
 internal error (exit 3) instead of a task failure that blames the person's answers.
+
+Who resolves: the runtime's disambiguator resolves the chosen track in the registry itself, in the
+same step as its last look at the candidates (so no tick can act on a set that changed between the
+answer and the resolution); this behaviour then records it, even if the category is no longer
+ambiguous by then. A disambiguator that only returns a name (a test's) has it resolved here, at
+the tick, and only while the category is still ambiguous.
 """
 
 from __future__ import annotations
@@ -53,17 +59,30 @@ class Disambiguate(py_trees.behaviour.Behaviour):
 
     def update(self) -> Status:
         category = self._category
+        task = self._task
+        committed = self.context.registry.resolved().get(category) if category is not None else None
+        if category is not None and task is not None and task.done() and not task.cancelled() \
+                and task.exception() is None and committed is not None:
+            self._task = None
+            return self._resolved(category, task.result(), committed)
+        if task is not None and not task.done() and committed is not None:
+            return Status.RUNNING  # chosen and resolved; the dialogue is thanking the person
         if category is None or not self.context.registry.is_ambiguous(category):
-            if self._task is not None and not self._task.done():
-                self._task.cancel()
+            if task is not None and not task.done():
+                task.cancel()
                 self.context.record(EventKind.DISAMBIGUATION_CANCELLED, category=category,
                                     reason="the scene is no longer ambiguous")
+            elif task is not None and not task.cancelled():
+                error = task.exception()  # a bug is a bug even if the scene cleared meanwhile
+                if error is not None and not _expected(error):
+                    self._task = None
+                    raise error
             self._task = None
             return self._clear()
-        assert self._task is not None  # is_ambiguous held in initialise, or we returned above
-        if not self._task.done():
+        assert task is not None  # is_ambiguous held in initialise, or we returned above
+        if not task.done():
             return Status.RUNNING
-        task, self._task = self._task, None
+        self._task = None
         if task.cancelled():
             self.context.abort_reason = "the dialogue was cancelled"
             return Status.FAILURE
@@ -81,7 +100,10 @@ class Disambiguate(py_trees.behaviour.Behaviour):
         except FrameError as exc:
             self.context.abort_reason = f"the chosen {category} is gone: {exc}"
             return Status.FAILURE
-        self.context.record(EventKind.RESOLVED, category=category, instance_name=chosen, instance=obj.instance_id)
+        return self._resolved(category, chosen, obj.instance_id)
+
+    def _resolved(self, category: str, chosen: Any, instance_id: int) -> Status:
+        self.context.record(EventKind.RESOLVED, category=category, instance_name=chosen, instance=instance_id)
         return self._clear()
 
     def terminate(self, new_status: Status) -> None:

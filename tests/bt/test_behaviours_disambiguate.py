@@ -8,6 +8,8 @@ dialogue cannot say which instance is meant — the run stops rather than guess.
 
 from __future__ import annotations
 
+import asyncio
+
 import py_trees
 import pytest
 from py_trees.common import Status
@@ -179,3 +181,57 @@ async def test_in_the_paper_tree_the_fallback_asks_then_goes_on_with_the_chosen_
     assert await tick(root, ctx) == Status.FAILURE  # resolved; the banana is not in the bowl yet
     assert ctx.blackboard.scene_clear is True and ctx.blackboard.target is None
     assert registry.lookup("banana").instance_id == left
+
+
+class CommittingDialogue(ManualDialogue):
+    """Like the runtime's disambiguator: resolves the chosen track itself when the person has
+    answered, then takes a while to thank them before its task ends."""
+
+    def __init__(self, registry: FrameRegistry) -> None:
+        super().__init__()
+        self.registry = registry
+        self.thanked: asyncio.Future[None] | None = None
+
+    async def __call__(self, category: str) -> str:
+        chosen = await super().__call__(category)
+        self.registry.resolve(category, self.registry.lookup(chosen).instance_id)
+        self.thanked = asyncio.get_running_loop().create_future()
+        await self.thanked
+        return chosen
+
+
+@async_test
+async def test_a_choice_the_dialogue_resolved_itself_is_recorded_even_if_the_other_banana_is_gone_by_the_tick() -> None:
+    """No tick acts between the dialogue's last look and the resolution; the behaviour records it,
+    waits while the dialogue thanks the person, and never cancels a round that already chose."""
+    registry = two_bananas()
+    dialogue = CommittingDialogue(registry)
+    ctx = context(ManualRobot(), registry, dialogue)
+    ctx.report_ambiguity("banana")
+    action = Disambiguate("disambiguate", ctx)
+    right = registry.lookup("banana_2").instance_id
+    await tick(action, ctx)
+    dialogue.answer("banana_2")
+    await settle()
+    see(registry, [RIGHT, BOWL], frames=3)  # the other banana is taken away meanwhile
+    assert await tick(action, ctx) == Status.RUNNING  # resolved, still thanking: not cancelled
+    assert dialogue.cancelled == []
+    assert dialogue.thanked is not None
+    dialogue.thanked.set_result(None)
+    await settle()
+    assert await tick(action, ctx) == Status.SUCCESS
+    assert ctx.events[-1].kind == EventKind.RESOLVED
+    assert ctx.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
+    assert registry.lookup("banana").instance_id == right
+
+
+@async_test
+async def test_a_failed_round_about_a_banana_that_is_no_longer_ambiguous_clears_the_scene() -> None:
+    registry = two_bananas()
+    ctx, dialogue, action = asked_about_bananas(registry)
+    await tick(action, ctx)
+    dialogue.fail(DisambiguationFailedError("only 1 banana in view for 10 s: nothing to ask about"))
+    await settle()
+    see(registry, [LEFT, BOWL], frames=8)
+    assert await tick(action, ctx) == Status.SUCCESS
+    assert ctx.abort_reason is None and registry.resolved() == {}
