@@ -8,7 +8,8 @@ runtime's own, not a copy of it:
 
 * a first look of ``confirm_frames`` frames, then perception at 1 Hz and a tick every 2.5 s;
 * an ambiguous frame starts the dialogue at the next tick; the person answers from ground truth
-  (the table object of the candidate's category under it) after thinking 0.5 to 7 s, and
+  (the table object of the candidate's category under the track the question described, seen by
+  the detector right then or not: a person sees the table) after thinking 0.5 to 7 s, and
   sometimes takes the other banana away instead of answering (the scene clears itself);
 * in some runs the person takes the meant banana away up to 15 s after the robot learnt which one
   it is (before it is grasped): the run must then fail safely, and no other banana take its name;
@@ -65,14 +66,6 @@ HARSH = DetectionNoise(miss_p=0.15, position_sigma_m=0.005, yaw_sigma_deg=4.0, w
 @pytest.fixture(scope="module")
 def learned_tree() -> NodeSpec:
     return learn_tree(load_demonstrations(require(PAPER_DEMOS) / "banana_in_bowl_hri")).tree
-
-
-KNOWN_WRONG_PICKS = pytest.mark.xfail(
-    strict=False,
-    reason="known regression, open in issue 13: since confirmed tracks missed for absent_frames frames lose their "
-           "name (the phantom fix), about 1 in 100 noisy runs picks another banana by elimination (seeds 1149, 1569, "
-           "1922, 5017, 5052, 5162, 5187)",
-)
 
 
 def random_scene(rng: np.random.Generator) -> dict:
@@ -145,9 +138,10 @@ def run_once(tree: NodeSpec, seed: int, noise: DetectionNoise = TYPICAL, guess: 
     registry = GuessingRegistry(rng) if guess else FrameRegistry()
 
     def is_intended(name: str) -> bool:
-        """The person looks at the candidate: is the object there the one they mean?"""
+        """The person looks at the candidate the question described (the object last called
+        ``name``, seen by the detector now or not): is the object there the one they mean?"""
         try:
-            candidate = registry.lookup(name)
+            candidate = registry.last_known(name)
         except FrameError:
             return False
         index = table.nearest(candidate.position, candidate.category)
@@ -233,12 +227,10 @@ def test_the_check_catches_a_runtime_that_guesses_which_banana(learned_tree: Nod
 
 
 @pytest.mark.slow
-@KNOWN_WRONG_PICKS
 def test_never_the_wrong_banana_in_1000_noisy_runs_of_the_runtime(learned_tree: NodeSpec) -> None:
     check_never_wrong(verdicts(learned_tree, range(1000, 2000)), min_success=0.95)
 
 
 @pytest.mark.slow
-@KNOWN_WRONG_PICKS
 def test_never_the_wrong_banana_in_300_runs_with_a_detector_that_blinks_more_often(learned_tree: NodeSpec) -> None:
     check_never_wrong(verdicts(learned_tree, range(5000, 5300), noise=HARSH), min_success=0.95)
