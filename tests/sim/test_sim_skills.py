@@ -161,3 +161,35 @@ def test_banana_against_the_bowl_rim_is_refused_not_shoved(world_factory) -> Non
 
     run_skills(world, body)
     assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - np.array([0.4694, -0.1309])) < 0.002
+
+
+@pytest.mark.parametrize(("taken", "at_s", "error"), [("obj0", 1.0, None), ("obj1", 3.3, ObjectSlippedError)])
+def test_a_person_taking_an_object_away_from_another_task_during_a_pick_hangs_nothing(
+        world_factory, taken: str, at_s: float, error: type[Exception] | None) -> None:
+    """A suspected SimClock deadlock (world.physics.call(take_away) from a second task while a
+    pick runs): the take-away is one more call queued on the physics worker between chunks; the
+    pick goes on (another banana) or reports the banana it lost (taken out of the gripper)."""
+    world = world_factory()
+    seen: dict[str, object] = {}
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        async def person() -> None:
+            await clock.sleep(at_s)
+            await world.physics.call(world.take_away, taken)
+            seen["taken_at_s"] = clock.now()
+
+        taker = clock.create_task(person(), "person")
+        async with asyncio.timeout(60):  # wall clock: a hang fails here instead of stalling the suite
+            try:
+                await robot.pick(grasp_of(world, "obj1"))
+            except ObjectSlippedError as exc:
+                seen["error"] = exc
+            await taker
+
+    run_skills(world, body)
+    assert seen["taken_at_s"] == pytest.approx(at_s)
+    if error is None:
+        assert "error" not in seen
+    else:
+        assert isinstance(seen.get("error"), error)
+    assert world.object_poses()[taken].position[0] > 2.0  # parked off the table
