@@ -48,23 +48,3 @@ Every PyBullet call runs on a worker thread (core/worker.py); the loop never blo
 The robot model: the YuMi URDF and meshes of rtb-data (Örebro University, BSD-3; see sim/NOTICE).
 """
 
-import os as _os
-import sys as _sys
-
-
-def _import_pybullet_quietly() -> None:
-    """Import pybullet once with file descriptor 2 closed: its C code prints its build time to stderr
-    on import, and a command's stderr is kept for its one-line reason (README: exit statuses)."""
-    _sys.stderr.flush()
-    saved = _os.dup(2)
-    devnull = _os.open(_os.devnull, _os.O_WRONLY)
-    try:
-        _os.dup2(devnull, 2)
-        import pybullet  # noqa: F401
-    finally:
-        _os.dup2(saved, 2)
-        _os.close(saved)
-        _os.close(devnull)
-
-
-_import_pybullet_quietly()

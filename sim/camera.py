@@ -69,7 +69,9 @@ class SimCamera:
         self.intrinsics = intrinsics_for(int(width), int(height))
         self.mount = mount or CameraMount()
         self.pose_in_base = camera_pose(self.mount)
-        import pybullet as pb
+        from sim.bullet import load_pybullet
+
+        pb = load_pybullet()
 
         self._pb = pb
         eye = self.pose_in_base.position

@@ -61,7 +61,9 @@ class KinematicModel:
     """The robot in its own DIRECT client; call only from the worker thread that owns it."""
 
     def __init__(self) -> None:
-        import pybullet as pb
+        from sim.bullet import load_pybullet
+
+        pb = load_pybullet()
 
         self._pb = pb
         self.client = pb.connect(pb.DIRECT)

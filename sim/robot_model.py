@@ -216,7 +216,9 @@ def prepared_urdf(model: str, visual: str = "full") -> Path:
 
 def resolve_parts(client: object, body: int) -> RobotParts:
     """Find every joint and link the skills use, by name; fails loudly if one is missing."""
-    import pybullet as pb
+    from sim.bullet import load_pybullet
+
+    pb = load_pybullet()
 
     cid = int(client)  # type: ignore[call-overload]
     joint_by_name: dict[str, int] = {}

@@ -67,7 +67,9 @@ class SimWorld:
 
     def __init__(self, scene: Scene, robot_model: str, camera_size: tuple[int, int], seed: int,
                  slip_probability: float, robot_visual: str = DEFAULT_ROBOT_VISUAL) -> None:
-        import pybullet as pb
+        from sim.bullet import load_pybullet
+
+        pb = load_pybullet()
 
         self.pb = pb
         self.scene = scene

@@ -7,13 +7,13 @@ import sys
 from typing import TYPE_CHECKING, TextIO
 
 from agent.commands import options
-from agent.report import RunReport
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
 
-if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when a run starts
+if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load them only when a run starts
+    from agent.report import RunReport
     from agent.simulation import RunSettings
     from sim.scene import Scene
 

@@ -30,7 +30,6 @@ import logging
 from dataclasses import dataclass, field
 
 import numpy as np
-from sklearn.cluster import DBSCAN
 
 from core.demonstrations import DemonstrationError, DemonstrationSet
 from core.pose import quat_from_yaw, quat_multiply, rotate
@@ -190,6 +189,10 @@ def _cluster_group(demo_set: DemonstrationSet, action_type: str, obj: str, membe
                    min_samples: int, options: FrameOptions) -> list[InferredAction]:
     def pos(m: tuple[int, int], frame: str) -> np.ndarray:
         return demo_set.demonstrations[m[0]].actions[m[1]].position(frame)
+
+    # Imported here, not at module import: sklearn (with scipy) costs ~2 s of CPU, and every
+    # `clarify-bt` start imports this module through the learn command's options.
+    from sklearn.cluster import DBSCAN
 
     clusters: list[tuple[ClusterScore, list[tuple[int, int]]]] = []
     for frame in demo_set.frames:
