@@ -20,7 +20,7 @@ import numpy as np
 
 from sim.objects import CategorySpec, build
 from sim.robot_model import ArmParts, RobotParts, prepared_urdf, resolve_parts
-from core.pose import Pose, quat_conjugate, quat_multiply
+from core.pose import Pose
 
 log = logging.getLogger(__name__)
 
@@ -35,6 +35,8 @@ POSITION_TOLERANCE_M = 1e-3
 POSTURE_GAIN = 0.1
 POSTURE_ITERATIONS = 30
 ANGLE_TOLERANCE_RAD = 0.02
+#: Damping of the least-squares step (J J^T + this) in the solver's iteration.
+_DAMPING = 1e-3 * np.eye(6)
 
 
 @dataclass(frozen=True)
@@ -45,16 +47,12 @@ class IkSolution:
     angle_error_rad: float
 
 
-def _orientation_error(q_target: np.ndarray, q_now: np.ndarray) -> np.ndarray:
-    """Rotation vector taking q_now to q_target, in the world frame."""
-    dq = quat_multiply(q_target, quat_conjugate(q_now))
-    if dq[3] < 0:
-        dq = -dq
-    s = float(np.linalg.norm(dq[:3]))
-    if s < 1e-12:
-        return np.zeros(3)
-    angle = 2 * math.atan2(s, dq[3])
-    return dq[:3] / s * angle
+def _pinv(a: np.ndarray, rcond: float = 1e-3) -> np.ndarray:
+    """``np.linalg.pinv(a, rcond)``, the same operations without its checks (a third of its cost here)."""
+    u, s, vt = np.linalg.svd(a, full_matrices=False)
+    large = s > rcond * s.max()
+    inv = np.divide(1.0, s, where=large, out=np.zeros_like(s))
+    return vt.T @ (inv[:, np.newaxis] * u.T)
 
 
 class KinematicModel:
@@ -71,6 +69,14 @@ class KinematicModel:
         self.parts: RobotParts = resolve_parts(self.client, self.body)
         self._n = len(self.parts.movable_joints)
         self._obstacles: dict[str, int] = {}
+        # The joint values this client holds, in movable-joint order, mirrored here so the solver
+        # never reads them back (one getJointState per joint per iteration was most of its time).
+        states = pb.getJointStates(self.body, list(self.parts.movable_joints), physicsClientId=self.client)
+        self._q_all = np.array([st[0] for st in states], dtype=float)
+        self._cols = {name: np.array([self.parts.ik_index(j) for j in arm.joints])
+                      for name, arm in self.parts.arms.items()}
+        self._limits = {name: (np.array(arm.lower), np.array(arm.upper)) for name, arm in self.parts.arms.items()}
+        self._zeros = [0.0] * self._n
 
     def set_scene(self, objects: dict[str, tuple[CategorySpec, Pose]], arms_q: dict[str, tuple[float, ...]]) -> None:
         """Mirror the objects (spec, body-frame pose) and the arms' joints, for collision checks.
@@ -106,8 +112,19 @@ class KinematicModel:
             pass
 
     def _set(self, arm: ArmParts, q: np.ndarray) -> None:
-        for j, v in zip(arm.joints, q):
-            self._pb.resetJointState(self.body, j, float(v), physicsClientId=self.client)
+        """Set the arm's seven joints in one call, and the mirror."""
+        values = [float(v) for v in q]
+        self._pb.resetJointStatesMultiDof(self.body, list(arm.joints), [[v] for v in values],
+                                          physicsClientId=self.client)
+        self._q_all[self._cols[arm.arm]] = values
+
+    def _jacobian(self, arm: ArmParts) -> np.ndarray:
+        """The tool's 6 x 7 Jacobian (rotation rows scaled by 0.3) at the joint values set last."""
+        jac_t, jac_r = self._pb.calculateJacobian(self.body, arm.tool_link, [0.0, 0.0, 0.0], self._q_all.tolist(),
+                                                  self._zeros, self._zeros, physicsClientId=self.client)
+        jac = np.array(jac_t + jac_r)[:, self._cols[arm.arm]]
+        jac[3:] *= 0.3
+        return jac
 
     def forward(self, arm_name: str, q: tuple[float, ...] | np.ndarray) -> Pose:
         """Tool pose in the base frame for the arm's joint values ``q``."""
@@ -118,65 +135,75 @@ class KinematicModel:
         )
         return Pose(np.array(state[4]), np.array(state[5]))
 
+    def _tool_error(self, arm: ArmParts, target: tuple[float, ...]) -> tuple[np.ndarray, float, float]:
+        """The tool's error to ``target`` (x, y, z, qx, qy, qz, qw) at the joints set last.
+
+        Returns the 6-vector the solver steps on (position, then 0.3 x the rotation vector that
+        takes the tool's orientation to the target's, in the world frame), the position error (m)
+        and the angle error (rad).
+        Plain float arithmetic: a handful of numbers, where numpy's per-call overhead was most of
+        the cost of an iteration.
+        """
+        state = self._pb.getLinkState(self.body, arm.tool_link, computeForwardKinematics=True,
+                                      physicsClientId=self.client)
+        px, py, pz = state[4]
+        bx, by, bz, bw = state[5]
+        tx, ty, tz, ax, ay, az, aw = target
+        ex, ey, ez = tx - px, ty - py, tz - pz
+        # target * conjugate(now), as core.pose.quat_multiply writes it
+        bx, by, bz = -bx, -by, -bz
+        dx = aw * bx + ax * bw + ay * bz - az * by
+        dy = aw * by - ax * bz + ay * bw + az * bx
+        dz = aw * bz + ax * by - ay * bx + az * bw
+        dw = aw * bw - ax * bx - ay * by - az * bz
+        if dw < 0:
+            dx, dy, dz, dw = -dx, -dy, -dz, -dw
+        s = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if s < 1e-12:
+            rx = ry = rz = 0.0
+        else:
+            k = 2 * math.atan2(s, dw) / s
+            rx, ry, rz = dx * k, dy * k, dz * k
+        err = np.array([ex, ey, ez, 0.3 * rx, 0.3 * ry, 0.3 * rz])
+        return err, math.sqrt(ex * ex + ey * ey + ez * ez), math.sqrt(rx * rx + ry * ry + rz * rz)
+
     def _iterate(self, arm: ArmParts, target: Pose, q0: np.ndarray, iterations: int) -> IkSolution:
-        pb = self._pb
-        lower, upper = np.array(arm.lower), np.array(arm.upper)
+        lower, upper = self._limits[arm.arm]
+        goal = (*target.position.tolist(), *target.orientation.tolist())
         q = np.clip(q0, lower, upper)
-        cols = [self.parts.ik_index(j) for j in arm.joints]
-        zeros = [0.0] * self._n
         pos_err = ang_err = float("inf")
         for _ in range(iterations):
             self._set(arm, q)
-            state = pb.getLinkState(self.body, arm.tool_link, computeForwardKinematics=True,
-                                    physicsClientId=self.client)
-            e_pos = target.position - np.array(state[4])
-            e_rot = _orientation_error(target.orientation, np.array(state[5]))
-            pos_err, ang_err = float(np.linalg.norm(e_pos)), float(np.linalg.norm(e_rot))
+            err, pos_err, ang_err = self._tool_error(arm, goal)
             if pos_err < POSITION_TOLERANCE_M * 0.5 and ang_err < ANGLE_TOLERANCE_RAD * 0.5:
                 break
-            all_q = [pb.getJointState(self.body, j, physicsClientId=self.client)[0] for j in self.parts.movable_joints]
-            jac_t, jac_r = pb.calculateJacobian(self.body, arm.tool_link, [0.0, 0.0, 0.0], all_q, zeros, zeros,
-                                                physicsClientId=self.client)
-            jac = np.vstack([np.array(jac_t)[:, cols], np.array(jac_r)[:, cols]])
-            err = np.concatenate([e_pos, 0.3 * e_rot])
-            jac[3:] *= 0.3
-            damping = 1e-3
-            dq = jac.T @ np.linalg.solve(jac @ jac.T + damping * np.eye(6), err)
+            jac = self._jacobian(arm)
+            dq = jac.T @ np.linalg.solve(jac @ jac.T + _DAMPING, err)
             step = float(np.max(np.abs(dq)))
             if step > 0.3:
                 dq *= 0.3 / step
             q = np.clip(q + dq, lower, upper)
-        return IkSolution(arm.arm, tuple(float(v) for v in q), pos_err, ang_err)
+        return IkSolution(arm.arm, tuple(q.tolist()), pos_err, ang_err)
 
     def _polish(self, arm: ArmParts, target: Pose, sol: IkSolution, rest: np.ndarray,
                 iterations: int = POSTURE_ITERATIONS) -> IkSolution:
         """Move a reached solution toward ``rest`` in the null space while the tool stays on target."""
-        pb = self._pb
-        lower, upper = np.array(arm.lower), np.array(arm.upper)
-        cols = [self.parts.ik_index(j) for j in arm.joints]
-        zeros = [0.0] * self._n
+        lower, upper = self._limits[arm.arm]
+        goal = (*target.position.tolist(), *target.orientation.tolist())
+        eye = np.eye(len(arm.joints))
         q = np.array(sol.q)
         best = sol
         for _ in range(iterations):
             self._set(arm, q)
-            state = pb.getLinkState(self.body, arm.tool_link, computeForwardKinematics=True,
-                                    physicsClientId=self.client)
-            e_pos = target.position - np.array(state[4])
-            e_rot = _orientation_error(target.orientation, np.array(state[5]))
-            candidate = IkSolution(arm.arm, tuple(float(v) for v in q), float(np.linalg.norm(e_pos)),
-                                   float(np.linalg.norm(e_rot)))
-            if reached(candidate):
-                best = candidate
-            all_q = [pb.getJointState(self.body, j, physicsClientId=self.client)[0] for j in self.parts.movable_joints]
-            jac_t, jac_r = pb.calculateJacobian(self.body, arm.tool_link, [0.0, 0.0, 0.0], all_q, zeros, zeros,
-                                                physicsClientId=self.client)
-            jac = np.vstack([np.array(jac_t)[:, cols], np.array(jac_r)[:, cols]])
-            jac[3:] *= 0.3
-            pinv = np.linalg.pinv(jac, rcond=1e-3)
-            pull = (np.eye(len(cols)) - pinv @ jac) @ (POSTURE_GAIN * (rest - q))
+            err, pos_err, ang_err = self._tool_error(arm, goal)
+            if pos_err <= POSITION_TOLERANCE_M and ang_err <= ANGLE_TOLERANCE_RAD:  # reached()
+                best = IkSolution(arm.arm, tuple(q.tolist()), pos_err, ang_err)
+            jac = self._jacobian(arm)
+            pinv = _pinv(jac)
+            pull = (eye - pinv @ jac) @ (POSTURE_GAIN * (rest - q))
             if float(np.max(np.abs(pull))) < 1e-3:
                 break
-            q = np.clip(q + pinv @ np.concatenate([e_pos, 0.3 * e_rot]) + pull, lower, upper)
+            q = np.clip(q + pinv @ err + pull, lower, upper)
         return best
 
     def solve(self, arm_name: str, target: Pose, seed: tuple[float, ...] | None = None,
