@@ -163,6 +163,10 @@ class SimWorld:
             spec = CATEGORIES[obj.category]
             self.bodies[obj.id] = build(pb, cid, spec, obj.x_m, obj.y_m, obj.yaw_rad)
             self.specs[obj.id] = spec
+            # Objects at rest may sleep while no arm moves (see hold_arm): resting contacts with the
+            # table were most of a physics step (0.45 -> 0.13 ms in a four-object scene).
+            pb.changeDynamics(self.bodies[obj.id], -1, activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+                              physicsClientId=cid)
         self._settle(0.3)
 
     def reset_scene(self, scene: Scene) -> None:
@@ -231,6 +235,10 @@ class SimWorld:
                                      targetPositions=[finger_m, finger_m], forces=[finger_force_n] * 2,
                                      positionGains=[0.2, 0.2], physicsClientId=cid)
         self.arms[arm_name].q = tuple(q)
+        # Every motion wakes every object, so while an arm moves physics runs as it did without
+        # sleeping (woken by touch alone, a dropped banana was flung out of the bowl: tests/sim).
+        for body in self.bodies.values():
+            pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=cid)
 
     def set_gripper_open(self, arm_name: str, is_open: bool) -> None:
         """Record whether the arm's gripper is open now (the robot's cached query reads it)."""
