@@ -90,8 +90,10 @@ def choose_hypothesis(alternatives: Sequence[dict[str, Any]], grammar: Grammar |
     recombination no phrase allows ("that one on the left", "the not that one"). Taking the first
     hypothesis that is an exact phrase (or a pure rejection) restores the grammar as written, and
     readings of one phrase spelled with homophones (:data:`HOMOPHONES`: "know" for "no") count as
-    that phrase; the confidence is the reading's posterior among the well-formed ones (1.0 when it
-    has no rival). With no well-formed hypothesis (or no grammar) the top one is taken as it is.
+    that phrase. The confidence is the reading's pooled posterior among *all* N-best hypotheses
+    (1.0 when it has no rival), so rivals that are no phrase still make it unsure. With no
+    well-formed hypothesis the top one is taken as it is, with confidence 0 (never sure); with no
+    grammar, the top one with its posterior.
     """
     if not alternatives:
         return [], 0.0
@@ -110,10 +112,10 @@ def choose_hypothesis(alternatives: Sequence[dict[str, Any]], grammar: Grammar |
         else:
             continue
         groups[key] = groups.get(key, 0.0) + _posterior(scored, index)
-    if not groups:
-        return scored[0][0], _posterior(scored, 0)
+    if not groups:  # a recombination no phrase allows ("that", "sure"): never a sure reading
+        return scored[0][0], 0.0
     best = max(groups, key=lambda k: groups[k])  # first-best wins a tie (dicts keep insertion order)
-    return list(best), groups[best] / sum(groups.values())
+    return list(best), groups[best]
 
 
 def _posterior(scored: Sequence[tuple[list[str], float]], index: int) -> float:
@@ -148,16 +150,25 @@ class VoskDecision:
     """When the grammar pass's reading is taken, and when the free pass's (see the module docstring).
 
     Chosen on the tuning part of :mod:`speech.corpora` only (``bench/bench_speech.py`` prints both
-    parts).
+    parts; ``bench/tune_vosk.py`` replays the tuning part's cached passes through :func:`decide`).
     """
 
-    #: Grammar answers below this posterior defer to a sure free pass. 0 (always taken): 0.5 and
-    #: 0.7 changed nothing on the tuning part.
-    grammar_min_confidence: float = 0.0
-    #: Word posterior a free-pass answer needs to be taken when the grammar rejects: 0.6, the
-    #: highest that kept the whole gain on the tuning part (90/95 answers against 88/95 at 1.01,
-    #: i.e. never; 89/95 at 0.7), with no non-answer taken.
+    #: Per-word posterior (the reading's pooled posterior to the power 1/words, so a five-word
+    #: phrase with many near-identical rivals is not unsure for its length) a grammar answer needs
+    #: to be taken without asking the free pass. Below it, or for a reading no phrase allows, the
+    #: free pass decides; when it hears no sure answer, nothing is taken (a rejection: the dialogue
+    #: asks again). 0.4, the middle of the plateau 0.35-0.45 of the tuning part
+    #: (``bench/tune_vosk.py``): real people 103/111 answers, none taken as another answer, 0/140
+    #: non-answers as yes/no, against 103/111, 1 wrong and 1/140 ("down" as "no", pooled posterior
+    #: 0.25) with no threshold; espeak-ng 36/36 and flite 18/18 either way; 0.5 and up lose an
+    #: espeak-ng phrase.
+    grammar_min_confidence: float = 0.4
+    #: Word posterior a free-pass answer needs to be taken when the grammar is not sure: 0.6 (0.5
+    #: measured the same on the tuning part, 0.7 lost a real "yes" the free pass heard at 0.65).
     free_min_confidence: float = 0.6
+    #: Keep an unsure grammar answer when the free pass has no sure one (True: the rule before the
+    #: threshold). False: reject it; on the tuning part keeping it only added the wrong "no"s above.
+    keep_unsure: bool = False
 
 
 def _grammar_hypotheses(result: dict[str, Any], grammar: Grammar) -> list[Hypothesis]:
@@ -195,16 +206,32 @@ def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dic
         shown = free_confidence if free_answer else float(np.mean([c for _, c in free_words]))
         alternatives.append(Hypothesis(text=free_text, confidence=shown, source=FREE_PASS, answer=free_answer))
     common["alternatives"] = tuple(alternatives)
-    if grammar_text and grammar_confidence >= decision.grammar_min_confidence:
+    if _sure(spoken, decision):
         return Recognition(text=grammar_text, confidence=grammar_confidence, decided_by=GRAMMAR_PASS, **common)
     if free_answer and free_confidence >= decision.free_min_confidence:
         log.debug("vosk: grammar %r (%.2f), free pass %r (%.2f): the free pass's answer is taken",
                   grammar_text, grammar_confidence, free_text, free_confidence)
         return Recognition(text=free_answer, confidence=free_confidence, decided_by=FREE_PASS, **common)
-    if grammar_text:  # unsure, and nothing better: kept, with its low confidence
+    if grammar_text and decision.keep_unsure:  # unsure, and nothing better: kept, with its low confidence
         return Recognition(text=grammar_text, confidence=grammar_confidence, decided_by=GRAMMAR_PASS, **common)
-    heard = any(r for _, _, r in segments) or bool(free_text)
+    heard = any(r for _, _, r in segments) or bool(free_text) or bool(grammar_text)
     return Recognition(text="", confidence=0.0, rejected=heard, **common)
+
+
+def _sure(spoken: Sequence[tuple[str, float]], decision: VoskDecision) -> bool:
+    """Whether the grammar's answer segments are each sure enough to be taken without the free pass."""
+    return bool(spoken) and all(_per_word(c, t) >= decision.grammar_min_confidence for t, c in spoken)
+
+
+def grammar_is_sure(grammar_results: Sequence[dict[str, Any]], grammar: Grammar, decision: VoskDecision) -> bool:
+    """True when the grammar pass alone decides (no free pass needed): a sure answer."""
+    segments = [_final(json.dumps(r), grammar) for r in grammar_results]
+    return _sure([(t, c) for t, c, _ in segments if t], decision)
+
+
+def _per_word(confidence: float, text: str) -> float:
+    """A reading's posterior per word (its geometric mean over the words)."""
+    return float(confidence ** (1.0 / max(1, len(text.split()))))
 
 
 class VoskStream:
@@ -260,9 +287,9 @@ class VoskStream:
             self._free_results.append(json.loads(self._free.FinalResult()))
             return decide([], self._free_results, None, self._engine.decision, model, audio_s)
         self._grammar_results.append(json.loads(self._rec.FinalResult()))
-        first = decide(self._grammar_results, [], self._grammar, self._engine.decision, model, audio_s)
-        if first.decided_by == GRAMMAR_PASS or not self._engine.two_pass or not self._audio:
-            return first
+        if (grammar_is_sure(self._grammar_results, self._grammar, self._engine.decision)
+                or not self._engine.two_pass or not self._audio):
+            return decide(self._grammar_results, [], self._grammar, self._engine.decision, model, audio_s)
         free = self._engine._free_recognizer()
         for pcm in self._audio:
             if free.AcceptWaveform(pcm):

@@ -7,6 +7,8 @@ enough; else nothing. Readings of one answer spelled with homophones pool their 
 
 from __future__ import annotations
 
+import numpy as np
+
 from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS, answer_in
 from speech.recognizers.vosk_engine import (
     UNK,
@@ -14,10 +16,13 @@ from speech.recognizers.vosk_engine import (
     VoskDecision,
     choose_hypothesis,
     decide,
+    grammar_is_sure,
 )
 
-GRAMMAR = Grammar(entries=("yes", "no", "i don't know", "left", "now", "go", UNK),
-                  phrases=frozenset({"yes", "no", "i don't know", "left"}), fillers=frozenset({"now", "go"}))
+GRAMMAR = Grammar(entries=("yes", "no", "i don't know", "left", "the one on the left", "now", "go", "down", UNK),
+                  phrases=frozenset({"yes", "no", "i don't know", "left", "the one on the left"}),
+                  fillers=frozenset({"now", "go", "down"}))
+SHIPPED = VoskDecision()  # the thresholds chosen on the tuning part
 DECISION = VoskDecision(grammar_min_confidence=0.0, free_min_confidence=0.6)
 
 
@@ -74,3 +79,34 @@ def test_answer_in_prefers_the_longest_phrase_and_keeps_i_dont_know() -> None:
     assert answer_in("oh know", phrases) == "no"
     assert answer_in("uh the left one please", phrases) == "the left one"
     assert answer_in("go on", phrases) == ""
+
+
+def test_an_unsure_grammar_no_is_not_taken_when_the_free_pass_hears_another_word() -> None:
+    # A real person's "down" (tuning part): the grammar's "no"/"know" pooled only a quarter of the
+    # N-best against "don't"-like rivals; the free pass heard no answer. Nothing is taken.
+    grammar = [alternatives(("don't", 0.0), ("know", -1.7), ("no", -1.7), ("down", -2.0))]
+    assert not grammar_is_sure(grammar, GRAMMAR, SHIPPED)
+    got = decide(grammar, [free(("down", 0.6))], GRAMMAR, SHIPPED)
+    assert got.text == "" and got.rejected and got.decided_by == ""
+    kept = decide(grammar, [free(("down", 0.6))], GRAMMAR, VoskDecision(0.4, 0.6, keep_unsure=True))
+    assert kept.text == "no"  # the rule before the threshold took it
+
+
+def test_an_unsure_grammar_answer_defers_to_a_sure_free_answer() -> None:
+    grammar = [alternatives(("now", 0.0), ("no", -0.4), ("go", -0.2))]
+    got = decide(grammar, [free(("yes", 0.9))], GRAMMAR, SHIPPED)
+    assert (got.text, got.decided_by) == ("yes", FREE_PASS)
+
+
+def test_a_reading_no_phrase_allows_is_never_sure() -> None:
+    grammar = [alternatives(("that", 9.0))]  # a bigram recombination, alone in its N-best
+    assert choose_hypothesis(grammar[0]["alternatives"], GRAMMAR) == (["that"], 0.0)
+    assert not grammar_is_sure(grammar, GRAMMAR, SHIPPED)
+    assert decide(grammar, [free(("that", 1.0))], GRAMMAR, SHIPPED).text == ""
+
+
+def test_a_long_phrase_is_judged_per_word_so_its_many_rivals_do_not_make_it_unsure() -> None:
+    # 0.3 for five words is about 0.79 a word; 0.3 for one word is unsure.
+    rivals = [("the one on the left", 0.0), *((f"the one on the left {w}", np.log(0.7 / 0.3 / 6)) for w in "abcdef")]
+    assert grammar_is_sure([alternatives(*rivals)], GRAMMAR, SHIPPED)
+    assert not grammar_is_sure([alternatives(("yes", 0.0), ("no", -0.01), ("left", -0.02))], GRAMMAR, SHIPPED)

@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""Choose vosk's decision settings on the TUNING part only, by replaying cached passes.
+
+Why a script: :class:`speech.recognizers.vosk_engine.VoskDecision` holds thresholds, and a
+threshold is only honest if it was chosen on voices it is not then reported on. This script reads
+only the tuning part of :mod:`speech.corpora` (people split by speaker, espeak-ng and flite), so it
+cannot see a held-out clip. Each clip is decoded once by both passes (the grammar pass's N-best
+and the free pass's word posteriors, vosk's JSON as it comes) and cached; every setting of the
+grid is then replayed through :func:`~speech.recognizers.vosk_engine.decide`, the very rule the
+engine runs, in milliseconds. The held-out figures come from ``bench/bench_speech.py``.
+
+    .venv/bin/python bench/tune_vosk.py [--vosk-model DIR] [--cache FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import sys
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from agent.disambiguation.channel import Question  # noqa: E402
+from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
+from speech import corpora  # noqa: E402
+from speech.recognizers.base import CHUNK_SAMPLES, as_pcm16  # noqa: E402
+from speech.recognizers.vosk_engine import (  # noqa: E402
+    MAX_ALTERNATIVES,
+    Grammar,
+    VoskDecision,
+    VoskRecognizer,
+    decide,
+    grammar_is_sure,
+)
+from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
+
+DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
+DATASETS = ROOT.parent / "shared" / "datasets"
+Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
+             "left_of", "bowl")
+ANSWER_INTENTS = ("yes", "no", "other", "left", "right")
+GRAMMAR_GRID = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6)
+FREE_GRID = (0.5, 0.6, 0.7)
+
+
+def tuning_clips() -> list[corpora.Clip]:
+    """The tuning part only: real people of the tuning half, and the espeak-ng and flite clips."""
+    clips = corpora.people_clips(DATASETS) + [c for c in corpora.recorded_clips(ROOT / "recordings")
+                                              if c.family != "noise"]
+    return [c for c in clips if c.part == corpora.TUNING]
+
+
+def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip) -> dict[str, Any]:
+    """Both passes' segment results for one clip, fed in 0.1 s chunks as a microphone delivers them."""
+    import vosk
+
+    model = recognizer._model_blocking()
+    rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
+    rec.SetMaxAlternatives(MAX_ALTERNATIVES)
+    free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
+    free.SetWords(True)
+    audio = read_wav(clip.path)
+    grammar_results, free_results = [], []
+    for start in range(0, len(audio), CHUNK_SAMPLES):
+        pcm = as_pcm16(audio[start:start + CHUNK_SAMPLES])
+        if rec.AcceptWaveform(pcm):
+            grammar_results.append(json.loads(rec.Result()))
+        if free.AcceptWaveform(pcm):
+            free_results.append(json.loads(free.Result()))
+    grammar_results.append(json.loads(rec.FinalResult()))
+    free_results.append(json.loads(free.FinalResult()))
+    return {"path": str(clip.path), "family": clip.family, "text": clip.text, "expected": list(clip.expected),
+            "part": clip.part, "grammar": grammar_results, "free": free_results}
+
+
+def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision) -> Counter[str]:
+    """Per family: answers right, answers wrong (another answer), non-answers taken as yes/no."""
+    out: Counter[str] = Counter()
+    for row in rows:
+        free = [] if grammar_is_sure(row["grammar"], grammar, decision) else row["free"]
+        intent = understand(decide(row["grammar"], free, grammar, decision).text, Q).intent
+        family = row["family"]
+        if row["expected"]:
+            out[f"{family} answers"] += 1
+            out[f"{family} right"] += intent in row["expected"]
+            out[f"{family} wrong"] += intent not in row["expected"] and intent in ANSWER_INTENTS
+        else:
+            out[f"{family} non-answers"] += 1
+            out[f"{family} as yes/no"] += intent in ("yes", "no")
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--vosk-model", type=Path, default=DEFAULT_VOSK)
+    parser.add_argument("--cache", type=Path, default=Path("/tmp/clarify-bt-vosk-tuning.json"),
+                        help="where both passes' results of the tuning part are kept between runs")
+    args = parser.parse_args()
+    if not args.vosk_model.is_dir():
+        print(f"tune_vosk: no vosk model at {args.vosk_model} (use --vosk-model)", file=sys.stderr)
+        return 2
+    recognizer = VoskRecognizer(args.vosk_model)
+    grammar = recognizer.grammar(tuple(expected_phrases(Q)))
+    clips = tuning_clips()
+    if args.cache.is_file():
+        rows = json.loads(args.cache.read_text(encoding="utf-8"))
+    else:
+        rows = [decode_both(recognizer, grammar, clip) for clip in clips]
+        args.cache.write_text(json.dumps(rows), encoding="utf-8")
+    if {r["path"] for r in rows} != {str(c.path) for c in clips} or any(r["part"] != corpora.TUNING for r in rows):
+        print(f"tune_vosk: {args.cache} is not this tuning part; delete it to decode again", file=sys.stderr)
+        return 2
+    families = sorted({r["family"] for r in rows})
+    header = ["grammar min", "free min", "unsure kept"]
+    for family in families:
+        header += [f"{family} right", f"{family} wrong"] + (["people as yes/no"] if family == "people" else [])
+    print("| " + " | ".join(header) + " |\n|" + "---|" * len(header))
+    for grammar_min, free_min, keep in itertools.product(GRAMMAR_GRID, FREE_GRID, (True, False)):
+        got = figures(rows, grammar, VoskDecision(grammar_min, free_min, keep))
+        cells = [f"{grammar_min:.2f}", f"{free_min:.2f}", "yes" if keep else "no"]
+        for family in families:
+            cells += [f"{got[family + ' right']}/{got[family + ' answers']}", str(got[family + " wrong"])]
+            if family == "people":
+                cells.append(f"{got['people as yes/no']}/{got['people non-answers']}")
+        print("| " + " | ".join(cells) + " |")
+    default = VoskDecision()
+    print(f"\nshipped: grammar min {default.grammar_min_confidence}, free min {default.free_min_confidence}, "
+          f"unsure kept {default.keep_unsure}; {len(rows)} tuning clips")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
