@@ -3,14 +3,17 @@
 Real people of the Speech Commands sets whose speaker is in the held-out half (and the sample's
 other people), and the festival voices (a synthesiser family held out whole). Each clip is decoded
 against the grammar of "Is the banana to the left of the bowl?", as the dialogue decodes an
-answer; figures: ``bench/bench_speech.py`` (both parts, and the untuned free decoding beside them).
-The floors sit a clip or two under what was measured; the festival clips are committed, so their
-figures do not vary run to run.
+answer. Every clip is decoded once per engine for the whole module (both engines at once, each on
+its own worker thread), and the tests assert on that one pass. Figures: ``bench/bench_speech.py``
+(both parts, and the untuned free decoding beside them); decoding is deterministic (vosk, and
+pocketsphinx's noise floor from a fixed seed), so the floors are the figures measured.
 """
 
 from __future__ import annotations
 
 import asyncio
+from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 
@@ -26,35 +29,76 @@ pytestmark = pytest.mark.slow
 DATASETS = SHARED / "datasets"
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
              "left_of", "bowl")
-ANSWERS = ("yes", "no", "other", "left", "right")
-needs_people = pytest.mark.skipif(not (DATASETS / corpora.DEV_SET).is_dir(),
-                                  reason=f"Speech Commands dev set not at {DATASETS / corpora.DEV_SET}")
-needs_vosk = pytest.mark.skipif(not VOSK_MODEL.is_dir(), reason=f"vosk model not at {VOSK_MODEL}")
+HAS_PEOPLE = (DATASETS / corpora.DEV_SET / "manifest.csv").is_file()
+HAS_VOSK = VOSK_MODEL.is_dir()
+needs_people = pytest.mark.skipif(not HAS_PEOPLE, reason=f"Speech Commands dev set not at {DATASETS / corpora.DEV_SET}")
+needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_MODEL}")
+
+# The held-out figures measured once with the shipped settings (chosen on the tuning part only;
+# ``bench/tune_vosk.py``), 138 answers and 216 non-answers of real people, 54 festival answers.
+#: vosk 132/138 (95.7%): the issue's 97% goal is NOT reached; every miss is "nothing heard"
+#: (no answer taken), none is another answer. Untuned free decoding: 117/138.
+VOSK_PEOPLE_RIGHT = 132
+#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker and a "learn", all as
+#: "no"): the 0.5% goal is NOT reached.
+VOSK_PEOPLE_AS_YES_NO = 3
+#: pocketsphinx 86/138 (62.3%); its untuned free decoding 75/138.
+POCKETSPHINX_PEOPLE_RIGHT = 86
+#: pocketsphinx 3/216 (1.4%; "stop", "happy", "tree" as yes): the 0.5% goal is NOT reached.
+POCKETSPHINX_PEOPLE_AS_YES_NO = 3
+#: pocketsphinx 53/54 festival answers; its untuned free decoding 46/54.
+POCKETSPHINX_FESTIVAL_RIGHT = 53
 
 
-def _held_out(family: str) -> list[corpora.Clip]:
-    if family == "people":
-        clips = corpora.people_clips(DATASETS)
-    else:
-        clips = corpora.recorded_clips(REPO / "recordings")
-    return [c for c in clips if c.family == family and c.part == corpora.HELD_OUT]
+@dataclass(frozen=True)
+class Figures:
+    """One engine on one held-out family."""
+
+    right: int
+    answers: int
+    misses: tuple[tuple[str, str, str], ...]  #: (file, said, understood as)
+    as_yes_no: tuple[tuple[str, str, str], ...]  #: non-answers understood as yes or no
+    non_answers: int
 
 
-def _figures(engine: str, clips: list[corpora.Clip]) -> tuple[int, int, list, list]:
-    """(answers right, answers, misses, non-answers taken as yes/no)."""
-    async def run() -> list[str]:
-        stt = make_recognizer(engine, VOSK_MODEL if engine == "vosk" else None)
-        try:
-            return [understand((await stt.transcribe(read_wav(c.path), expected_phrases(Q))).text, Q).intent
-                    for c in clips]
-        finally:
-            await stt.close()
+def _held_out() -> dict[str, list[corpora.Clip]]:
+    clips = corpora.recorded_clips(REPO / "recordings") + (corpora.people_clips(DATASETS) if HAS_PEOPLE else [])
+    out: dict[str, list[corpora.Clip]] = {}
+    for clip in clips:
+        if clip.part == corpora.HELD_OUT and clip.family in ("people", *corpora.HELD_OUT_FAMILIES):
+            out.setdefault(clip.family, []).append(clip)
+    return out
 
-    intents = asyncio.run(run())
-    answers = [(c, i) for c, i in zip(clips, intents) if c.is_answer]
-    misses = [(c.path.name, c.text, i) for c, i in answers if i not in c.expected]
-    false = [(c.path.name, c.text, i) for c, i in zip(clips, intents) if not c.is_answer and i in ("yes", "no")]
-    return len(answers) - len(misses), len(answers), misses, false
+
+async def _intents(engine: str, clips: list[corpora.Clip]) -> dict[Path, str]:
+    stt = make_recognizer(engine, VOSK_MODEL if engine == "vosk" else None)
+    try:
+        return {c.path: understand((await stt.transcribe(read_wav(c.path), expected_phrases(Q))).text, Q).intent
+                for c in clips}
+    finally:
+        await stt.close()
+
+
+@pytest.fixture(scope="module")
+def figures() -> dict[tuple[str, str], Figures]:
+    """(engine, family) → figures, from one decoding pass of every held-out clip per engine."""
+    families = _held_out()
+    clips = [c for group in families.values() for c in group]
+    engines = ["pocketsphinx", *(["vosk"] if HAS_VOSK else [])]
+
+    async def run() -> list[dict[Path, str]]:
+        return list(await asyncio.gather(*(_intents(e, clips) for e in engines)))
+
+    out = {}
+    for engine, intents in zip(engines, asyncio.run(run())):
+        for family, group in families.items():
+            answers = [c for c in group if c.is_answer]
+            misses = tuple((c.path.name, c.text, intents[c.path]) for c in answers if intents[c.path] not in c.expected)
+            false = tuple((c.path.name, c.text, intents[c.path]) for c in group
+                          if not c.is_answer and intents[c.path] in ("yes", "no"))
+            out[engine, family] = Figures(len(answers) - len(misses), len(answers), misses, false,
+                                          len(group) - len(answers))
+    return out
 
 
 def test_the_held_out_part_is_split_by_speaker() -> None:
@@ -72,28 +116,27 @@ def test_the_held_out_part_is_split_by_speaker() -> None:
 
 @needs_vosk
 @needs_people
-def test_vosk_on_real_people_it_was_not_tuned_on() -> None:
-    ok, n, misses, false = _figures("vosk", _held_out("people"))
-    # Measured 133/138 (96.4%; untuned free decoding 117/138): the 97% goal is NOT reached.
-    assert ok / n >= 0.95, misses
-    # Measured 4/216 non-answers taken as yes/no (two "down" and a "learn" as "no", "sheila" as
-    # "sure"): the 0.5% goal is NOT reached. The floor stops it getting worse.
-    assert len(false) <= 5, false
+def test_vosk_on_real_people_it_was_not_tuned_on(figures: dict[tuple[str, str], Figures]) -> None:
+    got = figures["vosk", "people"]
+    assert got.answers == 138 and got.non_answers == 216  # the held-out part as speech.corpora splits it
+    assert got.right >= VOSK_PEOPLE_RIGHT, got.misses
+    assert len(got.as_yes_no) <= VOSK_PEOPLE_AS_YES_NO, got.as_yes_no
 
 
 @needs_vosk
-def test_vosk_on_synthetic_voices_it_was_not_tuned_on() -> None:
-    ok, n, misses, _ = _figures("vosk", _held_out("festival"))
-    assert ok / n >= 0.98, misses  # measured 54/54 (untuned free decoding 54/54 too)
+def test_vosk_on_synthetic_voices_it_was_not_tuned_on(figures: dict[tuple[str, str], Figures]) -> None:
+    got = figures["vosk", "festival"]
+    assert got.right == got.answers == 54, got.misses  # the goal is 98%; untuned free decoding 54/54 too
 
 
 @needs_people
-def test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding() -> None:
-    ok, n, misses, false = _figures("pocketsphinx", _held_out("people"))
-    assert ok / n >= 0.60, misses  # measured 86/138 (62%); its untuned free decoding 75/138 (54%)
-    assert len(false) <= 4, false  # measured 3/216 (free decoding 8/216): the 0.5% goal is NOT reached
+def test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding(figures: dict[tuple[str, str], Figures]) -> None:
+    got = figures["pocketsphinx", "people"]
+    assert got.right >= POCKETSPHINX_PEOPLE_RIGHT, got.misses
+    assert len(got.as_yes_no) <= POCKETSPHINX_PEOPLE_AS_YES_NO, got.as_yes_no
 
 
-def test_pocketsphinx_on_synthetic_voices_it_was_not_tuned_on() -> None:
-    ok, n, misses, _ = _figures("pocketsphinx", _held_out("festival"))
-    assert ok / n >= 0.96, misses  # measured 53/54; its untuned free decoding 46/54
+def test_pocketsphinx_on_synthetic_voices_it_was_not_tuned_on(figures: dict[tuple[str, str], Figures]) -> None:
+    got = figures["pocketsphinx", "festival"]
+    assert got.right >= POCKETSPHINX_FESTIVAL_RIGHT, got.misses
+
