@@ -4,7 +4,8 @@
 Why a script: :class:`speech.recognizers.vosk_engine.VoskDecision` holds thresholds, and a
 threshold is only honest if it was chosen on voices it is not then reported on. This script reads
 only the tuning part of :mod:`speech.corpora` (people split by speaker, espeak-ng and flite), so it
-cannot see a held-out clip. Each clip is decoded once by both passes (the grammar pass's N-best
+cannot see a held-out clip. Each clip is decoded once by both passes, with the trailing silence
+:meth:`~speech.recognizers.vosk_engine.VoskRecognizer.transcribe` adds (the grammar pass's N-best
 and the free pass's word posteriors, vosk's JSON as it comes) and cached; every setting of the
 grid is then replayed through :func:`~speech.recognizers.vosk_engine.decide`, the very rule the
 engine runs, in milliseconds. The held-out figures come from ``bench/bench_speech.py``.
@@ -22,6 +23,8 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
@@ -31,6 +34,7 @@ from speech import corpora  # noqa: E402
 from speech.recognizers.base import CHUNK_SAMPLES, as_pcm16  # noqa: E402
 from speech.recognizers.vosk_engine import (  # noqa: E402
     MAX_ALTERNATIVES,
+    TRAILING_SILENCE_S,
     Grammar,
     VoskDecision,
     VoskRecognizer,
@@ -48,14 +52,16 @@ GRAMMAR_GRID = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6)
 FREE_GRID = (0.5, 0.6, 0.7)
 
 
-def tuning_clips() -> list[corpora.Clip]:
-    """The tuning part only: real people of the tuning half, and the espeak-ng and flite clips."""
-    clips = corpora.people_clips(DATASETS) + [c for c in corpora.recorded_clips(ROOT / "recordings")
-                                              if c.family != "noise"]
-    return [c for c in clips if c.part == corpora.TUNING]
+def tuning_clips() -> list[tuple[corpora.Clip, str]]:
+    """The tuning part only, with each clip's condition: real people of the tuning half, and the
+    espeak-ng and flite clips, clean and noisy."""
+    clips = [(c, "clean") for c in corpora.people_clips(DATASETS)]
+    for condition in ("clean", "noisy"):
+        clips += [(c, condition) for c in corpora.recorded_clips(ROOT / "recordings", (condition,)) if c.family != "noise"]
+    return [(c, condition) for c, condition in clips if c.part == corpora.TUNING]
 
 
-def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip) -> dict[str, Any]:
+def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip, condition: str) -> dict[str, Any]:
     """Both passes' segment results for one clip, fed in 0.1 s chunks as a microphone delivers them."""
     import vosk
 
@@ -64,7 +70,8 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
     rec.SetMaxAlternatives(MAX_ALTERNATIVES)
     free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
     free.SetWords(True)
-    audio = read_wav(clip.path)
+    audio = read_wav(clip.path)  # with the end of utterance VoskRecognizer.transcribe gives a recording
+    audio = np.concatenate([audio, np.zeros(int(TRAILING_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
     grammar_results, free_results = [], []
     for start in range(0, len(audio), CHUNK_SAMPLES):
         pcm = as_pcm16(audio[start:start + CHUNK_SAMPLES])
@@ -74,8 +81,9 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
             free_results.append(json.loads(free.Result()))
     grammar_results.append(json.loads(rec.FinalResult()))
     free_results.append(json.loads(free.FinalResult()))
-    return {"path": str(clip.path), "family": clip.family, "text": clip.text, "expected": list(clip.expected),
-            "part": clip.part, "grammar": grammar_results, "free": free_results}
+    family = clip.family if condition == "clean" else f"{clip.family} {condition}"
+    return {"path": str(clip.path), "family": family, "text": clip.text, "expected": list(clip.expected),
+            "part": clip.part, "trailing_silence_s": TRAILING_SILENCE_S, "grammar": grammar_results, "free": free_results}
 
 
 def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision) -> Counter[str]:
@@ -107,14 +115,12 @@ def main() -> int:
     recognizer = VoskRecognizer(args.vosk_model)
     grammar = recognizer.grammar(tuple(expected_phrases(Q)))
     clips = tuning_clips()
-    if args.cache.is_file():
-        rows = json.loads(args.cache.read_text(encoding="utf-8"))
-    else:
-        rows = [decode_both(recognizer, grammar, clip) for clip in clips]
-        args.cache.write_text(json.dumps(rows), encoding="utf-8")
-    if {r["path"] for r in rows} != {str(c.path) for c in clips} or any(r["part"] != corpora.TUNING for r in rows):
-        print(f"tune_vosk: {args.cache} is not this tuning part; delete it to decode again", file=sys.stderr)
-        return 2
+    cached: dict[str, dict[str, Any]] = {}
+    if args.cache.is_file():  # clips decoded before, with this end of utterance
+        cached = {r["path"]: r for r in json.loads(args.cache.read_text(encoding="utf-8"))
+                  if r.get("trailing_silence_s") == TRAILING_SILENCE_S and r.get("part") == corpora.TUNING}
+    rows = [cached.get(str(c.path)) or decode_both(recognizer, grammar, c, condition) for c, condition in clips]
+    args.cache.write_text(json.dumps(rows), encoding="utf-8")
     families = sorted({r["family"] for r in rows})
     header = ["grammar min", "free min", "unsure kept"]
     for family in families:

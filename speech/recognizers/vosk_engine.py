@@ -96,8 +96,10 @@ def choose_hypothesis(alternatives: Sequence[dict[str, Any]], grammar: Grammar |
     readings of one phrase spelled with homophones (:data:`HOMOPHONES`: "know" for "no") count as
     that phrase. The confidence is the reading's pooled posterior among *all* N-best hypotheses
     (1.0 when it has no rival), so rivals that are no phrase still make it unsure. With no
-    well-formed hypothesis the top one is taken as it is, with confidence 0 (never sure); with no
-    grammar, the top one with its posterior.
+    well-formed hypothesis (or no grammar) the top one is taken as it is, with its posterior:
+    :func:`agent.disambiguation.intents.understand` reads recombinations ("yes it in", "that one on
+    the right"); making them never sure lost 4 of the tuning part's 30 noisy espeak-ng and flite
+    answers and took 2 "the one on the right" as "right" from the free pass.
     """
     if not alternatives:
         return [], 0.0
@@ -116,8 +118,8 @@ def choose_hypothesis(alternatives: Sequence[dict[str, Any]], grammar: Grammar |
         else:
             continue
         groups[key] = groups.get(key, 0.0) + _posterior(scored, index)
-    if not groups:  # a recombination no phrase allows ("that", "sure"): never a sure reading
-        return scored[0][0], 0.0
+    if not groups:  # a recombination no phrase allows ("yes it in"): the top one, for understand()
+        return scored[0][0], _posterior(scored, 0)
     best = max(groups, key=lambda k: groups[k])  # first-best wins a tie (dicts keep insertion order)
     return list(best), groups[best]
 
@@ -159,19 +161,19 @@ class VoskDecision:
 
     #: Per-word posterior (the reading's pooled posterior to the power 1/words, so a five-word
     #: phrase with many near-identical rivals is not unsure for its length) a grammar answer needs
-    #: to be taken without asking the free pass. Below it, or for a reading no phrase allows, the
+    #: to be taken without asking the free pass. Below it the
     #: free pass decides; when it hears no sure answer, nothing is taken (a rejection: the dialogue
-    #: asks again). 0.4, the middle of the plateau 0.35-0.45 of the tuning part
-    #: (``bench/tune_vosk.py``): real people 103/111 answers, none taken as another answer, 0/140
-    #: non-answers as yes/no, against 103/111, 1 wrong and 1/140 ("down" as "no", pooled posterior
-    #: 0.25) with no threshold; espeak-ng 36/36 and flite 18/18 either way; 0.5 and up lose an
-    #: espeak-ng phrase.
-    grammar_min_confidence: float = 0.4
+    #: asks again). 0.35, the middle of the plateau 0.30-0.40 of the tuning part
+    #: (``bench/tune_vosk.py``, 305 clean clips and 30 noisy espeak-ng and flite ones): real people
+    #: 105/111 answers, none taken as another answer, 0/140 non-answers as yes/no, against 1/140
+    #: ("down" as "no", pooled posterior 0.25) with no threshold; espeak-ng 36/36 and 17/18 noisy,
+    #: flite 18/18 and 9/12 noisy either way; 0.45 loses a noisy espeak-ng answer, 0.5 a clean one.
+    grammar_min_confidence: float = 0.35
     #: Word posterior a free-pass answer needs to be taken when the grammar is not sure: 0.6 (0.5
     #: measured the same on the tuning part, 0.7 lost a real "yes" the free pass heard at 0.65).
     free_min_confidence: float = 0.6
     #: Keep an unsure grammar answer when the free pass has no sure one (True: the rule before the
-    #: threshold). False: reject it; on the tuning part keeping it only added the wrong "no"s above.
+    #: threshold). False: reject it; on the tuning part keeping it only added the "down" taken as "no".
     keep_unsure: bool = False
 
 

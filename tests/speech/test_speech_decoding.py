@@ -98,11 +98,13 @@ def test_an_unsure_grammar_answer_defers_to_a_sure_free_answer() -> None:
     assert (got.text, got.decided_by) == ("yes", FREE_PASS)
 
 
-def test_a_reading_no_phrase_allows_is_never_sure() -> None:
-    grammar = [alternatives(("that", 9.0))]  # a bigram recombination, alone in its N-best
-    assert choose_hypothesis(grammar[0]["alternatives"], GRAMMAR) == (["that"], 0.0)
-    assert not grammar_is_sure(grammar, GRAMMAR, SHIPPED)
-    assert decide(grammar, [free(("that", 1.0))], GRAMMAR, SHIPPED).text == ""
+def test_a_reading_no_phrase_allows_is_kept_with_its_posterior_for_understanding() -> None:
+    grammar = [alternatives(("yes it in", 0.0), ("yes it then", -1.0))]  # a recombination of "yes it is"
+    words, confidence = choose_hypothesis(grammar[0]["alternatives"], GRAMMAR)
+    assert words == ["yes", "it", "in"] and 0.7 < confidence < 0.75
+    assert grammar_is_sure(grammar, GRAMMAR, SHIPPED)
+    unsure = [alternatives(("that", 0.0), ("yes it then", -0.01), ("what", -0.02))]
+    assert not grammar_is_sure(unsure, GRAMMAR, SHIPPED)
 
 
 def test_a_long_phrase_is_judged_per_word_so_its_many_rivals_do_not_make_it_unsure() -> None:
