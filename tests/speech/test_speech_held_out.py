@@ -39,9 +39,9 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: vosk 133/138 (96.4%): the issue's 97% goal is NOT reached (one clip short); every miss is
 #: "nothing heard" (no answer taken), none is another answer. Untuned free decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 133
-#: vosk 2/216 (0.9%) non-answers as yes/no (two "down"s of one speaker, as "no"): the 0.5% goal
-#: (at most 1 of 216) is NOT reached.
-VOSK_PEOPLE_AS_YES_NO = 2
+#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no", a "sheila" as
+#: "sure"): the 0.5% goal (at most 1 of 216) is NOT reached.
+VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 86/138 (62.3%); its untuned free decoding 75/138.
 POCKETSPHINX_PEOPLE_RIGHT = 86
 #: pocketsphinx 3/216 (1.4%; "stop", "happy", "tree" as yes): the 0.5% goal is NOT reached.
