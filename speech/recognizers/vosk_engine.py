@@ -229,7 +229,7 @@ def _sure(spoken: Sequence[tuple[str, float]], decision: VoskDecision) -> bool:
     return bool(spoken) and all(_per_word(c, t) >= decision.grammar_min_confidence for t, c in spoken)
 
 
-def grammar_is_sure(grammar_results: Sequence[dict[str, Any]], grammar: Grammar, decision: VoskDecision) -> bool:
+def grammar_is_sure(grammar_results: Sequence[dict[str, Any]], grammar: Grammar | None, decision: VoskDecision) -> bool:
     """True when the grammar pass alone decides (no free pass needed): a sure answer."""
     segments = [_final(json.dumps(r), grammar) for r in grammar_results]
     return _sure([(t, c) for t, c, _ in segments if t], decision)
