@@ -51,9 +51,15 @@ def test_the_default_scene_is_seen_whole() -> None:
         checker.close()
 
 
-def _walk(step_m: float, yaws: tuple[float, ...], categories: tuple[str, ...]) -> tuple[int, list[str]]:
+def _walk(step_m: float, yaws: tuple[float, ...], categories: tuple[str, ...]) -> tuple[int, int, list[str]]:
+    """Walk the table: (placements on it, placements seen, reachable placements not seen).
+
+    The claim is "reachable implies seen", checked as "seen, or else out of reach": rendering a placement
+    costs ~50 ms, while an IK search that fails (both arms, both yaws, restarts) costs ~600 ms, so reach is
+    asked only about the few placements the camera misses, not about every one.
+    """
     reach = ReachChecker()
-    walked, unseen = 0, []
+    walked, seen, unseen = 0, 0, []
     try:
         for category in categories:
             checker = ViewChecker(_one(category, 0.4, 0.0, 0.0))
@@ -62,29 +68,33 @@ def _walk(step_m: float, yaws: tuple[float, ...], categories: tuple[str, ...]) -
                 ys = np.arange(TABLE_Y_RANGE_M[0], TABLE_Y_RANGE_M[1] + 1e-9, step_m)
                 for x, y, yaw in itertools.product(xs, ys, yaws):
                     scene = _one(category, float(x), float(y), yaw)
-                    if not _on_table(scene) or not reach.object_reachable(scene.objects[0]):
+                    if not _on_table(scene):
                         continue
                     walked += 1
-                    for miss in checker.unseen(scene):
-                        unseen.append(f"{category} at ({x:.2f}, {y:.2f}) yaw {yaw}: {miss.reason}")
+                    misses = checker.unseen(scene)
+                    if not misses:
+                        seen += 1
+                    elif reach.object_reachable(scene.objects[0]):
+                        unseen += [f"{category} at ({x:.2f}, {y:.2f}) yaw {yaw}: {m.reason}" for m in misses]
             finally:
                 checker.close()
     finally:
         reach.close()
-    return walked, unseen
+    return walked, seen, unseen
 
 
 def test_every_reachable_placement_is_seen() -> None:
-    """A coarse walk (20 cm, the banana at two yaws): about 0.15 s a placement."""
-    walked, unseen = _walk(0.2, (0.0, 90.0), ("banana",))
-    assert walked > 10 and unseen == []
+    """A coarse walk (20 cm, the banana at two yaws)."""
+    walked, seen, unseen = _walk(0.2, (0.0, 90.0), ("banana",))
+    assert seen > 10 and unseen == [], unseen[:5]
 
 
 @pytest.mark.slow
 def test_every_reachable_placement_is_seen_on_a_fine_walk() -> None:
-    """5 cm for the banana at three yaws, 10 cm for every other category (841 reachable placements)."""
-    walked, unseen = _walk(0.05, (0.0, 60.0, 120.0), ("banana",))
+    """5 cm for the banana at three yaws, 10 cm for every other category: every placement on the table is seen
+    or out of both arms' reach (the walk before this one counted 841 reachable placements, all seen)."""
+    banana = _walk(0.05, (0.0, 60.0, 120.0), ("banana",))
     others = _walk(0.1, (0.0,), tuple(sorted(c for c in CATEGORIES if c != "banana")))
-    walked, unseen = walked + others[0], unseen + others[1]
-    print(f"\n{walked} reachable placements walked, {len(unseen)} unseen")
-    assert walked > 800 and unseen == [], unseen[:5]
+    walked, seen, unseen = banana[0] + others[0], banana[1] + others[1], banana[2] + others[2]
+    print(f"\n{walked} placements on the table walked, {seen} seen, {len(unseen)} reachable but unseen")
+    assert seen > 800 and unseen == [], unseen[:5]
