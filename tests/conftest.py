@@ -61,3 +61,30 @@ def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
     finally:
         proc.terminate()
         proc.wait(timeout=10)
+
+
+#: The longest slow tests, longest first (per-test durations of the slow part, this branch, 2 workers). They are
+#: collected first so that pytest-xdist, which hands tests out round-robin in collection order, starts them on
+#: different workers at the beginning instead of leaving one worker alone with a long test at the end.
+LONG_FIRST = (
+    "tests/agent/test_gui_run.py::test_demo_in_the_window_finishes_the_task",
+    "tests/sim/test_sim_scene_view.py::test_every_reachable_placement_is_seen_on_a_fine_walk",
+    "tests/sim/test_sim_transport.py::test_carrying_across_the_table_lands_in_the_bowl",
+    "tests/sim/test_sim_skills.py::test_pick_and_drop_succeeds_across_the_workspace",
+    "tests/agent/disambiguation/test_relations_models.py::test_full_training_reaches_95_percent_agreement",
+    "tests/agent/test_detector_choice.py::test_a_local_detr_checkpoint_drives_the_run_and_a_blind_one_fails_safely",
+    "tests/agent/users/test_microphone_path.py::test_nobody_answers_so_the_robot_asks_again_then_gives_up",
+    "tests/agent/test_demo_voice.py::test_the_default_demo_goes_through_voice_and_saves_the_conversation",
+)
+
+
+def _long_rank(item: pytest.Item) -> int:
+    for rank, prefix in enumerate(LONG_FIRST):
+        if item.nodeid.startswith(prefix):
+            return rank
+    return len(LONG_FIRST)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """The longest tests first (a stable sort: the rest keep their order); the same on every xdist worker."""
+    items.sort(key=_long_rank)
