@@ -1,6 +1,9 @@
 """Simulator speed: wall time per pick-and-drop, physics steps per second, camera frame time.
 
 Run: ``.venv/bin/python bench/bench_sim.py [--rounds N]``; prints a table per robot model and look.
+``--sweeps`` instead runs the success-rate statistics the slow tests used to run on every CI run (they now run a
+designed set of placements, tests/sim/placements.py): 50 random pick-and-drops per arm's side and 50 random
+carries across the table per robot model (the seeds the tests had), and prints each success rate (goal: >= 98 %).
 
 Rows: ``primitive`` (boxes; the IK client's model), ``yumi/full`` (the fine visual meshes) and
 ``yumi/coarse`` (the description's coarse collision meshes as the look too: what the runtime uses).
@@ -14,17 +17,23 @@ from __future__ import annotations
 import argparse
 import asyncio
 import math
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-from core.clock import SimClock
-from sim.camera import SimCamera
-from sim.physics import run_physics
-from sim.robot import SimRobot
-from sim.scene import Scene, default_scene
-from sim.world import SimWorld
-from core.pose import Pose, quat_from_rpy
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from core.clock import SimClock  # noqa: E402
+from sim.camera import SimCamera  # noqa: E402
+from sim.physics import run_physics  # noqa: E402
+from sim.robot import SimRobot  # noqa: E402
+from sim.scene import Scene, default_scene  # noqa: E402
+from sim.world import SimWorld  # noqa: E402
+from core.pose import Pose, quat_from_rpy  # noqa: E402
+from tests.sim.harness import grasp_of, release_over, run_skills  # noqa: E402
+from tests.sim.placements import inside_bowl, opposite_sides, random_single_banana  # noqa: E402
 
 ACROSS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
                       {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
@@ -63,10 +72,69 @@ def pick_and_drop(world: SimWorld, obj_id: str) -> tuple[float, float, bool]:
     return wall, sim_s, landed
 
 
+def _sweep(world: SimWorld, scenes: list[Scene], across: bool) -> tuple[int, list[str]]:
+    """Pick-and-drop each scene's banana (obj0) into its bowl (obj1); (successes, failure lines)."""
+    successes, failures = 0, []
+    for scene in scenes:
+        world.physics.call_sync(world.reset_scene, scene)
+        outcome: dict[str, str] = {}
+
+        async def body(robot: SimRobot, clock: SimClock, outcome: dict[str, str] = outcome) -> None:
+            try:
+                await robot.pick(grasp_of(world, "obj0"), release_hint=release_over(world, "obj1") if across else None)
+                await robot.drop(release_over(world, "obj1"))
+                await clock.sleep(1.0 if across else 0.5)
+            except Exception as exc:  # noqa: BLE001 - counted as a failure
+                outcome["error"] = repr(exc)
+
+        run_skills(world, body)
+        if across:
+            landed = inside_bowl(world, "obj0", "obj1")
+        else:
+            frames = world.object_frames()
+            landed = float(np.linalg.norm(frames["obj0"].position[:2] - frames["obj1"].position[:2])) < 0.10
+        if "error" not in outcome and landed:
+            successes += 1
+        else:
+            failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'not in the bowl')}")
+    return successes, failures
+
+
+def sweeps(draws: int) -> None:
+    """The success rates over ``draws`` random placements per sweep, with the seeds the tests had."""
+    for arm, side, seed in (("right", -1.0, 7), ("left", 1.0, 8)):
+        rng = np.random.default_rng(seed)
+        base = random_single_banana(rng, side)
+        world = SimWorld.create(base, robot_model="primitive")
+        try:
+            t0 = time.perf_counter()
+            ok, failures = _sweep(world, [random_single_banana(rng, side) for _ in range(draws)], across=False)
+        finally:
+            world.close()
+        print(f"same side, {arm} arm: {ok}/{draws} into the bowl ({100 * ok / draws:.0f} %), "
+              f"{time.perf_counter() - t0:.0f} s; failures: {failures[:3]}", flush=True)
+    for model in ("primitive", "yumi"):
+        rng = np.random.default_rng(11)
+        world = SimWorld.create(opposite_sides(rng, 1.0), robot_model=model)
+        try:
+            t0 = time.perf_counter()
+            scenes = [opposite_sides(rng, 1.0 if k % 2 == 0 else -1.0) for k in range(draws)]
+            ok, failures = _sweep(world, scenes, across=True)
+        finally:
+            world.close()
+        print(f"across the table, {model}: {ok}/{draws} into the bowl ({100 * ok / draws:.0f} %), "
+              f"{time.perf_counter() - t0:.0f} s; failures: {failures[:3]}", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--sweeps", action="store_true", help="the success-rate sweeps instead of the speed table")
+    parser.add_argument("--draws", type=int, default=50, help="random placements per sweep (with --sweeps)")
     args = parser.parse_args()
+    if args.sweeps:
+        sweeps(args.draws)
+        return
     rows = []
     across = Scene.from_dict(ACROSS, check_reach=False)
     for model, visual in (("primitive", "full"), ("yumi", "full"), ("yumi", "coarse")):

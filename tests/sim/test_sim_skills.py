@@ -10,9 +10,9 @@ import pytest
 
 from core.clock import SimClock
 from core.robot import GraspMissedError, ObjectSlippedError, UnreachableError
-from sim.demonstrator import gripper_fits
 from sim.robot import PhysicsNotRunningError, SimRobot
-from sim.scene import Scene, SceneError, default_scene
+from sim.scene import Scene, default_scene
+from tests.sim.placements import designed_single_banana
 from sim.world import SimWorld
 from tests.sim.harness import grasp_of, release_over, run_skills, world_factory_closing_all
 from core.pose import Pose, quat_from_rpy
@@ -96,33 +96,19 @@ def test_skill_without_physics_task_fails_clearly(world_factory) -> None:
     asyncio.run(main())
 
 
-def _random_single_banana(rng: np.random.Generator, side: float) -> Scene:
-    """A banana anywhere on one arm's side of the workspace, the bowl on the same side."""
-    while True:
-        data = {
-            "objects": [
-                {"category": "banana", "position": [float(rng.uniform(0.30, 0.52)), float(side * rng.uniform(0.02, 0.28))],
-                 "yaw": float(rng.uniform(-90, 90))},
-                {"category": "bowl", "position": [float(rng.uniform(0.32, 0.50)), float(side * rng.uniform(0.10, 0.30))]},
-            ]
-        }
-        try:
-            scene = Scene.from_dict(data, check_reach=False)
-        except SceneError:
-            continue
-        if gripper_fits(scene, "banana"):  # a bowl rim inside the gripper's housing is a refused pick
-            return scene
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize(("side", "arm"), [(-1.0, "right"), (1.0, "left")])
-def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory, side: float, arm: str) -> None:
-    rng = np.random.default_rng(7 if arm == "right" else 8)
-    base = _random_single_banana(rng, side)
-    world = world_factory(base)
+def test_pick_and_drop_succeeds_across_the_workspace(world_factory, side: float, arm: str) -> None:
+    """Every placement of the designed set (corners and edges at both yaw extremes, the centre, 3 seeded random
+    draws; tests/sim/placements.py) picked and dropped in the bowl by the arm on its side.
+
+    The success rate over 50 random placements per side (>= 98 %) is measured by
+    ``bench/bench_sim.py --sweeps``, which prints it; 50 draws per side are too slow for every CI run.
+    """
+    scenes = designed_single_banana(side, seed=7 if arm == "right" else 8)
+    world = world_factory(scenes[0])
     successes, arms_used, failures = 0, set(), []
-    for _ in range(50):
-        scene = _random_single_banana(rng, side)
+    for scene in scenes:
         world.physics.call_sync(world.reset_scene, scene)
         outcome: dict[str, object] = {}
 
@@ -142,9 +128,9 @@ def test_pick_and_drop_succeeds_in_98_percent_of_random_placements(world_factory
         else:
             failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'missed the bowl')}")
         arms_used.add(outcome.get("arm"))
-    print(f"\n{arm} side: {successes}/50 pick-and-drops into the bowl")
+    print(f"\n{arm} side: {successes}/{len(scenes)} pick-and-drops into the bowl")
     assert arm in arms_used
-    assert successes >= 49, f"{successes}/50 pick-and-drops succeeded; failures: {failures[:3]}"
+    assert failures == [], f"{successes}/{len(scenes)} pick-and-drops succeeded; failures: {failures[:3]}"
 
 
 def test_banana_against_the_bowl_rim_is_refused_not_shoved(world_factory) -> None:

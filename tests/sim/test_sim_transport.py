@@ -11,39 +11,11 @@ import pytest
 from core.clock import SimClock
 from core.robot import UnreachableError
 from sim.robot import SimRobot
-from sim.scene import Scene, SceneError
+from sim.scene import Scene
 from sim.world import SimWorld
 from tests.sim.harness import grasp_of, release_over, run_skills, world_factory_closing_all
+from tests.sim.placements import designed_across, inside_bowl
 from core.pose import Pose, quat_from_rpy
-
-
-def inside_bowl(world: SimWorld, obj_id: str, bowl_id: str) -> bool:
-    """Ground truth: the object's centre of mass within the bowl's opening, resting in it.
-
-    Not "below the rim": a 17 cm banana does not fit flat in an 18 cm bowl (its wall slopes
-    in to 11 cm at the bottom), so it lies tilted with its centre up to a few centimetres above the rim.
-    """
-    pose, bowl = world.object_poses()[obj_id], world.object_poses()[bowl_id]
-    com = pose.transform_point(np.array(world.specs[obj_id].com_offset_m))
-    spec = world.specs[bowl_id]
-    return (float(np.linalg.norm(com[:2] - bowl.position[:2])) < spec.opening_radius_m
-            and com[2] < bowl.position[2] + spec.height_m + 0.03)
-
-
-def _opposite_sides(rng: np.random.Generator, side: float) -> Scene:
-    """A banana on one side of the table (y sign ``side``), the bowl on the other."""
-    while True:
-        data = {
-            "objects": [
-                {"category": "banana", "position": [float(rng.uniform(0.30, 0.55)), float(side * rng.uniform(0.04, 0.30))],
-                 "yaw": float(rng.uniform(-90, 90))},
-                {"category": "bowl", "position": [float(rng.uniform(0.32, 0.56)), float(-side * rng.uniform(0.10, 0.30))]},
-            ]
-        }
-        try:
-            return Scene.from_dict(data, check_reach=False)
-        except SceneError:
-            continue
 
 
 @pytest.fixture(scope="module")
@@ -92,13 +64,18 @@ def test_release_hint_nobody_reaches_fails_before_moving(world_factory) -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("model", ["primitive", "yumi"])
-def test_carrying_across_the_table_lands_in_the_bowl_98_percent(world_factory, model: str) -> None:
-    rng = np.random.default_rng(11)
-    world = world_factory(_opposite_sides(rng, 1.0), model)
+def test_carrying_across_the_table_lands_in_the_bowl(world_factory, model: str) -> None:
+    """Every placement of the designed across-the-table set (banana at the corners and edges of one side at both
+    yaw extremes, the bowl at the other side's, the centre, 2 seeded random draws; tests/sim/placements.py),
+    from both sides, carried into the bowl.
+
+    The success rate over 50 random placements per model (>= 98 %) is measured by
+    ``bench/bench_sim.py --sweeps``, which prints it; 50 draws per model are too slow for every CI run.
+    """
+    scenes = designed_across(seed=11)
+    world = world_factory(scenes[0], model)
     successes, arms_used, failures = 0, set(), []
-    for trial in range(50):
-        side = 1.0 if trial % 2 == 0 else -1.0
-        scene = _opposite_sides(rng, side)
+    for scene in scenes:
         world.physics.call_sync(world.reset_scene, scene)
         outcome: dict[str, object] = {}
 
@@ -117,9 +94,9 @@ def test_carrying_across_the_table_lands_in_the_bowl_98_percent(world_factory, m
         else:
             failures.append(f"{scene.to_dict()['objects']}: {outcome.get('error', 'not in the bowl')}")
         arms_used.add(outcome.get("arm"))
-    print(f"\n{model}: {successes}/50 carried across into the bowl; arms used: {sorted(map(str, arms_used))}")
+    print(f"\n{model}: {successes}/{len(scenes)} carried across into the bowl; arms used: {sorted(map(str, arms_used))}")
     assert {"right", "left"} <= arms_used
-    assert successes >= 49, f"{successes}/50 carried into the bowl; failures: {failures[:3]}"
+    assert failures == [], f"{successes}/{len(scenes)} carried into the bowl; failures: {failures[:3]}"
 
 
 def test_cancelled_pick_parks_the_arm_and_the_next_pick_works(world_factory) -> None:
