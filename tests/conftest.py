@@ -63,7 +63,8 @@ def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
         proc.wait(timeout=10)
 
 
-#: The longest slow tests, longest first (per-test durations of the slow part, this branch, 2 workers). They are
+#: The longest tests, longest first (per-test durations, this branch, 2 workers; the slow ones, then the fast ones
+#: that take 15 s or more: each part only runs its own). They are
 #: collected first so that pytest-xdist, which hands tests out round-robin in collection order, starts them on
 #: different workers at the beginning instead of leaving one worker alone with a long test at the end.
 LONG_FIRST = (
@@ -75,6 +76,10 @@ LONG_FIRST = (
     "tests/agent/test_detector_choice.py::test_a_local_detr_checkpoint_drives_the_run_and_a_blind_one_fails_safely",
     "tests/agent/users/test_microphone_path.py::test_nobody_answers_so_the_robot_asks_again_then_gives_up",
     "tests/agent/test_demo_voice.py::test_the_default_demo_goes_through_voice_and_saves_the_conversation",
+    "tests/speech/test_speech_recognition.py::test_human_non_answers_never_come_out_as_yes_or_no[vosk]",
+    "tests/agent/test_bench.py::test_random_scenes_are_valid_repeatable_and_ambiguous_as_the_experiment_needs",
+    "tests/agent/test_spoken_runs.py::test_replayed_spoken_answers_decide_which_banana_is_picked",
+    "tests/agent/test_end_to_end.py::test_keyboard_answers_are_the_headless_fallback",
 )
 
 
