@@ -77,9 +77,9 @@ say "linting (ruff check, rules in pyproject.toml)"
 say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 "$venv/bin/mypy"
 jobs="${CLARIFY_BT_TEST_JOBS:-auto}"
-"$venv/bin/python" -m pytest -n "$jobs" -m "not slow" -q "$@"
+"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not slow" -q "$@"
 # PyBullet's window tests play a person's mouse and keys with xdotool: alone, so the window keeps its
 # frame rate (beside another worker, key taps were missed).
 window_tests=tests/sim/test_sim_leadthrough_window.py
-"$venv/bin/python" -m pytest -n "$jobs" -m slow -q --ignore="$window_tests" "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
+"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m slow -q --ignore="$window_tests" "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
 "$venv/bin/python" -m pytest -m slow -q "$window_tests" "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }

@@ -14,7 +14,7 @@ REPO = Path(__file__).resolve().parents[2]
 @pytest.mark.slow
 def test_demo_in_the_window_finishes_the_task(xvfb: str) -> None:
     proc = subprocess.run([sys.executable, "-m", "agent.cli", "demo", "--gui", "--experiment", "c",
-                           "--robot-model", "primitive"], cwd=REPO, capture_output=True, text=True, timeout=400)
+                           "--robot-model", "primitive", "--no-save-audio"], cwd=REPO, capture_output=True, text=True, timeout=400)
     assert proc.returncode == 0, proc.stderr[-2000:]
     outcome = [line for line in proc.stdout.splitlines() if line.startswith(("success", "task failed"))]
     assert outcome and outcome[-1].startswith("success: picked objects[1] (banana), put in objects[2] (bowl)")

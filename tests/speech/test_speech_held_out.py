@@ -24,7 +24,9 @@ from speech.recognizers import make_recognizer
 from speech.wav import read_wav
 from tests.conftest import REPO, SHARED, VOSK_MODEL
 
-pytestmark = pytest.mark.slow
+#: One decoding pass serves every test of the module: they run on one xdist worker (``--dist loadgroup``),
+#: so the pass is not made twice.
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("speech_held_out")]
 
 DATASETS = SHARED / "datasets"
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
