@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sim.objects import CategorySpec, build
-from sim.robot_model import ArmParts, RobotParts, prepared_urdf, resolve_parts
+from sim.robot_model import FINGER_TRAVEL_M, ArmParts, RobotParts, prepared_urdf, resolve_parts
 from core.pose import Pose
 
 log = logging.getLogger(__name__)
@@ -68,6 +68,11 @@ class KinematicModel:
         self.body = pb.loadURDF(str(prepared_urdf("primitive")), useFixedBase=True, physicsClientId=self.client)
         self.parts: RobotParts = resolve_parts(self.client, self.body)
         self._n = len(self.parts.movable_joints)
+        # The fingers stand open, as they are whenever an arm moves toward a grasp: checked closed,
+        # an open finger landing on a neighbour (a banana's tip 2 cm from the grasp) went unseen.
+        for arm in self.parts.arms.values():
+            for finger in arm.fingers:
+                pb.resetJointState(self.body, finger, FINGER_TRAVEL_M, physicsClientId=self.client)
         self._obstacles: dict[str, int] = {}
         # The joint values this client holds, in movable-joint order, mirrored here so the solver
         # never reads them back (one getJointState per joint per iteration was most of its time).
