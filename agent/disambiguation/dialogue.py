@@ -31,6 +31,7 @@ running; the transcript notes it.
 from __future__ import annotations
 
 import asyncio
+import enum
 import logging
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -53,6 +54,14 @@ __all__ = ["DEFAULT_RISK", "Commit", "DialogueManager", "DisambiguationFailedErr
 DEFAULT_RISK = 0.001
 
 log = logging.getLogger(__name__)
+
+class CandidateChange(enum.Enum):
+    """How the candidates in view differ from those a round holds a belief about."""
+
+    SAME = "same"  #: every candidate in view, under the same name
+    UNSEEN = "unseen"  #: some are only missing (a blink, perhaps): wait before acting
+    CHANGED = "changed"  #: one gone, a new one or a rename: the answers were about another set
+
 
 #: What the candidates and the other objects are now (a frame registry's present objects).
 SceneWatch = Callable[[], tuple[Sequence[SceneObject], Sequence[SceneObject]]]
@@ -281,23 +290,23 @@ class DialogueManager:
         """Candidate identity -> name; the identity is the track's, or the name without one."""
         return {c.name if c.instance_id is None else c.instance_id: c.name for c in candidates}
 
-    def _compare(self, state: DialogueState, now: Sequence[SceneObject]) -> tuple[str, list[str]]:
-        """("same" | "unseen" | "changed", what differs): "unseen" when candidates are only missing."""
+    def _compare(self, state: DialogueState, now: Sequence[SceneObject]) -> tuple[CandidateChange, list[str]]:
+        """How the candidates differ from the round's, and what differs (UNSEEN: some are only missing)."""
         before, after = self._identities(state.candidates), self._identities(now)
         if before == after:
-            return "same", []
+            return CandidateChange.SAME, []
         if all(before.get(k) == v for k, v in after.items()):
-            return "unseen", [n for k, n in before.items() if k not in after]
+            return CandidateChange.UNSEEN, [n for k, n in before.items() if k not in after]
         gone = [n for k, n in before.items() if k not in after]
         new = [n for k, n in after.items() if k not in before]
         renamed = [f"{before[k]} -> {n}" for k, n in after.items() if k in before and before[k] != n]
-        return "changed", [*(f"{n} gone" for n in gone), *(f"{n} new" for n in new), *renamed]
+        return CandidateChange.CHANGED, [*(f"{n} gone" for n in gone), *(f"{n} new" for n in new), *renamed]
 
     async def _if_changed(self, state: DialogueState, watch: SceneWatch) -> DialogueState | None:
         """A fresh round when the candidates changed for real; None when they are the same or only unseen."""
         candidates, others = watch()
         how, what = self._compare(state, candidates)
-        if how != "changed":
+        if how is not CandidateChange.CHANGED:
             return None
         return await self._start_again(state, watch, candidates, others, what)
 
@@ -309,12 +318,12 @@ class DialogueManager:
         while True:
             candidates, others = watch()
             how, what = self._compare(state, candidates)
-            if how == "same":
+            if how is CandidateChange.SAME:
                 if waiting:
                     self._note(f"all the {state.category} candidates are seen again")
                 return None
-            if how == "changed" or self.clock.now() >= deadline:
-                if how == "unseen":
+            if how is CandidateChange.CHANGED or self.clock.now() >= deadline:
+                if how is CandidateChange.UNSEEN:
                     what = [f"{n} not seen for {self.blink_wait_s:.0f} s" for n in what]
                 return await self._start_again(state, watch, candidates, others, what)
             if not waiting:
