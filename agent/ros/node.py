@@ -12,7 +12,9 @@ detector as the simulator's run, a Clock and the person's channel — and calls
 * **freshness**: questions go through :class:`~agent.ros.channel.FreshSceneChannel`;
 * **what it shows**: the tree's status after each tick (JSON on ``/clarify/tree/status``) and the
   named frames (``banana``, ``banana_1``, …) as a ``visualization_msgs/MarkerArray`` and as a
-  ``geometry_msgs/PoseArray`` with the names, in the same order, on ``/clarify/frames/names``.
+  ``geometry_msgs/PoseArray`` with the names, in the same order, on ``/clarify/frames/names``:
+  latched and sent when the naming changes, so a display that joins late (or whose discovery was
+  slow) still gets the namings before its first tick (the last ``NAMINGS_KEPT``).
 """
 
 from __future__ import annotations
@@ -84,8 +86,12 @@ class AgentRun:
     transcript: list[tuple[float, str, str]] = field(default_factory=list)
 
 
+#: How many namings ``/clarify/frames/names`` keeps for a subscriber that joins late.
+NAMINGS_KEPT = 20
+
+
 class _Display:
-    """Publishes the tree status and the named frames after every tick."""
+    """Publishes the tree status and the named frames after every tick (the names when they change)."""
 
     def __init__(self, bridge: RosBridge, registry: FrameRegistry, clock: Clock) -> None:
         from geometry_msgs.msg import PoseArray
@@ -97,7 +103,8 @@ class _Display:
         self._status = bridge.publisher(String, c.TREE_STATUS)
         self._markers = bridge.publisher(MarkerArray, c.FRAME_MARKERS)
         self._poses = bridge.publisher(PoseArray, c.FRAME_POSES)
-        self._names = bridge.publisher(String, c.FRAME_NAMES)
+        self._names = bridge.publisher(String, c.FRAME_NAMES, "latched", depth=NAMINGS_KEPT)
+        self._last_names: list[str] | None = None
 
     def __call__(self, ticks: int, nodes: dict[str, Any]) -> None:
         from geometry_msgs.msg import PoseArray
@@ -133,7 +140,10 @@ class _Display:
             poses.poses.append(pose_msg(obj.pose_in_base))
         self._markers.publish(markers)
         self._poses.publish(poses)
-        self._names.publish(String(data=json.dumps([name for name, _ in named])))
+        names = [name for name, _ in named]
+        if names != self._last_names:
+            self._names.publish(String(data=json.dumps(names)))
+            self._last_names = names
 
 
 async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: ChannelMaker,

@@ -58,7 +58,15 @@ class Listener:
         self.names: list[list[str]] = []
         self.markers: list[list[str]] = []
         self.node.create_subscription(String, "/clarify/tree/status", lambda m: self.statuses.append(json.loads(m.data)), 10)
-        self.node.create_subscription(String, "/clarify/frames/names", lambda m: self.names.append(json.loads(m.data)), 10)
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+        from agent.ros.node import NAMINGS_KEPT
+
+        # Latched: the namings sent before discovery found the agent (a loaded machine: seconds) still arrive.
+        latched = QoSProfile(depth=NAMINGS_KEPT, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.node.create_subscription(String, "/clarify/frames/names",
+                                      lambda m: self.names.append(json.loads(m.data)), latched)
         self.node.create_subscription(MarkerArray, "/clarify/frames/markers",
                                       lambda m: self.markers.append([k.text for k in m.markers if k.text]), 10)
         self.executor = SingleThreadedExecutor(context=self.context)
