@@ -92,7 +92,13 @@ class MicrophoneSource:
 
 
 class SpeakerSink:
-    """The default speaker via sounddevice (play + wait on a worker thread)."""
+    """The default speaker via sounddevice: one blocking write of the whole utterance, on a worker thread.
+
+    Why not ``sounddevice.play``: it feeds PortAudio from a Python callback, which needs the GIL every
+    block, so on a busy process (physics, decoding) a late callback would be an underrun, a gap of
+    silence inside the robot's sentence. A blocking write hands PortAudio all the samples at once and
+    waits in C, without the GIL; closing the stream waits until they have been played.
+    """
 
     def __init__(self, device: Any | None = None) -> None:
         self._device = device
@@ -100,8 +106,11 @@ class SpeakerSink:
     def _play_blocking(self, audio: np.ndarray) -> None:
         import sounddevice as sd
 
+        samples = np.ascontiguousarray(np.asarray(audio, dtype=np.int16).reshape(-1, 1))
         try:
-            sd.play(audio, SAMPLE_RATE_HZ, device=self._device, blocking=True)
+            with sd.OutputStream(samplerate=SAMPLE_RATE_HZ, channels=1, dtype="int16", device=self._device,
+                                 latency="high") as stream:
+                stream.write(samples)
         except Exception as exc:  # noqa: BLE001
             raise AudioDeviceError(f"no usable speaker: {exc} (use -o out.wav or --user text)") from exc
 

@@ -34,6 +34,9 @@ DEV = SHARED / "datasets" / "speech-commands-dev"
 #: Real people's answers (Speech Commands sample, CC BY 4.0, Pete Warden): held-out speakers.
 ANSWER_CLIPS = {"yes": "yes/6a27a9bf_nohash_0.wav", "no": "no/6a27a9bf_nohash_0.wav"}
 LISTEN_TIMEOUT_S = 4.0
+#: Words of the robot's other sentences, the competitors of a question's own words when the ear checks it.
+ROBOT_WORDS = {"is", "it", "the", "banana", "bowl", "more", "to", "your", "left", "right", "of", "behind", "in",
+               "front", "thank", "you", "i", "will", "use", "that"}
 END_SILENCE_S = 0.7  #: VoiceChannel's end-of-utterance wait, part of every answer → action time
 
 
@@ -80,10 +83,14 @@ def scene_two_bananas(path: Path, meant: int) -> Path:
     return path
 
 
-def transcribe(model, audio: np.ndarray) -> str:
+def transcribe(model, audio: np.ndarray, vocabulary: set[str] | None = None) -> str:
+    """What vosk hears in ``audio``: freely, or as words of ``vocabulary`` (anything else is [unk])."""
     import vosk
 
-    rec = vosk.KaldiRecognizer(model, 16000.0)
+    if vocabulary:
+        rec = vosk.KaldiRecognizer(model, 16000.0, json.dumps([*sorted(vocabulary), "[unk]"]))
+    else:
+        rec = vosk.KaldiRecognizer(model, 16000.0)
     rec.AcceptWaveform(np.asarray(audio, dtype="<i2").tobytes())
     return str(json.loads(rec.FinalResult()).get("text", ""))
 
@@ -199,10 +206,13 @@ def test_a_person_answers_through_the_microphone_and_the_right_banana_ends_in_th
     assert run.report["picked"] == f"objects[{picked}] (banana)", run.report
     assert run.report["placed_in"] == "objects[2] (bowl)"
     assert _moved_m(run.report["objects"][picked]) > 0.1 and _moved_m(run.report["objects"][1 - picked]) < 0.01
-    # The question was spoken: the robot's first utterance, transcribed, is the report's first question.
+    # The question was spoken: the robot's first utterance, heard as words the robot might say, is the
+    # report's first question, its side included. (Heard freely, vosk turns espeak-ng's voice into "they it
+    # to the not anymore to your left" or "an immortal little your left", and espeak-ng's samples differ
+    # from one synthesis to the next: neither a free transcription nor the samples compare reliably.)
     asked = _words(run.report["questions"][0]["text"])
-    said = _words(transcribe(ear, run.room.utterances[0].audio))
-    assert len(asked & said) >= 0.5 * len(asked) and "left" in said, (said, asked)
+    said = _words(transcribe(ear, run.room.utterances[0].audio, vocabulary=asked | ROBOT_WORDS))
+    assert len(asked & said) >= 0.6 * len(asked) and "left" in said and "right" not in said, (said, asked)
     assert run.report["questions"][-1]["heard_by"].startswith("vosk (vosk-model-small-en-us-0.15)")
     latencies = _latencies(run)
     assert latencies, run.output
