@@ -260,11 +260,10 @@ def tiny_detr(num_queries: int = 5, seed: int = 0, segmentation: bool = False) -
     torch = _torch()
     from transformers import DetrConfig, DetrForObjectDetection, DetrForSegmentation, ResNetConfig
 
-    # transformers' annotations lag the keyword arguments its configs accept (hence the ignores)
-    backbone = ResNetConfig(embedding_size=8, hidden_sizes=[8, 8, 16, 16], depths=[1, 1, 1, 1],  # type: ignore[call-arg]
+    backbone = ResNetConfig(embedding_size=8, hidden_sizes=[8, 8, 16, 16], depths=[1, 1, 1, 1],
                             layer_type="basic",
                             out_features=["stage1", "stage2", "stage3", "stage4"] if segmentation else ["stage4"])
-    config = DetrConfig(use_timm_backbone=False, use_pretrained_backbone=False,  # type: ignore[call-arg]
+    config = DetrConfig(use_timm_backbone=False, use_pretrained_backbone=False,
                         backbone_config=backbone,
                         num_queries=num_queries, d_model=16, encoder_layers=1, decoder_layers=1,
                         encoder_attention_heads=8, decoder_attention_heads=8, encoder_ffn_dim=32, decoder_ffn_dim=32,

@@ -31,7 +31,7 @@ def _torch_modules() -> tuple[type[Any], type[Any]]:  # torch is imported only t
     import torch
     from torch import nn
 
-    class PresenceNet(nn.Module):
+    class PresenceNet(nn.Module):  # type: ignore[misc]  # nn.Module is Any: mypy skips torch (pyproject)
         """Box pair → (direction logits over DIRECTION_CLASSES, close_to logit)."""
 
         def __init__(self) -> None:
@@ -45,7 +45,7 @@ def _torch_modules() -> tuple[type[Any], type[Any]]:  # torch is imported only t
             h = self.body(x)
             return self.direction(h), self.close(h).squeeze(-1)
 
-    class InformativenessNet(nn.Module):
+    class InformativenessNet(nn.Module):  # type: ignore[misc]
         """Box pair + one-hot relation → informativeness logit."""
 
         def __init__(self) -> None:
