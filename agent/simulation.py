@@ -25,7 +25,7 @@ from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, 
 from agent.scenario import ScriptedPerson, parse_events, timed_events
 from bt.behaviours.context import RELEASE_STARTED, EventKind
 from bt.tree_spec import NodeSpec
-from core.clock import Clock, RealtimeClock, SimClock
+from core.clock import Clock, PacedClock, RealtimeClock, SimClock
 from core.errors import BadInputError
 from sim.camera import SimCamera
 from sim.physics import run_physics
@@ -46,8 +46,13 @@ class RunSettings:
     """Everything a simulated run needs besides the tree and the scene; built by the CLI."""
 
     runtime: RuntimeSettings = RuntimeSettings()
+    #: Paced to the wall clock: simulated time that never runs ahead of it (a watched run) ...
     realtime: bool = False
+    #: ... or the wall clock itself (a person answers: the listening loop waits on audio, not on the clock).
+    wall_clock: bool = False
     gui: bool = False
+    #: PyBullet's window, width and height in pixels (with ``gui``).
+    window_size: tuple[int, int] = (1024, 768)
     camera_size: tuple[int, int] = (320, 240)
     robot_model: str = "yumi"
     #: "sim" (segmentation from the simulator) or "detr" (a transformers checkpoint on the RGB image)
@@ -109,7 +114,8 @@ class SimulatedRun:
         self.settings = settings
         self.channel_factory = channel_factory
         self.detector = detector if detector is not None else make_detector(settings)
-        self.clock: Clock = RealtimeClock() if settings.realtime else SimClock()
+        self.clock: Clock = (RealtimeClock() if settings.wall_clock else PacedClock() if settings.realtime
+                             else SimClock())
         # A noisy detector needs more missed frames before an object counts as taken away.
         miss_p = settings.detection_noise.miss_p if settings.detection_noise is not None else 0.0
         self.registry = FrameRegistry(absent_frames=absent_frames_for(miss_p))
@@ -150,7 +156,7 @@ class SimulatedRun:
         if self.settings.gui:  # PyBullet's window, with the robot's fine meshes for the person watching
             from sim.gui import GuiSimWorld
 
-            world_type, extra = GuiSimWorld, {"robot_visual": "full"}
+            world_type, extra = GuiSimWorld.sized(self.settings.window_size), {"robot_visual": "full"}
         return await world_type.open(self.scene, robot_model=self.settings.robot_model,
                                      camera_size=self.settings.camera_size, seed=self.settings.seed,
                                      slip_probability=self.settings.slip_probability, **extra)

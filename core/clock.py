@@ -5,6 +5,9 @@ benchmarks must not wait for that, so every component takes a :class:`Clock` and
 ``time.sleep``/``time.time`` itself.
 
 * :class:`RealtimeClock` paces to the wall clock (``loop.time()``).
+* :class:`PacedClock` is a SimClock that never runs ahead of the wall clock: a watched run (the
+  window, ``--realtime``) goes at real speed while the CPU keeps up, and in slow motion when it
+  does not, never ahead of its own physics.
 * :class:`SimClock` is a discrete-event clock. The tasks that make up a run are *participants*
   (started with :meth:`Clock.create_task`). Simulated time jumps to the next wake-up only when
   every live participant is waiting on the clock (``sleep`` or ``wait_for``). A participant that
@@ -198,3 +201,45 @@ class SimClock:
             _, _, fut = heapq.heappop(self._wakeups)
             if not fut.done():
                 fut.set_result(None)
+
+
+class PacedClock(SimClock):
+    """Simulated time paced to the wall clock: a jump to ``t`` waits until ``t`` seconds of wall time passed.
+
+    Why not :class:`RealtimeClock` for a watched simulation: on a busy machine (a window rendering in
+    software OpenGL) physics falls behind the wall clock, and every deadline then passes while the
+    arm has not moved: skills time out and the run differs from the same run headless. Paced, the run
+    is the headless run, only never faster than real time. (A person at a microphone still needs the
+    wall clock: the listening loop waits on audio, not on this clock.)
+    """
+
+    def __init__(self, start_s: float = 0.0, speed: float = 1.0) -> None:
+        if not speed > 0:
+            raise ValueError(f"a paced clock needs a positive speed, not {speed}")
+        super().__init__(start_s)
+        self.speed = speed
+        self._wall_origin: float | None = None  # loop time at which simulated time was start_s
+
+    #: Longest wall-clock wait before the advance looks again (a participant may have woken, and
+    #: asked for an earlier wake-up, in the meantime).
+    _POLL_S = 0.05
+    #: How far behind the wall clock simulated time may fall before it stops trying to catch up.
+    _CATCH_UP_S = 0.1
+
+    def _advance(self, grace: int) -> None:
+        if grace == 0 and self._all_waiting():
+            while self._wakeups and self._wakeups[0][2].done():
+                heapq.heappop(self._wakeups)  # timeouts of waits that already ended
+            if self._wakeups:
+                loop = asyncio.get_running_loop()
+                nxt = self._wakeups[0][0]
+                if self._wall_origin is None:
+                    self._wall_origin = loop.time() - self._now / self.speed
+                due = self._wall_origin + nxt / self.speed
+                if loop.time() - due > self._CATCH_UP_S:  # fell behind (slow physics, a long decode):
+                    self._wall_origin = loop.time() - nxt / self.speed  # slow motion, never a race to catch up
+                    due = loop.time()
+                if due > loop.time():  # still scheduled: no other advance starts meanwhile
+                    loop.call_at(min(due, loop.time() + self._POLL_S), self._advance, 0)
+                    return
+        super()._advance(grace)

@@ -22,12 +22,26 @@ class DisplayError(SceneError):
     """There is no display to open PyBullet's window on."""
 
 
+#: PyBullet's own default window size.
+DEFAULT_WINDOW_SIZE = (1024, 768)
+
+
 class GuiSimWorld(SimWorld):
     """The simulated world in PyBullet's window (only one per process)."""
 
+    #: The window's size in pixels: software OpenGL (a VM, Xvfb) draws a small one much faster
+    #: (640x480 without the side panels: a watched demo in 57 s instead of 139 s on a busy 2-core machine).
+    window_size: tuple[int, int] = DEFAULT_WINDOW_SIZE
+
+    @classmethod
+    def sized(cls, window_size: tuple[int, int]) -> type[GuiSimWorld]:
+        """This world with a window of ``window_size`` (width, height) pixels."""
+        return type(cls.__name__, (cls,), {"window_size": tuple(window_size), "__module__": cls.__module__})
+
     def _connect(self) -> int:
         pb = self.pb
-        client = pb.connect(pb.GUI)
+        width, height = self.window_size
+        client = pb.connect(pb.GUI, options=f"--width={int(width)} --height={int(height)}")
         if client < 0:
             raise DisplayError(f"PyBullet could not open its window on display {os.environ.get('DISPLAY')!r}")
         # the side panels (camera previews) cost a render each frame and show nothing the scene does not
@@ -37,6 +51,8 @@ class GuiSimWorld(SimWorld):
         # shadows double the cost of every frame; with software OpenGL (a VM, Xvfb) the window then
         # takes the CPU the control loop needs
         pb.configureDebugVisualizer(pb.COV_ENABLE_SHADOWS, 0, physicsClientId=client)
+        # the side panels (PyBullet's sliders and explorer) hold nothing for a person watching a run
+        pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=client)
         pb.resetDebugVisualizerCamera(1.0, 90.0, -60.0, [0.38, 0.0, 0.05], physicsClientId=client)
         return client
 
@@ -112,5 +128,5 @@ def ray_at_height(origin: np.ndarray, direction: np.ndarray, z: float) -> np.nda
     return None if t <= 0 else origin + t * direction
 
 
-__all__ = ["GuiSimWorld", "DisplayError", "WindowCamera", "require_display", "ray_hits_sphere",
+__all__ = ["DEFAULT_WINDOW_SIZE", "GuiSimWorld", "DisplayError", "WindowCamera", "require_display", "ray_hits_sphere",
            "ray_at_height"]

@@ -68,7 +68,6 @@ def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
 #: collected first so that pytest-xdist, which hands tests out round-robin in collection order, starts them on
 #: different workers at the beginning instead of leaving one worker alone with a long test at the end.
 LONG_FIRST = (
-    "tests/agent/test_gui_run.py::test_demo_in_the_window_finishes_the_task",
     "tests/speech/test_speech_held_out.py::test_vosk_on_real_people_it_was_not_tuned_on",
     "tests/sim/test_sim_scene_view.py::test_every_reachable_placement_is_seen_on_a_fine_walk",
     "tests/sim/test_sim_transport.py::test_carrying_across_the_table_lands_in_the_bowl",

@@ -17,6 +17,7 @@ probabilities          finite, in [0, 1) (``--user-noise``: [0, 0.5))
 counts                 integers >= 1 with a per-option ceiling
 ``--eps`` (metres)     finite, in (0, 1]
 ``--rate`` (wpm)       integers in [40, 600]
+``--window-size``      ``WIDTHxHEIGHT``, each in [160, 4096] pixels
 =====================  =========================================================
 """
 
@@ -111,3 +112,16 @@ def probability_below(limit: float) -> Callable[[str], float]:
 def count(maximum: int) -> Callable[[str], int]:
     """An integer in [1, maximum]."""
     return _in_range(_int, "a count", 1, maximum, name="count")
+
+
+MIN_WINDOW_PX, MAX_WINDOW_PX = 160, 4096
+
+
+def window_size(text: str) -> tuple[int, int]:
+    """``WIDTHxHEIGHT`` in pixels, each in [160, 4096] (``640x480``)."""
+    parts = text.lower().split("x")
+    side = _in_range(_int, "pixels", MIN_WINDOW_PX, MAX_WINDOW_PX, name="pixels")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in pixels (640x480), got {excerpt(text)}")
+    width, height = side(parts[0].strip()), side(parts[1].strip())
+    return width, height

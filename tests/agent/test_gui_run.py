@@ -11,18 +11,29 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 
 
-@pytest.mark.slow
-def test_demo_in_the_window_finishes_the_task(xvfb: str) -> None:
-    proc = subprocess.run([sys.executable, "-m", "agent.cli", "demo", "--gui", "--experiment", "c",
-                           "--robot-model", "primitive", "--no-save-audio"], cwd=REPO, capture_output=True, text=True, timeout=400)
+def _demo(*extra: str) -> tuple[str, float, float]:
+    """Run experiment c's demo; its outcome line, simulated seconds and wall seconds."""
+    proc = subprocess.run([sys.executable, "-m", "agent.cli", "demo", "--experiment", "c", "--user", "sim",
+                           "--robot-model", "primitive", *extra], cwd=REPO, capture_output=True, text=True, timeout=400)
     assert proc.returncode == 0, proc.stderr[-2000:]
     outcome = [line for line in proc.stdout.splitlines() if line.startswith(("success", "task failed"))]
-    assert outcome and outcome[-1].startswith("success: picked objects[1] (banana), put in objects[2] (bowl)")
-    # paced to the wall clock: the simulated seconds took at least as long on the wall
+    assert outcome, proc.stdout[-2000:]
     words = outcome[-1].split()
-    simulated = float(words[words.index("simulated,") - 2])
-    wall = float(words[words.index("wall") - 2])
+    return outcome[-1], float(words[words.index("simulated,") - 2]), float(words[words.index("wall") - 2])
+
+
+@pytest.mark.slow
+def test_demo_in_the_window_finishes_the_task(xvfb: str) -> None:
+    # A small window and the text person: software OpenGL draws 640x480 in about half the time (the
+    # spoken demo has its own test, tests/agent/test_demo_voice.py).
+    watched, simulated, wall = _demo("--gui", "--window-size", "640x480")
+    assert watched.startswith("success: picked objects[1] (banana), put in objects[2] (bowl)"), watched
+    # Paced to the wall clock: the simulated seconds took at least as long on the wall ...
     assert wall >= simulated * 0.95
+    # ... and it is the headless run, however slowly the window draws (core.clock.PacedClock): the same
+    # questions, ticks and simulated time (on the wall clock, slow physics made skills time out and retry).
+    headless, _, _ = _demo()
+    assert watched.split(";")[1].split(",")[:3] == headless.split(";")[1].split(",")[:3], (watched, headless)
 
 
 def test_run_gui_without_a_display_is_bad_input(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,

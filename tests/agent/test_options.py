@@ -36,3 +36,13 @@ def test_a_value_that_is_not_a_number_is_named() -> None:
         options.seed("one")
     with pytest.raises(argparse.ArgumentTypeError, match="expected a finite number, got 'nan'"):
         options.seconds("nan")
+
+
+def test_a_window_size_is_width_x_height_in_pixels() -> None:
+    assert options.window_size("640x480") == (640, 480) and options.window_size("160X4096") == (160, 4096)
+    for text, message in [("640", "expected WIDTHxHEIGHT in pixels (640x480), got '640'"),
+                          ("640x480x2", "expected WIDTHxHEIGHT"), ("159x480", "expected pixels in [160, 4096], got '159'"),
+                          ("640x5000", "expected pixels in [160, 4096], got '5000'"), ("axb", "expected an integer, got 'a'")]:
+        with pytest.raises(argparse.ArgumentTypeError, match=message.replace("(", r"\(").replace(")", r"\)")
+                           .replace("[", r"\[").replace("]", r"\]")):
+            options.window_size(text)

@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from core.clock import ClockDeadlockError, RealtimeClock, SimClock
+from core.clock import ClockDeadlockError, PacedClock, RealtimeClock, SimClock
 
 
 def run(coro):
@@ -116,3 +116,55 @@ def test_realtime_clock_measures_wall_time():
         return clock.now()
 
     assert 0.04 <= run(main()) < 0.5
+
+
+def test_paced_clock_keeps_to_the_wall_clock_and_the_order_of_a_sim_clock():
+    async def main():
+        clock, log = PacedClock(), []
+
+        async def every(period, tag, n):
+            for _ in range(n):
+                log.append((clock.now(), tag))
+                await clock.sleep(period)
+
+        started = time.perf_counter()
+        await asyncio.gather(clock.create_task(every(0.25, "tick", 3), "tick"),
+                             clock.create_task(every(0.1, "sense", 6), "sense"))
+        return log, time.perf_counter() - started, clock.now()
+
+    log, wall_s, sim_s = run(main())
+    assert [t for t, _ in log] == sorted(t for t, _ in log) and (0.5, "tick") in log
+    assert sim_s == pytest.approx(0.75) and wall_s >= 0.74  # never faster than real time
+
+
+def test_paced_clock_waits_for_slow_work_then_goes_on_in_slow_motion():
+    """A physics step that takes longer than it simulates freezes time; it does not make deadlines pass."""
+
+    async def main():
+        clock = PacedClock()
+        steps = []
+
+        async def physics():
+            for _ in range(5):
+                await asyncio.to_thread(time.sleep, 0.1)  # 0.1 s of work for 0.02 s of simulated time
+                steps.append(clock.now())
+                await clock.sleep(0.02)
+
+        async def skill():
+            # 0.05 s of simulated time sees the three steps due by then; on a wall clock, none yet.
+            await clock.sleep(0.05)
+            return clock.now(), len(steps)
+
+        started = time.perf_counter()
+        _, (now, steps_done) = await asyncio.gather(clock.create_task(physics(), "sim"),
+                                                    clock.create_task(skill(), "skill"))
+        return now, steps_done, time.perf_counter() - started
+
+    now, steps_done, wall_s = run(main())
+    assert now == pytest.approx(0.05) and steps_done == 3
+    assert wall_s >= 0.45  # the five slow steps: slow motion, not skipped
+
+
+def test_paced_clock_refuses_a_speed_that_is_not_positive():
+    with pytest.raises(ValueError, match="positive speed"):
+        PacedClock(speed=0.0)
