@@ -78,8 +78,8 @@ say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 "$venv/bin/mypy"
 jobs="${CLARIFY_BT_TEST_JOBS:-auto}"
 "$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not slow" -q "$@"
-# PyBullet's window tests run alone, so the window keeps its frame rate: beside another worker, the
-# lead-through's key taps (xdotool) were missed, and a watched demo ran in slow motion (150 s instead of 40).
-window_tests=(tests/sim/test_sim_leadthrough_window.py tests/agent/test_gui_run.py)
-"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m slow -q "${window_tests[@]/#/--ignore=}" "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
-"$venv/bin/python" -m pytest -m slow -q "${window_tests[@]}" "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
+# PyBullet's window tests (marker "window": those using the xvfb fixture) run alone, so the window keeps its
+# frame rate: beside another worker, the lead-through's key taps (xdotool) were missed, and a watched demo
+# ran in slow motion (150 s instead of 40).
+"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "slow and not window" -q "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
+"$venv/bin/python" -m pytest -m "slow and window" -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }

@@ -91,5 +91,12 @@ def _long_rank(item: pytest.Item) -> int:
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """The longest tests first (a stable sort: the rest keep their order); the same on every xdist worker."""
+    """The longest tests first (a stable sort: the rest keep their order); the same on every xdist worker.
+
+    A test that opens PyBullet's window (it uses the ``xvfb`` fixture) is marked ``window``: the test
+    command runs those alone, so the window keeps its frame rate.
+    """
+    for item in items:
+        if "xvfb" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.window)
     items.sort(key=_long_rank)

@@ -8,7 +8,9 @@ exception (the exit 3 of the command line), a traceback, a message of several li
 the deadline or more than :data:`MAX_PEAK_BYTES` of memory fails. A few cases run the real
 command line as a process.
 
-Budgets: :data:`FAST` examples per property in the default suite, :data:`SLOW` in ``-m slow``.
+Budgets: :data:`FAST` examples per property in the default suite (fixed), :data:`SLOW` new ones in
+``-m slow`` (a fresh random seed each run, so every CI run explores other inputs), and ``CLI_SLOW``
+command-line processes; ``CLARIFY_BT_FUZZ_EXAMPLES=N`` raises the slow budget for a long hunt.
 Failures they found are pinned as ``@example`` regressions (see each property).
 """
 
@@ -43,7 +45,10 @@ from speech.wav import read_wav
 REPO = Path(__file__).resolve().parent.parent
 FILES = REPO / "tests" / "bad_inputs" / "files"
 FAST = 60
-SLOW = 2000
+#: 2000 per property took 190 s of the slow job on a busy 2-core machine; 500 (and 12 processes, not 40) a run,
+#: each run with new inputs, keeps the test command under ten minutes.
+SLOW = int(os.environ.get("CLARIFY_BT_FUZZ_EXAMPLES", "500"))
+CLI_SLOW = max(1, SLOW // 40)
 MAX_PEAK_BYTES = 64 << 20
 #: How many inputs each property ran in this session (printed at the end with ``-s``).
 RAN: Counter[str] = Counter()
@@ -307,6 +312,6 @@ def test_the_command_line_holds_the_contract_on_a_few_generated_files(tmp_path: 
 
 @pytest.mark.slow
 def test_the_command_line_holds_the_contract_on_many_generated_files(tmp_path: Path) -> None:
-    run = settings(max_examples=40, deadline=None, database=None,
+    run = settings(max_examples=CLI_SLOW, deadline=None, database=None,
                    suppress_health_check=list(HealthCheck))(given(_cli_inputs())(lambda b: _cli_contract(b, tmp_path)))
     run()
