@@ -6,11 +6,13 @@ from here, so they cannot drift apart. The rules:
 
 * **Real people** (the Speech Commands clips in ``../shared/datasets``) are split *by speaker*,
   never by clip: a speaker's part is the parity of the SHA-256 of their id, so the split is stable,
-  needs no list, and puts 31 of the dev set's 62 people (106 answers, 121 non-answers) in the
+  needs no list, and puts 34 of the dev set's 62 people (106 answers, 121 non-answers) in the
   tuning part. Every clip of a tuning speaker is tuning material, in whichever data set it lies
   (five people of ``speech-commands-sample`` also speak in the dev set; four of them, 15 clips,
   are tuning speakers). The rest of ``speech-commands-sample`` (other people) is held out.
-  Background-noise clips have no speaker; they are split by the hash of their file name.
+  Background-noise clips have no speaker; they are split by the hash of their file name (9 of
+  the dev set's 20 are tuning). In all: tuning 111 answers and 140 non-answers, held out 138
+  answers and 216 non-answers.
 * **Synthetic voices** are split by *family*: espeak-ng (the product's own voice) and flite are
   for tuning, festival is held out whole (its diphone and HTS voices are built from recorded
   people, unlike espeak-ng's formant synthesis). The committed festival clips in ``recordings/``
