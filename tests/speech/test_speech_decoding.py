@@ -102,9 +102,42 @@ def test_a_reading_no_phrase_allows_is_kept_with_its_posterior_for_understanding
     grammar = [alternatives(("yes it in", 0.0), ("yes it then", -1.0))]  # a recombination of "yes it is"
     words, confidence = choose_hypothesis(grammar[0]["alternatives"], GRAMMAR)
     assert words == ["yes", "it", "in"] and 0.7 < confidence < 0.75
-    assert grammar_is_sure(grammar, GRAMMAR, SHIPPED)
+    by_posterior = VoskDecision(recombination_agreement=False)
+    assert grammar_is_sure(grammar, GRAMMAR, by_posterior)
     unsure = [alternatives(("that", 0.0), ("yes it then", -0.01), ("what", -0.02))]
-    assert not grammar_is_sure(unsure, GRAMMAR, SHIPPED)
+    assert not grammar_is_sure(unsure, GRAMMAR, by_posterior)
+
+
+def test_a_recombination_is_taken_only_when_the_free_pass_heard_one_of_its_words() -> None:
+    # "sure" out of "i'm not sure" for a real person's "sheila": the free pass heard "sheila".
+    grammar = [alternatives(("i don't", 0.0))]  # a recombination: no phrase, sure by its posterior
+    assert not grammar_is_sure(grammar, GRAMMAR, SHIPPED)  # so the free pass runs
+    got = decide(grammar, [free(("sheila", 1.0))], GRAMMAR, SHIPPED)
+    assert got.text == "" and got.rejected
+    borne_out = decide(grammar, [free(("i", 0.7), ("don't", 0.9))], GRAMMAR, SHIPPED)
+    assert (borne_out.text, borne_out.decided_by) == ("i don't", GRAMMAR_PASS)
+    assert decide(grammar, [], GRAMMAR, SHIPPED).text == "i don't"  # no free pass (grammar alone): as before
+    phrase = [alternatives(("yes", 0.0))]  # a phrase needs no agreement
+    assert grammar_is_sure(phrase, GRAMMAR, SHIPPED)
+
+
+def test_a_likelier_recombination_can_be_taken_over_an_unsure_phrase() -> None:
+    readings = [{"text": "the left", "confidence": 0.0}, {"text": "left", "confidence": -1.6}]
+    assert choose_hypothesis(readings, GRAMMAR)[0] == ["left"]  # shipped: the phrase, unsure (0.17)
+    words, confidence = choose_hypothesis(readings, GRAMMAR, likelier_recombination=True)
+    assert words == ["the", "left"] and 0.8 < confidence < 0.85
+
+
+def test_the_free_veto_rejects_a_sure_answer_the_free_pass_heard_plainly_as_another_word() -> None:
+    veto = VoskDecision(free_veto_confidence=0.95)
+    nope = [alternatives(("no", 0.0))]
+    assert not grammar_is_sure(nope, GRAMMAR, veto)  # every answer waits for the free pass
+    assert decide(nope, [free(("follow", 1.0))], GRAMMAR, veto).text == ""
+    assert decide(nope, [free(("follow", 0.9))], GRAMMAR, veto).text == "no"  # not plain enough
+    assert decide(nope, [free(("know", 1.0))], GRAMMAR, veto).text == "no"  # the answer, spelled otherwise
+    long = [alternatives(("the one on the left", 0.0))]
+    assert decide(long, [free(("lieutenant", 1.0))], GRAMMAR, veto).text == "the one on the left"  # fewer words
+    assert decide(nope, [free(("follow", 1.0))], GRAMMAR, SHIPPED).text == "no"  # shipped: no veto
 
 
 def test_a_long_phrase_is_judged_per_word_so_its_many_rivals_do_not_make_it_unsure() -> None:

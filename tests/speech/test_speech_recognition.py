@@ -201,3 +201,27 @@ def test_event_loop_keeps_ticking_while_recognising(engine: str) -> None:
 
     ticks, spent = asyncio.run(run())
     assert ticks >= max(3, int(spent / 0.005 * 0.2)), (ticks, spent)  # the loop ran during decoding
+
+
+@needs_vosk
+def test_with_the_free_veto_the_free_pass_decodes_in_step_beside_every_answer() -> None:
+    from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS
+    from speech.recognizers.vosk_engine import VoskDecision, VoskRecognizer
+
+    audio = read_wav(ROOT / "recordings" / "clean" / "yes__gmw-en-us-160.wav")
+
+    async def run() -> list[tuple[str, str, tuple[str, ...]]]:
+        out = []
+        for decision in (VoskDecision(), VoskDecision(free_veto_confidence=0.95)):
+            stt = VoskRecognizer(VOSK_MODEL, decision=decision)
+            try:
+                got = await stt.transcribe(audio, expected_phrases(Q))
+                out.append((got.text, got.decided_by, tuple(h.source for h in got.alternatives)))
+            finally:
+                await stt.close()
+        return out
+
+    shipped, veto = asyncio.run(run())
+    assert shipped[:2] == veto[:2] == ("yes", GRAMMAR_PASS)
+    assert FREE_PASS not in shipped[2]  # a sure answer needs no free pass
+    assert FREE_PASS in veto[2]  # the free pass heard it too, beside the grammar
