@@ -69,6 +69,7 @@ def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
 #: different workers at the beginning instead of leaving one worker alone with a long test at the end.
 LONG_FIRST = (
     "tests/speech/test_speech_held_out.py::test_vosk_on_real_people_it_was_not_tuned_on",
+    "tests/speech/test_speech_held_out.py::test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding",
     "tests/sim/test_sim_scene_view.py::test_every_reachable_placement_is_seen_on_a_fine_walk",
     "tests/sim/test_sim_transport.py::test_carrying_across_the_table_lands_in_the_bowl",
     "tests/sim/test_sim_skills.py::test_pick_and_drop_succeeds_across_the_workspace",

@@ -3,8 +3,9 @@
 Real people of the Speech Commands sets whose speaker is in the held-out half (and the sample's
 other people), and the festival voices (a synthesiser family held out whole). Each clip is decoded
 against the grammar of "Is the banana to the left of the bowl?", as the dialogue decodes an
-answer. Every clip is decoded once per engine for the whole module (both engines at once, each on
-its own worker thread), and the tests assert on that one pass. Figures: ``bench/bench_speech.py``
+answer. Every clip is decoded once per engine for the whole module, and the tests assert on that
+one pass; each engine's tests are an xdist group of their own (``--dist loadgroup``), so two
+workers share the decoding and neither engine's pass is made twice. Figures: ``bench/bench_speech.py``
 (both parts, and the untuned free decoding beside them); decoding is deterministic (vosk, and
 pocketsphinx's noise floor from a fixed seed), so the floors are the figures measured.
 """
@@ -24,9 +25,11 @@ from speech.recognizers import make_recognizer
 from speech.wav import read_wav
 from tests.conftest import REPO, SHARED, VOSK_MODEL
 
-#: One decoding pass serves every test of the module: they run on one xdist worker (``--dist loadgroup``),
-#: so the pass is not made twice.
-pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("speech_held_out")]
+pytestmark = pytest.mark.slow
+#: One decoding pass per engine serves that engine's tests: they run on one xdist worker
+#: (``--dist loadgroup``), the other engine's on another, so no pass is made twice.
+vosk_group = pytest.mark.xdist_group("speech_held_out_vosk")
+pocketsphinx_group = pytest.mark.xdist_group("speech_held_out_pocketsphinx")
 
 DATASETS = SHARED / "datasets"
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
@@ -36,13 +39,13 @@ HAS_VOSK = VOSK_MODEL.is_dir()
 needs_people = pytest.mark.skipif(not HAS_PEOPLE, reason=f"Speech Commands dev set not at {DATASETS / corpora.DEV_SET}")
 needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_MODEL}")
 
-# The held-out figures measured once with the shipped settings (chosen on the tuning part only;
-# ``bench/tune_vosk.py``), 138 answers and 216 non-answers of real people, 54 festival answers.
-#: vosk 133/138 (96.4%): the issue's 97% goal is NOT reached (one clip short); every miss is
-#: "nothing heard" (no answer taken), none is another answer. Untuned free decoding: 117/138.
-VOSK_PEOPLE_RIGHT = 133
-#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no", a "sheila" as
-#: "sure"): the 0.5% goal (at most 1 of 216) is NOT reached.
+# The held-out figures measured with the shipped settings (chosen on the tuning part; ``bench/tune_vosk.py``),
+# 138 answers and 216 non-answers of real people, 54 festival answers.
+#: vosk 134/138 (97.1%; the issue's goal is 97%): every miss is "nothing heard" (no answer taken), none is
+#: another answer. Untuned free decoding: 117/138.
+VOSK_PEOPLE_RIGHT = 134
+#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no", a "learn" whose free
+#: reading "no" had a posterior of 0.52): the 0.5% goal (at most 1 of 216) is NOT reached.
 VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 86/138 (62.3%); its untuned free decoding 75/138.
 POCKETSPHINX_PEOPLE_RIGHT = 86
@@ -81,26 +84,29 @@ async def _intents(engine: str, clips: list[corpora.Clip]) -> dict[Path, str]:
         await stt.close()
 
 
-@pytest.fixture(scope="module")
-def figures() -> dict[tuple[str, str], Figures]:
-    """(engine, family) → figures, from one decoding pass of every held-out clip per engine."""
+def _figures(engine: str) -> dict[str, Figures]:
+    """family → figures, from one decoding pass of every held-out clip by ``engine``."""
     families = _held_out()
     clips = [c for group in families.values() for c in group]
-    engines = ["pocketsphinx", *(["vosk"] if HAS_VOSK else [])]
-
-    async def run() -> list[dict[Path, str]]:
-        return list(await asyncio.gather(*(_intents(e, clips) for e in engines)))
-
+    intents = asyncio.run(_intents(engine, clips))
     out = {}
-    for engine, intents in zip(engines, asyncio.run(run())):
-        for family, group in families.items():
-            answers = [c for c in group if c.is_answer]
-            misses = tuple((c.path.name, c.text, intents[c.path]) for c in answers if intents[c.path] not in c.expected)
-            false = tuple((c.path.name, c.text, intents[c.path]) for c in group
-                          if not c.is_answer and intents[c.path] in ("yes", "no"))
-            out[engine, family] = Figures(len(answers) - len(misses), len(answers), misses, false,
-                                          len(group) - len(answers))
+    for family, group in families.items():
+        answers = [c for c in group if c.is_answer]
+        misses = tuple((c.path.name, c.text, intents[c.path]) for c in answers if intents[c.path] not in c.expected)
+        false = tuple((c.path.name, c.text, intents[c.path]) for c in group
+                      if not c.is_answer and intents[c.path] in ("yes", "no"))
+        out[family] = Figures(len(answers) - len(misses), len(answers), misses, false, len(group) - len(answers))
     return out
+
+
+@pytest.fixture(scope="module")
+def vosk_figures() -> dict[str, Figures]:
+    return _figures("vosk")
+
+
+@pytest.fixture(scope="module")
+def pocketsphinx_figures() -> dict[str, Figures]:
+    return _figures("pocketsphinx")
 
 
 def test_the_held_out_part_is_split_by_speaker() -> None:
@@ -116,29 +122,33 @@ def test_the_held_out_part_is_split_by_speaker() -> None:
     assert all(c.part == corpora.HELD_OUT for c in corpora.recorded_clips(REPO / "recordings") if c.family == "festival")
 
 
+@vosk_group
 @needs_vosk
 @needs_people
-def test_vosk_on_real_people_it_was_not_tuned_on(figures: dict[tuple[str, str], Figures]) -> None:
-    got = figures["vosk", "people"]
+def test_vosk_on_real_people_it_was_not_tuned_on(vosk_figures: dict[str, Figures]) -> None:
+    got = vosk_figures["people"]
     assert got.answers == 138 and got.non_answers == 216  # the held-out part as speech.corpora splits it
     assert got.right >= VOSK_PEOPLE_RIGHT, got.misses
     assert len(got.as_yes_no) <= VOSK_PEOPLE_AS_YES_NO, got.as_yes_no
 
 
+@vosk_group
 @needs_vosk
-def test_vosk_on_synthetic_voices_it_was_not_tuned_on(figures: dict[tuple[str, str], Figures]) -> None:
-    got = figures["vosk", "festival"]
+def test_vosk_on_synthetic_voices_it_was_not_tuned_on(vosk_figures: dict[str, Figures]) -> None:
+    got = vosk_figures["festival"]
     assert got.right == got.answers == 54, got.misses  # the goal is 98%; untuned free decoding 54/54 too
 
 
+@pocketsphinx_group
 @needs_people
-def test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding(figures: dict[tuple[str, str], Figures]) -> None:
-    got = figures["pocketsphinx", "people"]
+def test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding(pocketsphinx_figures: dict[str, Figures]) -> None:
+    got = pocketsphinx_figures["people"]
     assert got.right >= POCKETSPHINX_PEOPLE_RIGHT, got.misses
     assert len(got.as_yes_no) <= POCKETSPHINX_PEOPLE_AS_YES_NO, got.as_yes_no
 
 
-def test_pocketsphinx_on_synthetic_voices_it_was_not_tuned_on(figures: dict[tuple[str, str], Figures]) -> None:
-    got = figures["pocketsphinx", "festival"]
+@pocketsphinx_group
+def test_pocketsphinx_on_synthetic_voices_it_was_not_tuned_on(pocketsphinx_figures: dict[str, Figures]) -> None:
+    got = pocketsphinx_figures["festival"]
     assert got.right >= POCKETSPHINX_FESTIVAL_RIGHT, got.misses
 
