@@ -235,9 +235,10 @@ def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dic
     """The utterance's :class:`Recognition` from both passes' segment results (vosk's JSON, parsed).
 
     A pure function of what vosk returned, so the benchmark can replay cached results through the
-    very rule the engine uses. The grammar's reading is taken when it is an answer and sure enough;
-    otherwise an answer the free pass heard (homophones normalised, :func:`answer_in`) when its
-    words' posterior is high enough; otherwise the grammar's unsure reading, or nothing.
+    very rule the engine uses. The grammar's reading is taken when it is an answer and sure enough
+    (and, for a recombination, borne out by the free pass; with the veto on, not contradicted by
+    it); otherwise an answer the free pass heard (homophones normalised, :func:`answer_in`) when
+    its words' posterior is high enough; otherwise the grammar's unsure reading, or nothing.
     """
     free_words = [(str(w.get("word", "")), float(w.get("conf", 0.0))) for r in free_results for w in r.get("result", [])]
     free_text = " ".join(w for w, _ in free_words)
@@ -259,11 +260,7 @@ def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dic
         alternatives.append(Hypothesis(text=free_text, confidence=shown, source=FREE_PASS, answer=free_answer))
     common["alternatives"] = tuple(alternatives)
     borne_out = not (_needs_agreement(spoken, decision) and free_results) or _agrees(grammar_text, free_text)
-    if (borne_out and decision.free_veto_confidence is not None and free_words and not free_answer
-            and not _agrees(grammar_text, free_text) and len(free_words) >= len(grammar_text.split())
-            and float(np.mean([c for _, c in free_words])) >= decision.free_veto_confidence):
-        borne_out = False  # the free pass plainly heard another word
-    if _sure(spoken, decision) and borne_out:  # a recombination only when the free pass heard one of its words
+    if _sure(spoken, decision) and borne_out and not _vetoed(grammar_text, free_words, free_answer, decision):
         return Recognition(text=grammar_text, confidence=grammar_confidence, decided_by=GRAMMAR_PASS, **common)
     if free_answer and free_confidence >= decision.free_min_confidence:
         log.debug("vosk: grammar %r (%.2f), free pass %r (%.2f): the free pass's answer is taken",
@@ -286,6 +283,16 @@ def _sure(spoken: Sequence[Segment], decision: VoskDecision) -> bool:
 def _needs_agreement(spoken: Sequence[Segment], decision: VoskDecision) -> bool:
     """A recombined reading waits for the free pass (:attr:`VoskDecision.recombination_agreement`)."""
     return decision.recombination_agreement and any(seg.recombined for seg in spoken)
+
+
+def _vetoed(grammar_text: str, free_words: Sequence[tuple[str, float]], free_answer: str,
+            decision: VoskDecision) -> bool:
+    """Whether the free pass plainly heard other words (:attr:`VoskDecision.free_veto_confidence`)."""
+    veto = decision.free_veto_confidence
+    return (veto is not None and bool(free_words) and not free_answer
+            and not _agrees(grammar_text, " ".join(w for w, _ in free_words))
+            and len(free_words) >= len(grammar_text.split())
+            and float(np.mean([c for _, c in free_words])) >= veto)
 
 
 def _agrees(grammar_text: str, free_text: str) -> bool:
