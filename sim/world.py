@@ -38,6 +38,12 @@ ROBOT_BASE_FRAME = "abb_yumi_base_link"
 DEFAULT_ROBOT_VISUAL = "coarse"
 
 
+#: The fingers' top speed, metres per second (a full stroke in the skills' 0.5 s gripper time). Without
+#: it they slammed shut: the first to touch a banana pushed it 9 mm aside and the other went into it
+#: (closed on nothing, the banana tipped onto its side and no longer detected: bench b round 14).
+FINGER_SPEED_M_S = 0.05
+
+
 @dataclass
 class ArmState:
     """Cached per-arm state the robot's instantaneous queries read.
@@ -231,9 +237,10 @@ class SimWorld:
         pb.setJointMotorControlArray(self.robot, list(arm.joints), pb.POSITION_CONTROL,
                                      targetPositions=[float(v) for v in q], forces=[300.0] * 7,
                                      positionGains=[0.3] * 7, physicsClientId=cid)
-        pb.setJointMotorControlArray(self.robot, list(arm.fingers), pb.POSITION_CONTROL,
-                                     targetPositions=[finger_m, finger_m], forces=[finger_force_n] * 2,
-                                     positionGains=[0.2, 0.2], physicsClientId=cid)
+        for finger in arm.fingers:  # one by one: only the single-joint call takes a speed limit
+            pb.setJointMotorControl2(self.robot, finger, pb.POSITION_CONTROL, targetPosition=finger_m,
+                                     force=finger_force_n, positionGain=0.2, maxVelocity=FINGER_SPEED_M_S,
+                                     physicsClientId=cid)
         self.arms[arm_name].q = tuple(q)
         # Every motion wakes every object, so while an arm moves physics runs as it did without
         # sleeping (woken by touch alone, a dropped banana was flung out of the bowl: tests/sim).
