@@ -117,13 +117,16 @@ class ArmMotion:
         dt = 1.0 / self.settings.control_hz
         world = self.world
         state = world.arms[arm]
-        finger = finger_m if finger_m is not None else (FINGER_TRAVEL_M if state.gripper_open else 0.0)
-        force = finger_force_n(finger)
+        if finger_m is None and state.held is not None and state.grip_m is not None:
+            finger, force = state.grip_m, GRASP_FORCE_N  # what it holds, as it closed on it
+        else:
+            finger = finger_m if finger_m is not None else (FINGER_TRAVEL_M if state.gripper_open else 0.0)
+            force = finger_force_n(finger)
         for k, q in enumerate(steps):
             if k == slip_at:
                 log.info("fault injection: %s slips from the %s gripper", state.held, arm)
                 await world.physics.call(world.release, arm)
-                finger = FINGER_TRAVEL_M  # the fingers spring open: nothing holds the object any more
+                finger, force = FINGER_TRAVEL_M, finger_force_n(FINGER_TRAVEL_M)  # nothing holds it any more
                 world.set_gripper_open(arm, True)
             await world.physics.call(world.hold_arm, arm, q, finger, force)
             await self.clock.sleep(dt)

@@ -38,6 +38,8 @@ ROBOT_BASE_FRAME = "abb_yumi_base_link"
 DEFAULT_ROBOT_VISUAL = "coarse"
 
 
+#: How far past the opening they closed to the fingers are driven while they hold an object, metres.
+GRIP_SQUEEZE_M = 0.001
 #: The fingers' top speed, metres per second (a full stroke in the skills' 0.5 s gripper time). Without
 #: it they slammed shut: the first to touch a banana pushed it 9 mm aside and the other went into it
 #: (closed on nothing, the banana tipped onto its side and no longer detected: bench b round 14).
@@ -57,6 +59,8 @@ class ArmState:
     gripper_open: bool = True
     held: str | None = None  # object id
     constraint: int | None = None
+    #: While an object is held: the fingers' target, the opening they closed to less a squeeze (metres).
+    grip_m: float | None = None
 
 
 @dataclass
@@ -298,6 +302,10 @@ class SimWorld:
         pb.changeConstraint(constraint, maxForce=200.0, physicsClientId=cid)
         state = self.arms[arm_name]
         state.constraint = constraint
+        # The weld carries the object; the fingers only keep touching it. Driven on toward closed
+        # (the target of the closing), they pressed on for a whole transport, tunnelled into the
+        # welded banana (one finger 1 cm past closed) and flung it when they opened over the bowl.
+        state.grip_m = max(0.0, min(self.finger_positions(arm_name)) - GRIP_SQUEEZE_M)
         state.held = obj_id
 
     def held_extent(self, arm_name: str) -> tuple[float, float]:
@@ -324,6 +332,7 @@ class SimWorld:
         held = state.held
         state.constraint = None
         state.held = None
+        state.grip_m = None
         return held
 
     def release(self, arm_name: str) -> str | None:

@@ -1,13 +1,18 @@
-"""The fingers on the simulated YuMi: they close at a bounded speed (bench miss of issue 13: b round 14)."""
+"""The fingers on the simulated YuMi: they close at a bounded speed, and while they hold an object
+they stay at the width they closed to, so what they let go of over a bowl falls into it (bench
+misses of issue 13: b round 14, c round 7, d round 1)."""
 
 from __future__ import annotations
+
+import numpy as np
+import pytest
 
 from core.clock import SimClock
 from sim.motion import command_close
 from sim.robot import SimRobot
 from sim.scene import Scene
 from sim.world import FINGER_SPEED_M_S, SimWorld
-from tests.sim.harness import run_skills
+from tests.sim.harness import grasp_of, release_over, run_skills
 
 
 def _world(body: dict, robot_model: str = "primitive", seed: int = 0) -> SimWorld:
@@ -32,3 +37,24 @@ def test_the_fingers_close_at_a_bounded_speed() -> None:
     finally:
         world.close()
     assert all(0.0 < t <= FINGER_SPEED_M_S * 0.1 + 0.001 for t in travelled), travelled
+
+
+@pytest.mark.slow
+def test_a_dropped_banana_falls_into_the_bowl_not_out_of_it() -> None:
+    """Held by fingers still driven toward closed, the banana was tunnelled into over the transport and
+    flung 24 cm out of the bowl when they opened (bench c round 7)."""
+    world = _world({"objects": [{"category": "banana", "position": [0.45684546659846353, -0.05805201377632174],
+                                 "yaw": 78.86217686015772},
+                                {"category": "bowl", "position": [0.4068797338212372, 0.26444085289360647]}]},
+                   robot_model="yumi")
+    try:
+        async def body(robot: SimRobot, clock: SimClock) -> None:
+            await robot.pick(grasp_of(world, "obj0"))
+            await robot.drop(release_over(world, "obj1"))
+            await clock.sleep(2.0)
+
+        run_skills(world, body)
+        banana, bowl = world.object_frames()["obj0"], world.object_frames()["obj1"]
+        assert np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.08
+    finally:
+        world.close()
