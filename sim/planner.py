@@ -32,7 +32,7 @@ import numpy as np
 from core.robot import UnreachableError
 from sim.kinematics import HOME_Q, IkSolution, KinematicModel, reached
 from sim.motion import MotionSettings, Segment
-from sim.objects import CATEGORIES
+from sim.objects import CATEGORIES, footprint_in_table
 from sim.reach import down_pose
 from sim.world import SimWorld
 from core.pose import Pose, rotate, yaw_of
@@ -281,11 +281,33 @@ class ArmPlanner:
 #: A place keeps the object's yaw; the symmetric gripper may still hold it turned by a half.
 PLACE_TURNS_RAD = (0.0, math.pi, -math.pi)
 #: A pick may turn the grasp this far off the requested yaw (fingers clear of a neighbour), with a
-#: ranking cost per radian of deviation; the grasp across the object stays a grasp across it.
-PICK_YAW_DEVIATIONS_RAD = (0.0, 0.2, -0.2, 0.4, -0.4)
+#: ranking cost per radian of deviation; the grasp across the object stays a grasp across it (on a
+#: banana, 0.4 rad puts an open finger on it: GRASP_CLEARANCE_M refuses that; a thinner object takes it).
+PICK_YAW_DEVIATIONS_RAD = (0.0, 0.1, -0.1, 0.2, -0.2, 0.4, -0.4)
 PICK_YAW_COST_PER_RAD = 4.0
 #: When the caller gives no release hint, how high above a container's frame the arm must reach.
 CONTAINER_REACH_HEIGHT_M = 0.13
+#: When the grasp at the requested point is blocked (an open finger on a neighbour's tip), how far
+#: along an elongated object's centre line the grasp may slide instead, nearest the requested point
+#: first; each shifted grasp stays across the object (its yaw follows the line's local direction).
+#: Not further: 3 cm or more along a banana's bend, the straight finger pads clear it by 0.4 mm at
+#: best at any yaw (so GRASP_CLEARANCE_M refuses them), and each refused try costs planning time.
+PICK_SLIDES_M = (0.015, -0.015)
+#: A shifted grasp keeps this much of the centre line beyond it (both fingers on the object), metres.
+PICK_SLIDE_END_MARGIN_M = 0.01
+#: On the way down to a grasp, the open fingers stay this far from the object they will close on,
+#: metres. A centred grasp across a banana clears it by about 2.7 mm; turned 0.4 rad, or slid 3 cm
+#: along its bend, an open finger lands on it and shoves it (closed on nothing, or on its side).
+GRASP_CLEARANCE_M = 0.0005
+
+
+@dataclass(frozen=True)
+class GraspCandidate:
+    """One grasp a pick may take: the tool point (base frame, metres) and yaw, and how far it slid."""
+
+    position_m: np.ndarray
+    yaw_rad: float
+    slide_m: float = 0.0
 
 
 class SkillPlanner:
@@ -343,22 +365,72 @@ class SkillPlanner:
         path = planner.line(arm, q0, [np.array([p0[0], p0[1], z_m])])
         return self._segment(arm, path, self.settings.approach_speed_m_s)
 
-    def plan_pick(self, arm: str, target: np.ndarray, yaw: float) -> list[Segment]:
-        """Up, across in joint space to above the grasp, straight down; raises UnreachableError."""
+    def _grasped(self, target: np.ndarray) -> list[str]:
+        """The objects the fingers may touch at ``target``: the ones whose frame is under the grasp.
+
+        Horizontal distance only: a banana that fell and rolled has its frame's height off, not its place.
+        """
         frames = self.world.object_frames()
-        # The object to grasp may touch the fingers: the ones whose frame is under the grasp. Horizontal
-        # distance only: a banana that fell and rolled has its frame's height off, not its place.
         dist = {o: float(np.linalg.norm(f.position[:2] - target[:2])) for o, f in frames.items()}
         near = [o for o, d in dist.items() if d < 0.06]
         if not near and dist and min(dist.values()) < 0.10:
             near = [min(dist, key=dist.__getitem__)]
+        return sorted(near, key=dist.__getitem__)
+
+    def grasp_candidates(self, target: np.ndarray, yaw: float) -> list[GraspCandidate]:
+        """The requested grasp first, then the same grasp slid along the object's centre line.
+
+        Why: the requested grasp is the object's middle; when an open finger would land on a
+        neighbour there (two bananas tip to side), a grasp a few centimetres along the object is
+        as good, and taking it beats refusing. Only elongated graspable objects (a centre line of
+        several footprint circles: banana, carrot) slide; the line is the object's own model placed
+        at its pose, so a bent banana is grasped on its arc, across it, not beside it.
+        """
+        target = np.asarray(target, dtype=float)
+        out = [GraspCandidate(target.copy(), yaw)]
+        near = self._grasped(target)
+        if not near:
+            return out
+        obj_id = near[0]
+        spec = self.world.specs[obj_id]
+        if not spec.graspable or len(spec.footprint) < 2:
+            return out
+        pose = self.world.object_poses()[obj_id]
+        line = np.array([(x, y) for x, y, _ in footprint_in_table(spec, float(pose.position[0]),
+                                                                  float(pose.position[1]), yaw_of(pose.orientation))])
+        lengths = np.linalg.norm(np.diff(line, axis=0), axis=1)
+        cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+        s0 = _project_on_line(line, cumulative, target[:2])
+        heading0 = _heading_at(line, cumulative, s0)
+        for slide in PICK_SLIDES_M:
+            s = s0 + slide
+            if not PICK_SLIDE_END_MARGIN_M <= s <= cumulative[-1] - PICK_SLIDE_END_MARGIN_M:
+                continue
+            point = target.copy()
+            point[:2] = _point_at(line, cumulative, s)
+            turn = _heading_at(line, cumulative, s) - heading0
+            out.append(GraspCandidate(point, yaw + math.atan2(math.sin(turn), math.cos(turn)), slide))
+        return out
+
+    def touching_at(self, target: np.ndarray) -> frozenset[str]:
+        """What the fingers may touch when they close at ``target`` (see :meth:`plan_pick`)."""
+        return frozenset(self._grasped(np.asarray(target, dtype=float)))
+
+    def plan_pick(self, arm: str, target: np.ndarray, yaw: float,
+                  touching: frozenset[str] | None = None) -> list[Segment]:
+        """Up, across in joint space to above the grasp, straight down; raises UnreachableError.
+
+        ``touching``: what the fingers may touch (default: the objects under ``target``); a slid grasp
+        passes the set of the grasp it slid from.
+        """
+        near = frozenset(self._grasped(target)) if touching is None else touching
         yaws, costs = [], []
         for dev in PICK_YAW_DEVIATIONS_RAD:  # the requested yaw (and its half turns) first
             for turn in PLACE_TURNS_RAD:
                 yaws.append(yaw + turn + dev)
                 costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
-        return self.plan_descent(arm, target, yaws, self.travel_z(), touching=frozenset(near), yaw_costs=costs,
-                                 restart_yaws=len(PLACE_TURNS_RAD))
+        return self.plan_descent(arm, target, yaws, self.travel_z(), touching=near, yaw_costs=costs,
+                                 restart_yaws=len(PLACE_TURNS_RAD), grasped=near)
 
     def _sync_obstacles(self) -> None:
         """The kinematic client mirrors the objects and both arms, for collision checks."""
@@ -376,13 +448,25 @@ class SkillPlanner:
                 names = ", ".join(sorted({self.world.specs[h].name for h in hits}))
                 raise UnreachableError(f"the {arm} arm would hit the {names} {where}")
 
+    def _check_fingers_around(self, arm: str, waypoints: list[Config], grasped: frozenset[str], where: str) -> None:
+        """Raise UnreachableError when the open fingers would land on what they are to close on."""
+        assert self.world.ik is not None
+        others = frozenset(self.world.specs) - grasped
+        for q in waypoints[::2] + waypoints[-1:]:
+            hits = self.world.ik.collisions(arm, q, others, margin_m=GRASP_CLEARANCE_M)
+            if hits:
+                names = ", ".join(sorted({self.world.specs[h].name for h in hits}))
+                raise UnreachableError(f"the {arm} arm's open fingers would land on the {names} {where}")
+
     def plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
                      hang_m: float = 0.0, touching: frozenset[str] = frozenset(),
-                     yaw_costs: list[float] | None = None, restart_yaws: int | None = None) -> list[Segment]:
+                     yaw_costs: list[float] | None = None, restart_yaws: int | None = None,
+                     grasped: frozenset[str] = frozenset()) -> list[Segment]:
         """Up if needed, across to above ``target``, straight down to it.
 
         ``touching``: objects the hand may touch at the bottom (what it grasps or carries); every
-        other object must stay clear of the whole arm on the way.
+        other object must stay clear of the whole arm on the way. ``grasped``: of those, what the
+        fingers will close on: the open fingers must come down around it, not on it.
         """
         planner = self._arm_planner()
         self._sync_obstacles()
@@ -399,7 +483,9 @@ class SkillPlanner:
             try:
                 fast = planner.line(arm, sol.q, [np.array([target[0], target[1], approach_z])])
                 slow = planner.line(arm, fast[-1], [target.copy()])
-                self._check_clear(arm, fast + slow, held | touching, f"going down to ({target[0]:.3f}, {target[1]:.3f})")
+                down = f"going down to ({target[0]:.3f}, {target[1]:.3f})"
+                self._check_clear(arm, fast + slow, held | touching, down)
+                self._check_fingers_around(arm, fast + slow, grasped, down)
                 try:
                     across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z, hang_m))
                 except UnreachableError as exc:  # a straight line across, and down from where it ends
@@ -407,8 +493,8 @@ class SkillPlanner:
                     across = planner.line(arm, q0, [above], orientation=down_pose(above, yaw).orientation)
                     fast = planner.line(arm, across[-1], [np.array([target[0], target[1], approach_z])])
                     slow = planner.line(arm, fast[-1], [target.copy()])
-                    self._check_clear(arm, fast + slow, held | touching,
-                                      f"going down to ({target[0]:.3f}, {target[1]:.3f})")
+                    self._check_clear(arm, fast + slow, held | touching, down)
+                    self._check_fingers_around(arm, fast + slow, grasped, down)
                 self._check_clear(arm, across, held, "on the way across")
             except UnreachableError as exc:
                 log.debug("%s arm, yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
@@ -449,5 +535,45 @@ class SkillPlanner:
         return count
 
 
-__all__ = ["ArmPlanner", "Corridor", "SkillPlanner", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M",
+def _project_on_line(line: np.ndarray, cumulative: np.ndarray, xy: np.ndarray) -> float:
+    """Arc length along the polyline ``line`` of the point on it nearest ``xy``."""
+    best, best_d = 0.0, math.inf
+    for k in range(len(line) - 1):
+        a, b = line[k], line[k + 1]
+        ab = b - a
+        t = min(1.0, max(0.0, float(np.dot(xy - a, ab) / max(float(np.dot(ab, ab)), 1e-12))))
+        d = float(np.linalg.norm(a + t * ab - xy))
+        if d < best_d:
+            best, best_d = float(cumulative[k] + t * (cumulative[k + 1] - cumulative[k])), d
+    return best
+
+
+def _segment_at(cumulative: np.ndarray, s: float) -> int:
+    """The polyline segment that arc length ``s`` falls on (the first or last beyond the ends)."""
+    k = int(np.searchsorted(cumulative, s, side="right")) - 1
+    return min(len(cumulative) - 2, max(0, k))
+
+
+def _point_at(line: np.ndarray, cumulative: np.ndarray, s: float) -> np.ndarray:
+    """The point at arc length ``s`` along the polyline."""
+    k = _segment_at(cumulative, s)
+    t = (s - cumulative[k]) / max(float(cumulative[k + 1] - cumulative[k]), 1e-12)
+    return np.asarray(line[k] + t * (line[k + 1] - line[k]), dtype=float)
+
+
+def _heading_at(line: np.ndarray, cumulative: np.ndarray, s: float) -> float:
+    """Direction of the polyline at arc length ``s``, radians: the two segments around it blended."""
+    k = _segment_at(cumulative, s)
+    headings = np.arctan2(np.diff(line[:, 1]), np.diff(line[:, 0]))
+    t = (s - cumulative[k]) / max(float(cumulative[k + 1] - cumulative[k]), 1e-12)
+    # a segment's heading holds at its middle; between middles, interpolate (the arc turns smoothly)
+    j = k + 1 if t >= 0.5 and k + 1 < len(headings) else k - 1 if t < 0.5 and k > 0 else k
+    if j == k:
+        return float(headings[k])
+    w = abs(t - 0.5)
+    delta = math.atan2(math.sin(headings[j] - headings[k]), math.cos(headings[j] - headings[k]))
+    return float(headings[k] + w * delta)
+
+
+__all__ = ["ArmPlanner", "Corridor", "GraspCandidate", "SkillPlanner", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M",
            "PLACE_TURNS_RAD"]

@@ -85,6 +85,8 @@ class Skills:
         self.last_arm: str | None = None
         #: The release point of the latest drop/place, after the rim adjustment (for tests, reports).
         self.last_release_m: np.ndarray | None = None
+        #: How far each arm's latest grasp slid from the object's grasp frame (the hold check allows it).
+        self._slide_m: dict[str, float] = {}
 
     # -- the skills -------------------------------------------------------------------------------
 
@@ -101,27 +103,44 @@ class Skills:
         target = np.asarray(grasp_in_base.position, dtype=float)
         yaw = yaw_of(grasp_in_base.orientation)
         where = f"({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f})"
-        candidates: list[tuple[int, str, list[Segment]]] = []
-        reasons = []
-        for arm in _arms_for(float(target[1])):
-            try:
-                route = await world.kinematics.call(self.planner.plan_pick, arm, target, yaw)
-            except UnreachableError as exc:
-                log.debug("pick: %s arm: %s", arm, exc)
-                reasons.append(str(exc))
-                continue
-            score = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
-            candidates.append((score, arm, route))
+        candidates: list[tuple[int, str, list[Segment], float]] = []
+        reasons: list[str] = []
+        scores: dict[str, int] = {}
+        # The grasp asked for with either arm first; only when neither is clear, the same grasp slid
+        # along the object (nearest the asked point first), again with either arm.
+        grasps = await world.kinematics.call(self.planner.grasp_candidates, target, yaw)
+        touching = await world.kinematics.call(self.planner.touching_at, target)
+        for grasp in grasps:
+            for arm in _arms_for(float(target[1])):
+                try:
+                    route = await world.kinematics.call(self.planner.plan_pick, arm, grasp.position_m,
+                                                        grasp.yaw_rad, touching)
+                except UnreachableError as exc:
+                    log.debug("pick: %s arm, grasp slid %.0f mm: %s", arm, grasp.slide_m * 1000, exc)
+                    if not grasp.slide_m:
+                        reasons.append(str(exc))
+                    continue
+                if arm not in scores:
+                    scores[arm] = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
+                candidates.append((scores[arm], arm, route, grasp.slide_m))
+            # done: an arm can take this grasp to the release; or no arm reaches the release at all
+            usable = [c for c in candidates if release_hint is None or c[0] > 0]
+            if usable or (candidates and all(scores.get(a) == 0 for a in ARMS)):
+                if grasp.slide_m:
+                    log.info("pick: the grasp at %s is blocked; grasping %.0f mm along the object instead",
+                             where, grasp.slide_m * 1000)
+                break
         if not candidates:
             raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)})")
-        if release_hint is not None and all(score == 0 for score, _, _ in candidates):
+        if release_hint is not None and all(c[0] == 0 for c in candidates):
             r = release_hint.position
             raise UnreachableError(
                 f"pick: no arm reaches both the grasp at {where} and the release at "
                 f"({r[0]:.3f}, {r[1]:.3f}, {r[2]:.3f})"
             )
-        best = max(score for score, _, _ in candidates)
-        _, arm, route = next(c for c in candidates if c[0] == best)  # ties: the arm on the object's side
+        best = max(c[0] for c in candidates)
+        _, arm, route, slide = next(c for c in candidates if c[0] == best)  # ties: the arm on the object's side
+        self._slide_m[arm] = abs(slide)
         self.next_arm = arm
         self.last_arm = arm
         await self.home_idle(except_arm=arm)
@@ -241,7 +260,10 @@ class Skills:
         await self.motion.stream(arm, steps, finger_m, slip_at)
 
     async def _verify_hold(self, arm: str, obj_id: str, min_rise_m: float | None, start_z: float | None) -> None:
-        """The object must be near the tool (the grasp point between the fingers) and have risen."""
+        """The object must be near the tool (the grasp point between the fingers) and have risen.
+
+        Near: its frame within ``HOLD_TOLERANCE_M`` of the tool, plus however far the grasp slid along it.
+        """
         world = self.world
         state = world.arms[arm]
         frame = world.object_frames()[obj_id]
@@ -250,7 +272,7 @@ class Skills:
         rose = True
         if min_rise_m is not None and start_z is not None:
             rose = frame.position[2] - start_z >= min_rise_m
-        if state.held != obj_id or offset_xy > HOLD_TOLERANCE_M or not rose:
+        if state.held != obj_id or offset_xy > HOLD_TOLERANCE_M + self._slide_m.get(arm, 0.0) or not rose:
             if state.held is not None:
                 await world.physics.call(world.release, arm)
             raise ObjectSlippedError(f"the {arm} gripper lost {obj_id} ({world.specs[obj_id].name})")

@@ -1,0 +1,120 @@
+"""Choosing a grasp: the open fingers come down around the banana (not on it), and the grasp slides
+along it when a neighbour blocks its middle (bench misses of issue 13: c rounds 2 and 9)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from core.clock import SimClock
+from core.robot import UnreachableError
+from sim.motion import MotionSettings
+from sim.objects import footprint_in_table
+from sim.planner import PICK_SLIDES_M, GraspCandidate, SkillPlanner
+from sim.robot import SimRobot
+from sim.scene import Scene
+from sim.world import SimWorld
+from tests.sim.harness import grasp_of, release_over, run_skills
+
+#: The second banana's tip lies by the first one's middle: an open finger of the grasp across the
+#: middle would land on it (either arm, either half turn), 1.5 cm along the first banana it is clear.
+BLOCKED_MIDDLE = {"objects": [
+    {"category": "banana", "position": [0.42, -0.05], "yaw": 0.0},
+    {"category": "banana", "position": [0.43, -0.168], "yaw": 90.0},
+    {"category": "bowl", "position": [0.45, 0.20]},
+]}
+
+
+def _world(body: dict, robot_model: str = "primitive", seed: int = 0) -> SimWorld:
+    return SimWorld.create(Scene.from_dict(body, check_reach=False, check_view=False), robot_model=robot_model,
+                           camera_size=(320, 240), seed=seed)
+
+
+def _plans(world: SimWorld, obj_id: str, arm: str) -> list[tuple[GraspCandidate, str | None]]:
+    """Every grasp candidate of ``obj_id``'s ground-truth grasp, with the plan's refusal (None: planned)."""
+    planner = SkillPlanner(world, MotionSettings(), 0)
+    frame = world.object_frames()[obj_id]
+    target = frame.position + np.array([0.0, 0.0, -0.01])
+
+    def plan() -> list[tuple[GraspCandidate, str | None]]:
+        touching = planner.touching_at(target)
+        out: list[tuple[GraspCandidate, str | None]] = []
+        for grasp in planner.grasp_candidates(target, frame.yaw_rad):
+            try:
+                planner.plan_pick(arm, grasp.position_m, grasp.yaw_rad, touching)
+                out.append((grasp, None))
+            except UnreachableError as exc:
+                out.append((grasp, str(exc)))
+        return out
+
+    return world.kinematics.call_sync(plan)
+
+
+@pytest.mark.parametrize("arm", ["right", "left"])
+def test_a_grasp_blocked_at_the_middle_slides_along_the_banana(arm: str) -> None:
+    world = _world(BLOCKED_MIDDLE)
+    try:
+        plans = _plans(world, "obj0", arm)
+        spec, pose = world.specs["obj0"], world.object_poses()["obj0"]
+        line = np.array([(x, y) for x, y, _ in footprint_in_table(spec, float(pose.position[0]), float(pose.position[1]),
+                                                                  0.0)])
+    finally:
+        world.close()
+    middle, refusal = plans[0]
+    assert middle.slide_m == 0.0 and refusal is not None
+    assert [g.slide_m for g, _ in plans[1:]] == list(PICK_SLIDES_M)  # nearest the middle first
+    clear = [g for g, err in plans if err is None]
+    assert clear, [err for _, err in plans]
+    # the slid grasp is on the banana's centre line, 1.5 cm from the middle, and still across it
+    grasp = clear[0]
+    assert abs(grasp.slide_m) == pytest.approx(0.015)
+    assert min(float(np.linalg.norm(grasp.position_m[:2] - p)) for p in np.linspace(line[2], line[4], 50)) < 0.002
+    assert float(np.linalg.norm(grasp.position_m[:2] - middle.position_m[:2])) == pytest.approx(0.015, abs=0.002)
+    assert abs(math.degrees(grasp.yaw_rad - middle.yaw_rad)) < 12.0
+
+
+def test_open_fingers_may_not_land_on_the_banana_they_close_on() -> None:
+    """Turned 0.4 rad off its axis, the open fingers come down on the banana itself: refused."""
+    world = _world({"objects": [{"category": "banana", "position": [0.42, -0.05], "yaw": 0.0}]})
+    try:
+        planner = SkillPlanner(world, MotionSettings(), 0)
+        frame = world.object_frames()["obj0"]
+        target = frame.position + np.array([0.0, 0.0, -0.01])
+        grasped = frozenset({"obj0"})
+
+        def descend(yaw: float) -> object:
+            return planner.plan_descent("right", target, [yaw, yaw + math.pi], planner.travel_z(),
+                                        touching=grasped, grasped=grasped)
+
+        assert world.kinematics.call_sync(descend, frame.yaw_rad)  # across it: planned
+        with pytest.raises(UnreachableError, match="open fingers would land on the banana"):
+            world.kinematics.call_sync(descend, frame.yaw_rad + 0.4)
+    finally:
+        world.close()
+
+
+@pytest.mark.slow
+def test_a_banana_blocked_at_the_middle_is_picked_further_along_and_dropped_in_the_bowl() -> None:
+    world = _world(BLOCKED_MIDDLE)
+    try:
+        start = world.object_poses()["obj1"].position.copy()
+        held: dict[str, object] = {}
+
+        async def body(robot: SimRobot, clock: SimClock) -> None:
+            await robot.pick(grasp_of(world, "obj0"), release_over(world, "obj2"))
+            held["object"] = robot.held_object()
+            tool = world.snapshot.tools[robot.last_arm or "right"].position
+            held["offset_m"] = float(np.linalg.norm(world.object_frames()["obj0"].position[:2] - tool[:2]))
+            await robot.drop(release_over(world, "obj2"))
+            await clock.sleep(1.0)
+
+        run_skills(world, body)
+        assert held["object"] == "obj0"
+        assert 0.010 < float(held["offset_m"]) < 0.020  # held 1.5 cm along it, not at its blocked middle
+        banana, bowl = world.object_frames()["obj0"], world.object_frames()["obj2"]
+        assert np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.08
+        assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - start[:2]) < 0.003  # the neighbour stays
+    finally:
+        world.close()
