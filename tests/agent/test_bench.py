@@ -61,3 +61,30 @@ def test_a_bad_axis_is_exit_2_with_one_line(option: list[str], capsys: pytest.Ca
     assert main(["bench", *option]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+@pytest.fixture(scope="module")
+def learned_trees():
+    """The bench's trees: three scripted demonstrations in the demonstration scene, seed 0."""
+    from bt.learning import learn_tree
+    from sim.demonstrator import record_demonstrations
+    from sim.scene import demonstration_scene
+
+    demos = record_demonstrations(demonstration_scene(), n=3, out_dir=None, seed=0, robot_model="yumi")
+    return {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("experiment", "round_index"), [
+    ("b", 14),  # the fingers slammed shut, one went into the banana: closed on nothing, the banana tipped over
+    ("c", 7),   # released over the bowl, the banana was flung 24 cm out of it: "no longer seen"
+    ("d", 1),   # flung out of the bowl too, then picked again where no arm reaches
+])
+def test_bench_rounds_that_missed_now_succeed(learned_trees, experiment: str, round_index: int) -> None:
+    from agent.commands.bench import run_one
+
+    job = {"experiment": experiment, "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
+           "round": round_index, "scene": random_scene(experiment, 0, round_index),
+           "tree": learned_trees[experiment != "a"], "seed": round_index, "robot_model": "yumi"}
+    result = run_one(job)
+    assert result["success"] and not result["wrong_pick"], result["error"]
