@@ -131,7 +131,10 @@ class Skills:
                              where, grasp.slide_m * 1000)
                 break
         if not candidates:
-            raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)})")
+            slid = sorted({abs(g.slide_m) for g in grasps if g.slide_m})
+            also = f"; slid {', '.join(f'{d * 1000:.0f}' for d in slid)} mm along it either way: no clear grasp" \
+                if slid else ""
+            raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)}{also})")
         if release_hint is not None and all(c[0] == 0 for c in candidates):
             r = release_hint.position
             raise UnreachableError(
