@@ -417,20 +417,23 @@ class SkillPlanner:
         return frozenset(self._grasped(np.asarray(target, dtype=float)))
 
     def plan_pick(self, arm: str, target: np.ndarray, yaw: float,
-                  touching: frozenset[str] | None = None) -> list[Segment]:
+                  touching: frozenset[str] | None = None, fingers_may_land_on_it: bool = False) -> list[Segment]:
         """Up, across in joint space to above the grasp, straight down; raises UnreachableError.
 
         ``touching``: what the fingers may touch (default: the objects under ``target``); a slid grasp
-        passes the set of the grasp it slid from.
+        passes the set of the grasp it slid from. ``fingers_may_land_on_it``: the open fingers may come
+        down on the object grasped (the one nearest ``target``), never on another: the last resort for
+        an object that lies so that no grasp clears it (a banana fallen on its side).
         """
         near = frozenset(self._grasped(target)) if touching is None else touching
+        around = near - frozenset(self._grasped(target)[:1]) if fingers_may_land_on_it else near
         yaws, costs = [], []
         for dev in PICK_YAW_DEVIATIONS_RAD:  # the requested yaw (and its half turns) first
             for turn in PLACE_TURNS_RAD:
                 yaws.append(yaw + turn + dev)
                 costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
         return self.plan_descent(arm, target, yaws, self.travel_z(), touching=near, yaw_costs=costs,
-                                 restart_yaws=len(PLACE_TURNS_RAD), grasped=near)
+                                 restart_yaws=len(PLACE_TURNS_RAD), grasped=around)
 
     def _sync_obstacles(self) -> None:
         """The kinematic client mirrors the objects and both arms, for collision checks."""

@@ -131,6 +131,22 @@ class Skills:
                              where, grasp.slide_m * 1000)
                 break
         if not candidates:
+            # No grasp clears the object itself (lying on its side after a slip, say): its middle as it
+            # lies, the fingers allowed to land on it, never on a neighbour. Before the clearance rule
+            # this was every pick, and the slipped banana of tests/agent/test_end_to_end.py was picked so.
+            for arm in _arms_for(float(target[1])):
+                try:
+                    route = await world.kinematics.call(self.planner.plan_pick, arm, grasps[0].position_m,
+                                                        grasps[0].yaw_rad, touching, True)
+                except UnreachableError as exc:
+                    log.debug("pick: %s arm, fingers on the object allowed: %s", arm, exc)
+                    continue
+                if arm not in scores:
+                    scores[arm] = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
+                candidates.append((scores[arm], arm, route, 0.0))
+            if candidates:
+                log.warning("pick: no grasp at %s clears the object with open fingers; grasping it as it lies", where)
+        if not candidates:
             slid = sorted({abs(g.slide_m) for g in grasps if g.slide_m})
             also = f"; slid {', '.join(f'{d * 1000:.0f}' for d in slid)} mm along it either way: no clear grasp" \
                 if slid else ""
