@@ -36,7 +36,7 @@ install_venv() {
   local stamp="$venv/.clarify-bt-installed"
   local want
   want="$(sha256sum pyproject.toml | cut -c1-16) $extras"
-  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && "$venv/bin/python" -c "import agent, pybullet" 2>/dev/null; then
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && "$venv/bin/python" -c "import agent, bt, core, ros, sim, speech, vision, pybullet" 2>/dev/null; then
     return 0
   fi
   if [ ! -x "$venv/bin/python" ]; then

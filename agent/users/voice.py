@@ -37,7 +37,7 @@ from core.clock import Clock
 from core.errors import BadInputError
 from speech.conversation import ConversationRecording
 from speech.errors import AudioFileError
-from speech.recognizers.base import Recognition, SpeechToText
+from speech.recognizers.base import END_SILENCE_S, Recognition, SpeechToText
 from speech.tts import TextToSpeech
 from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
 
@@ -289,7 +289,7 @@ class VoiceChannel:
     """A person at a microphone and speaker: speak, listen until the end of the utterance, decode."""
 
     def __init__(self, tts: TextToSpeech, source: Any, stt: SpeechToText, clock: Clock,
-                 end_silence_s: float = 0.7) -> None:
+                 end_silence_s: float = END_SILENCE_S) -> None:
         self._tts = tts
         self._source = source
         self._stt = stt

@@ -23,6 +23,9 @@ T = TypeVar("T")
 
 #: Samples per chunk when a whole recording is fed at once (0.1 s at 16 kHz).
 CHUNK_SAMPLES = 1600
+#: Seconds of quiet that end an utterance: the live listener's default (``speech.listen``), and the
+#: quiet a recogniser appends to a whole recording so that it ends as a live answer does.
+END_SILENCE_S = 0.7
 
 #: Answer phrases for when a caller gives none: every way a person answers the robot's questions.
 DEFAULT_ANSWER_PHRASES: tuple[str, ...] = (

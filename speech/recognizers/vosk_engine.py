@@ -41,6 +41,7 @@ from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
 from speech.recognizers.base import (
     CHUNK_SAMPLES,
+    END_SILENCE_S,
     FILLER_WORDS,
     FREE_PASS,
     GRAMMAR_PASS,
@@ -60,8 +61,8 @@ UNK = "[unk]"
 
 
 #: Seconds of silence after a whole recording, as the listener's end of utterance gives a live
-#: answer (``end_silence_s``; see :meth:`VoskRecognizer.transcribe`).
-TRAILING_SILENCE_S = 0.7
+#: answer (see :meth:`VoskRecognizer.transcribe`).
+TRAILING_SILENCE_S = END_SILENCE_S
 
 #: N-best hypotheses asked of vosk per segment (see :func:`choose_hypothesis`).
 MAX_ALTERNATIVES = 10

@@ -24,6 +24,7 @@ import numpy as np
 import pytest
 import yaml
 
+from speech.recognizers.base import END_SILENCE_S  # VoiceChannel's end of an answer: in every answer → action time
 from tests.agent.users.alsa_room import Room, Utterance
 from tests.conftest import PAPER_DEMOS, REPO, SHARED, VOSK_MODEL, require
 
@@ -37,7 +38,6 @@ LISTEN_TIMEOUT_S = 4.0
 #: Words of the robot's other sentences, the competitors of a question's own words when the ear checks it.
 ROBOT_WORDS = {"is", "it", "the", "banana", "bowl", "more", "to", "your", "left", "right", "of", "behind", "in",
                "front", "thank", "you", "i", "will", "use", "that"}
-END_SILENCE_S = 0.7  #: VoiceChannel's end-of-utterance wait, part of every answer → action time
 
 
 def _sounddevice_works() -> None:
