@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up whatever is missing (apt packages, a virtual environment, the package), then runs
 #   scripts/quickstart.sh demo [ARGS...]   the demo on the embedded defaults
-#   scripts/quickstart.sh test [ARGS...]   the whole test suite (fast tests, then the slow ones)
+#   scripts/quickstart.sh test [ARGS...]   the whole test suite (then the tests in PyBullet's window, alone)
 # Safe to run again: each step is skipped when already done.
 set -euo pipefail
 
@@ -68,18 +68,21 @@ export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1
 if [ "$cmd" = demo ]; then
   exec "$venv/bin/clarify-bt" demo "$@"
 fi
-# The architecture's import rules and the lint (pyproject.toml), then the fast tests (they fail quickly), then
-# the slow end-to-end ones; both on every core (pytest-xdist).
+# The architecture's import rules and the lint (pyproject.toml), then every test but the window ones in one
+# pytest-xdist session (the longest first, tests/conftest.py), then the window ones alone.
 say "checking the import contracts (lint-imports)"
 "$venv/bin/lint-imports" --no-cache
 say "linting (ruff check, rules in pyproject.toml)"
 "$venv/bin/ruff" check .
 say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 "$venv/bin/mypy"
-jobs="${CLARIFY_BT_TEST_JOBS:-auto}"
-"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not slow" -q "$@"
+# One worker more than cores: many end-to-end tests wait on the wall clock (a person speaking through ALSA,
+# ROS discovery and link timeouts), and the spare worker fills that time (2 cores: 536 s against 559 s).
+jobs="${CLARIFY_BT_TEST_JOBS:-$(( $(nproc) + 1 ))}"
+say "the tests, fast and slow, on $jobs workers (plain pytest runs the fast ones only: -m 'not slow')"
+"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not window" -q "$@"
 # PyBullet's window tests (marker "window": those using the xvfb fixture) run alone, so the window keeps its
-# frame rate: beside another worker, the lead-through's key taps (xdotool) were missed, and a watched demo
-# ran in slow motion (150 s instead of 40).
-"$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "slow and not window" -q "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
-"$venv/bin/python" -m pytest -m "slow and window" -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
+# frame rate: beside other workers the lead-through's key taps (xdotool) were missed, and a watched demo
+# ran in slow motion (150 s instead of 55).
+say "the tests in PyBullet's window, alone"
+"$venv/bin/python" -m pytest -m window -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }

@@ -93,7 +93,7 @@ def _figures(engine: str) -> dict[str, Figures]:
     for family, group in families.items():
         answers = [c for c in group if c.is_answer]
         misses = tuple((c.path.name, c.text, intents[c.path]) for c in answers if intents[c.path] not in c.expected)
-        false = tuple((c.path.name, c.text, intents[c.path]) for c in group
+        false = tuple((f"{c.source}/{c.path.parent.name}/{c.path.name}", c.text, intents[c.path]) for c in group
                       if not c.is_answer and intents[c.path] in ("yes", "no"))
         out[family] = Figures(len(answers) - len(misses), len(answers), misses, false, len(group) - len(answers))
     return out
@@ -130,6 +130,9 @@ def test_vosk_on_real_people_it_was_not_tuned_on(vosk_figures: dict[str, Figures
     assert got.answers == 138 and got.non_answers == 216  # the held-out part as speech.corpora splits it
     assert got.right >= VOSK_PEOPLE_RIGHT, got.misses
     assert len(got.as_yes_no) <= VOSK_PEOPLE_AS_YES_NO, got.as_yes_no
+    # The Speech Commands sample's other people: not one non-answer taken as yes or no (the fast part
+    # checks 3 clips a word of it, tests/speech/test_speech_recognition.py).
+    assert not [f for f in got.as_yes_no if f[0].startswith(corpora.SAMPLE_SET)], got.as_yes_no
 
 
 @vosk_group

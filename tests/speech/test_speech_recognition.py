@@ -153,6 +153,8 @@ NON_ANSWERS = ("go", "on", "off", "up", "down", "stop", "bed", "bird", "wow", "t
                                     pytest.param("pocketsphinx", marks=pytest.mark.slow)])
 def test_human_non_answers_never_come_out_as_yes_or_no(engine: str) -> None:
     items = _commands(NON_ANSWERS)
+    if engine == "vosk":  # the fast part: 3 clips a word (100 took 80 s); the held-out test takes the rest
+        items = [item for word in NON_ANSWERS for item in [i for i in items if i[0] == word][:3]]
     got = _intents(engine, [f for _, f in items])
     false = [(w, f.name, g) for (w, f), g in zip(items, got) if g[1] in ("yes", "no")]
     # measured 0/100 for both. pocketsphinx heard one "down" (563aa4e6_nohash_2) as "no" while its
