@@ -46,7 +46,7 @@ REPO = Path(__file__).resolve().parent.parent
 FILES = REPO / "tests" / "bad_inputs" / "files"
 FAST = 60
 #: 2000 per property took 190 s of the slow job on a busy 2-core machine; 500 (and 12 processes, not 40) a run,
-#: each run with new inputs, keeps the test command under ten minutes.
+#: each run with new inputs, took 15 s and 11 s there.
 SLOW = int(os.environ.get("CLARIFY_BT_FUZZ_EXAMPLES", "500"))
 CLI_SLOW = max(1, SLOW // 40)
 MAX_PEAK_BYTES = 64 << 20
