@@ -57,12 +57,22 @@ class ViewChecker:
 
     def pixels(self, scene: Scene | None = None) -> list[int]:
         """Pixels of each object in the first frame of ``scene`` (default: the one it was built with)."""
-        frame = self._frame(scene)
+        frame = self.frame(scene)
         return [int((frame.segmentation == k).sum()) for k in range(len(self.scene.objects))]
 
     def unseen(self, scene: Scene | None = None) -> list[Unseen]:
         """The objects of ``scene`` the camera would not detect at the start of a run (blocking)."""
-        frame = self._frame(scene)
+        return self.unseen_in(self.frame(scene))
+
+    def frame(self, scene: Scene | None = None) -> CameraFrame:
+        """The first camera frame of ``scene`` (default: the one it was built with; blocking)."""
+        if scene is not None and scene is not self.scene:
+            self.world.physics.call_sync(self.world.reset_scene, scene)
+            self.scene = scene
+        return self.camera.capture_sync()
+
+    def unseen_in(self, frame: CameraFrame) -> list[Unseen]:
+        """The objects of the current scene that ``frame`` (its first frame) does not show well enough."""
         height, width = frame.segmentation.shape
         unseen = []
         for k, obj in enumerate(self.scene.objects):
@@ -80,12 +90,6 @@ class ViewChecker:
             if detection_from_mask(frame, obj.category, mask, 1.0, (u0, v0, u1, v1), self._detector.grasp) is None:
                 unseen.append(Unseen(obj, "seen, but the camera's view of it gives no grasp frame"))
         return unseen
-
-    def _frame(self, scene: Scene | None) -> CameraFrame:
-        if scene is not None and scene is not self.scene:
-            self.world.physics.call_sync(self.world.reset_scene, scene)
-            self.scene = scene
-        return self.camera.capture_sync()
 
 
 def unseen_objects(scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE,

@@ -51,36 +51,107 @@ def test_the_default_scene_is_seen_whole() -> None:
         checker.close()
 
 
-def _walk(step_m: float, yaws: tuple[float, ...], categories: tuple[str, ...]) -> tuple[int, int, list[str]]:
+#: Placements rendered together in one walk frame stand at least this far apart (centre to centre): the
+#: longest object (a banana, about 20 cm) cannot touch another.
+BATCH_SPACING_M = 0.35
+#: At most this many placements in one frame: rendering is most of a walk's time (about 55 ms a frame).
+BATCH_SIZE = 6
+#: Where a frame's unused objects wait: far behind the robot, out of the camera's view.
+PARKED_X_M = -5.0
+
+
+def _batches(placements: list[tuple[float, float, float]]) -> list[list[tuple[float, float, float]]]:
+    """Greedy groups of placements far apart from each other, each group one frame of the walk."""
+    left, out = list(placements), []
+    while left:
+        batch: list[tuple[float, float, float]] = []
+        rest = []
+        for p in left:
+            if len(batch) < BATCH_SIZE and all(np.hypot(p[0] - q[0], p[1] - q[1]) >= BATCH_SPACING_M for q in batch):
+                batch.append(p)
+            else:
+                rest.append(p)
+        out.append(batch)
+        left = rest
+    return out
+
+
+def _frame_scene(category: str, placements: list[tuple[float, float, float]]) -> Scene:
+    """One walk frame: ``placements`` as obj0, obj1, ..., the rest of :data:`BATCH_SIZE` parked far off the table
+    (out of the camera's view), so one world serves every frame of a category."""
+    parked = [(PARKED_X_M, 2.0 * k, 0.0) for k in range(len(placements), BATCH_SIZE)]
+    return Scene(tuple(PlacedObject(f"obj{k}", category, x, y, yaw) for k, (x, y, yaw) in enumerate([*placements, *parked])),
+                 source="<walk>")
+
+
+def _touches_another(segmentation: np.ndarray, k: int) -> bool:
+    """Whether object ``k``'s image borders another object's: one may hide part of the other."""
+    mask = segmentation == k
+    grown = mask.copy()
+    grown[1:, :] |= mask[:-1, :]
+    grown[:-1, :] |= mask[1:, :]
+    grown[:, 1:] |= mask[:, :-1]
+    grown[:, :-1] |= mask[:, 1:]
+    others = (segmentation >= 0) & (segmentation != k)  # -1: the table, the robot, nothing
+    return bool((grown & others).any())
+
+
+def _walk(step_m: float, yaws: tuple[float, ...], categories: tuple[str, ...],
+          mount: CameraMount | None = None) -> tuple[int, int, list[str]]:
     """Walk the table: (placements on it, placements seen, reachable placements not seen).
 
-    The claim is "reachable implies seen", checked as "seen, or else out of reach": rendering a placement
-    costs ~50 ms, while an IK search that fails (both arms, both yaws, restarts) costs ~600 ms, so reach is
-    asked only about the few placements the camera misses, not about every one.
+    The claim is "reachable implies seen", checked as "seen, or else out of reach": rendering a frame
+    costs ~55 ms, while an IK search that fails (both arms, both yaws, restarts) costs ~600 ms, so reach is
+    asked only about the few placements the camera misses, not about every one. Placements far apart share
+    one frame; a placement counts as seen there only if no other object's image borders its own (nothing
+    in the frame can have hidden part of it), and anything else is judged again alone, so the verdicts are
+    those of one object at a time.
     """
     reach = ReachChecker()
     walked, seen, unseen = 0, 0, []
     try:
         for category in categories:
-            checker = ViewChecker(_one(category, 0.4, 0.0, 0.0))
+            xs = np.arange(TABLE_X_RANGE_M[0], TABLE_X_RANGE_M[1] + 1e-9, step_m)
+            ys = np.arange(TABLE_Y_RANGE_M[0], TABLE_Y_RANGE_M[1] + 1e-9, step_m)
+            placements = [(float(x), float(y), yaw) for x, y, yaw in itertools.product(xs, ys, yaws)
+                          if _on_table(_one(category, float(x), float(y), yaw))]
+            walked += len(placements)
+            checker = ViewChecker(_frame_scene(category, []), mount=mount)
             try:
-                xs = np.arange(TABLE_X_RANGE_M[0], TABLE_X_RANGE_M[1] + 1e-9, step_m)
-                ys = np.arange(TABLE_Y_RANGE_M[0], TABLE_Y_RANGE_M[1] + 1e-9, step_m)
-                for x, y, yaw in itertools.product(xs, ys, yaws):
-                    scene = _one(category, float(x), float(y), yaw)
-                    if not _on_table(scene):
-                        continue
-                    walked += 1
-                    misses = checker.unseen(scene)
-                    if not misses:
-                        seen += 1
-                    elif reach.object_reachable(scene.objects[0]):
-                        unseen += [f"{category} at ({x:.2f}, {y:.2f}) yaw {yaw}: {m.reason}" for m in misses]
+                for batch in _batches(placements):
+                    frame = checker.frame(_frame_scene(category, batch))
+                    missed = {m.obj.id for m in checker.unseen_in(frame)}
+                    for k, (x, y, yaw) in enumerate(batch):
+                        if f"obj{k}" not in missed and not _touches_another(frame.segmentation, k):
+                            seen += 1
+                            continue
+                        alone = checker.frame(_frame_scene(category, [(x, y, yaw)]))
+                        misses = [m for m in checker.unseen_in(alone) if m.obj.id == "obj0"]
+                        if not misses:
+                            seen += 1
+                        elif reach.object_reachable(_one(category, x, y, yaw).objects[0]):
+                            unseen += [f"{category} at ({x:.2f}, {y:.2f}) yaw {yaw}: {m.reason}" for m in misses]
             finally:
                 checker.close()
     finally:
         reach.close()
     return walked, seen, unseen
+
+
+def test_a_shared_frame_judges_each_placement_as_a_frame_of_its_own() -> None:
+    """With the camera turned half off the table, the walk's seen count is the one-at-a-time count."""
+    aside = CameraMount(x_m=0.45, y_m=0.3, height_m=0.45)
+    walked, seen, _ = _walk(0.2, (0.0, 90.0), ("banana",), mount=aside)
+    checker = ViewChecker(_one("banana", 0.4, 0.0, 0.0), mount=aside)
+    try:
+        alone = sum(not checker.unseen(_one("banana", float(x), float(y), yaw))
+                    for x, y, yaw in itertools.product(np.arange(TABLE_X_RANGE_M[0], TABLE_X_RANGE_M[1] + 1e-9, 0.2),
+                                                       np.arange(TABLE_Y_RANGE_M[0], TABLE_Y_RANGE_M[1] + 1e-9, 0.2),
+                                                       (0.0, 90.0))
+                    if _on_table(_one("banana", float(x), float(y), yaw)))
+    finally:
+        checker.close()
+    assert 0 < seen == alone < walked, (walked, seen, alone)
 
 
 def test_every_reachable_placement_is_seen() -> None:
