@@ -17,6 +17,9 @@ if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load 
     from agent.simulation import RunSettings
     from sim.scene import Scene
 
+#: The most times one question may be asked (``--tries``).
+MAX_TRIES = 10
+
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``demo``."""
@@ -40,6 +43,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
     parser.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--tries", type=options.count(MAX_TRIES), default=3, metavar="N",
+                        help="times one question is asked while the answers stay unclear (silence, \"I don't "
+                             "know\", words that are no answer) before the robot gives up without moving (default 3)")
     parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
                         help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
     parser.add_argument("--detector-checkpoint", metavar="DIR",
@@ -94,7 +100,7 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     wall_clock = args.user == "voice" or (realtime and args.user == "text")
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                               answer_error_rate=error_rate, risk=args.risk, relations=args.relations,
-                              ambiguity_wait_s=args.ambiguity_wait)
+                              ambiguity_wait_s=args.ambiguity_wait, max_unclear=args.tries - 1)
     run = RunSettings(runtime=runtime, realtime=realtime, wall_clock=wall_clock, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,

@@ -61,6 +61,17 @@ def test_answers_file_running_out_fails_safely_without_moving(tree, tmp_path):
     assert all(o["start"] == o["end"] for o in report["objects"])
 
 
+@pytest.mark.parametrize("tries, asked", [((), 3), (("--tries", "2"), 2)])
+def test_unclear_answers_are_asked_again_tries_times_then_the_robot_gives_up(tree, tmp_path, tries, asked):
+    answers = tmp_path / "answers.txt"
+    answers.write_text("I don't know\nsorry, what?\nhmm\n")
+    status, report, output = _run_with(tree, tmp_path, "--answers", str(answers), *tries, env_model=False)
+    assert status == 1, output
+    assert f"after {asked} tries" in output, output
+    assert len(report["questions"]) == asked and len({q["text"] for q in report["questions"]}) == 1, report["questions"]
+    assert report["picked"] is None and all(o["start"] == o["end"] for o in report["objects"])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("engine", ["vosk", "pocketsphinx"])
 def test_sim_voice_run_succeeds(tree, tmp_path, engine):

@@ -153,7 +153,7 @@ class Run:
     person: Person
 
 
-def run_voice(tree: Path, tmp_path: Path, person: Person, background=None) -> Run:
+def run_voice(tree: Path, tmp_path: Path, person: Person, background=None, *extra: str) -> Run:
     _sounddevice_works()
     room = Room(tmp_path / "home", background=background, on_robot_quiet=person.on_robot_quiet,
                 on_robot_starts=person.on_robot_starts, on_robot_sound=person.on_robot_sound).open()
@@ -164,7 +164,7 @@ def run_voice(tree: Path, tmp_path: Path, person: Person, background=None) -> Ru
             [sys.executable, "-m", "agent", "run", "--tree", str(tree),
              "--scene", str(scene_two_bananas(tmp_path / "scene.yaml", 0 if person.side == "left" else 1)),
              "--user", "voice", "--engine", "vosk", "--vosk-model", str(VOSK_MODEL), "--robot-model", "primitive",
-             "--listen-timeout", str(LISTEN_TIMEOUT_S), "--report", str(report)],
+             "--listen-timeout", str(LISTEN_TIMEOUT_S), "--report", str(report), *extra],
             cwd=REPO, env=env, capture_output=True, text=True, timeout=420)
         time.sleep(room.quiet_s + 0.2)  # let the ear close the robot's last utterance
     finally:
@@ -247,12 +247,14 @@ def test_nobody_answers_so_the_robot_asks_again_then_gives_up_without_moving(
             position[0] += frames
             return loop[start:start + frames]
 
-    run = run_voice(tree, tmp_path, Person("left", ear, _answers(), silent=True), background=noise)
+    # Asked twice (--tries 2; the default, 3, is checked with replayed answers in tests/agent/test_spoken_runs.py).
+    run = run_voice(tree, tmp_path, Person("left", ear, _answers(), silent=True), noise, "--tries", "2")
     assert run.status == 1, run.output
+    assert "after 2 tries" in run.output, run.output
     assert run.report["success"] is False and run.report["picked"] is None
     assert all(_moved_m(o) < 0.01 for o in run.report["objects"]), run.report["objects"]  # settling only
     questions = run.report["questions"]
-    assert len(questions) >= 2, questions  # asked again before giving up
+    assert len(questions) == 2, questions  # asked again before giving up
     assert all(q["intent"] not in ("yes", "no", "other", "left", "right") for q in questions), questions
     spoken = [transcribe(ear, u.audio) for u in run.room.utterances]
     # Each question was said (the robot's voice, transcribed freely, keeps "left" but not always "banana").
