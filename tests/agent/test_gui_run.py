@@ -24,9 +24,9 @@ def _demo(*extra: str) -> tuple[str, float, float]:
 
 @pytest.mark.slow
 def test_demo_in_the_window_finishes_the_task(xvfb: str) -> None:
-    # A small window and the text person: software OpenGL draws 640x480 in about half the time (the
-    # spoken demo has its own test, tests/agent/test_demo_voice.py).
-    watched, simulated, wall = _demo("--gui", "--window-size", "640x480")
+    # A small window and the text person: software OpenGL draws 320x240 in a quarter of the time of 640x480
+    # (the spoken demo has its own test, tests/agent/test_demo_voice.py).
+    watched, simulated, wall = _demo("--gui", "--window-size", "320x240")
     assert watched.startswith("success: picked objects[1] (banana), put in objects[2] (bowl)"), watched
     # Paced to the wall clock: the simulated seconds took at least as long on the wall ...
     assert wall >= simulated * 0.95
