@@ -14,6 +14,7 @@ import asyncio
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -41,15 +42,30 @@ from vision.tracking import absent_frames_for
 DETECTOR_KINDS = ("sim", "detr")
 
 
+class Pace(str, Enum):
+    """Which clock a run keeps: one choice, made by the CLI from who answers and whether anyone watches."""
+
+    #: Simulated time, as fast as the physics (the simulated person, tests, the bench, a headless demo).
+    SIMULATED = "simulated"
+    #: Simulated time never ahead of the wall clock, nor of its physics (``--gui``, ``--realtime``): a watched
+    #: run is the headless run, in slow motion when the window draws slowly (:class:`core.clock.PacedClock`).
+    PACED = "paced"
+    #: The wall clock itself: a person answers, at a microphone or the keyboard, in wall-clock seconds, and
+    #: the listening timeout must be theirs (:class:`core.clock.RealtimeClock`).
+    WALL = "wall"
+
+    def clock(self) -> Clock:
+        if self is Pace.WALL:
+            return RealtimeClock()
+        return PacedClock() if self is Pace.PACED else SimClock()
+
+
 @dataclass(frozen=True)
 class RunSettings:
     """Everything a simulated run needs besides the tree and the scene; built by the CLI."""
 
     runtime: RuntimeSettings = RuntimeSettings()
-    #: Paced to the wall clock: simulated time that never runs ahead of it (a watched run) ...
-    realtime: bool = False
-    #: ... or the wall clock itself (a person answers: the listening loop waits on audio, not on the clock).
-    wall_clock: bool = False
+    pace: Pace = Pace.SIMULATED
     gui: bool = False
     #: PyBullet's window, width and height in pixels (with ``gui``).
     window_size: tuple[int, int] = (1024, 768)
@@ -114,8 +130,7 @@ class SimulatedRun:
         self.settings = settings
         self.channel_factory = channel_factory
         self.detector = detector if detector is not None else make_detector(settings)
-        self.clock: Clock = (RealtimeClock() if settings.wall_clock else PacedClock() if settings.realtime
-                             else SimClock())
+        self.clock: Clock = settings.pace.clock()
         # A noisy detector needs more missed frames before an object counts as taken away.
         miss_p = settings.detection_noise.miss_p if settings.detection_noise is not None else 0.0
         self.registry = FrameRegistry(absent_frames=absent_frames_for(miss_p))

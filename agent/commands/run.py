@@ -32,7 +32,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="the simulated user's answers are flipped with probability P")
     parser.add_argument("--seed", type=options.seed, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=options.tick_hz, default=0.4, help="tree ticks per second (paper: 0.4)")
-    parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (always so with --user voice)")
+    parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (a person's answers, --user voice or text, always are)")
     parser.add_argument("--gui", action="store_true", help="watch the run in PyBullet's window, paced to the wall clock (needs a display)")
     parser.add_argument("--window-size", type=options.window_size, default=(1024, 768), metavar="WxH",
                         help="the window's size in pixels with --gui (default 1024x768; smaller draws faster "
@@ -84,7 +84,7 @@ def check_run_inputs(args: argparse.Namespace) -> None:
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     """Frozen settings from the parsed options (ranges already checked by :mod:`agent.commands.options`)."""
     from agent.runtime import RuntimeSettings
-    from agent.simulation import RunSettings, check_detector
+    from agent.simulation import Pace, RunSettings, check_detector
     from vision.noise import DetectionNoise
 
     if args.gui:
@@ -93,15 +93,17 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         require_display()
     # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
     error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
-    # A watched run is paced: simulated time never ahead of the wall clock, nor of its physics (core.clock.PacedClock).
-    # A person talks and types in wall-clock time: simulated time would stand still while the robot
-    # listens (the listen loop waits on audio or keys, not on the clock), so no timeout would ever pass.
-    realtime = args.realtime or args.gui or args.user == "voice"
-    wall_clock = args.user == "voice" or (realtime and args.user == "text")
+    # A person talks and types in wall-clock seconds: their listening timeout must be wall seconds (in simulated
+    # time, which runs at the physics' pace while the robot listens, a slow typist would see it pass early).
+    # A watched run is paced: simulated time never ahead of the wall clock, nor of its physics.
+    if args.user in ("voice", "text"):
+        pace = Pace.WALL
+    else:
+        pace = Pace.PACED if args.realtime or args.gui else Pace.SIMULATED
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                               answer_error_rate=error_rate, risk=args.risk, relations=args.relations,
                               ambiguity_wait_s=args.ambiguity_wait, max_unclear=args.tries - 1)
-    run = RunSettings(runtime=runtime, realtime=realtime, wall_clock=wall_clock, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
+    run = RunSettings(runtime=runtime, pace=pace, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
                       slip_probability=args.slip_probability)

@@ -127,12 +127,41 @@ def test_keyboard_answers_are_the_headless_fallback(real_tree, tmp_path):
     """--user text prints each question and reads the answer from standard input."""
     report = tmp_path / "report.json"
     result = clarify("run", "--tree", str(real_tree), "--scene", str(DATA / "two_bananas_left.yaml"),
-                     "--user", "text", "--report", str(report), stdin="no\nyes\nyes\n")
+                     "--user", "text", "--robot-model", "primitive", "--tick-hz", "2", "--report", str(report),
+                     stdin="no\nyes\nyes\n")  # a person types in wall-clock time: ticks 5 times as often as the paper
     assert result.returncode == 0, result.stdout + result.stderr
     body = json.loads(report.read_text())
     assert body["questions"][0]["heard"] == "no" and body["questions"][0]["intent"] == "no"
     assert body["picked"] == "objects[0] (banana)"
     assert "Is the banana" in result.stdout
+
+
+def test_a_person_at_the_keyboard_gets_the_listening_timeout_in_wall_seconds(real_tree, tmp_path):
+    """Nobody types (the keyboard stays open): each question waits --listen-timeout seconds of the wall clock,
+    as a typist needs, not of simulated time, which runs at the physics' pace while the robot listens."""
+    import time
+
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONUNBUFFERED": "1"}
+    proc = subprocess.Popen([sys.executable, "-m", "agent", "run", "--tree", str(real_tree), "--scene",
+                             str(DATA / "two_bananas_left.yaml"), "--user", "text", "--robot-model", "primitive",
+                             "--listen-timeout", "2.5", "--tries", "2"], cwd=REPO, env=env, text=True,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:  # stdin stays open and silent until the run ends (closing it would end the keyboard's input)
+        assert proc.stdout is not None
+        output, asked_at = "", None
+        for line in proc.stdout:
+            output += line
+            if asked_at is None and "Is the banana" in line:
+                asked_at = time.monotonic()
+        proc.wait(timeout=120)
+        ended_at = time.monotonic()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 1 and asked_at is not None, output
+    assert "after 2 tries" in output, output
+    waited = ended_at - asked_at
+    assert waited >= 2 * 2.5, waited  # two questions, each listened to for 2.5 wall seconds
 
 
 def test_a_repeated_category_without_an_intended_mark_is_exit_2_for_the_simulated_user(real_tree, tmp_path):
