@@ -144,7 +144,7 @@ class ArmPlanner:
             found: list[tuple[float, IkSolution]] = []
             for yaw in (yaws if tries == 0 or restart_yaws is None else yaws[:restart_yaws]):
                 pose = down_pose(position, yaw)
-                for start in (seed, self._home_turned(arm, yaw)):
+                for start in (seed, self.home_turned(arm, yaw)):
                     sol = self._ik(arm, pose, start, tries, lean_home=True)
                     if reached(sol) and all(joint_distance(sol.q, other.q) > 0.05 for _, other in found):
                         found.append((yaw, sol))
@@ -158,7 +158,7 @@ class ArmPlanner:
                 return found
         return []
 
-    def _home_turned(self, arm: str, yaw: float) -> Config:
+    def home_turned(self, arm: str, yaw: float) -> Config:
         """The home posture with the last (flange) joint turned so the tool's yaw is ``yaw``."""
         if self._home_yaw is None:
             self._home_yaw = {a: (yaw_of(self.model.forward(a, HOME_Q[a]).orientation),
@@ -290,9 +290,13 @@ CONTAINER_REACH_HEIGHT_M = 0.13
 #: When the grasp at the requested point is blocked (an open finger on a neighbour's tip), how far
 #: along an elongated object's centre line the grasp may slide instead, nearest the requested point
 #: first; each shifted grasp stays across the object (its yaw follows the line's local direction).
-#: Not further: 3 cm or more along a banana's bend, the straight finger pads clear it by 0.4 mm at
-#: best at any yaw (so GRASP_CLEARANCE_M refuses them), and each refused try costs planning time.
-PICK_SLIDES_M = (0.015, -0.015)
+#: Every 2.5 mm from 1 to 3 cm: the open-finger check on the object itself (GRASP_CLEARANCE_M) passes
+#: on a banana only up to 2 to 2.5 cm from its middle, at a yaw 0.1 to 0.2 rad short of the line's
+#: local direction (its straight pads meet the bend beyond that: 1 to 4 mm into it at 4 to 6 cm,
+#: measured at every yaw the pick tries), and it passes in narrow bands (bench e round 2: at
+#: 2.4 cm, not at 2.0 or 2.5; e round 5: at -2.0 cm only). Each refused slide costs a bottom-pose
+#: screen per arm (:meth:`SkillPlanner.plan_pick`).
+PICK_SLIDES_M = tuple(sign * k * 0.0025 for k in range(4, 13) for sign in (1, -1))
 #: A shifted grasp keeps this much of the centre line beyond it (both fingers on the object), metres.
 PICK_SLIDE_END_MARGIN_M = 0.01
 #: On the way down to a grasp, the open fingers stay this far from the object they will close on,
@@ -432,6 +436,8 @@ class SkillPlanner:
             for turn in PLACE_TURNS_RAD:
                 yaws.append(yaw + turn + dev)
                 costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
+        held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
+        self._screen_bottom(arm, np.asarray(target, dtype=float), yaws, held | near, around)
         return self.plan_descent(arm, target, yaws, self.travel_z(), touching=near, yaw_costs=costs,
                                  restart_yaws=len(PLACE_TURNS_RAD), grasped=around)
 
@@ -448,8 +454,7 @@ class SkillPlanner:
         for q in waypoints[::2] + waypoints[-1:]:
             hits = self.world.ik.collisions(arm, q, ignore)
             if hits:
-                names = ", ".join(sorted({self.world.specs[h].name for h in hits}))
-                raise UnreachableError(f"the {arm} arm would hit the {names} {where}")
+                raise UnreachableError(f"the {arm} arm would hit {self._named(hits)} {where}")
 
     def _check_fingers_around(self, arm: str, waypoints: list[Config], grasped: frozenset[str], where: str) -> None:
         """Raise UnreachableError when the open fingers would land on what they are to close on."""
@@ -458,8 +463,42 @@ class SkillPlanner:
         for q in waypoints[::2] + waypoints[-1:]:
             hits = self.world.ik.collisions(arm, q, others, margin_m=GRASP_CLEARANCE_M)
             if hits:
-                names = ", ".join(sorted({self.world.specs[h].name for h in hits}))
-                raise UnreachableError(f"the {arm} arm's open fingers would land on the {names} {where}")
+                raise UnreachableError(f"the {arm} arm's open fingers would land on {self._named(hits)} {where}")
+
+    def _named(self, obj_ids: list[str]) -> str:
+        """``the banana obj1, the bowl obj3``: the category a person reads, the instance a log can find."""
+        return ", ".join(f"the {self.world.specs[o].name} {o}" for o in sorted(set(obj_ids)))
+
+    def _screen_bottom(self, arm: str, target: np.ndarray, yaws: list[float], ignore: frozenset[str],
+                       grasped: frozenset[str]) -> None:
+        """Raise UnreachableError when, at every yaw reached at ``target``, the arm there hits something.
+
+        Why: planning a route (key poses with restarts, straight lines down) takes a second or more
+        for one grasp, and a grasp blocked by a neighbour is blocked at the bottom: one IK per yaw,
+        from the home posture turned to it, tells. When no yaw is reached so, :meth:`plan_descent`
+        decides (it restarts).
+        """
+        planner = self._arm_planner()
+        self._sync_obstacles()
+        where = f"going down to ({target[0]:.3f}, {target[1]:.3f})"
+        first: UnreachableError | None = None
+        distinct: list[float] = []
+        for yaw in yaws:  # yaw + pi and yaw - pi are one pose
+            if all(abs(math.remainder(yaw - other, 2 * math.pi)) > 1e-6 for other in distinct):
+                distinct.append(yaw)
+        for yaw in distinct:
+            sol = planner.solve(arm, down_pose(target, yaw), planner.home_turned(arm, yaw), restarts=0)
+            if sol is None:
+                continue
+            try:
+                self._check_clear(arm, [sol.q], ignore, where)
+                self._check_fingers_around(arm, [sol.q], grasped, where)
+            except UnreachableError as exc:
+                first = first or exc
+                continue
+            return
+        if first is not None:
+            raise first
 
     def plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
                      hang_m: float = 0.0, touching: frozenset[str] = frozenset(),

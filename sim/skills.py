@@ -40,7 +40,7 @@ from core.robot import GraspMissedError, ObjectSlippedError, SkillError, Unreach
 from sim.kinematics import HOME_Q
 from sim.motion import ArmMotion, MotionSettings, Segment, command_close, command_open, open_grippers
 from sim.objects import footprint_in_table
-from sim.planner import PLACE_TURNS_RAD, SkillPlanner
+from sim.planner import PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
 
@@ -55,6 +55,10 @@ DROP_TURNS_RAD = tuple(k * math.pi / 4 for k in (0, 1, -1, 2, -2, 3, -3, 4))
 #: How far a drop may move its release point toward the robot when the point is just out of reach
 #: (the container's opening is wider than this; the drop tolerance is 10 cm).
 DROP_SHIFTS_M = (0.0, 0.015, 0.03)
+
+
+#: A planned pick: the arm's release score (higher reaches better), the arm, its route, the slide (metres).
+_Candidate = tuple[int, str, list[Segment], float]
 
 
 class PhysicsNotRunningError(ClarifyError, RuntimeError):
@@ -103,7 +107,7 @@ class Skills:
         target = np.asarray(grasp_in_base.position, dtype=float)
         yaw = yaw_of(grasp_in_base.orientation)
         where = f"({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f})"
-        candidates: list[tuple[int, str, list[Segment], float]] = []
+        candidates: list[_Candidate] = []
         reasons: list[str] = []
         scores: dict[str, int] = {}
         # The grasp asked for with either arm first; only when neither is clear, the same grasp slid
@@ -112,20 +116,10 @@ class Skills:
         touching = await world.kinematics.call(self.planner.touching_at, target)
         for grasp in grasps:
             for arm in _arms_for(float(target[1])):
-                try:
-                    route = await world.kinematics.call(self.planner.plan_pick, arm, grasp.position_m,
-                                                        grasp.yaw_rad, touching)
-                except UnreachableError as exc:
-                    log.debug("pick: %s arm, grasp slid %.0f mm: %s", arm, grasp.slide_m * 1000, exc)
-                    if not grasp.slide_m:
-                        reasons.append(str(exc))
-                    continue
-                if arm not in scores:
-                    scores[arm] = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
-                candidates.append((scores[arm], arm, route, grasp.slide_m))
-            # done: an arm can take this grasp to the release; or no arm reaches the release at all
-            usable = [c for c in candidates if release_hint is None or c[0] > 0]
-            if usable or (candidates and all(scores.get(a) == 0 for a in ARMS)):
+                found = await self._plan_candidate(arm, grasp, touching, False, release_hint, scores, reasons)
+                if found is not None:
+                    candidates.append(found)
+            if _enough(candidates, scores, release_hint):
                 if grasp.slide_m:
                     log.info("pick: the grasp at %s is blocked; grasping %.0f mm along the object instead",
                              where, grasp.slide_m * 1000)
@@ -135,21 +129,16 @@ class Skills:
             # lies, the fingers allowed to land on it, never on a neighbour. Before the clearance rule
             # this was every pick, and the slipped banana of tests/agent/test_end_to_end.py was picked so.
             for arm in _arms_for(float(target[1])):
-                try:
-                    route = await world.kinematics.call(self.planner.plan_pick, arm, grasps[0].position_m,
-                                                        grasps[0].yaw_rad, touching, True)
-                except UnreachableError as exc:
-                    log.debug("pick: %s arm, fingers on the object allowed: %s", arm, exc)
-                    continue
-                if arm not in scores:
-                    scores[arm] = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
-                candidates.append((scores[arm], arm, route, 0.0))
+                found = await self._plan_candidate(arm, grasps[0], touching, True, release_hint, scores, [])
+                if found is not None:
+                    candidates.append(found)
             if candidates:
                 log.warning("pick: no grasp at %s clears the object with open fingers; grasping it as it lies", where)
         if not candidates:
             slid = sorted({abs(g.slide_m) for g in grasps if g.slide_m})
-            also = f"; slid {', '.join(f'{d * 1000:.0f}' for d in slid)} mm along it either way: no clear grasp" \
+            span = f"{slid[0] * 1000:.0f} to {slid[-1] * 1000:.0f}" if len(slid) > 1 else f"{slid[0] * 1000:.0f}" \
                 if slid else ""
+            also = f"; slid {span} mm along it either way: no clear grasp" if slid else ""
             raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)}{also})")
         if release_hint is not None and all(c[0] == 0 for c in candidates):
             r = release_hint.position
@@ -267,6 +256,28 @@ class Skills:
 
     # -- internals --------------------------------------------------------------------------------
 
+    async def _plan_candidate(self, arm: str, grasp: GraspCandidate, touching: frozenset[str],
+                              fingers_may_land_on_it: bool, release_hint: Pose | None, scores: dict[str, int],
+                              reasons: list[str]) -> _Candidate | None:
+        """Plan ``grasp`` with ``arm``: (release score, arm, route, slide), or None when it is refused.
+
+        The refusal of an unslid grasp goes to ``reasons`` (the error quotes them); each arm's release
+        score is computed once per pick, into ``scores``.
+        """
+        world = self.world
+        try:
+            route = await world.kinematics.call(self.planner.plan_pick, arm, grasp.position_m, grasp.yaw_rad,
+                                                touching, fingers_may_land_on_it)
+        except UnreachableError as exc:
+            log.debug("pick: %s arm, grasp slid %.0f mm%s: %s", arm, grasp.slide_m * 1000,
+                      ", fingers on the object allowed" if fingers_may_land_on_it else "", exc)
+            if not grasp.slide_m:
+                reasons.append(str(exc))
+            return None
+        if arm not in scores:
+            scores[arm] = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
+        return scores[arm], arm, route, grasp.slide_m
+
     async def _run(self, arm: str, segments: list[Segment], finger_m: float | None, may_slip: bool = False) -> None:
         """Stream the segments' joint paths; a transport of a held object may lose it (fault injection)."""
         world = self.world
@@ -313,6 +324,12 @@ class Skills:
         poses = self.world.object_poses()
         return max((float(poses[o].position[2]) + self.world.specs[o].height_m
                     for o in self._objects_under(xy, radius_m, exclude)), default=0.0)
+
+
+def _enough(candidates: list[_Candidate], scores: dict[str, int], release_hint: Pose | None) -> bool:
+    """Done looking: an arm can take a planned grasp to the release, or no arm reaches the release at all."""
+    usable = [c for c in candidates if release_hint is None or c[0] > 0]
+    return bool(usable) or bool(candidates and all(scores.get(a) == 0 for a in ARMS))
 
 
 def _arms_for(y_m: float) -> tuple[str, ...]:

@@ -19,7 +19,7 @@ from sim.world import SimWorld
 from tests.sim.harness import grasp_of, release_over, run_skills
 
 #: The second banana's tip lies by the first one's middle: an open finger of the grasp across the
-#: middle would land on it (either arm, either half turn), 1.5 cm along the first banana it is clear.
+#: middle would land on it (either arm, either half turn), 1 cm along the first banana it is clear.
 BLOCKED_MIDDLE = {"objects": [
     {"category": "banana", "position": [0.42, -0.05], "yaw": 0.0},
     {"category": "banana", "position": [0.43, -0.168], "yaw": 90.0},
@@ -67,11 +67,11 @@ def test_a_grasp_blocked_at_the_middle_slides_along_the_banana(arm: str) -> None
     assert [g.slide_m for g, _ in plans[1:]] == list(PICK_SLIDES_M)  # nearest the middle first
     clear = [g for g, err in plans if err is None]
     assert clear, [err for _, err in plans]
-    # the slid grasp is on the banana's centre line, 1.5 cm from the middle, and still across it
+    # the clear grasp nearest the middle: on the banana's centre line, 1 cm from the middle, still across it
     grasp = clear[0]
-    assert abs(grasp.slide_m) == pytest.approx(0.015)
+    assert abs(grasp.slide_m) == pytest.approx(0.010)
     assert min(float(np.linalg.norm(grasp.position_m[:2] - p)) for p in np.linspace(line[2], line[4], 50)) < 0.002
-    assert float(np.linalg.norm(grasp.position_m[:2] - middle.position_m[:2])) == pytest.approx(0.015, abs=0.002)
+    assert float(np.linalg.norm(grasp.position_m[:2] - middle.position_m[:2])) == pytest.approx(0.010, abs=0.002)
     assert abs(math.degrees(grasp.yaw_rad - middle.yaw_rad)) < 12.0
 
 
@@ -112,7 +112,7 @@ def test_a_banana_blocked_at_the_middle_is_picked_further_along_and_dropped_in_t
 
         run_skills(world, body)
         assert held["object"] == "obj0"
-        assert 0.010 < float(held["offset_m"]) < 0.020  # held 1.5 cm along it, not at its blocked middle
+        assert 0.005 < float(held["offset_m"]) < 0.020  # held 1 cm along it, not at its blocked middle
         banana, bowl = world.object_frames()["obj0"], world.object_frames()["obj2"]
         assert np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.08
         assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - start[:2]) < 0.003  # the neighbour stays
