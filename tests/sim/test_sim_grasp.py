@@ -118,3 +118,81 @@ def test_a_banana_blocked_at_the_middle_is_picked_further_along_and_dropped_in_t
         assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - start[:2]) < 0.003  # the neighbour stays
     finally:
         world.close()
+
+
+#: Bench scenes (seed 0) the pick refused before the grasp slid further than 1.5 cm: a neighbour's
+#: tip by the meant banana's middle (obj "meant"), clear of it only 2 cm or more along it.
+#: e round 2 (banana obj2 under the tip of obj3) and e round 5 (obj4, by the tip of obj2).
+BENCH_BLOCKED = {
+    "e2": ({"objects": [
+        {"category": "bowl", "position": [0.4278, -0.0691]},
+        {"category": "bowl", "position": [0.5454, -0.2263]},
+        {"category": "banana", "position": [0.4714, 0.1299], "yaw": 62.95},
+        {"category": "banana", "position": [0.4122, 0.2125], "yaw": -64.62}]}, "obj2", "obj1"),
+    "e5": ({"objects": [
+        {"category": "bowl", "position": [0.5120, 0.1165]},
+        {"category": "bowl", "position": [0.5230, -0.1457]},
+        {"category": "banana", "position": [0.3487, -0.1290], "yaw": -35.59},
+        {"category": "banana", "position": [0.3435, -0.0169], "yaw": 81.28},
+        {"category": "banana", "position": [0.3755, -0.2279], "yaw": 0.82}]}, "obj4", "obj0"),
+}
+
+
+def _first_clear(world: SimWorld, obj_id: str) -> tuple[list[str], GraspCandidate | None]:
+    """As the pick searches: the refusals of either arm at the middle, and the first clear grasp."""
+    planner = SkillPlanner(world, MotionSettings(), 0)
+    frame = world.object_frames()[obj_id]
+    target = frame.position + np.array([0.0, 0.0, -0.01])
+
+    def search() -> tuple[list[str], GraspCandidate | None]:
+        touching = planner.touching_at(target)
+        refusals: list[str] = []
+        for grasp in planner.grasp_candidates(target, frame.yaw_rad):
+            for arm in ("right", "left"):
+                try:
+                    planner.plan_pick(arm, grasp.position_m, grasp.yaw_rad, touching)
+                    return refusals, grasp
+                except UnreachableError as exc:
+                    if not grasp.slide_m:
+                        refusals.append(str(exc))
+        return refusals, None
+
+    return world.kinematics.call_sync(search)
+
+
+@pytest.mark.parametrize("name", [pytest.param("e2", marks=pytest.mark.slow), "e5"])  # e2: 24 s, e5: 9 s
+def test_a_bench_banana_blocked_for_1_5_cm_either_way_is_grasped_further_along(name: str) -> None:
+    body, meant, _ = BENCH_BLOCKED[name]
+    world = _world(body)
+    try:
+        refusals, grasp = _first_clear(world, meant)
+    finally:
+        world.close()
+    assert len(refusals) == 2 and all("would hit the banana obj" in r for r in refusals), refusals
+    assert grasp is not None
+    assert 0.015 < abs(grasp.slide_m) <= 0.03  # beyond the old 1.5 cm, and the nearest clear one found
+
+
+@pytest.mark.slow
+def test_a_bench_banana_grasped_2_cm_along_lands_in_the_bowl_and_the_neighbours_stay() -> None:
+    body, meant, bowl = BENCH_BLOCKED["e5"]
+    world = _world(body, robot_model="yumi")
+    try:
+        start = {o: p.position.copy() for o, p in world.object_poses().items()}
+        held: dict[str, object] = {}
+
+        async def run(robot: SimRobot, clock: SimClock) -> None:
+            await robot.pick(grasp_of(world, meant), release_over(world, bowl))
+            held["object"] = robot.held_object()
+            await robot.drop(release_over(world, bowl))
+            await clock.sleep(1.0)
+
+        run_skills(world, run)
+        assert held["object"] == meant
+        banana, target = world.object_frames()[meant], world.object_frames()[bowl]
+        assert np.linalg.norm(banana.position[:2] - target.position[:2]) < 0.08
+        for obj_id, p in world.object_poses().items():
+            if obj_id != meant:
+                assert np.linalg.norm(p.position[:2] - start[obj_id][:2]) < 0.005, obj_id
+    finally:
+        world.close()
