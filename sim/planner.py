@@ -421,13 +421,16 @@ class SkillPlanner:
         return frozenset(self._grasped(np.asarray(target, dtype=float)))
 
     def plan_pick(self, arm: str, target: np.ndarray, yaw: float,
-                  touching: frozenset[str] | None = None, fingers_may_land_on_it: bool = False) -> list[Segment]:
+                  touching: frozenset[str] | None = None, fingers_may_land_on_it: bool = False,
+                  quick: bool = False) -> list[Segment]:
         """Up, across in joint space to above the grasp, straight down; raises UnreachableError.
 
         ``touching``: what the fingers may touch (default: the objects under ``target``); a slid grasp
         passes the set of the grasp it slid from. ``fingers_may_land_on_it``: the open fingers may come
         down on the object grasped (the one nearest ``target``), never on another: the last resort for
-        an object that lies so that no grasp clears it (a banana fallen on its side).
+        an object that lies so that no grasp clears it (a banana fallen on its side). ``quick``: refuse
+        at once when no yaw is reached from the home posture (a slid grasp: the one it slid from was
+        searched with restarts already; an arm that cannot reach the object costs seconds a grasp).
         """
         near = frozenset(self._grasped(target)) if touching is None else touching
         around = near - frozenset(self._grasped(target)[:1]) if fingers_may_land_on_it else near
@@ -437,7 +440,7 @@ class SkillPlanner:
                 yaws.append(yaw + turn + dev)
                 costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
         held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
-        self._screen_bottom(arm, np.asarray(target, dtype=float), yaws, held | near, around)
+        self._screen_bottom(arm, np.asarray(target, dtype=float), yaws, held | near, around, quick)
         return self.plan_descent(arm, target, yaws, self.travel_z(), touching=near, yaw_costs=costs,
                                  restart_yaws=len(PLACE_TURNS_RAD), grasped=around)
 
@@ -470,13 +473,13 @@ class SkillPlanner:
         return ", ".join(f"the {self.world.specs[o].name} {o}" for o in sorted(set(obj_ids)))
 
     def _screen_bottom(self, arm: str, target: np.ndarray, yaws: list[float], ignore: frozenset[str],
-                       grasped: frozenset[str]) -> None:
+                       grasped: frozenset[str], require_reach: bool = False) -> None:
         """Raise UnreachableError when, at every yaw reached at ``target``, the arm there hits something.
 
         Why: planning a route (key poses with restarts, straight lines down) takes a second or more
         for one grasp, and a grasp blocked by a neighbour is blocked at the bottom: one IK per yaw,
         from the home posture turned to it, tells. When no yaw is reached so, :meth:`plan_descent`
-        decides (it restarts).
+        decides (it restarts), unless ``require_reach``.
         """
         planner = self._arm_planner()
         self._sync_obstacles()
@@ -499,6 +502,9 @@ class SkillPlanner:
             return
         if first is not None:
             raise first
+        if require_reach:
+            raise UnreachableError(f"the {arm} arm cannot reach ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) "
+                                   "pointing down from its home posture")
 
     def plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
                      hang_m: float = 0.0, touching: frozenset[str] = frozenset(),

@@ -267,7 +267,7 @@ class Skills:
         world = self.world
         try:
             route = await world.kinematics.call(self.planner.plan_pick, arm, grasp.position_m, grasp.yaw_rad,
-                                                touching, fingers_may_land_on_it)
+                                                touching, fingers_may_land_on_it, bool(grasp.slide_m))
         except UnreachableError as exc:
             log.debug("pick: %s arm, grasp slid %.0f mm%s: %s", arm, grasp.slide_m * 1000,
                       ", fingers on the object allowed" if fingers_may_land_on_it else "", exc)

@@ -150,7 +150,7 @@ def _first_clear(world: SimWorld, obj_id: str) -> tuple[list[str], GraspCandidat
         for grasp in planner.grasp_candidates(target, frame.yaw_rad):
             for arm in ("right", "left"):
                 try:
-                    planner.plan_pick(arm, grasp.position_m, grasp.yaw_rad, touching)
+                    planner.plan_pick(arm, grasp.position_m, grasp.yaw_rad, touching, quick=bool(grasp.slide_m))
                     return refusals, grasp
                 except UnreachableError as exc:
                     if not grasp.slide_m:
@@ -196,3 +196,34 @@ def test_a_bench_banana_grasped_2_cm_along_lands_in_the_bowl_and_the_neighbours_
                 assert np.linalg.norm(p.position[:2] - start[obj_id][:2]) < 0.005, obj_id
     finally:
         world.close()
+
+
+def test_the_bench_c_round_2_banana_the_scene_check_accepts_is_reached_by_the_left_arm_when_nothing_blocks_it() -> None:
+    """Bench c round 2 was refused with "the right arm cannot reach (0.368, 0.144, 0.076)": that arm's
+    miss, on the left arm's side of the table. The scene check (either arm reaches the grasp) and the
+    pick agree: alone on the table, the left arm plans the descent; in the bench scene only obj6's tip
+    blocks it."""
+    banana = {"category": "banana", "position": [0.3666, 0.1454], "yaw": -20.43}
+    neighbour = {"category": "banana", "position": [0.3746, 0.0438], "yaw": -80.29}
+    Scene.from_dict({"objects": [banana]}, check_reach=True, check_view=False)  # the scene check accepts it
+    for body, refusal in (({"objects": [banana]}, None), ({"objects": [banana, neighbour]}, "would hit the banana obj1")):
+        world = _world(body)
+        try:
+            planner = SkillPlanner(world, MotionSettings(), 0)
+            frame = world.object_frames()["obj0"]
+            target = frame.position + np.array([0.0, 0.0, -0.01])
+
+            def plan(planner: SkillPlanner = planner, target: np.ndarray = target, yaw: float = frame.yaw_rad) -> str:
+                try:
+                    planner.plan_pick("left", target, yaw)
+                except UnreachableError as exc:
+                    return str(exc)
+                return "planned"
+
+            result = world.kinematics.call_sync(plan)
+        finally:
+            world.close()
+        if refusal is None:
+            assert result == "planned"
+        else:
+            assert refusal in result, result
