@@ -160,7 +160,7 @@ def _first_clear(world: SimWorld, obj_id: str) -> tuple[list[str], GraspCandidat
     return world.kinematics.call_sync(search)
 
 
-@pytest.mark.parametrize("name", [pytest.param("e2", marks=pytest.mark.slow), "e5"])  # e2: 24 s, e5: 9 s
+@pytest.mark.parametrize("name", ["e2", "e5"])  # about 8 s each
 def test_a_bench_banana_blocked_for_1_5_cm_either_way_is_grasped_further_along(name: str) -> None:
     body, meant, _ = BENCH_BLOCKED[name]
     world = _world(body)
