@@ -292,10 +292,10 @@ CONTAINER_REACH_HEIGHT_M = 0.13
 #: first; each shifted grasp stays across the object (its yaw follows the line's local direction).
 #: Every 2.5 mm from 1 to 3 cm: the open-finger check on the object itself (GRASP_CLEARANCE_M) passes
 #: on a banana only up to 2 to 2.5 cm from its middle, at a yaw 0.1 to 0.2 rad short of the line's
-#: local direction (its straight pads meet the bend beyond that: 1 to 4 mm into it at 4 to 6 cm,
-#: measured at every yaw the pick tries), and it passes in narrow bands (bench e round 2: at
-#: 2.4 cm, not at 2.0 or 2.5; e round 5: at -2.0 cm only). Each refused slide costs a bottom-pose
-#: screen per arm (:meth:`SkillPlanner.plan_pick`).
+#: local direction (beyond that its straight pads meet the bend: 1 to 4 mm into it at 4 to 6 cm, at
+#: yaw deviations 0, +-0.1 and +-0.2 rad), in narrow bands: bench e round 2 is clear at 22.5 mm
+#: (not at 20 or 25), e round 5 at -17.5 mm. Each refused slide costs a bottom-pose screen per arm
+#: (:meth:`SkillPlanner.plan_pick`).
 PICK_SLIDES_M = tuple(sign * k * 0.0025 for k in range(4, 13) for sign in (1, -1))
 #: A shifted grasp keeps this much of the centre line beyond it (both fingers on the object), metres.
 PICK_SLIDE_END_MARGIN_M = 0.01
