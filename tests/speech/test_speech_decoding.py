@@ -17,6 +17,8 @@ from speech.recognizers.vosk_engine import (
     choose_hypothesis,
     decide,
     grammar_is_sure,
+    needs_free_pass,
+    rejection_posterior,
 )
 
 GRAMMAR = Grammar(entries=("yes", "no", "i don't know", "left", "the one on the left", "now", "go", "down", UNK),
@@ -52,13 +54,14 @@ def test_homophones_pool_their_posterior_against_a_filler() -> None:
 
 
 def test_when_the_grammar_rejects_a_sure_free_answer_is_taken() -> None:
-    got = decide([alternatives(("go", 5.0))], [free(("oh", 0.5), ("know", 0.9))], GRAMMAR, DECISION)
+    # "go" with a rival "no": the grammar is not sure enough of its rejection to skip the free pass.
+    got = decide([alternatives(("go", 5.0), ("no", 3.0))], [free(("oh", 0.5), ("know", 0.9))], GRAMMAR, DECISION)
     assert (got.text, got.decided_by) == ("no", FREE_PASS)
     assert got.confidence == 0.9  # the posterior of the answer's own words
 
 
 def test_an_unsure_free_answer_is_not_taken_over_a_rejection() -> None:
-    got = decide([alternatives(("go", 5.0))], [free(("no", 0.4))], GRAMMAR, DECISION)
+    got = decide([alternatives(("go", 5.0), ("no", 3.0))], [free(("no", 0.4))], GRAMMAR, DECISION)
     assert got.text == "" and got.rejected and got.decided_by == ""
     assert any(h.source == FREE_PASS and h.answer == "no" for h in got.alternatives)  # shown, not taken
 
@@ -145,3 +148,23 @@ def test_a_long_phrase_is_judged_per_word_so_its_many_rivals_do_not_make_it_unsu
     rivals = [("the one on the left", 0.0), *((f"the one on the left {w}", np.log(0.7 / 0.3 / 6)) for w in "abcdef")]
     assert grammar_is_sure([alternatives(*rivals)], GRAMMAR, SHIPPED)
     assert not grammar_is_sure([alternatives(("yes", 0.0), ("no", -0.01), ("left", -0.02))], GRAMMAR, SHIPPED)
+
+
+def test_a_sure_rejection_skips_the_free_pass_and_ignores_what_it_would_hear() -> None:
+    # Issue 17: the free pass costs 0.36 s a clip; a "go" the grammar's whole N-best reads as
+    # fillers or [unk] does not get it, and a free-pass "no" (a real "learn" at 0.52) cannot win.
+    sure_go = [alternatives(("go", 0.0), ("[unk]", -1.0), ("down go", -2.0))]
+    assert rejection_posterior(sure_go, GRAMMAR) > 0.9999
+    assert not needs_free_pass(sure_go, GRAMMAR, SHIPPED)
+    assert decide(sure_go, [free(("no", 0.9))], GRAMMAR, SHIPPED).text == ""  # the in-step pass's, ignored
+    always = VoskDecision(free_pass_max_rejection=None)
+    assert needs_free_pass(sure_go, GRAMMAR, always)
+    assert decide(sure_go, [free(("no", 0.9))], GRAMMAR, always).text == "no"
+    # A rival answer in the N-best (here 12 %) keeps the free pass: the grammar is not that sure.
+    unsure_go = [alternatives(("go", 2.0), ("no", 0.0))]
+    assert 0.87 < rejection_posterior(unsure_go, GRAMMAR) < 0.89
+    assert needs_free_pass(unsure_go, GRAMMAR, SHIPPED)
+    assert decide(unsure_go, [free(("no", 0.9))], GRAMMAR, SHIPPED).text == "no"
+    # Silence (no segment heard anything) counts as a sure rejection; a sure answer needs no free pass.
+    assert rejection_posterior([{"alternatives": [{"text": "", "confidence": 0.0}]}], GRAMMAR) == 1.0
+    assert not needs_free_pass([alternatives(("yes", 0.0))], GRAMMAR, SHIPPED)
