@@ -8,7 +8,17 @@ cannot see a held-out clip. Each clip is decoded once by both passes, with the t
 :meth:`~speech.recognizers.vosk_engine.VoskRecognizer.transcribe` adds (the grammar pass's N-best
 and the free pass's word posteriors, vosk's JSON as it comes) and cached; every setting of the
 grid is then replayed through :func:`~speech.recognizers.vosk_engine.decide`, the very rule the
-engine runs, in milliseconds. The held-out figures come from ``bench/bench_speech.py``.
+engine runs, in milliseconds. The grammar's fillers are an axis too (:data:`FILLER_AXIS`: only
+the grammar pass is decoded again per variant). :func:`choose` is the rule that picks the
+shipped point (the script exits 1 when the shipped settings are not its choice); the held-out
+figures come from ``bench/bench_speech.py`` and ``tests/speech/test_speech_held_out.py``.
+
+Which figures are optimistic, and why: (1) the tuning part's own figures, printed here, are
+fitted; (2) the held-out figures are optimistic too, less so: the options on the grid (the veto,
+the free-pass skip) and the compute budget that keeps the veto out were designed by sessions that
+had seen held-out failures; (3) ``--cross-validate`` (2 folds by speaker over the dev set, the
+same rule on each fold) reports every dev speaker once with settings not tuned on them, but it
+shares (2)'s bias and reads held-out speakers, so it runs only after the shipped choice is fixed.
 
 The tuning part's synthetic families have answers only, so ``--synthetic-non-answers`` (on by
 default) also synthesises the Speech Commands words that answer nothing ("go", "down", "sheila",
@@ -17,6 +27,7 @@ digits ...) in three espeak-ng and the four flite voices, into a folder outside 
 non-answers can be measured on without a held-out speaker.
 
     .venv/bin/python bench/tune_vosk.py [--vosk-model DIR] [--cache FILE] [--no-synthetic-non-answers]
+                                        [--table] [--cross-validate]
 """
 
 from __future__ import annotations
@@ -38,15 +49,16 @@ sys.path.insert(0, str(ROOT))
 from agent.disambiguation.channel import Question  # noqa: E402
 from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
 from speech import corpora  # noqa: E402
-from speech.recognizers.base import CHUNK_SAMPLES, as_pcm16  # noqa: E402
+from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, as_pcm16  # noqa: E402
 from speech.recognizers.vosk_engine import (  # noqa: E402
     MAX_ALTERNATIVES,
     TRAILING_SILENCE_S,
     Grammar,
+    VOSK_FILLER_WORDS,
     VoskDecision,
     VoskRecognizer,
     decide,
-    grammar_is_sure,
+    needs_free_pass,
 )
 from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
 
@@ -57,7 +69,31 @@ Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), 
 ANSWER_INTENTS = ("yes", "no", "other", "left", "right")
 GRAMMAR_GRID = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6)
 FREE_GRID = (0.4, 0.5, 0.55, 0.6, 0.7)
-VETO_GRID = (None, 0.7, 0.8, 0.9, 0.95, 0.99)
+VETO_GRID = (None, 0.8, 0.9, 0.95, 0.99)
+#: :attr:`VoskDecision.free_pass_max_rejection`: None (the free pass for every unsure clip) first,
+#: then from the most conservative skip to the boldest.
+SKIP_GRID = (None, 0.999, 0.99, 0.95, 0.9)
+#: The rule's costs: an answer not taken costs a question asked again; an answer taken as another
+#: answer, or a non-answer taken as yes or no, makes the robot act on what nobody said.
+COST_MISSED, COST_WRONG = 1, 5
+#: The rule's compute budget: the free pass (0.36 s a clip against the grammar's 0.05 s on this
+#: machine) on at most this share of the tuning clips, what it ran on before the skip was added
+#: (365 of 552: every clip the grammar was unsure of). Why a budget: the veto needs the free pass
+#: beside every utterance, in step on the second core (at the end it cost 0.67 s at the median,
+#: over the 0.3 s latency goal), which doubles the decoding of every answer and the held-out
+#: test's time (issue 17). Without the budget the rule picks the veto (0.95; cost 16 against 45 on
+#: the tuning part, all of it synthetic non-answers): say so wherever the choice is quoted.
+MAX_FREE_PASS_SHARE = 0.67
+#: Free passes within this share of the clips of the fewest count as as few (see :func:`choose`).
+FREE_PASS_TOLERANCE = 0.01
+#: Extra grammar competitors tried (beside :data:`VOSK_FILLER_WORDS`): the confusable command
+#: words not in it already ("down", "go", "on", "off", "up", "stop" are). No digits, no Speech
+#: Commands word list: the whole of it as competitors lost a "right" to "five", and a person's
+#: non-answer is not drawn from that list.
+FILLER_AXIS: tuple[tuple[str, ...], ...] = ((), ("low",), ("now",), ("low", "now"))
+#: The grammar fillers the axis extends: the generic list but "now" (the grammar the tuning cache
+#: was decoded with; ``VOSK_FILLER_WORDS`` is these plus the chosen extra words).
+BASE_FILLERS: tuple[str, ...] = tuple(w for w in FILLER_WORDS if w != "now")
 #: Where the synthetic non-answers are made (never in the checkout: no speech files in the repo).
 SYNTHETIC_DIR = Path("/tmp/clarify-bt-synthetic-non-answers")
 #: Speech Commands words that answer nothing, spoken by the tuning synthesisers.
@@ -134,28 +170,203 @@ def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision
     """Per family: answers right, answers wrong (another answer), non-answers taken as yes/no."""
     out: Counter[str] = Counter()
     for row in rows:
-        free = [] if grammar_is_sure(row["grammar"], grammar, decision) else row["free"]
-        intent = understand(decide(row["grammar"], free, grammar, decision).text, Q).intent
+        in_step = decision.free_veto_confidence is not None  # the free pass beside every clip
+        run_free = in_step or needs_free_pass(row["grammar"], grammar, decision)
+        out["free passes"] += run_free
+        intent = _understood(decide(row["grammar"], row["free"] if run_free else [], grammar, decision).text)
         family = row["family"]
         if row["expected"]:
             out[f"{family} answers"] += 1
             out[f"{family} right"] += intent in row["expected"]
-            out[f"{family} wrong"] += intent not in row["expected"] and intent in ANSWER_INTENTS
+            wrong = intent not in row["expected"] and intent in ANSWER_INTENTS
+            out[f"{family} wrong"] += wrong
+            out["cost"] += COST_WRONG if wrong else 0 if intent in row["expected"] else COST_MISSED
         else:
             out[f"{family} non-answers"] += 1
-            out[f"{family} as yes/no"] += intent in ("yes", "no")
+            taken = intent in ("yes", "no")
+            out[f"{family} as yes/no"] += taken
+            out["cost"] += COST_WRONG * taken
     return out
+
+
+_INTENTS: dict[str, str] = {}
+
+
+def _understood(text: str) -> str:
+    """:func:`understand`'s intent for ``text`` (memoised: the grid replays the same few texts)."""
+    if text not in _INTENTS:
+        _INTENTS[text] = understand(text, Q).intent
+    return _INTENTS[text]
+
+
+Variants = dict[tuple[str, ...], tuple[Grammar, list[dict[str, Any]]]]
+
+
+def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cache: Path) -> Variants:
+    """Each :data:`FILLER_AXIS` grammar with the rows' grammar pass decoded against it (the free
+    pass does not depend on the grammar: it is the rows'). Cached beside ``cache`` per variant."""
+    import vosk
+
+    model = recognizer._model_blocking()
+    out: Variants = {}
+    for extra in FILLER_AXIS:
+        grammar = VoskRecognizer(recognizer.model_path, fillers=(*VOSK_FILLER_WORDS, *extra)).grammar(
+            tuple(expected_phrases(Q)))
+        if not extra:
+            out[extra] = (grammar, rows)
+            continue
+        path = cache.with_name(f"{cache.stem}-{'-'.join(extra)}{cache.suffix}")
+        known = {r["path"]: r["grammar"] for r in json.loads(path.read_text(encoding="utf-8"))} if path.is_file() else {}
+        decoded = []
+        for row in rows:
+            if row["path"] not in known:
+                rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
+                rec.SetMaxAlternatives(MAX_ALTERNATIVES)
+                results = []
+                for pcm in _chunks(Path(row["path"])):
+                    if rec.AcceptWaveform(pcm):
+                        results.append(json.loads(rec.Result()))
+                known[row["path"]] = [*results, json.loads(rec.FinalResult())]
+            decoded.append({**row, "grammar": known[row["path"]]})
+        path.write_text(json.dumps([{"path": r["path"], "grammar": r["grammar"]} for r in decoded]), encoding="utf-8")
+        out[extra] = (grammar, decoded)
+    return out
+
+
+def _chunks(path: Path) -> list[bytes]:
+    """A clip with the end of utterance ``VoskRecognizer.transcribe`` gives it, in microphone chunks."""
+    audio = np.concatenate([read_wav(path), np.zeros(int(TRAILING_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
+    return [as_pcm16(audio[start:start + CHUNK_SAMPLES]) for start in range(0, len(audio), CHUNK_SAMPLES)]
+
+
+def subset(variants: Variants, keep: Any) -> Variants:
+    """The same variants with only the rows ``keep(row)`` is true for."""
+    return {extra: (grammar, [r for r in rows if keep(r)]) for extra, (grammar, rows) in variants.items()}
+
+
+Candidate = tuple[tuple[str, ...], VoskDecision]
+
+
+def choose(variants: Variants, points: list[VoskDecision]) -> tuple[Candidate, list[Candidate]]:
+    """The tuning rule, the same for the shipped settings and for each cross-validation fold.
+
+    0. Only points within the compute budget (:data:`MAX_FREE_PASS_SHARE` of the clips get the
+       free pass; the veto's in-step free pass counts on every clip).
+    1. The least cost (:data:`COST_MISSED` an answer not taken, :data:`COST_WRONG` an answer taken
+       as another or a non-answer taken as yes/no), summed over every clip of ``rows``.
+    2. Among those, the fewest free passes, give or take :data:`FREE_PASS_TOLERANCE` of the clips
+       (a difference of a few clips is no reason to be bolder).
+    3. Among those, the point nearest the middle of the tied plateau (per threshold, the median of
+       the tied points' values, distances in grid steps); the first of the grid on a tie.
+
+    Every point is tried with every grammar of :data:`FILLER_AXIS` (``variants``); on a tie the
+    first of that axis (the fewest extra fillers). Returns the chosen (extra fillers, point) and
+    the tied set of step 2.
+    """
+    scored: list[tuple[Candidate, Counter[str]]] = []
+    for extra, (grammar, rows) in variants.items():
+        for point in points:
+            if point.free_veto_confidence is not None and MAX_FREE_PASS_SHARE < 1:
+                continue  # the veto's in-step free pass runs on every clip: over the budget
+            got = figures(rows, grammar, point)
+            if got["free passes"] <= MAX_FREE_PASS_SHARE * len(rows):
+                scored.append(((extra, point), got))
+    n_rows = len(next(iter(variants.values()))[1])
+    least = min(got["cost"] for _, got in scored)
+    cheapest = [(c, got) for c, got in scored if got["cost"] == least]
+    fewest = min(got["free passes"] for _, got in cheapest)
+    tied = [c for c, got in cheapest if got["free passes"] <= fewest + FREE_PASS_TOLERANCE * n_rows]
+
+    def steps(value: float | None, axis: tuple[float | None, ...]) -> int:
+        return axis.index(value)
+
+    axes = {"grammar_min_confidence": GRAMMAR_GRID, "free_min_confidence": FREE_GRID,
+            "free_veto_confidence": VETO_GRID, "free_pass_max_rejection": SKIP_GRID}
+    middle = {name: float(np.median([steps(getattr(p, name), axis) for _, p in tied])) for name, axis in axes.items()}
+    best = min(tied, key=lambda c: (FILLER_AXIS.index(c[0]),
+                                    sum(abs(steps(getattr(c[1], n), axis) - middle[n]) for n, axis in axes.items())))
+    return best, tied
 
 
 def grid() -> list[VoskDecision]:
     """Every setting tried: the thresholds with each rule for recombinations and each free-pass veto,
     then, at the shipped thresholds, an unsure answer kept and a likelier recombination taken."""
     shipped = VoskDecision()
-    out = [VoskDecision(g, f, False, False, agree, veto) for g, f, agree, veto
-           in itertools.product(GRAMMAR_GRID, FREE_GRID, (False, True), VETO_GRID)]
+    out = [VoskDecision(g, f, False, False, agree, veto, skip) for g, f, agree, veto, skip
+           in itertools.product(GRAMMAR_GRID, FREE_GRID, (False, True), VETO_GRID, SKIP_GRID)]
     for keep, likelier in ((True, False), (False, True), (True, True)):
         out.append(dataclasses.replace(shipped, keep_unsure=keep, likelier_recombination=likelier))
     return out
+
+
+def _cells(decision: VoskDecision, got: Counter[str], families: list[str], first: Counter[str]) -> list[str]:
+    cells = [f"{decision.grammar_min_confidence:.2f}", f"{decision.free_min_confidence:.2f}",
+             *("yes" if flag else "no" for flag in (decision.keep_unsure, decision.likelier_recombination,
+                                                     decision.recombination_agreement)),
+             *("-" if v is None else f"{v:g}" for v in (decision.free_veto_confidence, decision.free_pass_max_rejection))]
+    for family in families:
+        if first[f"{family} answers"]:
+            cells += [f"{got[family + ' right']}/{got[family + ' answers']}", str(got[family + " wrong"])]
+        if first[f"{family} non-answers"]:
+            cells.append(f"{got[family + ' as yes/no']}/{got[family + ' non-answers']}")
+    return [*cells, str(got["cost"]), str(got["free passes"])]
+
+
+def print_table(rows: list[dict[str, Any]], grammar: Grammar, points: list[VoskDecision]) -> None:
+    """One markdown row per point: every family's figures, the rule's cost and the free passes run."""
+    families = sorted({r["family"] for r in rows})
+    first = figures(rows, grammar, VoskDecision())
+    header = ["grammar min", "free min", "unsure kept", "likelier recombination", "recombination agreement",
+              "free veto", "skip free pass at rejection"]
+    for family in families:
+        if first[f"{family} answers"]:
+            header += [f"{family} right", f"{family} wrong"]
+        if first[f"{family} non-answers"]:
+            header.append(f"{family} non-answers as yes/no")
+    print("| " + " | ".join([*header, "cost", "free passes"]) + " |\n|" + "---|" * (len(header) + 2))
+    for point in points:
+        print("| " + " | ".join(_cells(point, figures(rows, grammar, point), families, first)) + " |")
+
+
+def _is_dev(row: dict[str, Any]) -> bool:
+    return f"/{corpora.DEV_SET}/" in row["path"]
+
+
+def cross_validate(recognizer: VoskRecognizer, variants: Variants, cache: Path) -> None:
+    """2-fold cross-validation by speaker over the dev set: the tuning rule on the synthetic rows and
+    one half's people, reported on the other half's people, and the reverse.
+
+    This decodes the dev set's HELD-OUT speakers, so it is for after the shipped settings are fixed
+    (the held-out figures are then looked at once; the fold tuned on them changes nothing shipped).
+    Optimistic too: the grid's options were designed after held-out failures had been seen.
+    """
+    base_grammar = variants[()][0]
+    held = [c for c in corpora.people_clips(DATASETS) if c.part == corpora.HELD_OUT and c.source == corpora.DEV_SET]
+    cached = {r["path"]: r for r in json.loads(cache.read_text(encoding="utf-8"))} if cache.is_file() else {}
+    held_rows = [cached.get(str(c.path)) or decode_both(recognizer, base_grammar, c, "clean") for c in held]
+    cache.write_text(json.dumps(held_rows), encoding="utf-8")
+    held_variants = grammar_variants(recognizer, held_rows, cache)
+    synthetic = subset(variants, lambda r: r["family"] != "people")
+    halves = {"A (tuning speakers)": subset(variants, lambda r: r["family"] == "people" and _is_dev(r)),
+              "B (held-out speakers)": held_variants}
+    print("\n## 2-fold cross-validation by speaker over the dev set (the same rule, synthetic rows in every fold)\n")
+    print("| tuned on | chosen (extra fillers; grammar, free, veto, skip) | reported on | answers right | answers wrong "
+          "| non-answers as yes/no |\n|---|---|---|---|---|---|")
+    total = Counter[str]()
+    for tune_on, test_on in (tuple(halves), tuple(reversed(halves))):
+        fold = {extra: (grammar, synthetic[extra][1] + rows) for extra, (grammar, rows) in halves[tune_on].items()}
+        (extra, chosen), _ = choose(fold, grid())
+        grammar, rows = halves[test_on][extra]
+        got = figures(rows, grammar, chosen)
+        total.update(got)
+        print(f"| {tune_on} | {' '.join(extra) or '-'}; {chosen.grammar_min_confidence:g}, {chosen.free_min_confidence:g}, "
+              f"{chosen.free_veto_confidence}, {chosen.free_pass_max_rejection} | {test_on} | "
+              f"{got['people right']}/{got['people answers']} | {got['people wrong']} | "
+              f"{got['people as yes/no']}/{got['people non-answers']} |")
+    print(f"| both folds | | every dev speaker once | {total['people right']}/{total['people answers']} "
+          f"({100 * total['people right'] / max(1, total['people answers']):.1f} %) | {total['people wrong']} | "
+          f"{total['people as yes/no']}/{total['people non-answers']} "
+          f"({100 * total['people as yes/no'] / max(1, total['people non-answers']):.1f} %) |")
 
 
 def main() -> int:
@@ -165,11 +376,16 @@ def main() -> int:
                         help="where both passes' results of the tuning part are kept between runs")
     parser.add_argument("--no-synthetic-non-answers", dest="synthetic_non_answers", action="store_false",
                         help="leave out the non-answer words synthesised by espeak-ng and flite")
+    parser.add_argument("--table", action="store_true", help="print every grid point, not only the tied best")
+    parser.add_argument("--cross-validate", action="store_true",
+                        help="also the 2-fold cross-validation by speaker over the dev set (decodes held-out "
+                             "speakers: only once the shipped settings are fixed)")
+    parser.add_argument("--cv-cache", type=Path, default=Path("/tmp/clarify-bt-vosk-cv-held-out.json"))
     args = parser.parse_args()
     if not args.vosk_model.is_dir():
         print(f"tune_vosk: no vosk model at {args.vosk_model} (use --vosk-model)", file=sys.stderr)
         return 2
-    recognizer = VoskRecognizer(args.vosk_model)
+    recognizer = VoskRecognizer(args.vosk_model, fillers=BASE_FILLERS)
     grammar = recognizer.grammar(tuple(expected_phrases(Q)))
     clips = tuning_clips()
     if args.synthetic_non_answers:
@@ -180,32 +396,26 @@ def main() -> int:
                   if r.get("trailing_silence_s") == TRAILING_SILENCE_S and r.get("part") == corpora.TUNING}
     rows = [cached.get(str(c.path)) or decode_both(recognizer, grammar, c, condition) for c, condition in clips]
     args.cache.write_text(json.dumps(rows), encoding="utf-8")
-    families = sorted({r["family"] for r in rows})
-    header = ["grammar min", "free min", "unsure kept", "likelier recombination", "recombination agreement",
-              "free veto"]
-    first = figures(rows, grammar, VoskDecision())
-    for family in families:
-        if first[f"{family} answers"]:
-            header += [f"{family} right", f"{family} wrong"]
-        if first[f"{family} non-answers"]:
-            header.append(f"{family} non-answers as yes/no")
-    print("| " + " | ".join(header) + " |\n|" + "---|" * len(header))
-    for decision in grid():
-        got = figures(rows, grammar, decision)
-        cells = [f"{decision.grammar_min_confidence:.2f}", f"{decision.free_min_confidence:.2f}",
-                 *("yes" if flag else "no" for flag in (decision.keep_unsure, decision.likelier_recombination,
-                                                         decision.recombination_agreement)),
-                 "-" if decision.free_veto_confidence is None else f"{decision.free_veto_confidence:.2f}"]
-        for family in families:
-            if first[f"{family} answers"]:
-                cells += [f"{got[family + ' right']}/{got[family + ' answers']}", str(got[family + " wrong"])]
-            if first[f"{family} non-answers"]:
-                cells.append(f"{got[family + ' as yes/no']}/{got[family + ' non-answers']}")
-        print("| " + " | ".join(cells) + " |")
-    default = VoskDecision()
-    print(f"\nshipped: {default}; {len(rows)} tuning clips")
-    return 0
-
+    variants = grammar_variants(recognizer, rows, args.cache)
+    points = grid()
+    (extra, chosen), tied = choose(variants, points)
+    print(f"{len(rows)} tuning clips, {len(points)} grid points x {len(FILLER_AXIS)} grammars; the rule's tied best "
+          f"(within the compute budget, least cost, then fewest free passes give or take 1 %):\n")
+    for fillers in FILLER_AXIS:
+        shown = points if args.table else [p for e, p in tied if e == fillers]
+        if fillers == () and not args.table:
+            shown.append(VoskDecision())  # what ran before this rule, for comparison
+        if shown:
+            print(f"\nextra grammar fillers: {' '.join(fillers) or '(none)'}\n")
+            print_table(variants[fillers][1], variants[fillers][0], shown)
+    shipped_extra = tuple(w for w in VOSK_FILLER_WORDS if w not in BASE_FILLERS)
+    print(f"\nchosen: extra fillers {extra}, {chosen}\nshipped: extra fillers {shipped_extra}, {VoskDecision()}")
+    ok = chosen == VoskDecision() and extra == shipped_extra
+    if not ok:
+        print("tune_vosk: the shipped VoskDecision or fillers are not the rule's choice", file=sys.stderr)
+    if args.cross_validate:
+        cross_validate(recognizer, variants, args.cv_cache)
+    return 0 if ok else 1
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -41,11 +41,14 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 
 # The held-out figures measured with the shipped settings (chosen on the tuning part; ``bench/tune_vosk.py``),
 # 138 answers and 216 non-answers of real people, 54 festival answers.
-#: vosk 134/138 (97.1%; the issue's goal is 97%): every miss is "nothing heard" (no answer taken), none is
-#: another answer. Untuned free decoding: 117/138.
-VOSK_PEOPLE_RIGHT = 134
-#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no", a "learn" whose free
-#: reading "no" had a posterior of 0.52): the 0.5% goal (at most 1 of 216) is NOT reached.
+#: vosk 125/138 (90.6%; the issue's goal is 97%, NOT reached): every miss is "nothing heard" (no
+#: answer taken), none is another answer; 10 of the 13 are a "no" the grammar reads as its filler
+#: "now" (the rule of ``bench/tune_vosk.py`` took "now" and "low" as fillers for fewer synthetic
+#: non-answers, at 3 real "no"s of the tuning part). Looked at once, for the settings that ship.
+#: Before the rule (settings partly chosen on these figures): 134/138. Untuned free decoding: 117/138.
+VOSK_PEOPLE_RIGHT = 125
+#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no", a "learn" as "no"):
+#: the 0.5% goal (at most 1 of 216) is NOT reached.
 VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 86/138 (62.3%); its untuned free decoding 75/138.
 POCKETSPHINX_PEOPLE_RIGHT = 86
