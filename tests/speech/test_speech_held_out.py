@@ -7,7 +7,8 @@ answer. Every clip is decoded once per engine for the whole module, and the test
 one pass; each engine's tests are an xdist group of their own (``--dist loadgroup``), so two
 workers share the decoding and neither engine's pass is made twice. Figures: ``bench/bench_speech.py``
 (both parts, and the untuned free decoding beside them); decoding is deterministic (vosk, and
-pocketsphinx's noise floor from a fixed seed), so the floors are the figures measured.
+pocketsphinx's noise floor from a fixed seed), so the floors are the figures measured; but vosk's
+posteriors vary by about 1% from run to run, enough to flip a clip on a threshold (see below).
 """
 
 from __future__ import annotations
@@ -47,8 +48,10 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: non-answers, at 3 real "no"s of the tuning part). Looked at once, for the settings that ship.
 #: Before the rule (settings partly chosen on these figures): 134/138. Untuned free decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 125
-#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no", a "learn" as "no"):
-#: the 0.5% goal (at most 1 of 216) is NOT reached.
+#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no" by the grammar, sure;
+#: a "learn" as "no" by the free pass): the 0.5% goal (at most 1 of 216) is NOT reached. The "learn"
+#: sits on the free pass's threshold (0.5) and vosk's posteriors vary by about 1% from run to run:
+#: ``bench/bench_speech.py`` got 2/216 in its pass.
 VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 86/138 (62.3%); its untuned free decoding 75/138.
 POCKETSPHINX_PEOPLE_RIGHT = 86
