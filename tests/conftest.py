@@ -63,24 +63,29 @@ def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
         proc.wait(timeout=10)
 
 
-#: The longest tests, longest first (per-test durations, this branch, 2 workers; the slow ones, then the fast ones
-#: that take 15 s or more: each part only runs its own). They are
+#: The longest tests, longest first (per-test durations of the test command's session, 3 workers). They are
 #: collected first so that pytest-xdist, which hands tests out round-robin in collection order, starts them on
 #: different workers at the beginning instead of leaving one worker alone with a long test at the end.
 LONG_FIRST = (
+    "tests/agent/disambiguation/test_relations_models.py::test_full_training_reaches_95_percent_agreement",
+    "tests/sim/test_sim_skills.py::test_pick_and_drop_succeeds_across_the_workspace",
+    "tests/sim/test_sim_transport.py::test_carrying_across_the_table_lands_in_the_bowl",
+    "tests/agent/users/test_microphone_path.py::test_nobody_answers_so_the_robot_asks_again_then_gives_up",
+    "tests/agent/users/test_microphone_path.py::test_a_person",
     "tests/speech/test_speech_held_out.py::test_vosk_on_real_people_it_was_not_tuned_on",
+    "tests/agent/test_vision_never_wrong.py::test_never_the_wrong_banana_in_1000_noisy_runs_of_the_runtime",
+    "tests/ros/test_nodes_across_processes.py::test_an_experiment_across_processes_ends_as_the_in_process_run",
+    "tests/agent/test_end_to_end.py::test_keyboard_answers_are_the_headless_fallback",
+    "tests/test_fuzz_parsers.py::test_parsers_hold_the_contract_on_many_generated_inputs",
     "tests/speech/test_speech_held_out.py::test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding",
     "tests/sim/test_sim_scene_view.py::test_every_reachable_placement_is_seen_on_a_fine_walk",
-    "tests/sim/test_sim_transport.py::test_carrying_across_the_table_lands_in_the_bowl",
-    "tests/sim/test_sim_skills.py::test_pick_and_drop_succeeds_across_the_workspace",
-    "tests/agent/disambiguation/test_relations_models.py::test_full_training_reaches_95_percent_agreement",
-    "tests/agent/test_detector_choice.py::test_a_local_detr_checkpoint_drives_the_run_and_a_blind_one_fails_safely",
-    "tests/agent/users/test_microphone_path.py::test_nobody_answers_so_the_robot_asks_again_then_gives_up",
-    "tests/agent/test_demo_voice.py::test_the_default_demo_goes_through_voice_and_saves_the_conversation",
+    "tests/speech/test_speech_voices.py::test_vosk_understands_every_voice",
+    "tests/agent/test_end_to_end.py::test_demo_runs_self_contained_from_an_empty_folder",
+    "tests/agent/test_end_to_end.py::test_a_slipped_banana_is_picked_again_by_the_tree",
+    "tests/agent/test_bench.py::test_bench_rounds_that_missed_now_succeed",
+    "tests/sim/test_sim_skills.py::test_banana_against_the_bowl_rim_is_refused_not_shoved",
     "tests/speech/test_speech_recognition.py::test_human_non_answers_never_come_out_as_yes_or_no[vosk]",
-    "tests/agent/test_bench.py::test_random_scenes_are_valid_repeatable_and_ambiguous_as_the_experiment_needs",
-    "tests/agent/test_spoken_runs.py::test_replayed_spoken_answers_decide_which_banana_is_picked",
-    "tests/agent/test_end_to_end.py::test_keyboard_answers_are_the_headless_fallback",
+    "tests/agent/test_demo_voice.py::test_the_default_demo_goes_through_voice_and_saves_the_conversation",
 )
 
 
