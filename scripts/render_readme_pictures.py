@@ -7,7 +7,8 @@
 * docs/scene.png: tests/data/two_bananas_right.yaml seen from where the person stands (TinyRenderer);
 * docs/experiment_e_camera.png: the robot's own camera frame at the start of experiment e, with
   the names the frame registry gives what the detector sees (bowl_1, bowl_2, banana_1, banana_2);
-* with ``--bench-json F [F ...]`` (written by ``clarify-bt bench --json``): docs/bench.png (success and
+* with ``--bench-json F [F ...]`` (written by ``clarify-bt bench --json``; an optional ``measured_at`` names the
+  commit a run was measured at): docs/bench.png (success and
   questions per experiment and policy) and the README's results table, between the markers
   ``<!-- bench:start -->`` and ``<!-- bench:end -->``.
 """
@@ -86,8 +87,14 @@ def write_bench(bench_jsons: list[Path], docs: Path) -> None:
     """The plot and table from one or more bench results; the figures are the first file's."""
     from agent.commands.bench import markdown_table, plot
 
+    from agent.experiments import EXPERIMENT_NAMES
+
     runs = [json.loads(path.read_text()) for path in bench_jsons]
-    data = {"rows": [row for run in runs for row in run["rows"]]}
+    # One order whichever runs measured them: by user, relations and noise, then the paper's experiments in order.
+    rows = sorted((row for run in runs for row in run["rows"]),
+                  key=lambda r: (r["user"] != "sim", r["relations"] != "analytic", r["noise"],
+                                 EXPERIMENT_NAMES.index(r["experiment"]), r["policy"]))
+    data = {"rows": rows}
     plot(data["rows"], str(docs / "bench.png"))
     figures = runs[0]["figures"]
     block = "\n".join([
@@ -99,7 +106,8 @@ def write_bench(bench_jsons: list[Path], docs: Path) -> None:
         *(f"| {k} | {v} |" for k, v in figures.items()),
         "",
         *(f"Measured with `{run.get('command', 'clarify-bt bench')}` "
-          f"({'/'.join(str(n) for n in sorted({r['rounds'] for r in run['rows']}))} rounds a row).  " for run in runs),
+          f"({'/'.join(str(n) for n in sorted({r['rounds'] for r in run['rows']}))} rounds a row"
+          f"{', at ' + run['measured_at'] if run.get('measured_at') else ''}).  " for run in runs),
         "",
         "![Success and questions per experiment and policy](docs/bench.png)",
         END,
