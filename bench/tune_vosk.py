@@ -210,7 +210,7 @@ def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cac
     model = recognizer._model_blocking()
     out: Variants = {}
     for extra in FILLER_AXIS:
-        grammar = VoskRecognizer(recognizer.model_path, fillers=(*VOSK_FILLER_WORDS, *extra)).grammar(
+        grammar = VoskRecognizer(recognizer.model_path, fillers=(*BASE_FILLERS, *extra)).grammar(
             tuple(expected_phrases(Q)))
         if not extra:
             out[extra] = (grammar, rows)

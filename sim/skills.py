@@ -135,10 +135,11 @@ class Skills:
             if candidates:
                 log.warning("pick: no grasp at %s clears the object with open fingers; grasping it as it lies", where)
         if not candidates:
-            slid = sorted({abs(g.slide_m) for g in grasps if g.slide_m})
-            span = f"{slid[0] * 1000:.0f} to {slid[-1] * 1000:.0f}" if len(slid) > 1 else f"{slid[0] * 1000:.0f}" \
-                if slid else ""
-            also = f"; slid {span} mm along it either way: no clear grasp" if slid else ""
+            slid = sorted({round(abs(g.slide_m) * 1000) for g in grasps if g.slide_m})  # mm
+            also = ""
+            if slid:
+                span = f"{slid[0]}" if len(slid) == 1 else f"{slid[0]} to {slid[-1]}"
+                also = f"; slid {span} mm along it either way: no clear grasp"
             raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)}{also})")
         if release_hint is not None and all(c[0] == 0 for c in candidates):
             r = release_hint.position

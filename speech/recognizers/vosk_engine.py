@@ -255,6 +255,9 @@ def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dic
     it); otherwise an answer the free pass heard (homophones normalised, :func:`answer_in`) when
     its words' posterior is high enough; otherwise the grammar's unsure reading, or nothing.
     """
+    skip = decision.free_pass_max_rejection
+    if grammar is not None and free_results and skip is not None and rejection_posterior(grammar_results, grammar) >= skip:
+        free_results = []  # the in-step free pass (the veto) of a sure rejection: as if it had not run
     free_words = [(str(w.get("word", "")), float(w.get("conf", 0.0))) for r in free_results for w in r.get("result", [])]
     free_text = " ".join(w for w, _ in free_words)
     common: dict[str, Any] = dict(engine="vosk", audio_s=audio_s, model=model)
@@ -263,10 +266,6 @@ def decide(grammar_results: Sequence[dict[str, Any]], free_results: Sequence[dic
         free_alt = (Hypothesis(text=free_text, confidence=confidence, source=FREE_PASS),) if free_text else ()
         return Recognition(text=free_text, confidence=confidence, decided_by=FREE_PASS if free_text else "",
                            alternatives=free_alt, **common)
-    skip = decision.free_pass_max_rejection
-    if free_results and skip is not None and rejection_posterior(grammar_results, grammar) >= skip:
-        free_results = []  # the in-step free pass (the veto) of a sure rejection: as if it had not run
-        free_words, free_text = [], ""
     segments = [_final(r, grammar, decision) for r in grammar_results]
     spoken = [seg for seg in segments if seg.text]
     grammar_text = " ".join(seg.text for seg in spoken)
