@@ -6,7 +6,9 @@ voice node, a keyboard node, a speech stack on another machine. No answer within
 timeout (the run's clock) is silence, as for a microphone.
 
 :class:`FreshSceneChannel` wraps any channel: before a question it checks that the camera's newest
-frame is at most ``max_age_s`` old. A question about a scene the robot can no longer see could be
+frame is at most ``max_age_s`` old. When it is older, it first waits for the camera's next frame
+(a frame late because the agent's process was busy, as on a loaded machine, is not a dead camera).
+Only when none comes does it refuse: a question about a scene the robot can no longer see could be
 about objects that moved or left; so it asks nothing and fails with :class:`StaleSceneError`,
 which the dialogue reports and the run ends with (exit 1).
 """
@@ -17,7 +19,7 @@ import asyncio
 import itertools
 import logging
 import uuid
-from collections.abc import Callable
+from collections.abc import Awaitable, Callable
 
 from agent.disambiguation.channel import Heard, Question, UserChannel
 from core.clock import Clock
@@ -82,19 +84,34 @@ class RosChannel:
 
 
 class FreshSceneChannel:
-    """Any channel, but no question while the camera's newest frame is older than ``max_age_s``."""
+    """Any channel, but no question while the camera's newest frame is older than ``max_age_s``.
 
-    def __init__(self, inner: UserChannel, frame_age_s: Callable[[], float], max_age_s: float) -> None:
+    ``next_frame`` (the camera's capture: the next frame, or a :class:`TimeoutError` after its own
+    wait) is awaited once before refusing; without it a stale frame is refused at once.
+    """
+
+    def __init__(self, inner: UserChannel, frame_age_s: Callable[[], float], max_age_s: float,
+                 next_frame: Callable[[], Awaitable[object]] | None = None) -> None:
         self.inner = inner
         self.frame_age_s = frame_age_s
         self.max_age_s = max_age_s
+        self.next_frame = next_frame
         self.refused = 0
+        self.waited = 0  #: questions that waited for a late frame first
 
     async def say(self, text: str) -> None:
         await self.inner.say(text)
 
     async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
         age = self.frame_age_s()
+        if age > self.max_age_s and self.next_frame is not None:
+            self.waited += 1
+            log.info("the newest camera frame is %.1f s old: waiting for the next before asking", age)
+            try:
+                await self.next_frame()
+            except TimeoutError:
+                pass  # none came: refused below, with the frame's age now
+            age = self.frame_age_s()
         if age > self.max_age_s:
             self.refused += 1
             raise StaleSceneError(f"the camera has sent nothing for {age:.1f} s (more than {self.max_age_s:.1f} s): "

@@ -183,7 +183,7 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         registry = FrameRegistry()
         transcript = Transcript()
         channel = FreshSceneChannel(make_channel(bridge, clock, registry), camera.frame_age_s,
-                                    settings.camera_max_age_s)
+                                    settings.camera_max_age_s, camera.capture)
         world = World(robot=robot, perception=RosPerception(camera, detector or SegmentationDetector()), clock=clock,
                       channel=channel, user_position_m=settings.user_position_m,
                       table_centre_m=settings.table_centre_m)

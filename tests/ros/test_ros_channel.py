@@ -87,3 +87,29 @@ def test_no_question_about_a_scene_the_camera_stopped_showing():
     with pytest.raises(StaleSceneError, match="sent nothing for 2.5 s"):
         asyncio.run(channel.ask(QUESTION, 5.0))
     assert len(person.asked) == 1 and channel.refused == 1
+
+
+def test_a_late_frame_is_waited_for_before_a_question_is_refused():
+    """A frame late because the agent was busy is not a dead camera: the next frame lets the question go."""
+    person, age = _Person(), [2.5]
+
+    async def next_frame() -> None:
+        await asyncio.sleep(0)
+        age[0] = 0.1  # the camera's next frame arrived
+
+    channel = FreshSceneChannel(person, lambda: age[0], max_age_s=2.0, next_frame=next_frame)
+    assert asyncio.run(channel.ask(QUESTION, 5.0)) == Heard("yes")
+    assert len(person.asked) == 1 and channel.waited == 1 and channel.refused == 0
+
+
+def test_no_next_frame_after_the_wait_refuses_the_question():
+    person, age = _Person(), [2.5]
+
+    async def silent() -> None:
+        age[0] = 4.5  # the camera's own wait passed with nothing
+        raise TimeoutError("no camera frame for 2.0 s")
+
+    channel = FreshSceneChannel(person, lambda: age[0], max_age_s=2.0, next_frame=silent)
+    with pytest.raises(StaleSceneError, match="sent nothing for 4.5 s"):
+        asyncio.run(channel.ask(QUESTION, 5.0))
+    assert person.asked == [] and channel.refused == 1
