@@ -20,6 +20,24 @@ had seen held-out failures; (3) ``--cross-validate`` (2 folds by speaker over th
 same rule on each fold) reports every dev speaker once with settings not tuned on them, but it
 shares (2)'s bias and reads held-out speakers, so it runs only after the shipped choice is fixed.
 
+The cost, and why per population: issue 15 states its goals per population (real people's answers
+>= 97 %, synthetic voices' answers >= 98 %, non-answers taken as yes or no <= 0.5 %), so the rule
+weighs each population's error rate against the rate its goal allows (:func:`cost`), not raw clip
+counts. The rule before counted every clip alike (1 an answer missed, 5 a wrong answer or a
+non-answer taken), so the 217 synthetic non-answers outweighed the 111 real people's answers by
+their number. The principle was fixed from the issue's goals, before any held-out figure of it
+was looked at; but it came AFTER the previous stop's one look at the held-out figures (people
+125/138, non-answers 3/216), which showed the filler "now" losing real "no"s: held-out is
+therefore somewhat optimistic for this rule, and the cross-validation is the honest estimate.
+What it chose: the same point as the rule before (extra fillers "low" and "now", grammar 0.35,
+free 0.5, skip 0.99). The trade "now" makes on the tuning part (real people 105 -> 102/111 for
+synthetic non-answers 7 -> 4/217) still pays under per-population rates: three real misses are
+3/111 of a 3 % allowance (0.90), three non-answers 3/357 of a 0.5 % one (1.68); the non-answer
+goal is six times stricter. Other per-population weightings computed on the tuning cache: the
+non-answers split into people's and synthetic populations, and the old costs 1/5 per clip
+averaged over four populations, choose the same; the old costs averaged over these three
+populations choose "low" alone, by 0.184 against 0.185 (a near tie).
+
 The tuning part's synthetic families have answers only, so ``--synthetic-non-answers`` (on by
 default) also synthesises the Speech Commands words that answer nothing ("go", "down", "sheila",
 digits ...) in three espeak-ng and the four flite voices, into a folder outside the checkout
@@ -38,6 +56,7 @@ import itertools
 import json
 import sys
 from collections import Counter
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -73,16 +92,23 @@ VETO_GRID = (None, 0.8, 0.9, 0.95, 0.99)
 #: :attr:`VoskDecision.free_pass_max_rejection`: None (the free pass for every unsure clip) first,
 #: then from the most conservative skip to the boldest.
 SKIP_GRID = (None, 0.999, 0.99, 0.95, 0.9)
-#: The rule's costs: an answer not taken costs a question asked again; an answer taken as another
-#: answer, or a non-answer taken as yes or no, makes the robot act on what nobody said.
-COST_MISSED, COST_WRONG = 1, 5
+#: The rule's populations and the error rate each may have, from issue 15's goals: real people's
+#: answers understood >= 97 % (a miss: an answer not taken, the question asked again), synthetic
+#: voices' answers >= 98 %, and non-answers (people's and synthesised alike: the goal names no
+#: speaker kind) taken as yes or no <= 0.5 %. An answer taken as ANOTHER answer makes the robot act
+#: on what nobody said, as a non-answer taken as yes or no does: it gets that goal's 0.5 %. The
+#: cost of a point is each population's error rate divided by its allowed rate, summed (see
+#: :func:`cost`): a population weighs by its goal, not by how many clips it has.
+MISS_ALLOWED = {"real people's answers": Fraction(3, 100), "synthetic voices' answers": Fraction(2, 100)}
+ACT_ALLOWED = Fraction(5, 1000)
 #: The rule's compute budget: the free pass (0.36 s a clip against the grammar's 0.05 s on this
 #: machine) on at most this share of the tuning clips, what it ran on before the skip was added
 #: (365 of 552: every clip the grammar was unsure of). Why a budget: the veto needs the free pass
 #: beside every utterance, in step on the second core (at the end it cost 0.67 s at the median,
 #: over the 0.3 s latency goal), which doubles the decoding of every answer and the held-out
-#: test's time (issue 17). Without the budget the rule picks the veto (0.95; cost 16 against 45 on
-#: the tuning part, all of it synthetic non-answers): say so wherever the choice is quoted.
+#: test's time (issue 17). Without the budget the rule picks the veto (0.9, no extra fillers; cost
+#: 5.30 against 7.32 on the tuning part: people 105/111 instead of 102/111, synthetic non-answers
+#: as yes/no 2/217 instead of 4/217): say so wherever the choice is quoted.
 MAX_FREE_PASS_SHARE = 0.67
 #: Free passes within this share of the clips of the fewest count as as few (see :func:`choose`).
 FREE_PASS_TOLERANCE = 0.01
@@ -176,17 +202,35 @@ def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision
         intent = _understood(decide(row["grammar"], row["free"] if run_free else [], grammar, decision).text)
         family = row["family"]
         if row["expected"]:
+            population = "real people's answers" if family == "people" else "synthetic voices' answers"
             out[f"{family} answers"] += 1
             out[f"{family} right"] += intent in row["expected"]
             wrong = intent not in row["expected"] and intent in ANSWER_INTENTS
             out[f"{family} wrong"] += wrong
-            out["cost"] += COST_WRONG if wrong else 0 if intent in row["expected"] else COST_MISSED
+            out[population] += 1
+            out[f"{population} wrong"] += wrong
+            out[f"{population} missed"] += intent not in row["expected"] and not wrong
         else:
             out[f"{family} non-answers"] += 1
             taken = intent in ("yes", "no")
             out[f"{family} as yes/no"] += taken
-            out["cost"] += COST_WRONG * taken
+            out["non-answers"] += 1
+            out["non-answers as yes/no"] += taken
     return out
+
+
+def cost(got: Counter[str]) -> Fraction:
+    """The rule's cost of one point's :func:`figures`: per population, its error rate over the rate
+    its goal allows (:data:`MISS_ALLOWED`, :data:`ACT_ALLOWED`), summed. Exact (fractions), so
+    points with the same rates tie exactly."""
+    total = Fraction(0)
+    for population, allowed in MISS_ALLOWED.items():
+        if got[population]:
+            total += Fraction(got[f"{population} missed"], got[population]) / allowed
+            total += Fraction(got[f"{population} wrong"], got[population]) / ACT_ALLOWED
+    if got["non-answers"]:
+        total += Fraction(got["non-answers as yes/no"], got["non-answers"]) / ACT_ALLOWED
+    return total
 
 
 _INTENTS: dict[str, str] = {}
@@ -252,8 +296,8 @@ def choose(variants: Variants, points: list[VoskDecision]) -> tuple[Candidate, l
 
     0. Only points within the compute budget (:data:`MAX_FREE_PASS_SHARE` of the clips get the
        free pass; the veto's in-step free pass counts on every clip).
-    1. The least cost (:data:`COST_MISSED` an answer not taken, :data:`COST_WRONG` an answer taken
-       as another or a non-answer taken as yes/no), summed over every clip of ``rows``.
+    1. The least :func:`cost`: per population of ``rows`` (real people's answers, synthetic
+       voices' answers, non-answers), its error rate over the rate its goal allows, summed.
     2. Among those, the fewest free passes, give or take :data:`FREE_PASS_TOLERANCE` of the clips
        (a difference of a few clips is no reason to be bolder).
     3. Among those, the point nearest the middle of the tied plateau (per threshold, the median of
@@ -272,8 +316,8 @@ def choose(variants: Variants, points: list[VoskDecision]) -> tuple[Candidate, l
             if got["free passes"] <= MAX_FREE_PASS_SHARE * len(rows):
                 scored.append(((extra, point), got))
     n_rows = len(next(iter(variants.values()))[1])
-    least = min(got["cost"] for _, got in scored)
-    cheapest = [(c, got) for c, got in scored if got["cost"] == least]
+    least = min(cost(got) for _, got in scored)
+    cheapest = [(c, got) for c, got in scored if cost(got) == least]
     fewest = min(got["free passes"] for _, got in cheapest)
     tied = [c for c, got in cheapest if got["free passes"] <= fewest + FREE_PASS_TOLERANCE * n_rows]
 
@@ -309,7 +353,7 @@ def _cells(decision: VoskDecision, got: Counter[str], families: list[str], first
             cells += [f"{got[family + ' right']}/{got[family + ' answers']}", str(got[family + " wrong"])]
         if first[f"{family} non-answers"]:
             cells.append(f"{got[family + ' as yes/no']}/{got[family + ' non-answers']}")
-    return [*cells, str(got["cost"]), str(got["free passes"])]
+    return [*cells, f"{float(cost(got)):.3f}", str(got["free passes"])]
 
 
 def print_table(rows: list[dict[str, Any]], grammar: Grammar, points: list[VoskDecision]) -> None:

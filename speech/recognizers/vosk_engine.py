@@ -75,8 +75,10 @@ MAX_ALTERNATIVES = 10
 #: the tuning part only) together with :class:`VoskDecision`. The trade it made: with both, the
 #: tuning people's answers 102/111 against 105/111 without (a real "no" the grammar now reads as
 #: the filler "now", 3 of them), for 3 fewer synthetic non-answers taken as yes/no (4/217
-#: against 7/217); the rule counts every clip alike, so the 217 synthetic non-answers weigh more
-#: than the 111 real answers.
+#: against 7/217). The rule weighs each population's error rate against its goal in issue 15
+#: (real people's answers 3 %, synthetic answers 2 %, non-answers as yes/no 0.5 %), not raw clip
+#: counts, and still makes this trade: the non-answer goal is six times stricter. (The rule
+#: before, every clip alike, chose the same.)
 VOSK_FILLER_WORDS: tuple[str, ...] = (*(w for w in FILLER_WORDS if w != "now"), "low", "now")
 
 
@@ -223,7 +225,7 @@ class VoskDecision:
     #: of them the answer's or any answer, with a mean word posterior at least this ("follow" read
     #: as "nope" by the grammar, heard plainly by free decoding). None (shipped): the free pass runs
     #: only when the grammar is unsure. Outside ``bench/tune_vosk.py``'s compute budget (the free
-    #: pass on every utterance); without the budget its rule would pick 0.95 (fewer synthetic
+    #: pass on every utterance); without the budget its rule would pick 0.9 (fewer synthetic
     #: non-answers taken). A session once switched it off after seeing it lose 6 of 138 held-out
     #: answers: the budget was set with that known, so the held-out figures are optimistic there.
     free_veto_confidence: float | None = None

@@ -45,8 +45,12 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: vosk 125/138 (90.6%; the issue's goal is 97%, NOT reached): every miss is "nothing heard" (no
 #: answer taken), none is another answer; 10 of the 13 are a "no" the grammar reads as its filler
 #: "now" (the rule of ``bench/tune_vosk.py`` took "now" and "low" as fillers for fewer synthetic
-#: non-answers, at 3 real "no"s of the tuning part). Looked at once, for the settings that ship.
-#: Before the rule (settings partly chosen on these figures): 134/138. Untuned free decoding: 117/138.
+#: non-answers, at 3 real "no"s of the tuning part; it weighs each population's error rate against
+#: its goal, and made the same choice when it counted every clip alike). Looked at once, for the
+#: settings that ship; the per-population cost came after that look (held-out is somewhat
+#: optimistic; the honest estimate is its 2-fold cross-validation by speaker: 187/209 answers,
+#: 4/256 non-answers as yes/no). Before the rule (settings partly chosen on these figures):
+#: 134/138. Untuned free decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 125
 #: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no" by the grammar, sure;
 #: a "learn" as "no" by the free pass): the 0.5% goal (at most 1 of 216) is NOT reached. The "learn"
