@@ -100,9 +100,11 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     """The longest tests first (a stable sort: the rest keep their order); the same on every xdist worker.
 
     A test that opens PyBullet's window (it uses the ``xvfb`` fixture) is marked ``window``: the test
-    command runs those alone, so the window keeps its frame rate.
+    command runs those alone, so the window keeps its frame rate for a person's mouse and keys
+    (xdotool) or a run paced to the wall clock. One marked ``window_on_simulated_time`` needs no frame
+    rate (simulated time, scripted input) and runs with the others, where a second core is busy.
     """
     for item in items:
-        if "xvfb" in getattr(item, "fixturenames", ()):
+        if "xvfb" in getattr(item, "fixturenames", ()) and item.get_closest_marker("window_on_simulated_time") is None:
             item.add_marker(pytest.mark.window)
     items.sort(key=_long_rank)

@@ -35,14 +35,16 @@ def _run_with(tree, tmp_path, *args: str, env_model: bool = True) -> tuple[int, 
     return result.returncode, body, result.stdout + result.stderr
 
 
-@pytest.mark.parametrize("engine", ["vosk", "pocketsphinx"])
-@pytest.mark.parametrize("answers, picked", [
-    (["yes__en-gb-175.wav", "yeah__en-us-f3-190.wav", "yes__gmw-en-us-160.wav"], 1),
-    (["no__gmw-en-us-160.wav", "yes__gmw-en-us-160.wav", "yes__en-gb-175.wav"], 0),
+@pytest.mark.parametrize("engine, answers, picked", [
+    ("vosk", ["yes__en-gb-175.wav", "yeah__en-us-f3-190.wav", "yes__gmw-en-us-160.wav"], 1),
+    ("pocketsphinx", ["no__gmw-en-us-160.wav", "yes__gmw-en-us-160.wav", "yes__en-gb-175.wav"], 0),
 ])
 def test_replayed_spoken_answers_decide_which_banana_is_picked(tree, tmp_path, engine, answers, picked):
     """The first question is about banana_2 (objects[1]); a spoken answer is not fully trusted, so the
-    robot confirms about the candidate it now believes in: yes, yes… must pick banana_2; no, yes… banana_1."""
+    robot confirms about the candidate it now believes in: yes, yes… must pick banana_2; no, yes… banana_1.
+
+    Each engine runs one of the two answer sequences: how each engine hears every one of these WAVs is
+    tested in tests/speech (test_speech_recognition.py, every recording); this test is the run around it."""
     path = tmp_path / "answers.txt"
     path.write_text("".join(f"{RECORDINGS / name}\n" for name in answers))
     status, report, output = _run_with(tree, tmp_path, "--answers", str(path), "--engine", engine)
@@ -73,9 +75,9 @@ def test_unclear_answers_are_asked_again_tries_times_then_the_robot_gives_up(tre
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("engine", ["vosk", "pocketsphinx"])
-def test_sim_voice_run_succeeds(tree, tmp_path, engine):
-    status, report, output = _run_with(tree, tmp_path, "--user", "sim-voice", "--engine", engine)
+def test_sim_voice_run_succeeds_with_vosk(tree, tmp_path):
+    """The synthesised person heard by vosk (pocketsphinx: the default demo's test, tests/agent/test_demo_voice.py)."""
+    status, report, output = _run_with(tree, tmp_path, "--user", "sim-voice", "--engine", "vosk")
     assert status == 0, output
     assert report["success"] and report["picked"] == "objects[0] (banana)"
     assert any(q["heard"] for q in report["questions"])

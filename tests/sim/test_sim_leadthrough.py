@@ -54,6 +54,7 @@ def _check_learned(out: Path) -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.window_on_simulated_time  # SimClock and a scripted person: slow frames only make it take longer
 def test_gui_lead_through_records_three_demonstrations(tmp_path: Path, xvfb: str) -> None:
     out, source = _run(tmp_path, gui=True)
     assert (out / "info.yaml").is_file() and (out / "demo3" / "data_2.yaml").is_file()
