@@ -79,6 +79,7 @@ LONG_FIRST = (
     "tests/test_fuzz_parsers.py::test_parsers_hold_the_contract_on_many_generated_inputs",
     "tests/speech/test_speech_held_out.py::test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding",
     "tests/sim/test_sim_scene_view.py::test_every_reachable_placement_is_seen_on_a_fine_walk",
+    "tests/sim/test_sim_leadthrough.py::test_gui_lead_through_records_three_demonstrations",
     "tests/speech/test_speech_voices.py::test_vosk_understands_every_voice",
     "tests/agent/test_end_to_end.py::test_demo_runs_self_contained_from_an_empty_folder",
     "tests/agent/test_end_to_end.py::test_a_slipped_banana_is_picked_again_by_the_tree",
