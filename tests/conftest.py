@@ -81,7 +81,6 @@ LONG_FIRST = (
     "tests/sim/test_sim_scene_view.py::test_every_reachable_placement_is_seen_on_a_fine_walk",
     "tests/sim/test_sim_leadthrough.py::test_gui_lead_through_records_three_demonstrations",
     "tests/speech/test_speech_voices.py::test_vosk_understands_every_voice",
-    "tests/agent/test_end_to_end.py::test_demo_runs_self_contained_from_an_empty_folder",
     "tests/agent/test_end_to_end.py::test_a_slipped_banana_is_picked_again_by_the_tree",
     "tests/agent/test_bench.py::test_bench_rounds_that_missed_now_succeed",
     "tests/sim/test_sim_skills.py::test_banana_against_the_bowl_rim_is_refused_not_shoved",

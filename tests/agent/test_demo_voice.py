@@ -3,6 +3,7 @@ conversation as one WAV; ``--user voice`` without a microphone says so at once."
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -37,8 +38,12 @@ def speech_stretches(audio: np.ndarray, frame_s: float = 0.05, quiet_s: float = 
 
 @pytest.mark.slow
 def test_the_default_demo_goes_through_voice_and_saves_the_conversation(tmp_path: Path) -> None:
-    result = clarify_in(tmp_path, "demo", "--robot-model", "primitive")
+    """The demo as a fresh clone runs it: from an empty folder, no ../shared, every default (the YuMi too)."""
+    report = tmp_path / "demo.json"
+    result = clarify_in(tmp_path, "demo", "--report", str(report))
     assert result.returncode == 0, result.stdout + result.stderr
+    body = json.loads(report.read_text())
+    assert body["success"] and body["questions"] and "Is " in result.stdout
     heard = [line for line in result.stdout.splitlines() if "user:" in line]
     assert heard and all("[heard by pocketsphinx (en-us, bundled with the wheel), grammar pass, confidence" in line
                          for line in heard), result.stdout

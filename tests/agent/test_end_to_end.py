@@ -102,17 +102,6 @@ def test_malformed_tree_is_exit_2(tmp_path):
     assert result.returncode == 2 and "teleport" in result.stderr
 
 
-@pytest.mark.slow
-def test_demo_runs_self_contained_from_an_empty_folder(tmp_path):
-    """A fresh clone has no ../shared: the demo must need nothing beside the package."""
-    report = tmp_path / "demo.json"
-    result = clarify("demo", "--report", str(report), cwd=tmp_path)
-    assert result.returncode == 0, result.stdout + result.stderr
-    body = json.loads(report.read_text())
-    assert body["success"] and body["questions"]
-    assert "Is " in result.stdout and "success" in result.stdout
-
-
 def test_a_tree_for_objects_the_scene_lacks_is_exit_2(tmp_path):
     from tests.conftest import PAPER_DEMOS
 
