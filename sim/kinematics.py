@@ -110,6 +110,17 @@ class KinematicModel:
                 hits.append(obj_id)
         return hits
 
+    def finger_floor_m(self, arm_name: str, q: tuple[float, ...]) -> float:
+        """Height of the lowest point of the arm's open fingers at ``q`` (their bounding boxes), metres.
+
+        Why: a gripper rolled off the vertical brings its lower fingertip toward the table, which the
+        object checks do not see; the boxes round up by PyBullet's margin, about 2 mm.
+        """
+        arm = self.parts.arms[arm_name]
+        self._set(arm, np.asarray(q, dtype=float))
+        return min(float(self._pb.getAABB(self.body, link, physicsClientId=self.client)[0][2])
+                   for link in arm.finger_links)
+
     def close(self) -> None:
         try:
             self._pb.disconnect(self.client)

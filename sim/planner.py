@@ -35,7 +35,7 @@ from sim.motion import MotionSettings, Segment
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.reach import down_pose
 from sim.world import SimWorld
-from core.pose import Pose, rotate, yaw_of
+from core.pose import Pose, quat_multiply, rotate, yaw_of
 
 log = logging.getLogger(__name__)
 
@@ -303,6 +303,18 @@ PICK_SLIDE_END_MARGIN_M = 0.01
 #: metres. A centred grasp across a banana clears it by about 2.7 mm; turned 0.4 rad, or slid 3 cm
 #: along its bend, an open finger lands on it and shoves it (closed on nothing, or on its side).
 GRASP_CLEARANCE_M = 0.0005
+#: The last resort when every grasp pointing down is refused: the gripper rolled about the object's
+#: long axis (its centre line, so both pads stay as far from it as pointing down), the finger on one
+#: side riding higher (over a neighbour's tip beside the object) and the other lower. Bench c rounds
+#: 2 and 9 of issue 13 (a neighbour's tip under a finger at every slide and yaw pointing down) are
+#: clear rolled 20 degrees, 1.5 to 2.5 cm along the banana; at 25 degrees the lower fingertip meets
+#: the table. Both ways, the smaller roll first, for every slide; each costs an IK per yaw and arm.
+PICK_ROLLS_RAD = tuple(sign * math.radians(deg) for deg in (10.0, 20.0) for sign in (1, -1))
+#: The yaw deviations a rolled grasp tries (with the half turn).
+PICK_ROLL_YAW_DEVIATIONS_RAD = (0.0, 0.1, -0.1, 0.2, -0.2)
+#: A rolled gripper's fingertips stay this high above the table, metres (measured on their bounding
+#: boxes, which PyBullet rounds up by about 2 mm: zero leaves that much).
+TABLE_CLEARANCE_M = 0.0
 
 
 @dataclass(frozen=True)
@@ -312,6 +324,21 @@ class GraspCandidate:
     position_m: np.ndarray
     yaw_rad: float
     slide_m: float = 0.0
+    #: The roll about the object's long axis (0: pointing down), radians; the axis lies this far below.
+    roll_rad: float = 0.0
+    roll_axis_below_m: float = 0.0
+
+
+def grasp_pose(position: np.ndarray, yaw_rad: float, roll_rad: float = 0.0, axis_below_m: float = 0.0) -> Pose:
+    """The tool pointing down at ``position`` and ``yaw_rad``, then rolled ``roll_rad`` about the
+    horizontal line along the yaw ``axis_below_m`` below it (the object's centre line)."""
+    down = down_pose(np.asarray(position, dtype=float), yaw_rad)
+    if not roll_rad:
+        return down
+    half = roll_rad / 2
+    roll = np.array([math.cos(yaw_rad) * math.sin(half), math.sin(yaw_rad) * math.sin(half), 0.0, math.cos(half)])
+    pivot = down.position - np.array([0.0, 0.0, axis_below_m])
+    return Pose(pivot + rotate(roll, down.position - pivot), quat_multiply(roll, down.orientation))
 
 
 class SkillPlanner:
@@ -416,13 +443,26 @@ class SkillPlanner:
             out.append(GraspCandidate(point, yaw + math.atan2(math.sin(turn), math.cos(turn)), slide))
         return out
 
+    def rolled_candidates(self, target: np.ndarray, grasps: list[GraspCandidate]) -> list[GraspCandidate]:
+        """Every grasp of ``grasps`` rolled by each of ``PICK_ROLLS_RAD`` (see there), about the grasped
+        object's centre line; none for an object that does not slide (round ones: no long axis)."""
+        near = self._grasped(np.asarray(target, dtype=float))
+        if not near:
+            return []
+        spec = self.world.specs[near[0]]
+        if not spec.graspable or len(spec.footprint) < 2:
+            return []
+        axis_z = float(self.world.object_frames()[near[0]].position[2]) - spec.height_m / 2
+        return [GraspCandidate(g.position_m, g.yaw_rad, g.slide_m, roll, max(0.0, float(g.position_m[2]) - axis_z))
+                for g in grasps for roll in PICK_ROLLS_RAD]
+
     def touching_at(self, target: np.ndarray) -> frozenset[str]:
         """What the fingers may touch when they close at ``target`` (see :meth:`plan_pick`)."""
         return frozenset(self._grasped(np.asarray(target, dtype=float)))
 
     def plan_pick(self, arm: str, target: np.ndarray, yaw: float,
                   touching: frozenset[str] | None = None, fingers_may_land_on_it: bool = False,
-                  quick: bool = False) -> list[Segment]:
+                  quick: bool = False, roll_rad: float = 0.0, roll_axis_below_m: float = 0.0) -> list[Segment]:
         """Up, across in joint space to above the grasp, straight down; raises UnreachableError.
 
         ``touching``: what the fingers may touch (default: the objects under ``target``); a slid grasp
@@ -431,15 +471,20 @@ class SkillPlanner:
         an object that lies so that no grasp clears it (a banana fallen on its side). ``quick``: refuse
         at once when no yaw is reached from the home posture (a slid grasp: the one it slid from was
         searched with restarts already; an arm that cannot reach the object costs seconds a grasp).
+        ``roll_rad``: a rolled grasp (:func:`grasp_pose`), approached along the rolled tool axis.
         """
         near = frozenset(self._grasped(target)) if touching is None else touching
         around = near - frozenset(self._grasped(target)[:1]) if fingers_may_land_on_it else near
+        held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
+        if roll_rad:
+            bottoms = self._screen_rolled(arm, np.asarray(target, dtype=float), yaw, roll_rad, roll_axis_below_m,
+                                          held | near, around)
+            return self._plan_rolled(arm, bottoms, self.travel_z(), touching=near, grasped=around)
         yaws, costs = [], []
         for dev in PICK_YAW_DEVIATIONS_RAD:  # the requested yaw (and its half turns) first
             for turn in PLACE_TURNS_RAD:
                 yaws.append(yaw + turn + dev)
                 costs.append(PICK_YAW_COST_PER_RAD * abs(dev))
-        held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
         self._screen_bottom(arm, np.asarray(target, dtype=float), yaws, held | near, around, quick)
         return self.plan_descent(arm, target, yaws, self.travel_z(), touching=near, yaw_costs=costs,
                                  restart_yaws=len(PLACE_TURNS_RAD), grasped=around)
@@ -505,6 +550,94 @@ class SkillPlanner:
         if require_reach:
             raise UnreachableError(f"the {arm} arm cannot reach ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) "
                                    "pointing down from its home posture")
+
+    def _check_table(self, arm: str, waypoints: list[Config], where: str) -> None:
+        """Raise UnreachableError when a fingertip would go below ``TABLE_CLEARANCE_M`` on ``waypoints``."""
+        assert self.world.ik is not None
+        for q in waypoints[::2] + waypoints[-1:]:
+            if self.world.ik.finger_floor_m(arm, q) < TABLE_CLEARANCE_M:
+                raise UnreachableError(f"the {arm} arm's fingertips would meet the table {where}")
+
+    def _screen_rolled(self, arm: str, target: np.ndarray, yaw: float, roll_rad: float, axis_below_m: float,
+                       ignore: frozenset[str], grasped: frozenset[str]) -> list[tuple[float, Pose, Config]]:
+        """The rolled bottoms (yaw, pose, joints) that are clear, cheapest yaw first: one IK each from the
+        home posture turned to the yaw, as :meth:`_screen_bottom`; UnreachableError when none is."""
+        planner = self._arm_planner()
+        self._sync_obstacles()
+        where = f"going down to ({target[0]:.3f}, {target[1]:.3f}) rolled {math.degrees(roll_rad):.0f} degrees"
+        first: UnreachableError | None = None
+        clear: list[tuple[float, Pose, Config]] = []
+        for dev in PICK_ROLL_YAW_DEVIATIONS_RAD:
+            for turn in (0.0, math.pi):
+                pose = grasp_pose(target, yaw + dev + turn, roll_rad, axis_below_m)
+                sol = planner.solve(arm, pose, planner.home_turned(arm, yaw + dev + turn), restarts=0)
+                if sol is None:
+                    continue
+                try:
+                    self._check_clear(arm, [sol.q], ignore, where)
+                    self._check_fingers_around(arm, [sol.q], grasped, where)
+                    self._check_table(arm, [sol.q], where)
+                except UnreachableError as exc:
+                    first = first or exc
+                    continue
+                clear.append((yaw + dev + turn, pose, sol.q))
+        if clear:
+            return clear
+        raise first or UnreachableError(f"the {arm} arm cannot reach ({target[0]:.3f}, {target[1]:.3f}) "
+                                        f"rolled {math.degrees(roll_rad):.0f} degrees from its home posture")
+
+    def _plan_rolled(self, arm: str, bottoms: list[tuple[float, Pose, Config]], travel_z: float,
+                     touching: frozenset[str], grasped: frozenset[str]) -> list[Segment]:
+        """Up if needed, across to the rolled tool axis at the travel height, along it down to a bottom.
+
+        Why along the axis: the fingers come down in their own plane, so the lifted finger passes
+        over the neighbour it rides above and the lower one slides down beside the object.
+        """
+        planner = self._arm_planner()
+        self._sync_obstacles()
+        held = frozenset(st.held for st in self.world.arms.values() if st.held is not None)
+        s = self.settings
+        segments, q0 = self._up_first(arm, travel_z)
+        last = "no rolled grasp"
+        for yaw, bottom, q_bottom in bottoms:
+            axis = rotate(bottom.orientation, np.array([0.0, 0.0, 1.0]))  # the tool's z: down, to one side
+            per_m = max(1e-6, -float(axis[2]))  # height lost per metre along it
+            z = float(bottom.position[2])
+            top = max(travel_z, z)
+            start = bottom.position - axis * ((top - z) / per_m)
+            approach = bottom.position - axis * (min(top - z, s.approach_height_m) / per_m)
+            where = (f"going down to ({bottom.position[0]:.3f}, {bottom.position[1]:.3f}) rolled "
+                     f"{math.degrees(math.acos(min(1.0, per_m))):.0f} degrees")
+            try:
+                key: IkSolution | None = None
+                for seed in (q0, planner.home_turned(arm, yaw), q_bottom):
+                    sol = planner._ik(arm, Pose(start, bottom.orientation), seed, 0, lean_home=True)
+                    if reached(sol):
+                        key = sol
+                        break
+                if key is None:
+                    raise UnreachableError(f"the {arm} arm cannot reach ({start[0]:.3f}, {start[1]:.3f}, "
+                                           f"{start[2]:.3f}) on the rolled approach")
+                try:
+                    across = planner.joint_path(arm, q0, key.q, self._corridor(travel_z))
+                    q_top = key.q
+                except UnreachableError as exc:  # a straight line across, and down from where it ends
+                    log.debug("%s arm, rolled: %s; trying a straight line", arm, exc)
+                    across = planner.line(arm, q0, [start], orientation=bottom.orientation)
+                    q_top = across[-1]
+                fast = planner.line(arm, q_top, [approach])
+                slow = planner.line(arm, fast[-1], [bottom.position.copy()])
+                self._check_clear(arm, fast + slow, held | touching, where)
+                self._check_fingers_around(arm, fast + slow, grasped, where)
+                self._check_table(arm, slow, where)
+                self._check_clear(arm, across, held, "on the way across")
+            except UnreachableError as exc:
+                log.debug("%s arm, rolled grasp at yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
+                last = str(exc)
+                continue
+            return segments + [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
+                               self._segment(arm, slow, s.approach_speed_m_s)]
+        raise UnreachableError(last)
 
     def plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
                      hang_m: float = 0.0, touching: frozenset[str] = frozenset(),
@@ -623,5 +756,5 @@ def _heading_at(line: np.ndarray, cumulative: np.ndarray, s: float) -> float:
     return float(headings[k] + w * delta)
 
 
-__all__ = ["ArmPlanner", "Corridor", "GraspCandidate", "SkillPlanner", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M",
+__all__ = ["ArmPlanner", "Corridor", "GraspCandidate", "SkillPlanner", "grasp_pose", "tilt_of", "joint_distance", "JOINT_STEP_RAD", "TOOL_STEP_M",
            "PLACE_TURNS_RAD"]

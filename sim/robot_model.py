@@ -10,7 +10,10 @@ the quaternion ``[1, 0, 0, 0]`` (x, y, z, w) up to yaw, and a grasp frame's x ax
 main axis) lies across the fingers.
 
 The ``primitive`` variant replaces every mesh by the box that bounds it: the same kinematics,
-loaded in milliseconds; the kinematic (IK) client always uses it.
+loaded in milliseconds; the kinematic (IK) client always uses it. The fingers keep their own
+collision meshes (small convex hulls): their boxes are twice their volume, and an open finger's box
+landed on a neighbour's tip that the yumi model's finger clears (bench c rounds 2 and 9 of issue 13),
+so the clearance checks of the kinematic client refused grasps the physics would have taken.
 
 Joint and link indices are resolved by name once at load (:class:`ArmParts`); nothing else in
 sim/ uses a numeric index it did not get from here.
@@ -54,7 +57,7 @@ _ARM_JOINT_ORDER = (1, 2, 7, 3, 4, 5, 6)
 
 
 #: Bump when :func:`_prepare` changes, so cached prepared URDFs are rebuilt.
-_PREPARATION_VERSION = 1
+_PREPARATION_VERSION = 2
 
 
 def finger_force_n(finger_m: float) -> float:
@@ -149,7 +152,7 @@ def _prepare(model: str, visual: str = "full") -> str:
             if mesh is None:
                 continue
             path = _mesh_path(root, mesh.get("filename", ""))
-            if model == "yumi":
+            if model == "yumi" or (part.tag == "collision" and "_finger_" in (link.get("name") or "")):
                 mesh.set("filename", str(path))
                 continue
             if str(path) not in boxes:

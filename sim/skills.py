@@ -40,7 +40,7 @@ from core.robot import GraspMissedError, ObjectSlippedError, SkillError, Unreach
 from sim.kinematics import HOME_Q
 from sim.motion import ArmMotion, MotionSettings, Segment, command_close, command_open, open_grippers
 from sim.objects import footprint_in_table
-from sim.planner import PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
+from sim.planner import PICK_ROLLS_RAD, PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
 
@@ -124,6 +124,20 @@ class Skills:
                     log.info("pick: the grasp at %s is blocked; grasping %.0f mm along the object instead",
                              where, grasp.slide_m * 1000)
                 break
+        rolled: list[GraspCandidate] = []
+        if not candidates:
+            # Every grasp pointing down is blocked: the same grasps with the gripper rolled about the
+            # object's long axis, one finger riding over what blocks it (bench c rounds 2 and 9).
+            rolled = await world.kinematics.call(self.planner.rolled_candidates, target, grasps)
+            for grasp in rolled:
+                for arm in _arms_for(float(target[1])):
+                    found = await self._plan_candidate(arm, grasp, touching, False, release_hint, scores, [])
+                    if found is not None:
+                        candidates.append(found)
+                if _enough(candidates, scores, release_hint):
+                    log.info("pick: no grasp pointing down at %s is clear; grasping %.0f mm along the object with "
+                             "the gripper rolled %.0f degrees", where, grasp.slide_m * 1000, math.degrees(grasp.roll_rad))
+                    break
         if not candidates:
             # No grasp clears the object itself (lying on its side after a slip, say): its middle as it
             # lies, the fingers allowed to land on it, never on a neighbour. Before the clearance rule
@@ -136,10 +150,13 @@ class Skills:
                 log.warning("pick: no grasp at %s clears the object with open fingers; grasping it as it lies", where)
         if not candidates:
             slid = sorted({round(abs(g.slide_m) * 1000) for g in grasps if g.slide_m})  # mm
-            also = ""
+            tried = []
             if slid:
                 span = f"{slid[0]}" if len(slid) == 1 else f"{slid[0]} to {slid[-1]}"
-                also = f"; slid {span} mm along it either way: no clear grasp"
+                tried.append(f"slid {span} mm along it either way")
+            if rolled:
+                tried.append(f"rolled up to {math.degrees(max(PICK_ROLLS_RAD)):.0f} degrees")
+            also = f"; {' and '.join(tried)}: no clear grasp" if tried else ""
             raise UnreachableError(f"pick: no arm reaches {where} pointing down ({'; '.join(reasons)}{also})")
         if release_hint is not None and all(c[0] == 0 for c in candidates):
             r = release_hint.position
@@ -268,11 +285,13 @@ class Skills:
         world = self.world
         try:
             route = await world.kinematics.call(self.planner.plan_pick, arm, grasp.position_m, grasp.yaw_rad,
-                                                touching, fingers_may_land_on_it, bool(grasp.slide_m))
+                                                touching, fingers_may_land_on_it, bool(grasp.slide_m or grasp.roll_rad),
+                                                grasp.roll_rad, grasp.roll_axis_below_m)
         except UnreachableError as exc:
-            log.debug("pick: %s arm, grasp slid %.0f mm%s: %s", arm, grasp.slide_m * 1000,
+            log.debug("pick: %s arm, grasp slid %.0f mm, rolled %.0f deg%s: %s", arm, grasp.slide_m * 1000,
+                      math.degrees(grasp.roll_rad),
                       ", fingers on the object allowed" if fingers_may_land_on_it else "", exc)
-            if not grasp.slide_m:
+            if not grasp.slide_m and not grasp.roll_rad:
                 reasons.append(str(exc))
             return None
         if arm not in scores:
