@@ -4,6 +4,7 @@ along it when a neighbour blocks its middle (bench misses of issue 13: c rounds 
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from core.clock import SimClock
 from core.robot import UnreachableError
 from sim.motion import MotionSettings
 from sim.objects import footprint_in_table
-from sim.planner import PICK_SLIDES_M, GraspCandidate, SkillPlanner
+from sim.planner import PICK_SLIDES_M, GraspCandidate, SkillPlanner, tilt_of
 from sim.robot import SimRobot
 from sim.scene import Scene
 from sim.world import SimWorld
@@ -20,9 +21,11 @@ from tests.sim.harness import grasp_of, release_over, run_skills
 
 #: The second banana's tip lies by the first one's middle: an open finger of the grasp across the
 #: middle would land on it (either arm, either half turn), 1 cm along the first banana it is clear.
+#: (At x 0.43 the tip blocked only the fingers' bounding boxes, before the kinematic client had the
+#: fingers' own shape.)
 BLOCKED_MIDDLE = {"objects": [
     {"category": "banana", "position": [0.42, -0.05], "yaw": 0.0},
-    {"category": "banana", "position": [0.43, -0.168], "yaw": 90.0},
+    {"category": "banana", "position": [0.424, -0.168], "yaw": 90.0},
     {"category": "bowl", "position": [0.45, 0.20]},
 ]}
 
@@ -121,7 +124,8 @@ def test_a_banana_blocked_at_the_middle_is_picked_further_along_and_dropped_in_t
 
 
 #: Bench scenes (seed 0) the pick refused before the grasp slid further than 1.5 cm: a neighbour's
-#: tip by the meant banana's middle (obj "meant"), clear of it only 2 cm or more along it.
+#: tip by the meant banana's middle (obj "meant"), clear of it, with the fingers' bounding boxes,
+#: only 2 cm or more along it; with the fingers' own shape, 12.5 mm along it.
 #: e round 2 (banana obj2 under the tip of obj3) and e round 5 (obj4, by the tip of obj2).
 BENCH_BLOCKED = {
     "e2": ({"objects": [
@@ -161,7 +165,7 @@ def _first_clear(world: SimWorld, obj_id: str) -> tuple[list[str], GraspCandidat
 
 
 @pytest.mark.parametrize("name", ["e2", "e5"])  # about 8 s each
-def test_a_bench_banana_blocked_for_1_5_cm_either_way_is_grasped_further_along(name: str) -> None:
+def test_a_bench_banana_blocked_at_the_middle_is_grasped_further_along(name: str) -> None:
     body, meant, _ = BENCH_BLOCKED[name]
     world = _world(body)
     try:
@@ -170,7 +174,7 @@ def test_a_bench_banana_blocked_for_1_5_cm_either_way_is_grasped_further_along(n
         world.close()
     assert len(refusals) == 2 and all("would hit the banana obj" in r for r in refusals), refusals
     assert grasp is not None
-    assert 0.015 < abs(grasp.slide_m) <= 0.03  # beyond the old 1.5 cm, and the nearest clear one found
+    assert abs(grasp.slide_m) == pytest.approx(0.0125) and not grasp.roll_rad  # the nearest clear one, pointing down
 
 
 @pytest.mark.slow
@@ -227,3 +231,134 @@ def test_the_bench_c_round_2_banana_the_scene_check_accepts_is_reached_by_the_le
             assert result == "planned"
         else:
             assert refusal in result, result
+
+
+#: The two bench scenes (experiment c, seed 0, YuMi) that every grasp pointing down refused: a
+#: neighbour's tip under an open finger at every slide and yaw. Round 2: the meant banana obj2 by the
+#: tip of obj6; round 9: obj2 by the tip of obj1. The bowl is obj0 in both.
+BENCH_ROLLED = {
+    2: {"objects": [
+        {"category": "bowl", "position": [0.5163, 0.2606]},
+        {"category": "banana", "position": [0.4707, -0.1306], "yaw": 53.85},
+        {"category": "banana", "position": [0.3666, 0.1454], "yaw": -20.43},
+        {"category": "banana", "position": [0.3643, -0.1024], "yaw": 34.80},
+        {"category": "banana", "position": [0.4785, 0.0743], "yaw": 64.46},
+        {"category": "banana", "position": [0.4537, -0.2421], "yaw": -16.19},
+        {"category": "banana", "position": [0.3746, 0.0438], "yaw": -80.29},
+        {"category": "cell phone", "position": [0.2952, 0.3136], "yaw": -35.74}]},
+    9: {"objects": [
+        {"category": "bowl", "position": [0.5204, 0.2699]},
+        {"category": "banana", "position": [0.4082, -0.1961], "yaw": 74.91},
+        {"category": "banana", "position": [0.4379, -0.0917], "yaw": -3.00},
+        {"category": "banana", "position": [0.3968, 0.1248], "yaw": 8.25},
+        {"category": "orange", "position": [0.3498, -0.3324], "yaw": -31.50}]},
+}
+
+
+def _bench_world(round_index: int, robot_model: str = "primitive") -> SimWorld:
+    return _world(BENCH_ROLLED[round_index], robot_model=robot_model)
+
+
+def _first_rolled(world: SimWorld, obj_id: str) -> tuple[GraspCandidate, str, float] | None:
+    """As the pick searches once nothing pointing down is clear: the first rolled grasp planned, its
+    arm, and the tilt of the route's last pose (degrees)."""
+    planner = SkillPlanner(world, MotionSettings(), 0)
+    frame = world.object_frames()[obj_id]
+    target = frame.position + np.array([0.0, 0.0, -0.01])
+
+    def search() -> tuple[GraspCandidate, str, float] | None:
+        touching = planner.touching_at(target)
+        for grasp in planner.rolled_candidates(target, planner.grasp_candidates(target, frame.yaw_rad)):
+            for arm in ("right", "left"):
+                try:
+                    route = planner.plan_pick(arm, grasp.position_m, grasp.yaw_rad, touching, quick=True,
+                                              roll_rad=grasp.roll_rad, roll_axis_below_m=grasp.roll_axis_below_m)
+                except UnreachableError:
+                    continue
+                last = planner._arm_planner().model.forward(arm, route[-1].waypoints[-1])
+                return grasp, arm, math.degrees(tilt_of(last))
+        return None
+
+    return world.kinematics.call_sync(search)
+
+
+@pytest.mark.slow  # 13 to 18 s each, most of it refusing every grasp pointing down
+@pytest.mark.parametrize("round_index", [2, 9])
+def test_a_bench_banana_no_grasp_pointing_down_clears_is_grasped_with_the_gripper_rolled(round_index: int) -> None:
+    world = _bench_world(round_index)
+    try:
+        refusals, down = _first_clear(world, "obj2")
+        rolled = _first_rolled(world, "obj2")
+    finally:
+        world.close()
+    assert down is None and refusals, refusals  # every grasp pointing down is refused, by a neighbour
+    assert all("would hit the banana obj" in r or "cannot reach" in r for r in refusals), refusals
+    assert rolled is not None
+    grasp, _, tilt_deg = rolled
+    assert abs(math.degrees(grasp.roll_rad)) == pytest.approx(20.0) and tilt_deg == pytest.approx(20.0, abs=1.0)
+    assert abs(grasp.slide_m) <= 0.03 and grasp.roll_axis_below_m == pytest.approx(0.008, abs=0.001)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("round_index", [2, 9])
+def test_a_bench_banana_picked_with_the_gripper_rolled_lands_in_the_bowl_and_the_neighbours_stay(
+        round_index: int) -> None:
+    world = _bench_world(round_index, robot_model="yumi")
+    try:
+        start = {o: p.position.copy() for o, p in world.object_poses().items()}
+        held: dict[str, object] = {}
+
+        async def run(robot: SimRobot, clock: SimClock) -> None:
+            await robot.pick(grasp_of(world, "obj2"), release_over(world, "obj0"))
+            held["object"] = robot.held_object()
+            held["tilt_deg"] = math.degrees(tilt_of(world.snapshot.tools[robot.last_arm or "right"]))
+            await robot.drop(release_over(world, "obj0"))
+            await clock.sleep(1.0)
+
+        run_skills(world, run)
+        assert held["object"] == "obj2"
+        assert float(held["tilt_deg"]) == pytest.approx(20.0, abs=2.0)  # lifted as it was grasped, rolled
+        banana, bowl = world.object_frames()["obj2"], world.object_frames()["obj0"]
+        assert np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.08
+        for obj_id, p in world.object_poses().items():
+            if obj_id != "obj2":
+                assert np.linalg.norm(p.position[:2] - start[obj_id][:2]) < 0.005, obj_id
+    finally:
+        world.close()
+
+
+#: A banana between two others, 4.4 and 5 cm centre to centre: the one on its outer side bends the
+#: other way (the two middles closest), the one on its inner side bends with it (as close all along).
+#: No finger fits beside it anywhere along it, pointing down or rolled either way.
+BOXED_IN = {"objects": [
+    {"category": "banana", "position": [0.42, -0.10], "yaw": 0.0},
+    {"category": "banana", "position": [0.42, -0.056], "yaw": 180.0},
+    {"category": "banana", "position": [0.42, -0.15], "yaw": 0.0},
+    {"category": "bowl", "position": [0.45, 0.20]},
+]}
+
+
+@pytest.mark.slow  # about 13 s: every grasp, pointing down and rolled, is screened and refused
+def test_a_banana_boxed_in_by_neighbours_is_refused_in_seconds_with_one_line() -> None:
+    world = _world(BOXED_IN)
+    failure: dict[str, object] = {}
+    try:
+        start = {o: p.position.copy() for o, p in world.object_poses().items()}
+
+        async def run(robot: SimRobot, clock: SimClock) -> None:
+            started = time.perf_counter()
+            with pytest.raises(UnreachableError) as info:
+                await robot.pick(grasp_of(world, "obj0"), release_over(world, "obj3"))
+            failure["wall_s"] = time.perf_counter() - started
+            failure["message"] = str(info.value)
+            assert not robot.is_holding()
+
+        run_skills(world, run)
+        moved = {o: float(np.linalg.norm(p.position[:2] - start[o][:2])) for o, p in world.object_poses().items()}
+    finally:
+        world.close()
+    message = str(failure["message"])
+    assert "\n" not in message and message.startswith("pick: no arm reaches"), message
+    assert "the banana obj1" in message and "rolled up to 20 degrees: no clear grasp" in message, message
+    assert float(failure["wall_s"]) < 30.0
+    assert max(moved.values()) < 0.003  # nothing moved: refused before the arm went anywhere
