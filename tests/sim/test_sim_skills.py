@@ -10,6 +10,7 @@ import pytest
 
 from core.clock import SimClock
 from core.robot import GraspMissedError, ObjectSlippedError, UnreachableError
+from sim.planner import tilt_of
 from sim.robot import PhysicsNotRunningError, SimRobot
 from sim.scene import Scene, default_scene
 from tests.sim.placements import designed_single_banana
@@ -133,20 +134,26 @@ def test_pick_and_drop_succeeds_across_the_workspace(world_factory, side: float,
     assert failures == [], f"{successes}/{len(scenes)} pick-and-drops succeeded; failures: {failures[:3]}"
 
 
-def test_banana_against_the_bowl_rim_is_refused_not_shoved(world_factory) -> None:
-    """The gripper's housing would land on the rim: UnreachableError names the bowl; nothing moves."""
+def test_banana_against_the_bowl_rim_is_picked_with_the_gripper_rolled_not_shoved(world_factory) -> None:
+    """Pointing down, the gripper's housing would land on the rim (refused, naming the bowl, before
+    rolled grasps); rolled 10 or 20 degrees away from it, it clears: the bowl does not move."""
     scene = Scene.from_dict({"objects": [
         {"category": "banana", "position": [0.3441, -0.1161], "yaw": -89.33},
         {"category": "bowl", "position": [0.4694, -0.1309]},
     ]}, check_reach=False)
     world = world_factory(scene)
+    seen: dict[str, object] = {}
 
     async def body(robot: SimRobot, clock: SimClock) -> None:
-        with pytest.raises(UnreachableError, match="hit the bowl"):
-            await robot.pick(grasp_of(world, "obj0"))
+        await robot.pick(grasp_of(world, "obj0"))
+        seen["held"] = robot.held_object()
+        seen["tilt_deg"] = math.degrees(tilt_of(world.snapshot.tools[robot.last_arm or "right"]))
+        seen["bowl_m"] = world.object_poses()["obj1"].position.copy()
 
     run_skills(world, body)
-    assert np.linalg.norm(world.object_poses()["obj1"].position[:2] - np.array([0.4694, -0.1309])) < 0.002
+    assert seen["held"] == "obj0"
+    assert float(seen["tilt_deg"]) > 5.0  # not pointing down: that is where the housing meets the rim
+    assert np.linalg.norm(np.asarray(seen["bowl_m"])[:2] - np.array([0.4694, -0.1309])) < 0.002
 
 
 @pytest.mark.parametrize(("taken", "at_s", "error"), [("obj0", 1.0, None), ("obj1", 3.3, ObjectSlippedError)])
