@@ -13,7 +13,9 @@ the current configuration, and keeps the one closest in joint space.
 
 Approaches and retreats (the last centimetres down to a grasp or a release, and back up) stay
 straight vertical lines solved every ``TOOL_STEP_M``, so the hand never sweeps sideways near the
-objects. Everything here runs on the kinematics worker (it sets joint states of the kinematic
+objects. The one exception is the last resort of a pick, a grasp rolled about the object's long axis
+(``PICK_ROLLS_RAD``): it comes down along its own tilted tool axis (the fingers move in their plane)
+and lifts straight up, still rolled; the carry turns it to pointing down. Everything here runs on the kinematics worker (it sets joint states of the kinematic
 client); raise :class:`~core.robot.UnreachableError` when no plan exists.
 
 :class:`ArmPlanner` knows only the kinematic model; :class:`SkillPlanner` plans the skills' routes

@@ -19,6 +19,11 @@ Grasping closes both fingers (PyBullet ignores ``<mimic>``), requires both to to
 object, then fixes it to the tool (friction grasps are flaky in PyBullet) and verifies the hold
 after the lift: the object must have risen with the gripper and stay between the fingers.
 
+Which grasp: the one asked for, pointing down, with either arm; else the same grasp slid along an
+elongated object; else those grasps with the gripper rolled about its long axis (one finger riding
+over a neighbour's tip); else, for an object no grasp clears (on its side after a slip), its middle
+with the fingers allowed to land on it. Never one that lands on a neighbour: that is refused.
+
 Releasing (drop and place) is gentle: the arm stops over the target, settles, lets go and opens,
 waits until the object has left the fingers, and retreats straight up before going home. A drop
 lowers the held object only as far as its lowest point stays ``drop_clearance_m`` above the rims
