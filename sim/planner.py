@@ -310,10 +310,14 @@ GRASP_CLEARANCE_M = 0.0005
 #: side riding higher (over a neighbour's tip beside the object) and the other lower. Bench c rounds
 #: 2 and 9 of issue 13 (a neighbour's tip under a finger at every slide and yaw pointing down) are
 #: clear rolled 20 degrees, 1.5 to 2.5 cm along the banana; at 25 degrees the lower fingertip meets
-#: the table. Both ways, the smaller roll first, for every slide; each costs an IK per yaw and arm.
+#: the table. Both ways, the smaller roll first; each costs an IK per yaw and arm, so a refusal
+#: (every roll of every slide) screens rolls only every ``PICK_ROLL_SLIDE_STEP_M`` along the object,
+#: at fewer yaws: about 500 IKs, some 5 s.
 PICK_ROLLS_RAD = tuple(sign * math.radians(deg) for deg in (10.0, 20.0) for sign in (1, -1))
 #: The yaw deviations a rolled grasp tries (with the half turn).
-PICK_ROLL_YAW_DEVIATIONS_RAD = (0.0, 0.1, -0.1, 0.2, -0.2)
+PICK_ROLL_YAW_DEVIATIONS_RAD = (0.0, 0.1, -0.1)
+#: Rolled grasps are tried at the slides (``PICK_SLIDES_M``) that are multiples of this, metres.
+PICK_ROLL_SLIDE_STEP_M = 0.005
 #: A rolled gripper's fingertips stay this high above the table, metres (measured on their bounding
 #: boxes, which PyBullet rounds up by about 2 mm: zero leaves that much).
 TABLE_CLEARANCE_M = 0.0
@@ -446,8 +450,9 @@ class SkillPlanner:
         return out
 
     def rolled_candidates(self, target: np.ndarray, grasps: list[GraspCandidate]) -> list[GraspCandidate]:
-        """Every grasp of ``grasps`` rolled by each of ``PICK_ROLLS_RAD`` (see there), about the grasped
-        object's centre line; none for an object that does not slide (round ones: no long axis)."""
+        """The grasps of ``grasps`` slid a multiple of ``PICK_ROLL_SLIDE_STEP_M``, each rolled by each of
+        ``PICK_ROLLS_RAD`` (see there) about the grasped object's centre line; none for an object that
+        does not slide (round ones: no long axis)."""
         near = self._grasped(np.asarray(target, dtype=float))
         if not near:
             return []
@@ -456,7 +461,8 @@ class SkillPlanner:
             return []
         axis_z = float(self.world.object_frames()[near[0]].position[2]) - spec.height_m / 2
         return [GraspCandidate(g.position_m, g.yaw_rad, g.slide_m, roll, max(0.0, float(g.position_m[2]) - axis_z))
-                for g in grasps for roll in PICK_ROLLS_RAD]
+                for g in grasps if abs(math.remainder(g.slide_m, PICK_ROLL_SLIDE_STEP_M)) < 1e-6
+                for roll in PICK_ROLLS_RAD]
 
     def touching_at(self, target: np.ndarray) -> frozenset[str]:
         """What the fingers may touch when they close at ``target`` (see :meth:`plan_pick`)."""

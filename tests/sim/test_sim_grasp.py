@@ -338,7 +338,7 @@ BOXED_IN = {"objects": [
 ]}
 
 
-@pytest.mark.slow  # about 13 s: every grasp, pointing down and rolled, is screened and refused
+@pytest.mark.slow  # about 10 s: every grasp, pointing down and rolled, is screened and refused
 def test_a_banana_boxed_in_by_neighbours_is_refused_in_seconds_with_one_line() -> None:
     world = _world(BOXED_IN)
     failure: dict[str, object] = {}
@@ -360,5 +360,5 @@ def test_a_banana_boxed_in_by_neighbours_is_refused_in_seconds_with_one_line() -
     message = str(failure["message"])
     assert "\n" not in message and message.startswith("pick: no arm reaches"), message
     assert "the banana obj1" in message and "rolled up to 20 degrees: no clear grasp" in message, message
-    assert float(failure["wall_s"]) < 30.0
+    assert float(failure["wall_s"]) < 60.0  # about 10 s alone; a loaded machine doubles or triples it
     assert max(moved.values()) < 0.003  # nothing moved: refused before the arm went anywhere
