@@ -633,19 +633,32 @@ class SkillPlanner:
                     log.debug("%s arm, rolled: %s; trying a straight line", arm, exc)
                     across = planner.line(arm, q0, [start], orientation=bottom.orientation)
                     q_top = across[-1]
-                fast = planner.line(arm, q_top, [approach])
-                slow = planner.line(arm, fast[-1], [bottom.position.copy()])
-                self._check_clear(arm, fast + slow, held | touching, where)
-                self._check_fingers_around(arm, fast + slow, grasped, where)
+                fast, slow = self._down_checked(planner, arm, q_top, approach, bottom.position.copy(), held | touching,
+                                                grasped, where)
                 self._check_table(arm, slow, where)
                 self._check_clear(arm, across, held, "on the way across")
             except UnreachableError as exc:
                 log.debug("%s arm, rolled grasp at yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
                 last = str(exc)
                 continue
-            return segments + [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
-                               self._segment(arm, slow, s.approach_speed_m_s)]
+            return segments + self._across_and_down(arm, across, fast, slow)
         raise UnreachableError(last)
+
+    def _down_checked(self, planner: ArmPlanner, arm: str, q_top: Config, approach: np.ndarray, bottom: np.ndarray,
+                      may_touch: frozenset[str], grasped: frozenset[str], where: str) -> tuple[list[Config], list[Config]]:
+        """The way down from ``q_top``: fast to ``approach``, slow to ``bottom``; clear of all but ``may_touch``,
+        the open fingers around ``grasped``, or :class:`UnreachableError` naming ``where``."""
+        fast = planner.line(arm, q_top, [approach])
+        slow = planner.line(arm, fast[-1], [bottom])
+        self._check_clear(arm, fast + slow, may_touch, where)
+        self._check_fingers_around(arm, fast + slow, grasped, where)
+        return fast, slow
+
+    def _across_and_down(self, arm: str, across: list[Config], fast: list[Config], slow: list[Config]) -> list[Segment]:
+        """A descent's segments: across and the fast part down at tool speed, the last part at approach speed."""
+        s = self.settings
+        return [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
+                self._segment(arm, slow, s.approach_speed_m_s)]
 
     def plan_descent(self, arm: str, target: np.ndarray, yaws: list[float], travel_z: float,
                      hang_m: float = 0.0, touching: frozenset[str] = frozenset(),
@@ -670,27 +683,23 @@ class SkillPlanner:
         last = f"the {arm} arm cannot reach above ({target[0]:.3f}, {target[1]:.3f}) pointing down"
         for yaw, sol in candidates:
             try:
-                fast = planner.line(arm, sol.q, [np.array([target[0], target[1], approach_z])])
-                slow = planner.line(arm, fast[-1], [target.copy()])
                 down = f"going down to ({target[0]:.3f}, {target[1]:.3f})"
-                self._check_clear(arm, fast + slow, held | touching, down)
-                self._check_fingers_around(arm, fast + slow, grasped, down)
+                approach = np.array([target[0], target[1], approach_z])
+                fast, slow = self._down_checked(planner, arm, sol.q, approach, target.copy(), held | touching, grasped,
+                                                down)
                 try:
                     across = planner.joint_path(arm, q0, sol.q, self._corridor(travel_z, hang_m))
                 except UnreachableError as exc:  # a straight line across, and down from where it ends
                     log.debug("%s arm, yaw %.0f deg: %s; trying a straight line", arm, math.degrees(yaw), exc)
                     across = planner.line(arm, q0, [above], orientation=down_pose(above, yaw).orientation)
-                    fast = planner.line(arm, across[-1], [np.array([target[0], target[1], approach_z])])
-                    slow = planner.line(arm, fast[-1], [target.copy()])
-                    self._check_clear(arm, fast + slow, held | touching, down)
-                    self._check_fingers_around(arm, fast + slow, grasped, down)
+                    fast, slow = self._down_checked(planner, arm, across[-1], approach, target.copy(), held | touching,
+                                                    grasped, down)
                 self._check_clear(arm, across, held, "on the way across")
             except UnreachableError as exc:
                 log.debug("%s arm, yaw %.0f deg: %s", arm, math.degrees(yaw), exc)
                 last = str(exc)
                 continue
-            return segments + [self._segment(arm, across, s.tool_speed_m_s), self._segment(arm, fast, s.tool_speed_m_s),
-                               self._segment(arm, slow, s.approach_speed_m_s)]
+            return segments + self._across_and_down(arm, across, fast, slow)
         raise UnreachableError(last)
 
     def plan_home(self, arm: str) -> list[Segment]:
