@@ -81,8 +81,8 @@ say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 jobs="${CLARIFY_BT_TEST_JOBS:-$(( $(nproc) + 1 ))}"
 say "the tests, fast and slow, on $jobs workers (plain pytest runs the fast ones only: -m 'not slow')"
 "$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not window" -q "$@"
-# PyBullet's window tests (marker "window": those using the xvfb fixture) run alone, so the window keeps its
-# frame rate: beside other workers the lead-through's key taps (xdotool) were missed, and a watched demo
-# ran in slow motion (150 s instead of 55).
+# PyBullet's window tests played by xdotool (marker "window": those using the xvfb fixture) run alone, so the
+# window keeps its frame rate: beside other workers the lead-through's key taps were missed. The window tests
+# on simulated time (a scripted lead-through, the watched demo: slower beside others, the same run) go above.
 say "the tests in PyBullet's window, alone"
 "$venv/bin/python" -m pytest -m window -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }

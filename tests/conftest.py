@@ -67,6 +67,7 @@ def xvfb(monkeypatch: pytest.MonkeyPatch) -> Iterator[str]:
 #: collected first so that pytest-xdist, which hands tests out round-robin in collection order, starts them on
 #: different workers at the beginning instead of leaving one worker alone with a long test at the end.
 LONG_FIRST = (
+    "tests/agent/test_gui_run.py::test_demo_in_the_window_finishes_the_task",
     "tests/agent/disambiguation/test_relations_models.py::test_full_training_reaches_95_percent_agreement",
     "tests/sim/test_sim_skills.py::test_pick_and_drop_succeeds_across_the_workspace",
     "tests/sim/test_sim_transport.py::test_carrying_across_the_table_lands_in_the_bowl",
@@ -101,8 +102,8 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
 
     A test that opens PyBullet's window (it uses the ``xvfb`` fixture) is marked ``window``: the test
     command runs those alone, so the window keeps its frame rate for a person's mouse and keys
-    (xdotool) or a run paced to the wall clock. One marked ``window_on_simulated_time`` needs no frame
-    rate (simulated time, scripted input) and runs with the others, where a second core is busy.
+    (xdotool). One marked ``window_on_simulated_time`` needs no frame rate (simulated time, paced or
+    not, and a scripted person) and runs with the others, where a second core is busy.
     """
     for item in items:
         if "xvfb" in getattr(item, "fixturenames", ()) and item.get_closest_marker("window_on_simulated_time") is None:

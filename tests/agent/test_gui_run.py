@@ -32,6 +32,7 @@ def _outcome(proc: subprocess.Popen[str], cwd: Path) -> tuple[str, float, float]
 
 
 @pytest.mark.slow
+@pytest.mark.window_on_simulated_time  # paced simulated time: a slow window slows it down, the run stays the same
 def test_demo_in_the_window_finishes_the_task(xvfb: str, tmp_path: Path) -> None:
     # The headless run to compare with goes at the same time, on the core the window leaves idle.
     headless_dir, watched_dir = tmp_path / "headless", tmp_path / "watched"
