@@ -15,8 +15,9 @@ Approaches and retreats (the last centimetres down to a grasp or a release, and 
 straight vertical lines solved every ``TOOL_STEP_M``, so the hand never sweeps sideways near the
 objects. The one exception is the last resort of a pick, a grasp rolled about the object's long axis
 (``PICK_ROLLS_RAD``): it comes down along its own tilted tool axis (the fingers move in their plane)
-and lifts straight up, still rolled; the carry turns it to pointing down. Everything here runs on the kinematics worker (it sets joint states of the kinematic
-client); raise :class:`~core.robot.UnreachableError` when no plan exists.
+and lifts straight up, still rolled; the carry turns it to pointing down. Everything here runs on
+the kinematics worker (it sets joint states of the kinematic client); raise
+:class:`~core.robot.UnreachableError` when no plan exists.
 
 :class:`ArmPlanner` knows only the kinematic model; :class:`SkillPlanner` plans the skills' routes
 in a world (its objects, the arms' cached state), which :mod:`sim.skills` streams.
@@ -121,11 +122,12 @@ class ArmPlanner:
         return self.model.solve(arm, pose, seed=seed, rng=self.rng, restarts=restarts,
                                 rest=HOME_Q[arm] if lean_home else None)
 
-    def solve(self, arm: str, pose: Pose, seed: Config, restarts: int = 2) -> IkSolution | None:
-        """IK seeded from ``seed`` first (the nearest solution), then random restarts; None if unreached."""
-        sol = self._ik(arm, pose, seed, 0)
+    def solve(self, arm: str, pose: Pose, seed: Config, restarts: int = 2, lean_home: bool = False) -> IkSolution | None:
+        """IK seeded from ``seed`` first (the nearest solution), then random restarts; None if unreached.
+        ``lean_home``: a key pose (see :meth:`_ik`)."""
+        sol = self._ik(arm, pose, seed, 0, lean_home)
         if not reached(sol) and restarts > 0:
-            sol = self._ik(arm, pose, seed, restarts)
+            sol = self._ik(arm, pose, seed, restarts, lean_home)
         return sol if reached(sol) else None
 
     def solve_down(self, arm: str, position: np.ndarray, yaws: Sequence[float], seed: Config,
@@ -543,21 +545,33 @@ class SkillPlanner:
             if all(abs(math.remainder(yaw - other, 2 * math.pi)) > 1e-6 for other in distinct):
                 distinct.append(yaw)
         for yaw in distinct:
-            sol = planner.solve(arm, down_pose(target, yaw), planner.home_turned(arm, yaw), restarts=0)
-            if sol is None:
-                continue
-            try:
-                self._check_clear(arm, [sol.q], ignore, where)
-                self._check_fingers_around(arm, [sol.q], grasped, where)
-            except UnreachableError as exc:
-                first = first or exc
-                continue
-            return
+            q, blocked = self._clear_bottom(planner, arm, down_pose(target, yaw), yaw, ignore, grasped, where)
+            first = first or blocked
+            if q is not None:
+                return
         if first is not None:
             raise first
         if require_reach:
             raise UnreachableError(f"the {arm} arm cannot reach ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) "
                                    "pointing down from its home posture")
+
+    def _clear_bottom(self, planner: ArmPlanner, arm: str, pose: Pose, yaw: float, ignore: frozenset[str],
+                      grasped: frozenset[str], where: str, table: bool = False) -> tuple[Config | None, UnreachableError | None]:
+        """One bottom of a screen: one IK from the home posture turned to ``yaw``, then the checks
+        (clear of all but ``ignore``, the open fingers around ``grasped``, and with ``table`` the
+        fingertips above the table). (joints, None) when clear; (None, why) when blocked; (None, None)
+        when not reached."""
+        sol = planner.solve(arm, pose, planner.home_turned(arm, yaw), restarts=0)
+        if sol is None:
+            return None, None
+        try:
+            self._check_clear(arm, [sol.q], ignore, where)
+            self._check_fingers_around(arm, [sol.q], grasped, where)
+            if table:
+                self._check_table(arm, [sol.q], where)
+        except UnreachableError as exc:
+            return None, exc
+        return sol.q, None
 
     def _check_table(self, arm: str, waypoints: list[Config], where: str) -> None:
         """Raise UnreachableError when a fingertip would go below ``TABLE_CLEARANCE_M`` on ``waypoints``."""
@@ -578,17 +592,10 @@ class SkillPlanner:
         for dev in PICK_ROLL_YAW_DEVIATIONS_RAD:
             for turn in (0.0, math.pi):
                 pose = grasp_pose(target, yaw + dev + turn, roll_rad, axis_below_m)
-                sol = planner.solve(arm, pose, planner.home_turned(arm, yaw + dev + turn), restarts=0)
-                if sol is None:
-                    continue
-                try:
-                    self._check_clear(arm, [sol.q], ignore, where)
-                    self._check_fingers_around(arm, [sol.q], grasped, where)
-                    self._check_table(arm, [sol.q], where)
-                except UnreachableError as exc:
-                    first = first or exc
-                    continue
-                clear.append((yaw + dev + turn, pose, sol.q))
+                q, blocked = self._clear_bottom(planner, arm, pose, yaw + dev + turn, ignore, grasped, where, table=True)
+                first = first or blocked
+                if q is not None:
+                    clear.append((yaw + dev + turn, pose, q))
         if clear:
             return clear
         raise first or UnreachableError(f"the {arm} arm cannot reach ({target[0]:.3f}, {target[1]:.3f}) "
@@ -619,9 +626,8 @@ class SkillPlanner:
             try:
                 key: IkSolution | None = None
                 for seed in (q0, planner.home_turned(arm, yaw), q_bottom):
-                    sol = planner._ik(arm, Pose(start, bottom.orientation), seed, 0, lean_home=True)
-                    if reached(sol):
-                        key = sol
+                    key = planner.solve(arm, Pose(start, bottom.orientation), seed, restarts=0, lean_home=True)
+                    if key is not None:
                         break
                 if key is None:
                     raise UnreachableError(f"the {arm} arm cannot reach ({start[0]:.3f}, {start[1]:.3f}, "
