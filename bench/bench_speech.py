@@ -203,6 +203,7 @@ async def main_async(args: argparse.Namespace) -> int:
     split = part_clips() if args.parts else []
     rec_voice: dict[tuple[str, str], dict[str, list[int]]] = {}
     human_rows = []
+    people_lat: list[list[str]] = []
     for engine in engines:
         stt = make(engine, args.vosk_model)
         try:
@@ -233,6 +234,12 @@ async def main_async(args: argparse.Namespace) -> int:
                                    ", ".join(false) or "-"])
             if split:
                 split_rows += part_rows(f"{engine}, as shipped", await part_figures(stt, split))
+                people = [read_wav(c.path) for c in split if c.family == "people" and c.part == corpora.HELD_OUT
+                          and c.is_answer]
+                if people:
+                    lat = sorted([await latency(stt, a) for a in people])
+                    people_lat.append([engine, str(len(lat)), f"{statistics.median(lat) * 1000:.0f}",
+                                       f"{lat[int(0.9 * (len(lat) - 1))] * 1000:.0f}", f"{lat[-1] * 1000:.0f}"])
             if voices:
                 got = await intents_of(stt, [v[3] for v in voices])
                 for (voice, _, intent, _), g in zip(voices, got):
@@ -241,6 +248,12 @@ async def main_async(args: argparse.Namespace) -> int:
                     hit[1] += 1
         finally:
             await stt.close()
+        if split and engine == "vosk":  # the second opinion's share of the figures
+            alone = make_recognizer("vosk", args.vosk_model, second_opinion=False)
+            try:
+                split_rows += part_rows("vosk, without the second opinion", await part_figures(alone, split))
+            finally:
+                await alone.close()
         if split and args.baseline:
             free = make_free(engine, args.vosk_model)
             try:
@@ -251,6 +264,9 @@ async def main_async(args: argparse.Namespace) -> int:
     print("## Speed (committed clean recordings, grammar of a left_of question)\n")
     print(table(["engine", "real-time factor", "end-of-speech → intent median ms", "max ms",
                  f"under {LATENCY_GOAL_S} s", "worst loop lag ms (5 ms ticker, 10 s clip)", "ticks"], speed_rows))
+    if people_lat:
+        print("\n## End of speech → intent on real people's held-out answers (streamed in 0.1 s chunks)\n")
+        print(table(["engine", "answers", "median ms", "p90 ms", "max ms"], people_lat))
     print("\n## Intent accuracy on recordings/\n")
     print(table(["engine", "condition", "correct", "accuracy"], acc_rows))
     print("\n## Intent accuracy per voice on recordings/ (committed clips)\n")

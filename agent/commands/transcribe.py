@@ -1,11 +1,12 @@
-"""``clarify-bt transcribe WAV... [--engine vosk|pocketsphinx] [--vosk-model DIR] [--json]``.
+"""``clarify-bt transcribe WAV... [--engine vosk|pocketsphinx] [--vosk-model DIR] [--whisper-model DIR]
+[--no-second-opinion] [--json]``.
 
 Loads the recogniser once, decodes each file against the answer grammar (and, where the engine has
 one, a free-vocabulary pass), and understands it with :func:`agent.disambiguation.intents.understand` (the one
 place answers are understood). ``--json`` prints one object per file per line:
 ``{"file", "text", "intent", "confidence"}`` plus ``engine`` and ``model`` (who decided),
-``decided_by`` (the pass whose reading was taken: ``grammar``, ``free``, or null when nothing was
-taken), ``rejected`` (speech was heard but no answer in it) and ``alternatives`` (every pass's
+``decided_by`` (the pass whose reading was taken: ``grammar``, ``free``, ``whisper`` (vosk's second
+opinion, :mod:`speech.recognizers.second_opinion`), or null when nothing was taken), ``rejected`` (speech was heard but no answer in it) and ``alternatives`` (every pass's
 n-best: ``{"text", "confidence", "pass", "answer"}``), so a user can see why an answer was not
 taken. A bad WAV stops with one line and exit status 2 before anything is decoded.
 """
@@ -26,6 +27,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="auto: vosk when its model is found, else pocketsphinx")
     parser.add_argument("--vosk-model", metavar="DIR", default=None,
                         help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, else ~/.cache/vosk/)")
+    parser.add_argument("--whisper-model", metavar="DIR", default=None,
+                        help="CTranslate2 Whisper folder for vosk's second opinion (else $CLARIFY_BT_WHISPER_MODEL, "
+                             "else the installed Whisper base)")
+    parser.add_argument("--no-second-opinion", dest="second_opinion", action="store_false",
+                        help="vosk decides alone: Whisper is not asked when vosk takes no answer")
     parser.add_argument("--json", action="store_true", help="one JSON object per file per line")
     parser.set_defaults(handler=run)
 
@@ -35,7 +41,7 @@ async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
     from agent.users.voice import expected_phrases_default
     from speech.recognizers import make_recognizer
 
-    stt = make_recognizer(args.engine, args.vosk_model)
+    stt = make_recognizer(args.engine, args.vosk_model, args.whisper_model, args.second_opinion)
     rows = []
     try:
         for path, audio in audios:

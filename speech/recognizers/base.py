@@ -55,6 +55,7 @@ FILLER_WORDS: tuple[str, ...] = (
 #: Passes an engine decodes an utterance with (see :class:`Hypothesis`).
 GRAMMAR_PASS = "grammar"  #: against the expected answers, fillers and (vosk) ``[unk]``
 FREE_PASS = "free"  #: the engine's whole vocabulary and language model
+WHISPER_PASS = "whisper"  #: the second recogniser (:mod:`speech.recognizers.second_opinion`)
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,7 @@ class Hypothesis:
 
     text: str  #: lower-case words as the pass spelled them (fillers and ``[unk]`` included)
     confidence: float  #: 0..1, the pass's posterior of this reading among its n-best
-    source: str  #: GRAMMAR_PASS or FREE_PASS
+    source: str  #: GRAMMAR_PASS, FREE_PASS or WHISPER_PASS
     answer: str = ""  #: the expected phrase this reading is, or contains (homophones normalised)
 
 
@@ -78,7 +79,7 @@ class Recognition:
     engine: str = ""
     audio_s: float = 0.0  #: seconds of audio decoded
     model: str = ""  #: the model that decoded it (a folder name, or the wheel's bundled model)
-    decided_by: str = ""  #: the pass whose reading was taken (GRAMMAR_PASS, FREE_PASS; "" for none)
+    decided_by: str = ""  #: the pass whose reading was taken (GRAMMAR_PASS, FREE_PASS, WHISPER_PASS; "" for none)
     alternatives: tuple[Hypothesis, ...] = ()  #: every pass's n-best, best first within a pass
 
 

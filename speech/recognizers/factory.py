@@ -10,9 +10,13 @@ from __future__ import annotations
 import logging
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from speech.errors import ModelNotFoundError, RecognizerError
 from speech.recognizers.base import SpeechToText
+
+if TYPE_CHECKING:
+    from speech.recognizers.second_opinion import WhisperListener
 
 log = logging.getLogger(__name__)
 
@@ -64,13 +68,20 @@ def find_vosk_model(vosk_model: str | os.PathLike[str] | None = None) -> Path:
                              f"`clarify-bt fetch-model`, or use --engine pocketsphinx")
 
 
-def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | None = None) -> SpeechToText:
+def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | None = None,
+                    whisper_model: str | os.PathLike[str] | None = None, second_opinion: bool = True) -> SpeechToText:
     """A recogniser by name; ``auto`` is vosk when a model is found, else pocketsphinx.
 
+    vosk gets Whisper's second opinion (:mod:`speech.recognizers.second_opinion`) when its model is
+    found (:func:`speech.recognizers.whisper_model.find_whisper_model`) and ``second_opinion`` is on.
     Cheap: models load on the engine thread at the first utterance (or ``await stt.load()``).
     """
     if engine not in ENGINES:
         raise RecognizerError(f"unknown speech engine {engine!r}; choose one of {', '.join(ENGINES)}")
+    if whisper_model:  # asked for by name: a wrong folder is an error whichever engine listens
+        from speech.recognizers.whisper_model import find_whisper_model
+
+        find_whisper_model(whisper_model)
     if engine == "pocketsphinx":
         from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
 
@@ -87,4 +98,15 @@ def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | N
             return PocketSphinxRecognizer()
     from speech.recognizers.vosk_engine import VoskRecognizer
 
-    return VoskRecognizer(path)
+    return VoskRecognizer(path, second_opinion=_whisper_listener(whisper_model) if second_opinion else None)
+
+
+def _whisper_listener(whisper_model: str | os.PathLike[str] | None) -> WhisperListener | None:
+    from speech.recognizers.second_opinion import WhisperListener
+    from speech.recognizers.whisper_model import find_whisper_model
+
+    path = find_whisper_model(whisper_model)
+    if path is None:
+        log.info("no Whisper model installed: vosk decides alone (no second opinion)")
+        return None
+    return WhisperListener(path)

@@ -42,18 +42,18 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 
 # The held-out figures measured with the shipped settings (chosen on the tuning part; ``bench/tune_vosk.py``),
 # 138 answers and 216 non-answers of real people, 54 festival answers.
-#: vosk 125/138 (90.6%; the issue's goal is 97%, NOT reached): every miss is "nothing heard" (no
-#: answer taken), none is another answer; 10 of the 13 are a "no" the grammar reads as its filler
-#: "now" (the rule of ``bench/tune_vosk.py`` took "now" and "low" as fillers for fewer synthetic
-#: non-answers, at 3 real "no"s of the tuning part; it weighs each population's error rate against
-#: its goal, and made the same choice when it counted every clip alike). Looked at once, for the
-#: settings that ship; the per-population cost came after that look (held-out is somewhat
-#: optimistic; the honest estimate is its 2-fold cross-validation by speaker: 187/209 answers,
-#: 4/256 non-answers as yes/no). Before the rule (settings partly chosen on these figures):
-#: 134/138. Untuned free decoding: 117/138.
-VOSK_PEOPLE_RIGHT = 125
+#: vosk 132/138 (95.7%; the issue's goal is 97%, NOT reached), with Whisper's second opinion
+#: (speech.recognizers.second_opinion: asked when vosk heard speech but took no answer; its two
+#: thresholds chosen on the tuning part by ``bench/tune_second_opinion.py``, this figure looked at
+#: once after they were fixed). vosk alone: 125/138, 10 of its 13 misses a "no" the grammar reads as
+#: its filler "now"; Whisper wins back 7 of those "no"s. The 6 misses left are "nothing heard", none
+#: is another answer. vosk alone's honest estimate, its 2-fold cross-validation by speaker
+#: (``bench/tune_vosk.py --cross-validate``): 187/209 answers, 4/256 non-answers as yes/no.
+#: Untuned free decoding: 117/138.
+VOSK_PEOPLE_RIGHT = 132
 #: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no" by the grammar, sure;
-#: a "learn" as "no" by the free pass): the 0.5% goal (at most 1 of 216) is NOT reached. The "learn"
+#: a "learn" as "no" by the free pass): the 0.5% goal (at most 1 of 216) is NOT reached. The second
+#: opinion adds none (it never overrules an answer vosk took, and took no non-answer here). The "learn"
 #: sits on the free pass's threshold (0.5) and vosk's posteriors vary by about 1% from run to run:
 #: ``bench/bench_speech.py`` got 2/216 in its pass.
 VOSK_PEOPLE_AS_YES_NO = 3
