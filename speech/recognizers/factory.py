@@ -10,13 +10,9 @@ from __future__ import annotations
 import logging
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from speech.errors import ModelNotFoundError, RecognizerError
 from speech.recognizers.base import SpeechToText
-
-if TYPE_CHECKING:
-    from speech.recognizers.second_opinion import WhisperListener
 
 log = logging.getLogger(__name__)
 
@@ -72,8 +68,9 @@ def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | N
                     whisper_model: str | os.PathLike[str] | None = None, second_opinion: bool = True) -> SpeechToText:
     """A recogniser by name; ``auto`` is vosk when a model is found, else pocketsphinx.
 
-    vosk gets Whisper's second opinion (:mod:`speech.recognizers.second_opinion`) when its model is
-    found (:func:`speech.recognizers.whisper_model.find_whisper_model`) and ``second_opinion`` is on.
+    An engine with a rule in :data:`speech.recognizers.second_opinion.RULES` gets Whisper's second
+    opinion when its model is found (:func:`speech.recognizers.whisper_model.find_whisper_model`)
+    and ``second_opinion`` is on.
     Cheap: models load on the engine thread at the first utterance (or ``await stt.load()``).
     """
     if engine not in ENGINES:
@@ -85,7 +82,7 @@ def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | N
     if engine == "pocketsphinx":
         from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
 
-        return PocketSphinxRecognizer()
+        return _with_second_opinion(PocketSphinxRecognizer(), whisper_model, second_opinion)
     if engine == "vosk" or vosk_model:
         path = find_vosk_model(vosk_model)
     else:
@@ -95,18 +92,22 @@ def make_recognizer(engine: str = "auto", vosk_model: str | os.PathLike[str] | N
             log.info("%s; using pocketsphinx", exc)
             from speech.recognizers.pocketsphinx_engine import PocketSphinxRecognizer
 
-            return PocketSphinxRecognizer()
+            return _with_second_opinion(PocketSphinxRecognizer(), whisper_model, second_opinion)
     from speech.recognizers.vosk_engine import VoskRecognizer
 
-    return VoskRecognizer(path, second_opinion=_whisper_listener(whisper_model) if second_opinion else None)
+    return _with_second_opinion(VoskRecognizer(path), whisper_model, second_opinion)
 
 
-def _whisper_listener(whisper_model: str | os.PathLike[str] | None) -> WhisperListener | None:
-    from speech.recognizers.second_opinion import WhisperListener
+def _with_second_opinion(engine: SpeechToText, whisper_model: str | os.PathLike[str] | None,
+                         second_opinion: bool) -> SpeechToText:
+    """``engine`` wrapped with Whisper's second opinion, when it has a rule and a model is found."""
+    from speech.recognizers.second_opinion import RULES, SecondOpinionRecognizer, WhisperListener
     from speech.recognizers.whisper_model import find_whisper_model
 
+    if not second_opinion or engine.name not in RULES:
+        return engine
     path = find_whisper_model(whisper_model)
     if path is None:
-        log.info("no Whisper model installed: vosk decides alone (no second opinion)")
-        return None
-    return WhisperListener(path)
+        log.info("no Whisper model installed: %s decides alone (no second opinion)", engine.name)
+        return engine
+    return SecondOpinionRecognizer(engine, WhisperListener(path))

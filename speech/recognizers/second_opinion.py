@@ -1,15 +1,16 @@
-"""A second recogniser for utterances vosk could not place: Whisper (CTranslate2) on the same audio.
+"""A second recogniser for utterances the engine could not place: Whisper (CTranslate2) on the same audio.
 
 Why: the small vosk model loses real people's answers acoustically. On the tuning part, 3 of its
 9 misses were a plain "no" that both of vosk's passes heard as "now"; 2 more came out as the stray
 word "that". No threshold or filler wins those back (``bench/tune_vosk.py``). Whisper, trained on
 far more voices, hears most of them plainly (OpenAI's base model, MIT; see
-:mod:`speech.recognizers.whisper_model`). It is only *asked* when vosk heard speech but took no
-answer from it (:func:`needs_second_opinion`), so a sure vosk answer costs nothing more, and it is
-*believed* only when its whole reading is one of the turn's answer phrases, its mean token
-log-probability is at least :attr:`SecondOpinionRule.min_score` and its no-speech probability
-at most :attr:`SecondOpinionRule.max_no_speech`. So Whisper can win back an answer vosk lost, but
-it can never overrule an answer vosk heard, and it can never turn noise into an answer by
+:mod:`speech.recognizers.whisper_model`). :class:`SecondOpinionRecognizer` wraps an engine: Whisper
+is only *asked* when the engine heard speech but took no answer from it
+(:func:`needs_second_opinion`), so a sure answer costs nothing more, and it is *believed* only
+when its whole reading is one of the turn's answer phrases, its mean token log-probability is at
+least :attr:`SecondOpinionRule.min_score` and its no-speech probability at most
+:attr:`SecondOpinionRule.max_no_speech`. So Whisper can win back an answer the engine lost, but it
+can never overrule an answer the engine heard, and it can never turn noise into an answer by
 inventing one ("Thank you.", "Okay." on silence are not taken: they are no phrase, or unsure).
 
 Why a short window: Whisper's encoder is made for 30 s, and on two cores a 30 s window costs
@@ -18,23 +19,36 @@ plus 0.5 s, at least 3 s: 0.12 s at the median on the tuning part. Short windows
 repeat itself ("Up. Up. Up."), so a reading is taken with its repeats collapsed
 (:func:`collapse_repeats`).
 
-The rule's two thresholds were chosen on the tuning part only (``bench/tune_second_opinion.py``
-prints its grid and exits 1 when the shipped rule is not its choice) and are reported on the
-held-out part (``bench/bench_speech.py``, ``tests/speech/test_speech_held_out.py``).
+Each engine's two thresholds (:data:`RULES`) were chosen on its tuning-part results only
+(``bench/tune_second_opinion.py --engine E`` prints its grid and exits 1 when the shipped rule is
+not its choice) and are reported on the held-out part (``bench/bench_speech.py``,
+``tests/speech/test_speech_held_out.py``).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
-from speech.recognizers.base import WHISPER_PASS, Hypothesis, Recognition, answer_in, normalise_phrase
+from speech.recognizers.base import (
+    END_SILENCE_S,
+    WHISPER_PASS,
+    Hypothesis,
+    Recognition,
+    RecognitionStream,
+    SpeechToText,
+    answer_in,
+    as_pcm16,
+    grammar_phrases,
+    normalise_phrase,
+)
 from speech.recognizers.whisper_features import log_mel
 from speech.wav import SAMPLE_RATE_HZ
 
@@ -183,3 +197,90 @@ class WhisperListener:
     def close(self) -> None:
         self._model = None
         self._tokenizer = None
+
+
+def as_heard(audio: np.ndarray) -> np.ndarray:
+    """A whole recording as a live answer reaches Whisper: with the listener's end-of-utterance
+    quiet after it (``END_SILENCE_S``), as ``VoskRecognizer.transcribe`` gives vosk."""
+    pcm = np.asarray(audio)
+    if pcm.ndim != 1 or pcm.dtype != np.int16 or not len(pcm):
+        return pcm
+    return np.concatenate([pcm, np.zeros(int(END_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
+
+
+@dataclass
+class SecondOpinionStream:
+    """One utterance: the engine's stream, and the audio kept for Whisper."""
+
+    owner: SecondOpinionRecognizer
+    inner: RecognitionStream
+    phrases: list[str]
+    audio: list[np.ndarray] = field(default_factory=list)
+
+    async def feed(self, chunk: np.ndarray) -> Recognition | None:
+        as_pcm16(chunk[:1])  # the engine's own check, before anything is kept
+        if len(chunk):
+            self.audio.append(np.array(chunk, dtype=np.int16))
+        return await self.inner.feed(chunk)
+
+    async def finish(self) -> Recognition:
+        result = await self.inner.finish()
+        if not self.audio or not needs_second_opinion(result, self.phrases):
+            return result
+        return await self.owner.consult(result, np.concatenate(self.audio), self.phrases)
+
+
+class SecondOpinionRecognizer:
+    """Any engine, with Whisper asked when the engine heard speech but took no answer.
+
+    Whisper runs on a worker thread of its own, so the event loop only awaits it. The rule is the
+    engine's (:data:`RULES`): each was chosen on that engine's tuning-part results.
+    """
+
+    def __init__(self, inner: SpeechToText, listener: WhisperListener, rule: SecondOpinionRule | None = None) -> None:
+        self.inner = inner
+        self.listener = listener
+        self.rule = rule or RULES.get(inner.name, SecondOpinionRule())
+        self.name = inner.name
+        self._thread = SingleThreadWorker("whisper")
+
+    async def load(self) -> None:
+        """Load the engine's model and Whisper's now (otherwise the first utterance does)."""
+        load = getattr(self.inner, "load", None)
+        if load is not None:
+            await load()
+        await self._thread.call(self.listener.load_blocking)
+
+    async def open_stream(self, expected_phrases: Sequence[str] = ()) -> SecondOpinionStream:
+        inner = await self.inner.open_stream(expected_phrases)
+        return SecondOpinionStream(self, inner, grammar_phrases(expected_phrases))
+
+    async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
+        result = await self.inner.transcribe(audio, expected_phrases)
+        phrases = grammar_phrases(expected_phrases)
+        if not len(audio) or not needs_second_opinion(result, phrases):
+            return result
+        return await self.consult(result, as_heard(audio), phrases)
+
+    async def consult(self, result: Recognition, audio: np.ndarray, phrases: Sequence[str]) -> Recognition:
+        """``result`` with Whisper's readings, and its answer when :attr:`rule` takes it."""
+        reading = await self._thread.call(self.listener.hear_blocking, audio)
+        return with_second_opinion(result, reading, phrases, self.rule, self.listener.name)
+
+    async def close(self) -> None:
+        await self.inner.close()
+        self._thread.close(wait=False)
+        self.listener.close()
+
+
+#: Each engine's rule, chosen on its own tuning-part results by ``bench/tune_second_opinion.py``.
+#: vosk: see :class:`SecondOpinionRule`. pocketsphinx (Whisper asked on 333 of the 552 tuning clips):
+#: the only cheapest point is min_score -2.0 with no no-speech ceiling (cost 22.43 against
+#: pocketsphinx alone's 36.25; 24.27 with the ceiling at 0.5): the tuning people's answers 77 ->
+#: 99/111, noisy espeak-ng 9 -> 16/18, noisy flite 0 -> 5/12, clean espeak-ng and flite 35 -> 36/36
+#: and 17 -> 18/18; but 2 more non-answers taken as yes or no (14 -> 16/357), and still 3 answers
+#: taken as another (pocketsphinx's own, which the second opinion never overrules).
+RULES: dict[str, SecondOpinionRule] = {
+    "vosk": SecondOpinionRule(min_score=-2.0, max_no_speech=0.5),
+    "pocketsphinx": SecondOpinionRule(min_score=-2.0, max_no_speech=1.0),
+}

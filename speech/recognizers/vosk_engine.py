@@ -56,12 +56,6 @@ from speech.recognizers.base import (
     grammar_phrases,
     transcribe_by_stream,
 )
-from speech.recognizers.second_opinion import (
-    SecondOpinionRule,
-    WhisperListener,
-    needs_second_opinion,
-    with_second_opinion,
-)
 from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
@@ -387,13 +381,10 @@ class VoskStream:
         self._grammar_results: list[dict[str, Any]] = []  # segments vosk closed (at an inner pause)
         self._free_results: list[dict[str, Any]] = []
         self._audio: list[bytes] = []  # what the free pass decodes at the end, if it is needed
-        self._utterance: list[np.ndarray] = []  # what the second opinion hears, if there is one
         self._samples = 0
         self._last_partial = ""
 
     def _feed_blocking(self, chunk: np.ndarray) -> Recognition | None:
-        if self._engine.second_opinion is not None and len(chunk):
-            self._utterance.append(np.array(chunk, dtype=np.int16))
         for start in range(0, max(len(chunk), 1), CHUNK_SAMPLES):
             piece = chunk[start:start + CHUNK_SAMPLES]
             if len(piece) == 0:
@@ -436,9 +427,6 @@ class VoskStream:
                       self._engine.model_name, self._samples / SAMPLE_RATE_HZ)
 
     def _finish_blocking(self) -> Recognition:
-        return self._consult_blocking(self._vosk_finish_blocking())
-
-    def _vosk_finish_blocking(self) -> Recognition:
         if self._rec is None:
             self._free_results.append(json.loads(self._free.FinalResult()))
             return decide([], self._free_results, None, self._engine.decision, self._engine.model_name,
@@ -455,18 +443,6 @@ class VoskStream:
         self._free_results.append(json.loads(free.FinalResult()))
         return self._decide()
 
-    def _consult_blocking(self, result: Recognition) -> Recognition:
-        """``result``, or Whisper's answer when vosk heard speech but took none (see
-        :mod:`speech.recognizers.second_opinion`)."""
-        listener = self._engine.second_opinion
-        if listener is None or self._grammar is None or not self._utterance:
-            return result
-        phrases = sorted(self._grammar.phrases)
-        if not needs_second_opinion(result, phrases):
-            return result
-        reading = listener.hear_blocking(np.concatenate(self._utterance))
-        return with_second_opinion(result, reading, phrases, self._engine.second_opinion_rule, listener.name)
-
     async def feed(self, chunk: np.ndarray) -> Recognition | None:
         as_pcm16(chunk[:1])  # validate on the caller's side, before the thread
         if self._beside is None:
@@ -480,7 +456,7 @@ class VoskStream:
             return await self._engine._thread.call(self._finish_blocking)
         await asyncio.gather(self._engine._thread.call(self._grammar_final_blocking),
                              self._engine._free_thread.call(self._beside_final_blocking))
-        return await self._engine._thread.call(self._consult_blocking, self._decide())
+        return self._decide()  # a pure function of both passes' results: well under a millisecond
 
 
 def _answer_confidence(words: Sequence[tuple[str, float]], answer: str) -> float:
@@ -497,23 +473,18 @@ class VoskRecognizer:
 
     ``free_vocabulary=True`` decodes with the free pass alone (no grammar); ``two_pass=False``
     with the grammar alone (the decoding before the free pass was added, for comparison).
-    ``second_opinion``: the Whisper listener asked when vosk heard speech but took no answer
-    (:mod:`speech.recognizers.second_opinion`; None: vosk alone). It runs on the engine's thread.
     """
 
     name = "vosk"
 
     def __init__(self, model_path: str | Path, free_vocabulary: bool = False,
                  fillers: Sequence[str] = VOSK_FILLER_WORDS, two_pass: bool = True,
-                 decision: VoskDecision | None = None, second_opinion: WhisperListener | None = None,
-                 second_opinion_rule: SecondOpinionRule | None = None) -> None:
+                 decision: VoskDecision | None = None) -> None:
         self.model_path = Path(model_path)
         self.model_name = self.model_path.name
         self.free_vocabulary = free_vocabulary
         self.two_pass = two_pass
         self.decision = decision or VoskDecision()
-        self.second_opinion = None if free_vocabulary else second_opinion
-        self.second_opinion_rule = second_opinion_rule or SecondOpinionRule()
         self._fillers = tuple(fillers)
         self._grammars: dict[tuple[str, ...], Grammar] = {}
         self._thread = SingleThreadWorker("vosk")
@@ -532,14 +503,9 @@ class VoskRecognizer:
             log.info("vosk model loaded from %s", self.model_path)
         return self._model
 
-    def _load_blocking(self) -> None:
-        self._model_blocking()
-        if self.second_opinion is not None:
-            self.second_opinion.load_blocking()
-
     async def load(self) -> None:
-        """Load the models now (otherwise the first utterance does)."""
-        await self._thread.call(self._load_blocking)
+        """Load the model now (otherwise the first utterance does)."""
+        await self._thread.call(self._model_blocking)
 
     def grammar(self, expected_phrases: Sequence[str]) -> Grammar:
         """The grammar vosk gets: known-word phrases, fillers and ``[unk]`` (needs the model loaded)."""
@@ -603,5 +569,3 @@ class VoskRecognizer:
         self._thread.close(wait=False)
         self._free_thread.close(wait=False)
         self._model = None
-        if self.second_opinion is not None:
-            self.second_opinion.close()

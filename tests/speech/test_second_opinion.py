@@ -1,4 +1,4 @@
-"""vosk's second opinion: Whisper asked when vosk heard speech but took no answer, believed only sure and whole.
+"""The second opinion: Whisper asked when the engine heard speech but took no answer, believed only sure and whole.
 
 The rule and its parts run without any model; the tests with Whisper need its model installed (the
 project's dependencies install it) and skip saying so otherwise; those with real people's clips need
@@ -218,3 +218,45 @@ def test_a_sure_vosk_answer_is_never_sent_to_whisper() -> None:
     got = asyncio.run(run())
     assert got.text == "no" and got.decided_by == GRAMMAR_PASS
     assert not [h for h in got.alternatives if h.source == WHISPER_PASS]
+
+
+@needs_whisper
+@needs_vosk
+@pytest.mark.skipif(not LOST_NO.is_file(), reason=f"Speech Commands clip not at {LOST_NO}")
+def test_a_streamed_answer_gets_the_same_second_opinion() -> None:
+    """The live path (chunks as the microphone delivers them, then the listener's quiet) decides as
+    a whole recording does."""
+    from speech.recognizers import make_recognizer
+    from speech.recognizers.base import CHUNK_SAMPLES
+    from speech.recognizers.second_opinion import as_heard
+
+    async def streamed() -> Recognition:
+        stt = make_recognizer("vosk", VOSK_MODEL)
+        try:
+            stream = await stt.open_stream(PHRASES)
+            audio = as_heard(read_wav(LOST_NO))
+            for start in range(0, len(audio), CHUNK_SAMPLES):
+                await stream.feed(audio[start:start + CHUNK_SAMPLES])
+            return await stream.finish()
+        finally:
+            await stt.close()
+
+    got = asyncio.run(streamed())
+    assert (got.text, got.decided_by) == ("no", WHISPER_PASS)
+
+
+@needs_whisper
+@needs_vosk
+@pytest.mark.skipif(not LOST_NO.is_file(), reason=f"Speech Commands clip not at {LOST_NO}")
+def test_transcribe_json_shows_whisper_decided_and_without_it_why_nothing_was_taken() -> None:
+    import json
+
+    helped = clarify("transcribe", "--engine", "vosk", "--vosk-model", str(VOSK_MODEL), "--json", str(LOST_NO))
+    alone = clarify("transcribe", "--engine", "vosk", "--vosk-model", str(VOSK_MODEL), "--no-second-opinion",
+                    "--json", str(LOST_NO))
+    assert helped.returncode == alone.returncode == 0, helped.stderr + alone.stderr
+    got, without = json.loads(helped.stdout), json.loads(alone.stdout)
+    assert (got["text"], got["intent"], got["decided_by"], got["model"]) == ("no", "no", "whisper", "whisper-base-ct2")
+    assert {a["pass"] for a in got["alternatives"]} >= {"grammar", "whisper"}
+    assert (without["intent"], without["decided_by"], without["rejected"]) == ("none", None, True)
+    assert "whisper" not in {a["pass"] for a in without["alternatives"]}

@@ -57,11 +57,15 @@ VOSK_PEOPLE_RIGHT = 132
 #: sits on the free pass's threshold (0.5) and vosk's posteriors vary by about 1% from run to run:
 #: ``bench/bench_speech.py`` got 2/216 in its pass.
 VOSK_PEOPLE_AS_YES_NO = 3
-#: pocketsphinx 86/138 (62.3%); its untuned free decoding 75/138.
-POCKETSPHINX_PEOPLE_RIGHT = 86
-#: pocketsphinx 3/216 (1.4%; "stop", "happy", "tree" as yes): the 0.5% goal is NOT reached.
-POCKETSPHINX_PEOPLE_AS_YES_NO = 3
-#: pocketsphinx 53/54 festival answers; its untuned free decoding 46/54.
+#: pocketsphinx 113/138 (81.9%) with Whisper's second opinion (its rule chosen on pocketsphinx's
+#: tuning-part results by ``bench/tune_second_opinion.py --engine pocketsphinx``; looked at once,
+#: after). pocketsphinx alone 86/138; its untuned free decoding 75/138.
+POCKETSPHINX_PEOPLE_RIGHT = 113
+#: pocketsphinx 5/216 (2.3%; "stop", "happy", "tree" as yes by pocketsphinx itself, "off" and "down"
+#: as yes by Whisper): the 0.5% goal is NOT reached. Alone: 3/216. The second opinion's rule made
+#: this trade on the tuning part too (2 more non-answers for 22 more real answers, 14 -> 16/357).
+POCKETSPHINX_PEOPLE_AS_YES_NO = 5
+#: pocketsphinx 53/54 festival answers, with the second opinion or without; its untuned free decoding 46/54.
 POCKETSPHINX_FESTIVAL_RIGHT = 53
 
 
