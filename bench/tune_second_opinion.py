@@ -118,6 +118,45 @@ def choose(rows: list[dict[str, Any]], phrases: list[str]) -> tuple[SecondOpinio
     return chosen, costed
 
 
+def cross_validate(engine_name: str, vosk_model: Path, listener: WhisperListener, phrases: list[str],
+                   rows: list[dict[str, Any]], cache: Path) -> None:
+    """2-fold cross-validation by speaker over the dev set, as ``bench/tune_vosk.py --cross-validate``:
+    the rule chosen on the synthetic rows and one half's people, reported on the other half's people.
+
+    It decodes the dev set's HELD-OUT speakers, so it is for after the shipped rule is fixed (the
+    fold tuned on them changes nothing shipped)."""
+    held = [(c, "clean") for c in corpora.people_clips(tune_vosk.DATASETS)
+            if c.part == corpora.HELD_OUT and c.source == corpora.DEV_SET]
+    cached = json.loads(cache.read_text(encoding="utf-8")) if cache.is_file() else {}
+    if cached.get("version") == CACHE_VERSION and cached.get("engine") == engine_name and \
+            [r["path"] for r in cached["rows"]] == [str(c.path) for c, _ in held]:
+        held_rows = cached["rows"]
+    else:
+        engine = make_recognizer(engine_name, vosk_model if engine_name == "vosk" else None, second_opinion=False)
+        held_rows = decode(engine, listener, phrases, held)
+        cache.write_text(json.dumps({"version": CACHE_VERSION, "engine": engine_name, "rows": held_rows}), encoding="utf-8")
+    synthetic = [r for r in rows if r["family"] != "people"]
+    halves = {"A (tuning speakers)": [r for r in rows if r["family"] == "people" and f"/{corpora.DEV_SET}/" in r["path"]],
+              "B (held-out speakers)": held_rows}
+    print("\n## 2-fold cross-validation by speaker over the dev set (the same rule, synthetic rows in every fold)\n")
+    print("| tuned on | chosen (min_score, max_no_speech) | reported on | answers right | answers wrong "
+          "| non-answers as yes/no |\n|---|---|---|---|---|---|")
+    total: Counter[str] = Counter()
+    for tune_on, test_on in (tuple(halves), tuple(reversed(halves))):
+        chosen, _ = choose(synthetic + halves[tune_on], phrases)
+        got = figures(halves[test_on], phrases, chosen)
+        total.update(got)
+        wrong = got["real people's answers wrong"]
+        print(f"| {tune_on} | {chosen.min_score:g}, {chosen.max_no_speech:g} | {test_on} | "
+              f"{got['people right']}/{got['people answers']} | {wrong} | "
+              f"{got['non-answers as yes/no']}/{got['non-answers']} |")
+    right, answers = total["people right"], total["people answers"]
+    taken, non = total["non-answers as yes/no"], total["non-answers"]
+    wrong = total["real people's answers wrong"]
+    print(f"| both folds | | every dev speaker once | {right}/{answers} ({100 * right / max(1, answers):.1f} %) | "
+          f"{wrong} | {taken}/{non} ({100 * taken / max(1, non):.1f} %) |")
+
+
 def line(label: str, got: Counter[str]) -> str:
     families = sorted(k[:-len(" answers")] for k in got if k.endswith(" answers") and not k.startswith(("real", "synth")))
     answers = ", ".join(f"{f} {got[f + ' right']}/{got[f + ' answers']}" for f in families)
@@ -131,6 +170,9 @@ def main() -> int:
     parser.add_argument("--engine", choices=("vosk", "pocketsphinx"), default="vosk")
     parser.add_argument("--vosk-model", type=Path, default=tune_vosk.DEFAULT_VOSK)
     parser.add_argument("--whisper-model", type=Path, default=None)
+    parser.add_argument("--cross-validate", action="store_true",
+                        help="also the 2-fold cross-validation by speaker over the dev set (decodes held-out "
+                             "speakers: only once the shipped rule is fixed)")
     parser.add_argument("--cache", type=Path, default=None,
                         help="where the tuning part's decodings are kept (default: /tmp, one file per engine)")
     args = parser.parse_args()
@@ -171,10 +213,13 @@ def main() -> int:
         print(f"tune_second_opinion: {args.engine} ships no second opinion (no rule in RULES)", file=sys.stderr)
         return 1
     print(line(f"shipped {shipped}", figures(rows, phrases, shipped)))
-    if chosen != shipped:
+    ok = chosen == shipped
+    if not ok:
         print(f"tune_second_opinion: {args.engine}'s shipped SecondOpinionRule is not the rule's choice", file=sys.stderr)
-        return 1
-    return 0
+    if args.cross_validate:
+        cross_validate(args.engine, args.vosk_model, WhisperListener(whisper), phrases, rows,
+                       cache.with_name(cache.stem.replace("-tuning", "") + "-cv-held-out.json"))
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
