@@ -81,9 +81,12 @@ ROOM_SILENCE_S = 0.3
 
 
 def engine_label(stt: SpeechToText) -> str:
-    """Which recogniser (and model) decides, as transcripts and reports name it."""
+    """Which recogniser (and model) decides, as transcripts and reports name it; with the Whisper
+    model of its second opinion when it has one."""
     model = getattr(stt, "model_path", None)
-    return f"{stt.name} ({Path(model).name})" if model else stt.name
+    label = f"{stt.name} ({Path(model).name})" if model else stt.name
+    listener = getattr(stt, "listener", None)
+    return f"{label}, second opinion {listener.name}" if listener is not None else label
 
 
 def decided_by(stt: SpeechToText, recognition: Recognition) -> str:

@@ -244,6 +244,12 @@ class SecondOpinionRecognizer:
         self.name = inner.name
         self._thread = SingleThreadWorker("whisper")
 
+    def __getattr__(self, name: str) -> Any:
+        """The engine's own attributes (``model_path``, ``decision`` ...) read through the wrapper."""
+        if name == "inner":  # not set yet (copying, unpickling): no recursion
+            raise AttributeError(name)
+        return getattr(self.inner, name)
+
     async def load(self) -> None:
         """Load the engine's model and Whisper's now (otherwise the first utterance does)."""
         load = getattr(self.inner, "load", None)
