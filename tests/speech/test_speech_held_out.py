@@ -59,7 +59,7 @@ VOSK_PEOPLE_RIGHT = 132
 VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 113/138 (81.9%) with Whisper's second opinion (its rule chosen on pocketsphinx's
 #: tuning-part results by ``bench/tune_second_opinion.py --engine pocketsphinx``; looked at once,
-#: after). pocketsphinx alone 86/138; its untuned free decoding 75/138.
+#: after). pocketsphinx alone 86/138; its untuned free decoding 78/138 (bench_speech.py).
 POCKETSPHINX_PEOPLE_RIGHT = 113
 #: pocketsphinx 5/216 (2.3%; "stop", "happy", "tree" as yes by pocketsphinx itself, "off" and "down"
 #: as yes by Whisper): the 0.5% goal is NOT reached. Alone: 3/216. The second opinion's rule made
