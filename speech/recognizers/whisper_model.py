@@ -119,4 +119,9 @@ def find_whisper_model(whisper_model: str | os.PathLike[str] | None = None) -> P
     parts = installed_parts()
     if parts is None:
         return None
-    return join_parts(parts, whisper_cache_dir())
+    target = whisper_cache_dir()
+    try:
+        return join_parts(parts, target)
+    except OSError as exc:
+        raise WhisperModelError(f"could not join the installed Whisper model into {target} ({exc.strerror or exc}); "
+                                f"set XDG_CACHE_HOME to a folder you may write, or ${WHISPER_MODEL_ENV}") from exc

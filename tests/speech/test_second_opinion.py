@@ -154,6 +154,17 @@ def test_an_explicit_folder_must_be_a_model(tmp_path: Path, monkeypatch: pytest.
     assert find_whisper_model() == tmp_path
 
 
+def test_a_cache_that_cannot_be_written_is_one_clear_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    parts = _parts(tmp_path, (b"a", b"b"))
+    blocker = tmp_path / "not-a-folder"
+    blocker.write_text("x", encoding="utf-8")
+    monkeypatch.delenv(WHISPER_MODEL_ENV, raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", os.fspath(blocker))  # a file where the cache folder would go
+    monkeypatch.setattr("speech.recognizers.whisper_model.installed_parts", lambda: parts)
+    with pytest.raises(WhisperModelError, match="could not join the installed Whisper model"):
+        find_whisper_model()
+
+
 def test_no_model_installed_means_vosk_alone(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.delenv(WHISPER_MODEL_ENV, raising=False)
     monkeypatch.setattr("speech.recognizers.whisper_model.installed_parts", lambda: None)
