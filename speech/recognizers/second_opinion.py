@@ -28,6 +28,7 @@ not its choice) and are reported on the held-out part (``bench/bench_speech.py``
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -142,6 +143,42 @@ def window_seconds(samples: int) -> int:
     return int(min(MAX_WINDOW_S, max(MIN_WINDOW_S, math.ceil(samples / SAMPLE_RATE_HZ + WINDOW_MARGIN_S))))
 
 
+_LOADED: dict[tuple[Path, int], tuple[Any, Any, list[int]]] = {}
+_LOADING = threading.Lock()
+
+
+def _loaded(model_dir: Path, threads: int) -> tuple[Any, Any, list[int]]:
+    """The model, tokenizer and prompt of ``model_dir``, loaded once a process (about 0.5 s and
+    100 MB for base) and shared by every listener: CTranslate2 models may be called from several
+    threads at once, and a process with several recognisers (a test run, a ROS node) needs one."""
+    key = (model_dir.resolve(), threads)
+    with _LOADING:
+        if key not in _LOADED:
+            _LOADED[key] = _load(model_dir, threads)
+        return _LOADED[key]
+
+
+def _load(model_dir: Path, threads: int) -> tuple[Any, Any, list[int]]:
+    try:
+        import ctranslate2
+        import tokenizers
+    except ImportError as exc:
+        raise RecognizerError(f"the Whisper second opinion needs ctranslate2 and tokenizers ({exc}); "
+                              f"reinstall clarify-bt") from exc
+    try:
+        model = ctranslate2.models.Whisper(str(model_dir), device="cpu", compute_type="int8", intra_threads=threads)
+        tokenizer = tokenizers.Tokenizer.from_file(str(model_dir / "tokenizer.json"))
+    except Exception as exc:  # noqa: BLE001 - CTranslate2 raises RuntimeError/ValueError for a bad folder
+        raise RecognizerError(f"could not load the Whisper model at {model_dir}: {exc}") from exc
+    special = ["<|startoftranscript|>", *(["<|en|>", "<|transcribe|>"] if model.is_multilingual else []),
+               "<|notimestamps|>"]
+    ids = [tokenizer.token_to_id(t) for t in special]
+    prompt = [i for i in ids if i is not None]
+    if len(prompt) != len(special):
+        raise RecognizerError(f"the Whisper model at {model_dir} has no {special} tokens")
+    return model, tokenizer, prompt
+
+
 class WhisperListener:
     """Whisper through CTranslate2 (int8 on the CPU); blocking, so it runs on its caller's worker thread."""
 
@@ -154,28 +191,9 @@ class WhisperListener:
         self._prompt: list[int] = []
 
     def load_blocking(self) -> None:
-        """Load the model, its tokenizer and the prompt (once; about 0.3 s for base)."""
-        if self._model is not None:
-            return
-        try:
-            import ctranslate2
-            import tokenizers
-        except ImportError as exc:
-            raise RecognizerError(f"the Whisper second opinion needs ctranslate2 and tokenizers ({exc}); "
-                                  f"reinstall clarify-bt") from exc
-        try:
-            model = ctranslate2.models.Whisper(str(self.model_dir), device="cpu", compute_type="int8",
-                                               intra_threads=self._threads)
-            tokenizer = tokenizers.Tokenizer.from_file(str(self.model_dir / "tokenizer.json"))
-        except Exception as exc:  # noqa: BLE001 - CTranslate2 raises RuntimeError/ValueError for a bad folder
-            raise RecognizerError(f"could not load the Whisper model at {self.model_dir}: {exc}") from exc
-        special = ["<|startoftranscript|>", *(["<|en|>", "<|transcribe|>"] if model.is_multilingual else []),
-                   "<|notimestamps|>"]
-        ids = [tokenizer.token_to_id(t) for t in special]
-        prompt = [i for i in ids if i is not None]
-        if len(prompt) != len(special):
-            raise RecognizerError(f"the Whisper model at {self.model_dir} has no {special} tokens")
-        self._model, self._tokenizer, self._prompt = model, tokenizer, prompt
+        """Load the model, its tokenizer and the prompt (once a process: :func:`_loaded`)."""
+        if self._model is None:
+            self._model, self._tokenizer, self._prompt = _loaded(self.model_dir, self._threads)
 
     def hear_blocking(self, audio: np.ndarray) -> WhisperReading:
         """Whisper's n-best for one utterance (16 kHz mono int16)."""
@@ -195,6 +213,7 @@ class WhisperListener:
                               no_speech=float(result.no_speech_prob), seconds=float(seconds))
 
     def close(self) -> None:
+        """Let go of the model (the process keeps it loaded for the next listener)."""
         self._model = None
         self._tokenizer = None
 
