@@ -180,9 +180,13 @@ def _load(model_dir: Path, threads: int) -> tuple[Any, Any, list[int]]:
 
 
 class WhisperListener:
-    """Whisper through CTranslate2 (int8 on the CPU); blocking, so it runs on its caller's worker thread."""
+    """Whisper through CTranslate2 (int8 on the CPU); blocking, so it runs on its caller's worker thread.
 
-    def __init__(self, model_dir: str | Path, threads: int = 2) -> None:
+    One thread: on this 2-core machine a consult took 47 ms of wall and 95 ms of CPU with one, and
+    74 ms and 133 ms with two (80 tuning clips, idle machine); the utterance is too short to split.
+    """
+
+    def __init__(self, model_dir: str | Path, threads: int = 1) -> None:
         self.model_dir = Path(model_dir)
         self.name = self.model_dir.name
         self._threads = threads
