@@ -15,7 +15,8 @@ inventing one ("Thank you.", "Okay." on silence are not taken: they are no phras
 
 Why a short window: Whisper's encoder is made for 30 s, and on two cores a 30 s window costs
 0.57 s (base). CTranslate2 encodes a shorter window; :func:`window_seconds` gives the utterance
-plus 0.5 s, at least 3 s: 0.12 s at the median on the tuning part. Short windows make Whisper
+plus 0.5 s, at least 3 s: 0.05 s a consult on one thread (0.12 s at the median with two threads
+on a loaded machine, the tuning part's first run). Short windows make Whisper
 repeat itself ("Up. Up. Up."), so a reading is taken with its repeats collapsed
 (:func:`collapse_repeats`).
 
