@@ -19,6 +19,8 @@ from typing import Protocol, TypeVar
 
 import numpy as np
 
+from speech.wav import SAMPLE_RATE_HZ
+
 T = TypeVar("T")
 
 #: Samples per chunk when a whole recording is fed at once (0.1 s at 16 kHz).
@@ -135,6 +137,15 @@ def as_pcm16(chunk: np.ndarray) -> bytes:
         raise ValueError(f"expected int16 samples at 16 kHz, got {pcm.dtype}")
     return pcm.astype("<i2", copy=False).tobytes()
 
+
+
+def with_end_of_utterance(audio: np.ndarray) -> np.ndarray:
+    """A whole recording as a live answer reaches a recogniser: followed by the listener's
+    end-of-utterance quiet (:data:`END_SILENCE_S`; see ``VoskRecognizer.transcribe`` for why)."""
+    pcm = np.asarray(audio)
+    if pcm.ndim != 1 or pcm.dtype != np.int16 or not len(pcm):
+        return pcm
+    return np.concatenate([pcm, np.zeros(int(END_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
 
 
 async def transcribe_by_stream(stt: SpeechToText, audio: np.ndarray, expected_phrases: Sequence[str]) -> Recognition:

@@ -106,7 +106,7 @@ def _with_second_opinion(engine: SpeechToText, whisper_model: str | os.PathLike[
 
     if not second_opinion or engine.name not in RULES:
         return engine
-    path = find_whisper_model(whisper_model)
+    path = find_whisper_model(whisper_model, join=False)  # joined, if need be, on the listener's thread
     if path is None:
         log.info("no Whisper model installed: %s decides alone (no second opinion)", engine.name)
         return engine

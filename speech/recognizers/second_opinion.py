@@ -40,7 +40,6 @@ import numpy as np
 from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
 from speech.recognizers.base import (
-    END_SILENCE_S,
     WHISPER_PASS,
     Hypothesis,
     Recognition,
@@ -50,6 +49,7 @@ from speech.recognizers.base import (
     as_pcm16,
     grammar_phrases,
     normalise_phrase,
+    with_end_of_utterance,
 )
 from speech.recognizers.whisper_features import log_mel
 from speech.wav import SAMPLE_RATE_HZ
@@ -128,9 +128,9 @@ def with_second_opinion(result: Recognition, reading: WhisperReading, phrases: S
                         rule: SecondOpinionRule, model: str) -> Recognition:
     """``result`` with Whisper's readings among its alternatives, and Whisper's answer when the rule
     takes it (a pure function, so the tuning script replays the engine's very rule)."""
-    hypotheses = tuple(Hypothesis(text=collapse_repeats(t), confidence=float(math.exp(s)), source=WHISPER_PASS,
-                                  answer=answer_in(collapse_repeats(t), phrases))
-                       for t, s in zip(reading.texts, reading.scores))
+    texts = [collapse_repeats(t) for t in reading.texts]
+    hypotheses = tuple(Hypothesis(text=t, confidence=float(math.exp(s)), source=WHISPER_PASS, answer=answer_in(t, phrases))
+                       for t, s in zip(texts, reading.scores))
     alternatives = (*result.alternatives, *hypotheses)
     taken = rule.answer(reading, phrases)
     if not taken:
@@ -160,6 +160,9 @@ def _loaded(model_dir: Path, threads: int) -> tuple[Any, Any, list[int]]:
 
 
 def _load(model_dir: Path, threads: int) -> tuple[Any, Any, list[int]]:
+    from speech.recognizers.whisper_model import ensure_joined
+
+    ensure_joined(model_dir)  # the default model's halves, joined on this worker thread the first time
     try:
         import ctranslate2
         import tokenizers
@@ -223,13 +226,8 @@ class WhisperListener:
         self._tokenizer = None
 
 
-def as_heard(audio: np.ndarray) -> np.ndarray:
-    """A whole recording as a live answer reaches Whisper: with the listener's end-of-utterance
-    quiet after it (``END_SILENCE_S``), as ``VoskRecognizer.transcribe`` gives vosk."""
-    pcm = np.asarray(audio)
-    if pcm.ndim != 1 or pcm.dtype != np.int16 or not len(pcm):
-        return pcm
-    return np.concatenate([pcm, np.zeros(int(END_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
+#: A whole recording as a live answer reaches Whisper (the helper ``VoskRecognizer.transcribe`` uses too).
+as_heard = with_end_of_utterance
 
 
 @dataclass

@@ -55,6 +55,7 @@ from speech.recognizers.base import (
     as_pcm16,
     grammar_phrases,
     transcribe_by_stream,
+    with_end_of_utterance,
 )
 from speech.wav import SAMPLE_RATE_HZ
 
@@ -560,10 +561,7 @@ class VoskRecognizer:
         of silence is appended so a file and a live answer decode alike: on the tuning part's real
         people 105/111 answers instead of 103/111, still 0/140 non-answers as yes or no.
         """
-        pcm = np.asarray(audio)
-        if pcm.ndim == 1 and pcm.dtype == np.int16 and len(pcm):
-            pcm = np.concatenate([pcm, np.zeros(int(TRAILING_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
-        return await transcribe_by_stream(self, pcm, expected_phrases)
+        return await transcribe_by_stream(self, with_end_of_utterance(audio), expected_phrases)
 
     async def close(self) -> None:
         self._thread.close(wait=False)
