@@ -19,8 +19,6 @@ from typing import Protocol, TypeVar
 
 import numpy as np
 
-from speech.wav import SAMPLE_RATE_HZ
-
 T = TypeVar("T")
 
 #: Samples per chunk when a whole recording is fed at once (0.1 s at 16 kHz).
@@ -145,6 +143,8 @@ def with_end_of_utterance(audio: np.ndarray) -> np.ndarray:
     pcm = np.asarray(audio)
     if pcm.ndim != 1 or pcm.dtype != np.int16 or not len(pcm):
         return pcm
+    from speech.wav import SAMPLE_RATE_HZ  # here: speech.wav imports scipy, which CLI start-up must not
+
     return np.concatenate([pcm, np.zeros(int(END_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
 
 
