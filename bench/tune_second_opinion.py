@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Choose the Whisper second opinion's two thresholds on the TUNING part only.
+"""Choose the Whisper second opinion's thresholds (its rescue and its veto) on the TUNING part only.
 
 Why a script: :class:`speech.recognizers.second_opinion.SecondOpinionRule` holds thresholds, and a
 threshold is only honest if chosen on voices it is not then reported on. This reads the same
@@ -14,6 +14,13 @@ are cached, and every grid point is replayed through
 is ``bench/tune_vosk.py``'s (each population's error rate over the rate its goal in issue 15
 allows, summed); among the cheapest points the rule takes the strictest (the highest score floor,
 then the lowest no-speech ceiling). It exits 1 when the engine's shipped rule (``RULES``) is not its choice.
+
+The veto (:func:`~speech.recognizers.second_opinion.vetoed`) is chosen the same way, on the clips
+where the engine took a one-word answer (Whisper hears them with that word checked). Those clips
+are not the rescue's, so the two choices do not interact: the veto's margin is chosen with the
+rescue's chosen thresholds. A margin trades non-answers taken against answers dropped in both
+directions, so among the cheapest margins (one run of the grid) it takes the middle one, the
+furthest from both kinds of error.
 
 What was seen before this rule was fixed: the tuning part only, in scratch form (the same
 decoding), to choose the design (Whisper base over tiny.en, a 3 s window, asking only when vosk
@@ -32,6 +39,7 @@ import itertools
 import json
 import sys
 from collections import Counter
+from dataclasses import replace
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -52,6 +60,7 @@ from speech.recognizers.second_opinion import (  # noqa: E402
     WhisperReading,
     as_heard,
     needs_second_opinion,
+    one_word_answer,
     with_second_opinion,
 )
 from speech.recognizers.whisper_model import find_whisper_model  # noqa: E402
@@ -59,7 +68,9 @@ from speech.wav import read_wav  # noqa: E402
 
 SCORE_GRID = (-3.0, -2.5, -2.0, -1.5, -1.3, -1.1, -0.9, -0.7, -0.5, -0.3)
 NO_SPEECH_GRID = (0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0)
-CACHE_VERSION = 2
+VETO_GRID: tuple[float | None, ...] = (None, -12.0, -10.0, -9.0, -8.0, -7.0, -6.5, -6.0, -5.5, -5.0, -4.5, -4.0,
+                                       -3.5, -3.0, -2.5, -2.0)
+CACHE_VERSION = 3
 
 
 def decode(engine: SpeechToText, listener: WhisperListener, phrases: list[str],
@@ -73,10 +84,13 @@ def decode(engine: SpeechToText, listener: WhisperListener, phrases: list[str],
             row: dict[str, Any] = {"path": str(clip.path), "family": clip.family if condition == "clean" else
                                    f"{clip.family} {condition}", "expected": list(clip.expected),
                                    "text": result.text, "rejected": result.rejected, "reading": None}
-            if needs_second_opinion(result, phrases):
-                reading = listener.hear_blocking(as_heard(audio))
+            check = one_word_answer(result, phrases)
+            if needs_second_opinion(result, phrases) or check:
+                reading = listener.hear_blocking(as_heard(audio), "" if needs_second_opinion(result, phrases) else check)
                 row["reading"] = {"texts": list(reading.texts), "scores": list(reading.scores),
-                                  "no_speech": reading.no_speech, "seconds": reading.seconds}
+                                  "no_speech": reading.no_speech, "seconds": reading.seconds,
+                                  "totals": list(reading.totals), "checked": reading.checked,
+                                  "checked_total": reading.checked_total}
             rows.append(row)
         await engine.close()
         return rows
@@ -90,8 +104,9 @@ def figures(rows: list[dict[str, Any]], phrases: list[str], rule: SecondOpinionR
         result = Recognition(text=row["text"], confidence=0.0, rejected=row["rejected"])
         if row["reading"]:
             r = row["reading"]
-            result = with_second_opinion(result, WhisperReading(tuple(r["texts"]), tuple(r["scores"]), r["no_speech"]),
-                                         phrases, rule, "whisper")
+            reading = WhisperReading(tuple(r["texts"]), tuple(r["scores"]), r["no_speech"], totals=tuple(r["totals"]),
+                                     checked=r["checked"], checked_total=r["checked_total"])
+            result = with_second_opinion(result, reading, phrases, rule, "whisper")
         intent = tune_vosk._understood(result.text)
         family = row["family"]
         if row["expected"]:
@@ -110,12 +125,28 @@ def figures(rows: list[dict[str, Any]], phrases: list[str], rule: SecondOpinionR
 
 
 def choose(rows: list[dict[str, Any]], phrases: list[str]) -> tuple[SecondOpinionRule, list[tuple[Fraction, SecondOpinionRule]]]:
-    """The cheapest grid point, the strictest among ties; and every point with its cost."""
+    """The cheapest rescue point, the strictest among ties, then the cheapest veto margin, the
+    middle one of the cheapest run; and every point (rescue points without a veto) with its cost."""
     points = [SecondOpinionRule(s, n) for s, n in itertools.product(SCORE_GRID, NO_SPEECH_GRID)]
     costed = [(tune_vosk.cost(figures(rows, phrases, p)), p) for p in points]
     least = min(c for c, _ in costed)
-    chosen = max((p for c, p in costed if c == least), key=lambda p: (p.min_score, -p.max_no_speech))
-    return chosen, costed
+    rescue = max((p for c, p in costed if c == least), key=lambda p: (p.min_score, -p.max_no_speech))
+    return replace(rescue, veto_margin=choose_veto(rows, phrases, rescue)[0]), costed
+
+
+def choose_veto(rows: list[dict[str, Any]], phrases: list[str],
+                rescue: SecondOpinionRule) -> tuple[float | None, list[tuple[Fraction, float | None]]]:
+    """The veto margin of :data:`VETO_GRID` that costs least with ``rescue``: the middle of the
+    first run of cheapest margins (None, no veto, when that costs least); and each margin's cost."""
+    costed = [(tune_vosk.cost(figures(rows, phrases, replace(rescue, veto_margin=m))), m) for m in VETO_GRID]
+    least = min(c for c, _ in costed)
+    if costed[0][0] == least:
+        return None, costed
+    first = next(i for i, (c, _) in enumerate(costed) if c == least)
+    last = first
+    while last + 1 < len(costed) and costed[last + 1][0] == least:
+        last += 1
+    return costed[(first + last) // 2][1], costed
 
 
 def cross_validate(engine_name: str, vosk_model: Path, listener: WhisperListener, phrases: list[str],
@@ -139,7 +170,7 @@ def cross_validate(engine_name: str, vosk_model: Path, listener: WhisperListener
     halves = {"A (tuning speakers)": [r for r in rows if r["family"] == "people" and f"/{corpora.DEV_SET}/" in r["path"]],
               "B (held-out speakers)": held_rows}
     print("\n## 2-fold cross-validation by speaker over the dev set (the same rule, synthetic rows in every fold)\n")
-    print("| tuned on | chosen (min_score, max_no_speech) | reported on | answers right | answers wrong "
+    print("| tuned on | chosen (min_score, max_no_speech, veto_margin) | reported on | answers right | answers wrong "
           "| non-answers as yes/no |\n|---|---|---|---|---|---|")
     total: Counter[str] = Counter()
     for tune_on, test_on in (tuple(halves), tuple(reversed(halves))):
@@ -147,7 +178,7 @@ def cross_validate(engine_name: str, vosk_model: Path, listener: WhisperListener
         got = figures(halves[test_on], phrases, chosen)
         total.update(got)
         wrong = got["real people's answers wrong"]
-        print(f"| {tune_on} | {chosen.min_score:g}, {chosen.max_no_speech:g} | {test_on} | "
+        print(f"| {tune_on} | {chosen.min_score:g}, {chosen.max_no_speech:g}, {chosen.veto_margin} | {test_on} | "
               f"{got['people right']}/{got['people answers']} | {wrong} | "
               f"{got['non-answers as yes/no']}/{got['non-answers']} |")
     right, answers = total["people right"], total["people answers"]
@@ -199,6 +230,8 @@ def main() -> int:
                                      "rows": rows}), encoding="utf-8")
     asked = sum(r["reading"] is not None for r in rows)
     print(f"{len(rows)} tuning clips; Whisper ({whisper.name}) asked on {asked} of them\n")
+    checked = sum(bool(r["reading"] and r["reading"]["checked"]) for r in rows)
+    print(f"(of those, {checked} one-word answers the engine took, checked for the veto)\n")
     print(line(f"{args.engine} alone", figures(rows, phrases, SecondOpinionRule(min_score=float("inf")))))
     chosen, costed = choose(rows, phrases)
     print("\ncost by min_score (rows) and max_no_speech (columns):")
@@ -206,6 +239,9 @@ def main() -> int:
     table = {(p.min_score, p.max_no_speech): c for c, p in costed}
     for s in SCORE_GRID:
         print(f"  {s:>5}  " + " ".join(f"{float(table[(s, n)]):5.2f}" for n in NO_SPEECH_GRID))
+    _, vetoes = choose_veto(rows, phrases, replace(chosen, veto_margin=None))
+    print("\ncost by veto margin (with the chosen rescue):")
+    print("  " + "  ".join(f"{'none' if m is None else f'{m:g}'}: {float(c):.2f}" for c, m in vetoes))
     print()
     print(line(f"chosen {chosen}", figures(rows, phrases, chosen)))
     shipped = RULES.get(args.engine)

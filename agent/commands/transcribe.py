@@ -5,8 +5,9 @@ Loads the recogniser once, decodes each file against the answer grammar (and, wh
 one, a free-vocabulary pass), and understands it with :func:`agent.disambiguation.intents.understand` (the one
 place answers are understood). ``--json`` prints one object per file per line:
 ``{"file", "text", "intent", "confidence"}`` plus ``engine`` and ``model`` (who decided),
-``decided_by`` (the pass whose reading was taken: ``grammar``, ``free``, ``whisper`` (vosk's second
-opinion, :mod:`speech.recognizers.second_opinion`), or null when nothing was taken), ``rejected`` (speech was heard but no answer in it) and ``alternatives`` (every pass's
+``decided_by`` (the pass whose reading was taken: ``grammar``, ``free``, ``whisper`` (the engine's second
+opinion, :mod:`speech.recognizers.second_opinion`), ``whisper-veto`` when that second opinion dropped the
+engine's one-word answer, or null when nothing was taken), ``rejected`` (speech was heard but no answer in it) and ``alternatives`` (every pass's
 n-best: ``{"text", "confidence", "pass", "answer"}``), so a user can see why an answer was not
 taken. A bad WAV stops with one line and exit status 2 before anything is decoded.
 """
@@ -57,6 +58,12 @@ async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
     return rows
 
 
+def _decided(decided_by: str | None) -> str:
+    if decided_by == "whisper-veto":  # speech.recognizers.base.WHISPER_VETO (not imported at start-up)
+        return ", the engine's answer vetoed by whisper"
+    return f", {decided_by} pass" if decided_by else ""
+
+
 def run(args: argparse.Namespace) -> int:
     from speech.wav import read_wav
 
@@ -66,6 +73,6 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             print(json.dumps(row), flush=True)
         else:
-            how = f"{row['engine']} {row['model']}" + (f", {row['decided_by']} pass" if row["decided_by"] else "")
+            how = f"{row['engine']} {row['model']}" + _decided(row["decided_by"])
             print(f"{row['file']}: {row['text']!r} -> {row['intent']} ({row['confidence']:.2f}; {how})", flush=True)
     return 0

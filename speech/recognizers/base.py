@@ -56,6 +56,8 @@ FILLER_WORDS: tuple[str, ...] = (
 GRAMMAR_PASS = "grammar"  #: against the expected answers, fillers and (vosk) ``[unk]``
 FREE_PASS = "free"  #: the engine's whole vocabulary and language model
 WHISPER_PASS = "whisper"  #: the second recogniser (:mod:`speech.recognizers.second_opinion`)
+#: not a reading taken: the second recogniser's check dropped the engine's one-word answer
+WHISPER_VETO = "whisper-veto"
 
 
 @dataclass(frozen=True)
@@ -79,7 +81,7 @@ class Recognition:
     engine: str = ""
     audio_s: float = 0.0  #: seconds of audio decoded
     model: str = ""  #: the model that decoded it (a folder name, or the wheel's bundled model)
-    decided_by: str = ""  #: the pass whose reading was taken (GRAMMAR_PASS, FREE_PASS, WHISPER_PASS; "" for none)
+    decided_by: str = ""  #: the pass whose reading was taken (GRAMMAR_PASS, FREE_PASS, WHISPER_PASS; "" for none), or WHISPER_VETO
     alternatives: tuple[Hypothesis, ...] = ()  #: every pass's n-best, best first within a pass
 
 

@@ -10,8 +10,18 @@ is only *asked* when the engine heard speech but took no answer from it
 when its whole reading is one of the turn's answer phrases, its mean token log-probability is at
 least :attr:`SecondOpinionRule.min_score` and its no-speech probability at most
 :attr:`SecondOpinionRule.max_no_speech`. So Whisper can win back an answer the engine lost, but it
-can never overrule an answer the engine heard, and it can never turn noise into an answer by
-inventing one ("Thank you.", "Okay." on silence are not taken: they are no phrase, or unsure).
+can never turn noise into an answer by inventing one ("Thank you.", "Okay." on silence are not
+taken: they are no phrase, or unsure).
+
+The veto: a one-word answer the engine took is checked too. vosk's surest mistakes are one word
+for another ("down" and "dog" heard as "no", "house" as "yes"). Whisper then hears the audio
+again, and the engine's word is scored *as Whisper would write it* (" No.", its log-probability
+forced through Whisper's decoder, :meth:`WhisperListener.hear_blocking`), against Whisper's own
+readings scored the same way. When a reading that holds no answer phrase at all beats every
+answer by more than :attr:`SecondOpinionRule.veto_margin` nats, the answer is dropped and the
+robot asks again (:func:`vetoed`). Whisper never swaps one answer for another: a reading that holds
+an answer phrase only ever supports the engine. Multi-word phrases are not checked: the grammar
+does not make "the one on the left" out of a stray word.
 
 Why a short window: Whisper's encoder is made for 30 s, and on two cores a 30 s window costs
 0.57 s (base). CTranslate2 encodes a shorter window; :func:`window_seconds` gives the utterance
@@ -41,6 +51,7 @@ from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
 from speech.recognizers.base import (
     WHISPER_PASS,
+    WHISPER_VETO,
     Hypothesis,
     Recognition,
     RecognitionStream,
@@ -72,6 +83,10 @@ class WhisperReading:
     scores: tuple[float, ...]  #: mean token log-probability of each
     no_speech: float  #: Whisper's probability that the window holds no speech
     seconds: float = 0.0  #: the window decoded
+    #: for a veto check: each reading's summed token log-probability, forced through the decoder
+    totals: tuple[float, ...] = ()
+    checked: str = ""  #: the engine's one-word answer that was checked ("" when none)
+    checked_total: float = -math.inf  #: its summed log-probability, as Whisper writes it (" No.")
 
     @property
     def text(self) -> str:
@@ -93,10 +108,19 @@ class SecondOpinionRule:
     or no, no answer taken as another) are min_score -3.0 to -2.0 with max_no_speech 0.5 to 1.0;
     the rule takes the strictest of them. At min_score -1.5 or max_no_speech 0.4 a real answer is
     lost again (cost 5.83, 5.53).
+
+    vosk's veto: on the tuning part vosk took a one-word answer on 136 clips. Margins -6.0 to -4.0
+    all cost 2.99 (against 5.23 without a veto): the 4 non-answers vosk took as yes or no (flite's
+    "dog", "house", "up", "nine") are all dropped, and no answer is lost. At -6.5 one of those
+    non-answers is taken again (3.55); at -3.5 an answer is lost (3.58). The rule takes the middle
+    of that run, -5.0.
     """
 
     min_score: float = -2.0
     max_no_speech: float = 0.5
+    #: nats by which a reading holding no answer must beat the engine's one-word answer to veto it
+    #: (None: no veto). Chosen on the tuning part by ``bench/tune_second_opinion.py``.
+    veto_margin: float | None = None
 
     def answer(self, reading: WhisperReading, phrases: Sequence[str]) -> str:
         """The answer phrase Whisper's reading is, when it is sure enough; "" otherwise."""
@@ -104,6 +128,45 @@ class SecondOpinionRule:
         if text in phrases and reading.score >= self.min_score and reading.no_speech <= self.max_no_speech:
             return text
         return ""
+
+
+def veto_margin(reading: WhisperReading, phrases: Sequence[str]) -> float:
+    """How far the engine's checked answer leads Whisper's best reading that holds no answer phrase
+    (nats, summed log-probabilities); +inf when every reading holds an answer or none was checked.
+
+    The lead side is the checked word or any reading holding an answer phrase (" Yeah." supports a
+    "yes": the rule never swaps answers); the other side is any reading with no answer phrase in
+    it, digits included (" 9 9 9" for "nine")."""
+    if not reading.checked or not reading.totals:
+        return math.inf
+    answer, other = reading.checked_total, -math.inf
+    for text, total in zip(reading.texts, reading.totals):
+        if not text.strip():
+            continue
+        if answer_in(collapse_repeats(text), phrases):
+            answer = max(answer, total)
+        else:
+            other = max(other, total)
+    return answer - other
+
+
+def vetoed(reading: WhisperReading, phrases: Sequence[str], rule: SecondOpinionRule) -> bool:
+    """Whether ``rule`` drops the engine's checked answer on Whisper's ``reading``."""
+    return rule.veto_margin is not None and veto_margin(reading, phrases) < rule.veto_margin
+
+
+def one_word_answer(result: Recognition, phrases: Sequence[str]) -> str:
+    """The one-word answer phrase the engine took ("no", "left"), which the veto checks; "" for
+    none or for a longer phrase."""
+    if result.rejected or not result.text:
+        return ""
+    phrase = result.text if result.text in phrases else answer_in(result.text, phrases)
+    return phrase if phrase and " " not in phrase else ""
+
+
+def as_whisper_writes(phrase: str) -> str:
+    """A one-word phrase the way Whisper writes a word said alone: " No.", " Left."."""
+    return f" {phrase[:1].upper()}{phrase[1:]}."
 
 
 def collapse_repeats(text: str) -> str:
@@ -132,6 +195,11 @@ def with_second_opinion(result: Recognition, reading: WhisperReading, phrases: S
     hypotheses = tuple(Hypothesis(text=t, confidence=float(math.exp(s)), source=WHISPER_PASS, answer=answer_in(t, phrases))
                        for t, s in zip(texts, reading.scores))
     alternatives = (*result.alternatives, *hypotheses)
+    if reading.checked:
+        if reading.checked == one_word_answer(result, phrases) and vetoed(reading, phrases, rule):
+            return replace(result, text="", confidence=0.0, rejected=True, decided_by=WHISPER_VETO, model=model,
+                           alternatives=alternatives)
+        return replace(result, alternatives=alternatives)
     taken = rule.answer(reading, phrases)
     if not taken:
         return replace(result, alternatives=alternatives)
@@ -203,8 +271,10 @@ class WhisperListener:
         if self._model is None:
             self._model, self._tokenizer, self._prompt = _loaded(self.model_dir, self._threads)
 
-    def hear_blocking(self, audio: np.ndarray) -> WhisperReading:
-        """Whisper's n-best for one utterance (16 kHz mono int16)."""
+    def hear_blocking(self, audio: np.ndarray, check: str = "") -> WhisperReading:
+        """Whisper's n-best for one utterance (16 kHz mono int16); with ``check`` (the engine's
+        one-word answer), also that word's and each reading's summed log-probability, forced
+        through the decoder (about 12 ms each on one thread), for :func:`vetoed`."""
         import ctranslate2
 
         self.load_blocking()
@@ -212,13 +282,25 @@ class WhisperListener:
         samples = np.asarray(audio, dtype=np.float32) / 32768.0
         features = log_mel(samples, seconds)
         model: Any = self._model
-        result = model.generate(ctranslate2.StorageView.from_array(np.ascontiguousarray(features, dtype=np.float32)),
-                                [self._prompt], beam_size=BEAM_SIZE, num_hypotheses=NUM_HYPOTHESES,
-                                return_scores=True, return_no_speech_prob=True, max_length=MAX_TOKENS)[0]
+        encoded = np.asarray(model.encode(ctranslate2.StorageView.from_array(
+            np.ascontiguousarray(features, dtype=np.float32)), to_cpu=True))
+        result = model.generate(ctranslate2.StorageView.from_array(encoded), [self._prompt], beam_size=BEAM_SIZE,
+                                num_hypotheses=NUM_HYPOTHESES, return_scores=True, return_no_speech_prob=True,
+                                max_length=MAX_TOKENS)[0]
         tokenizer: Any = self._tokenizer
-        return WhisperReading(texts=tuple(tokenizer.decode(ids) for ids in result.sequences_ids),
-                              scores=tuple(float(s) for s in result.scores),
-                              no_speech=float(result.no_speech_prob), seconds=float(seconds))
+        reading = WhisperReading(texts=tuple(tokenizer.decode(ids) for ids in result.sequences_ids),
+                                 scores=tuple(float(s) for s in result.scores),
+                                 no_speech=float(result.no_speech_prob), seconds=float(seconds))
+        if not check:
+            return reading
+        sequences = [tokenizer.encode(as_whisper_writes(check), add_special_tokens=False).ids,
+                     *(list(ids) for ids in result.sequences_ids if len(ids))]
+        batch = ctranslate2.StorageView.from_array(np.ascontiguousarray(np.repeat(encoded, len(sequences), axis=0)))
+        aligned = model.align(batch, self._prompt, sequences, [seconds * 100] * len(sequences))
+        sums = [float(sum(math.log(max(p, 1e-30)) for p in a.text_token_probs)) for a in aligned]
+        totals = iter(sums[1:])
+        return replace(reading, totals=tuple(next(totals) if len(ids) else -math.inf for ids in result.sequences_ids),
+                       checked=check, checked_total=sums[0])
 
     def close(self) -> None:
         """Let go of the model (the process keeps it loaded for the next listener)."""
@@ -247,9 +329,9 @@ class SecondOpinionStream:
 
     async def finish(self) -> Recognition:
         result = await self.inner.finish()
-        if not self.audio or not needs_second_opinion(result, self.phrases):
+        if not self.audio:
             return result
-        return await self.owner.consult(result, np.concatenate(self.audio), self.phrases)
+        return await self.owner.second_opinion(result, np.concatenate(self.audio), self.phrases)
 
 
 class SecondOpinionRecognizer:
@@ -285,14 +367,21 @@ class SecondOpinionRecognizer:
 
     async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
         result = await self.inner.transcribe(audio, expected_phrases)
-        phrases = grammar_phrases(expected_phrases)
-        if not len(audio) or not needs_second_opinion(result, phrases):
+        if not len(audio):
             return result
-        return await self.consult(result, as_heard(audio), phrases)
+        return await self.second_opinion(result, as_heard(audio), grammar_phrases(expected_phrases))
 
-    async def consult(self, result: Recognition, audio: np.ndarray, phrases: Sequence[str]) -> Recognition:
-        """``result`` with Whisper's readings, and its answer when :attr:`rule` takes it."""
-        reading = await self._thread.call(self.listener.hear_blocking, audio)
+    async def second_opinion(self, result: Recognition, audio: np.ndarray, phrases: Sequence[str]) -> Recognition:
+        """``result`` as the engine gave it, or with Whisper asked: for the answer the engine could
+        not place, or to check the one-word answer it took (when :attr:`rule` has a veto)."""
+        if needs_second_opinion(result, phrases):
+            return await self.consult(result, audio, phrases)
+        check = one_word_answer(result, phrases) if self.rule.veto_margin is not None else ""
+        return await self.consult(result, audio, phrases, check) if check else result
+
+    async def consult(self, result: Recognition, audio: np.ndarray, phrases: Sequence[str], check: str = "") -> Recognition:
+        """``result`` with Whisper's readings, and its answer (or its veto of ``check``) when :attr:`rule` says so."""
+        reading = await self._thread.call(self.listener.hear_blocking, audio, check)
         return with_second_opinion(result, reading, phrases, self.rule, self.listener.name)
 
     async def close(self) -> None:
@@ -307,8 +396,10 @@ class SecondOpinionRecognizer:
 #: pocketsphinx alone's 36.25; 24.27 with the ceiling at 0.5): the tuning people's answers 77 ->
 #: 99/111, noisy espeak-ng 9 -> 16/18, noisy flite 0 -> 5/12, clean espeak-ng and flite 35 -> 36/36
 #: and 17 -> 18/18; but 2 more non-answers taken as yes or no (14 -> 16/357), and still 3 answers
-#: taken as another (pocketsphinx's own, which the second opinion never overrules).
+#: taken as another (pocketsphinx's own, which the second opinion never overrules). Its veto: margins
+#: -4.0 and -3.5 cost least (20.19 against 22.43 without; 20.75 from -7.0 to -4.5, 20.78 at -3.0):
+#: 16 -> 12/357 non-answers taken as yes or no, no answer lost; the rule takes -4.0.
 RULES: dict[str, SecondOpinionRule] = {
-    "vosk": SecondOpinionRule(min_score=-2.0, max_no_speech=0.5),
-    "pocketsphinx": SecondOpinionRule(min_score=-2.0, max_no_speech=1.0),
+    "vosk": SecondOpinionRule(min_score=-2.0, max_no_speech=0.5, veto_margin=-5.0),
+    "pocketsphinx": SecondOpinionRule(min_score=-2.0, max_no_speech=1.0, veto_margin=-4.0),
 }

@@ -1,4 +1,5 @@
-"""The second opinion: Whisper asked when the engine heard speech but took no answer, believed only sure and whole.
+"""The second opinion: Whisper asked when the engine heard speech but took no answer, believed only
+sure and whole; and its veto of a one-word answer that Whisper hears as no answer at all.
 
 The rule and its parts run without any model; the tests with Whisper need its model installed (the
 project's dependencies install it) and skip saying so otherwise; those with real people's clips need
@@ -8,19 +9,27 @@ project's dependencies install it) and skip saying so otherwise; those with real
 from __future__ import annotations
 
 import asyncio
+import math
 import os
+from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
-from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS, WHISPER_PASS, Hypothesis, Recognition
+from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS, WHISPER_PASS, WHISPER_VETO, Hypothesis, Recognition
 from speech.recognizers.second_opinion import (
     SecondOpinionRule,
     WhisperListener,
     WhisperReading,
+    as_whisper_writes,
     collapse_repeats,
     needs_second_opinion,
+    one_word_answer,
+    veto_margin,
+    vetoed,
     window_seconds,
     with_second_opinion,
 )
@@ -216,19 +225,23 @@ def test_vosk_gets_back_a_no_it_heard_as_now() -> None:
 
 @needs_whisper
 @needs_vosk
-def test_a_sure_vosk_answer_is_never_sent_to_whisper() -> None:
+def test_a_sure_one_word_answer_is_checked_and_stands_and_a_longer_one_is_never_sent() -> None:
     from speech.recognizers import make_recognizer
 
-    async def run() -> Recognition:
+    async def run() -> tuple[Recognition, Recognition]:
         stt = make_recognizer("vosk", VOSK_MODEL)
         try:
-            return await stt.transcribe(read_wav(REPO / "recordings" / "clean" / "no__gmw-en-us-160.wav"), PHRASES)
+            clean = REPO / "recordings" / "clean"
+            return (await stt.transcribe(read_wav(clean / "no__gmw-en-us-160.wav"), PHRASES),
+                    await stt.transcribe(read_wav(clean / "no-the-other-one__en-us-f5-130.wav"), PHRASES))
         finally:
             await stt.close()
 
-    got = asyncio.run(run())
-    assert got.text == "no" and got.decided_by == GRAMMAR_PASS
-    assert not [h for h in got.alternatives if h.source == WHISPER_PASS]
+    word, phrase = asyncio.run(run())
+    assert word.text == "no" and word.decided_by == GRAMMAR_PASS
+    assert [h.text for h in word.alternatives if h.source == WHISPER_PASS][:1] == ["no"]  # checked, agreed
+    assert phrase.text == "no the other one" and phrase.decided_by == GRAMMAR_PASS
+    assert not [h for h in phrase.alternatives if h.source == WHISPER_PASS]
 
 
 @needs_whisper
@@ -271,3 +284,108 @@ def test_transcribe_json_shows_whisper_decided_and_without_it_why_nothing_was_ta
     assert {a["pass"] for a in got["alternatives"]} >= {"grammar", "whisper"}
     assert (without["intent"], without["decided_by"], without["rejected"]) == ("none", None, True)
     assert "whisper" not in {a["pass"] for a in without["alternatives"]}
+
+
+# --- the veto: a one-word answer the engine took, checked against what Whisper hears ---
+
+#: A tuning-part speaker's "go", and another's "no" (bench/tune_second_opinion.py's part).
+PERSON_GO = SHARED / "datasets" / "speech-commands-dev" / "go" / "af130f12_nohash_0.wav"
+PERSON_NO = SHARED / "datasets" / "speech-commands-dev" / "no" / "135c6841_nohash_0.wav"
+VETO = SecondOpinionRule(veto_margin=-5.0)
+
+
+def checked(check: str, check_total: float, *readings: tuple[str, float]) -> WhisperReading:
+    return WhisperReading(texts=tuple(t for t, _ in readings), scores=tuple(-0.5 for _ in readings), no_speech=0.1,
+                          totals=tuple(s for _, s in readings), checked=check, checked_total=check_total)
+
+
+def grammar_no() -> Recognition:
+    return Recognition(text="no", confidence=0.8, engine="vosk", model="vosk-small", decided_by=GRAMMAR_PASS,
+                       alternatives=(Hypothesis("no", 0.8, GRAMMAR_PASS, "no"),))
+
+
+def test_only_a_one_word_answer_is_checked() -> None:
+    assert one_word_answer(Recognition(text="no", confidence=1.0), PHRASES) == "no"
+    assert one_word_answer(Recognition(text="uh yes", confidence=1.0), PHRASES) == "yes"
+    assert one_word_answer(Recognition(text="no the other one", confidence=1.0), PHRASES) == ""
+    assert one_word_answer(Recognition(text="", confidence=0.0, rejected=True), PHRASES) == ""
+    assert one_word_answer(Recognition(text="that", confidence=1.0), PHRASES) == ""
+    assert as_whisper_writes("no") == " No."
+
+
+def test_the_margin_weighs_the_answer_against_readings_that_hold_none() -> None:
+    assert veto_margin(checked("no", -9.0, (" Down Down", -1.0), (" Down.", -1.5)), PHRASES) == pytest.approx(-8.0)
+    # a reading that holds an answer supports the engine: Whisper never swaps one answer for another
+    assert veto_margin(checked("no", -9.0, (" No.", -2.0), (" Down.", -1.0)), PHRASES) == pytest.approx(-1.0)
+    assert veto_margin(checked("no", -13.0, (" 9 9 9", -0.3)), PHRASES) == pytest.approx(-12.7)  # digits are readings
+    assert veto_margin(checked("no", -1.0, (" No. No.", -0.5)), PHRASES) == math.inf  # nothing against it
+    assert veto_margin(reading("Down."), PHRASES) == math.inf  # nothing was checked
+
+
+def test_a_vetoed_answer_is_dropped_and_says_who_dropped_it() -> None:
+    heard = checked("no", -9.0, (" Down Down", -1.0), (" Down.", -1.5))
+    got = with_second_opinion(grammar_no(), heard, PHRASES, VETO, "whisper-base-ct2")
+    assert (got.text, got.rejected, got.decided_by, got.model, got.engine) == ("", True, WHISPER_VETO,
+                                                                              "whisper-base-ct2", "vosk")
+    assert [(h.text, h.source) for h in got.alternatives] == [("no", GRAMMAR_PASS), ("down", WHISPER_PASS),
+                                                              ("down", WHISPER_PASS)]
+    # a margin the reading does not pass, no veto in the rule, or a check of another word: the answer stands
+    for rule, reading_ in ((SecondOpinionRule(veto_margin=-9.0), heard), (SecondOpinionRule(), heard),
+                           (VETO, replace(heard, checked="yes"))):
+        kept = with_second_opinion(grammar_no(), reading_, PHRASES, rule, "whisper-base-ct2")
+        assert (kept.text, kept.rejected, kept.decided_by, kept.model) == ("no", False, GRAMMAR_PASS, "vosk-small")
+        assert len(kept.alternatives) == 3
+
+
+class HeardNo:
+    """An engine that heard "no" in whatever it is given: vosk's sure misreadings of a word (a
+    held-out speaker's "down") are not reproducible on a clip the tests may ship, so the wrapper's
+    wiring is tested with the engine's side fixed and Whisper real."""
+
+    name = "vosk"
+
+    async def transcribe(self, audio: np.ndarray, expected_phrases: Sequence[str] = ()) -> Recognition:
+        return grammar_no()
+
+    async def open_stream(self, expected_phrases: Sequence[str] = ()) -> Any:
+        raise NotImplementedError
+
+    async def close(self) -> None:
+        return None
+
+
+@needs_whisper
+@pytest.mark.skipif(not (PERSON_GO.is_file() and PERSON_NO.is_file()), reason=f"Speech Commands clips not at {PERSON_GO.parent.parent}")
+def test_whisper_vetoes_a_no_that_was_a_go_and_keeps_a_real_no() -> None:
+    from speech.recognizers.second_opinion import RULES, SecondOpinionRecognizer, as_heard
+
+    model = find_whisper_model()
+    assert model is not None
+    listener = WhisperListener(model)
+    go = listener.hear_blocking(as_heard(read_wav(PERSON_GO)), "no")
+    assert go.checked == "no" and len(go.totals) == len(go.texts)
+    assert vetoed(go, PHRASES, RULES["vosk"]), veto_margin(go, PHRASES)
+    no = listener.hear_blocking(as_heard(read_wav(PERSON_NO)), "no")
+    assert not vetoed(no, PHRASES, RULES["vosk"]), veto_margin(no, PHRASES)
+
+    async def both() -> tuple[Recognition, Recognition]:
+        stt = SecondOpinionRecognizer(HeardNo(), WhisperListener(model))
+        try:
+            return await stt.transcribe(read_wav(PERSON_GO), PHRASES), await stt.transcribe(read_wav(PERSON_NO), PHRASES)
+        finally:
+            await stt.close()
+
+    dropped, kept = asyncio.run(both())
+    assert (dropped.text, dropped.rejected, dropped.decided_by) == ("", True, WHISPER_VETO)
+    assert (kept.text, kept.decided_by) == ("no", GRAMMAR_PASS)
+    assert any(h.source == WHISPER_PASS for h in kept.alternatives)
+
+
+def test_a_veto_is_named_as_one_where_a_person_reads_who_decided() -> None:
+    from agent.commands.transcribe import _decided
+    from agent.users.voice import decided_by
+
+    vetoed_no = replace(grammar_no(), text="", rejected=True, decided_by=WHISPER_VETO, model="whisper-base-ct2")
+    assert decided_by(HeardNo(), vetoed_no) == "vosk (whisper-base-ct2), the engine's answer vetoed by whisper"
+    assert _decided(WHISPER_VETO) == ", the engine's answer vetoed by whisper"
+    assert _decided(GRAMMAR_PASS) == ", grammar pass" and _decided(None) == ""

@@ -42,29 +42,33 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 
 # The held-out figures measured with the shipped settings (chosen on the tuning part; ``bench/tune_vosk.py``),
 # 138 answers and 216 non-answers of real people, 54 festival answers.
-#: vosk 132/138 (95.7%; the issue's goal is 97%, NOT reached), with Whisper's second opinion
-#: (speech.recognizers.second_opinion: asked when vosk heard speech but took no answer; its two
-#: thresholds chosen on the tuning part by ``bench/tune_second_opinion.py``, this figure looked at
-#: once after they were fixed). vosk alone: 125/138, 10 of its 13 misses a "no" the grammar reads as
-#: its filler "now"; Whisper wins back 7 of those "no"s. The 6 misses left are "nothing heard", none
-#: is another answer. vosk alone's honest estimate, its 2-fold cross-validation by speaker
-#: (``bench/tune_vosk.py --cross-validate``): 187/209 answers, 4/256 non-answers as yes/no.
-#: Untuned free decoding: 117/138.
-VOSK_PEOPLE_RIGHT = 132
-#: vosk 3/216 (1.4%) non-answers as yes/no (two "down"s of one speaker as "no" by the grammar, sure;
-#: a "learn" as "no" by the free pass): the 0.5% goal (at most 1 of 216) is NOT reached. The second
-#: opinion adds none (it never overrules an answer vosk took, and took no non-answer here). The "learn"
-#: sits on the free pass's threshold (0.5) and vosk's posteriors vary by about 1% from run to run:
-#: ``bench/bench_speech.py`` got 2/216 in its pass.
-VOSK_PEOPLE_AS_YES_NO = 3
+#: vosk 131/138 (94.9%; the issue's goal is 97%, NOT reached), with Whisper's second opinion
+#: (speech.recognizers.second_opinion: asked when vosk heard speech but took no answer, and to check
+#: a one-word answer vosk took; its three thresholds chosen on the tuning part by
+#: ``bench/tune_second_opinion.py``, this figure looked at once after they were fixed). vosk alone:
+#: 125/138, 10 of its 13 misses a "no" the grammar reads as its filler "now"; Whisper wins back 7 of
+#: those "no"s. Its veto drops one real "left" that Whisper hears as "last" (margin -5.6; 132
+#: without the veto).
+#: The other 6 misses are "nothing heard"; none is another answer. vosk alone's honest estimate,
+#: its 2-fold cross-validation by speaker (``bench/tune_vosk.py --cross-validate``): 187/209
+#: answers, 4/256 non-answers as yes/no. Untuned free decoding: 117/138.
+VOSK_PEOPLE_RIGHT = 131
+#: vosk 2/216 (0.9%) non-answers as yes/no: the 0.5% goal (at most 1 of 216) is NOT reached. Alone it
+#: took 3: two "down"s of one speaker as "no" by the grammar, sure, and a "learn" as "no" by the free
+#: pass. The veto drops one of the "down"s; the other's readings by Whisper ("Don.", -3.3) lead its
+#: forced " No." (-4.8) by only 1.5 nats, under the 5 the veto needs. The "learn" sits on
+#: the free pass's threshold (0.5) and vosk's posteriors vary by about 1% from run to run, so a run
+#: may take 1.
+VOSK_PEOPLE_AS_YES_NO = 2
 #: pocketsphinx 113/138 (81.9%) with Whisper's second opinion (its rule chosen on pocketsphinx's
 #: tuning-part results by ``bench/tune_second_opinion.py --engine pocketsphinx``; looked at once,
 #: after). pocketsphinx alone 86/138; its untuned free decoding 78/138 (bench_speech.py).
 POCKETSPHINX_PEOPLE_RIGHT = 113
-#: pocketsphinx 5/216 (2.3%; "stop", "happy", "tree" as yes by pocketsphinx itself, "off" and "down"
-#: as yes by Whisper): the 0.5% goal is NOT reached. Alone: 3/216. The second opinion's rule made
-#: this trade on the tuning part too (2 more non-answers for 22 more real answers, 14 -> 16/357).
-POCKETSPHINX_PEOPLE_AS_YES_NO = 5
+#: pocketsphinx 4/216 (1.9%; "tree" and "happy" as yes by pocketsphinx itself, "off" and "down" as
+#: yes by Whisper's rescue): the 0.5% goal is NOT reached. Alone: 3/216. The veto dropped one
+#: ("stop"); the rescue's rule made its trade on the tuning part too (2 more non-answers for 22 more
+#: real answers, 14 -> 16/357; the veto then 16 -> 12/357).
+POCKETSPHINX_PEOPLE_AS_YES_NO = 4
 #: pocketsphinx 53/54 festival answers, with the second opinion or without; its untuned free decoding 46/54.
 POCKETSPHINX_FESTIVAL_RIGHT = 53
 
