@@ -1,23 +1,24 @@
-"""A second recogniser for utterances the engine could not place: Whisper (CTranslate2) on the same audio.
+"""A second recogniser for utterances the engine could not place or placed on one word: Whisper (CTranslate2) on the same audio.
 
 Why: the small vosk model loses real people's answers acoustically. On the tuning part, 3 of its
 9 misses were a plain "no" that both of vosk's passes heard as "now"; 2 more came out as the stray
 word "that". No threshold or filler wins those back (``bench/tune_vosk.py``). Whisper, trained on
 far more voices, hears most of them plainly (OpenAI's base model, MIT; see
 :mod:`speech.recognizers.whisper_model`). :class:`SecondOpinionRecognizer` wraps an engine: Whisper
-is only *asked* when the engine heard speech but took no answer from it
-(:func:`needs_second_opinion`), so a sure answer costs nothing more, and it is *believed* only
+is asked for an answer only when the engine heard speech but took no answer from it
+(:func:`needs_second_opinion`), and its answer is *believed* only
 when its whole reading is one of the turn's answer phrases, its mean token log-probability is at
 least :attr:`SecondOpinionRule.min_score` and its no-speech probability at most
 :attr:`SecondOpinionRule.max_no_speech`. So Whisper can win back an answer the engine lost, but it
 can never turn noise into an answer by inventing one ("Thank you.", "Okay." on silence are not
 taken: they are no phrase, or unsure).
 
-The veto: a one-word answer the engine took is checked too. vosk's surest mistakes are one word
-for another ("down" and "dog" heard as "no", "house" as "yes"). Whisper then hears the audio
-again, and the engine's word is scored *as Whisper would write it* (" No.", its log-probability
-forced through Whisper's decoder, :meth:`WhisperListener.hear_blocking`), against Whisper's own
-readings scored the same way. When a reading that holds no answer phrase at all beats every
+The veto: a one-word answer the engine took is checked too. On the tuning part, every non-answer
+vosk took was one word heard as another (flite's "dog" as "no", "house" as "yes", "up" and "nine"
+as "nope"), two of them at vosk's full confidence, so no threshold of vosk's own drops them all.
+Whisper then hears the audio again, and the engine's word is scored *as Whisper would write it*
+(" No.", its log-probability forced through Whisper's decoder, :meth:`WhisperListener.hear_blocking`),
+against Whisper's own readings scored the same way. When a reading that holds no answer phrase at all beats every
 answer by more than :attr:`SecondOpinionRule.veto_margin` nats, the answer is dropped and the
 robot asks again (:func:`vetoed`). Whisper never swaps one answer for another: a reading that holds
 an answer phrase only ever supports the engine. Multi-word phrases are not checked: the grammar
@@ -30,7 +31,7 @@ on a loaded machine, the tuning part's first run). Short windows make Whisper
 repeat itself ("Up. Up. Up."), so a reading is taken with its repeats collapsed
 (:func:`collapse_repeats`).
 
-Each engine's two thresholds (:data:`RULES`) were chosen on its tuning-part results only
+Each engine's three thresholds (:data:`RULES`) were chosen on its tuning-part results only
 (``bench/tune_second_opinion.py --engine E`` prints its grid and exits 1 when the shipped rule is
 not its choice) and are reported on the held-out part (``bench/bench_speech.py``,
 ``tests/speech/test_speech_held_out.py``).
@@ -335,7 +336,8 @@ class SecondOpinionStream:
 
 
 class SecondOpinionRecognizer:
-    """Any engine, with Whisper asked when the engine heard speech but took no answer.
+    """Any engine, with Whisper asked when the engine heard speech but took no answer, and to check
+    a one-word answer it took (when its rule has a veto).
 
     Whisper runs on a worker thread of its own, so the event loop only awaits it. The rule is the
     engine's (:data:`RULES`): each was chosen on that engine's tuning-part results.
@@ -398,7 +400,8 @@ class SecondOpinionRecognizer:
 #: and 17 -> 18/18; but 2 more non-answers taken as yes or no (14 -> 16/357), and still 3 answers
 #: taken as another (pocketsphinx's own, which the second opinion never overrules). Its veto: margins
 #: -4.0 and -3.5 cost least (20.19 against 22.43 without; 20.75 from -7.0 to -4.5, 20.78 at -3.0):
-#: 16 -> 12/357 non-answers taken as yes or no, no answer lost; the rule takes -4.0.
+#: 16 -> 12/357 non-answers taken as yes or no, no answer lost; the rule takes -4.0 (the middle of a
+#: run of two is taken as its first: the margin that overrules less).
 RULES: dict[str, SecondOpinionRule] = {
     "vosk": SecondOpinionRule(min_score=-2.0, max_no_speech=0.5, veto_margin=-5.0),
     "pocketsphinx": SecondOpinionRule(min_score=-2.0, max_no_speech=1.0, veto_margin=-4.0),
