@@ -84,9 +84,10 @@ def decode(engine: SpeechToText, listener: WhisperListener, phrases: list[str],
             row: dict[str, Any] = {"path": str(clip.path), "family": clip.family if condition == "clean" else
                                    f"{clip.family} {condition}", "expected": list(clip.expected),
                                    "text": result.text, "rejected": result.rejected, "reading": None}
-            check = one_word_answer(result, phrases)
-            if needs_second_opinion(result, phrases) or check:
-                reading = listener.hear_blocking(as_heard(audio), "" if needs_second_opinion(result, phrases) else check)
+            rescue = needs_second_opinion(result, phrases)
+            check = "" if rescue else one_word_answer(result, phrases)  # as SecondOpinionRecognizer.second_opinion
+            if rescue or check:
+                reading = listener.hear_blocking(as_heard(audio), check)
                 row["reading"] = {"texts": list(reading.texts), "scores": list(reading.scores),
                                   "no_speech": reading.no_speech, "seconds": reading.seconds,
                                   "totals": list(reading.totals), "checked": reading.checked,
