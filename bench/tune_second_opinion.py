@@ -108,20 +108,7 @@ def figures(rows: list[dict[str, Any]], phrases: list[str], rule: SecondOpinionR
             reading = WhisperReading(tuple(r["texts"]), tuple(r["scores"]), r["no_speech"], totals=tuple(r["totals"]),
                                      checked=r["checked"], checked_total=r["checked_total"])
             result = with_second_opinion(result, reading, phrases, rule, "whisper")
-        intent = tune_vosk._understood(result.text)
-        family = row["family"]
-        if row["expected"]:
-            population = "real people's answers" if family == "people" else "synthetic voices' answers"
-            wrong = intent not in row["expected"] and intent in tune_vosk.ANSWER_INTENTS
-            out[population] += 1
-            out[f"{population} wrong"] += wrong
-            out[f"{population} missed"] += intent not in row["expected"] and not wrong
-            out[f"{family} answers"] += 1
-            out[f"{family} right"] += intent in row["expected"]
-        else:
-            taken = intent in ("yes", "no")
-            out["non-answers"] += 1
-            out["non-answers as yes/no"] += taken
+        tune_vosk.tally(out, row, tune_vosk._understood(result.text))
     return out
 
 

@@ -199,24 +199,29 @@ def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision
         in_step = decision.free_veto_confidence is not None  # the free pass beside every clip
         run_free = in_step or needs_free_pass(row["grammar"], grammar, decision)
         out["free passes"] += run_free
-        intent = _understood(decide(row["grammar"], row["free"] if run_free else [], grammar, decision).text)
-        family = row["family"]
-        if row["expected"]:
-            population = "real people's answers" if family == "people" else "synthetic voices' answers"
-            out[f"{family} answers"] += 1
-            out[f"{family} right"] += intent in row["expected"]
-            wrong = intent not in row["expected"] and intent in ANSWER_INTENTS
-            out[f"{family} wrong"] += wrong
-            out[population] += 1
-            out[f"{population} wrong"] += wrong
-            out[f"{population} missed"] += intent not in row["expected"] and not wrong
-        else:
-            out[f"{family} non-answers"] += 1
-            taken = intent in ("yes", "no")
-            out[f"{family} as yes/no"] += taken
-            out["non-answers"] += 1
-            out["non-answers as yes/no"] += taken
+        tally(out, row, _understood(decide(row["grammar"], row["free"] if run_free else [], grammar, decision).text))
     return out
+
+
+def tally(out: Counter[str], row: dict[str, Any], intent: str) -> None:
+    """Count one clip's understood ``intent`` into ``out``, per family and per population (the
+    counts :func:`cost` reads); ``bench/tune_second_opinion.py`` counts the same way."""
+    family = row["family"]
+    if row["expected"]:
+        population = "real people's answers" if family == "people" else "synthetic voices' answers"
+        out[f"{family} answers"] += 1
+        out[f"{family} right"] += intent in row["expected"]
+        wrong = intent not in row["expected"] and intent in ANSWER_INTENTS
+        out[f"{family} wrong"] += wrong
+        out[population] += 1
+        out[f"{population} wrong"] += wrong
+        out[f"{population} missed"] += intent not in row["expected"] and not wrong
+    else:
+        out[f"{family} non-answers"] += 1
+        taken = intent in ("yes", "no")
+        out[f"{family} as yes/no"] += taken
+        out["non-answers"] += 1
+        out["non-answers as yes/no"] += taken
 
 
 def cost(got: Counter[str]) -> Fraction:
