@@ -49,7 +49,8 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: 125/138, 10 of its 13 misses a "no" the grammar reads as its filler "now"; Whisper wins back 7 of
 #: those "no"s. Its veto drops one real "left" that Whisper hears as "last" (margin -5.6; 132
 #: without the veto).
-#: The other 6 misses are "nothing heard"; none is another answer. vosk alone's honest estimate,
+#: Of the other 6 misses, 4 are "nothing heard" (vosk heard no speech, so Whisper is not asked)
+#: and 2 are rejections Whisper mishears too ("gina", "now"); none is another answer. vosk alone's honest estimate,
 #: its 2-fold cross-validation by speaker (``bench/tune_vosk.py --cross-validate``): 187/209
 #: answers, 4/256 non-answers as yes/no. Untuned free decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 131
