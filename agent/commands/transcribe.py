@@ -58,13 +58,8 @@ async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
     return rows
 
 
-def _decided(decided_by: str | None) -> str:
-    if decided_by == "whisper-veto":  # speech.recognizers.base.WHISPER_VETO (not imported at start-up)
-        return ", the engine's answer vetoed by whisper"
-    return f", {decided_by} pass" if decided_by else ""
-
-
 def run(args: argparse.Namespace) -> int:
+    from speech.recognizers.base import how_decided
     from speech.wav import read_wav
 
     audios = [(path, read_wav(os.fspath(path))) for path in args.wavs]
@@ -73,6 +68,6 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             print(json.dumps(row), flush=True)
         else:
-            how = f"{row['engine']} {row['model']}" + _decided(row["decided_by"])
+            how = f"{row['engine']} {row['model']}" + how_decided(row["decided_by"] or "")
             print(f"{row['file']}: {row['text']!r} -> {row['intent']} ({row['confidence']:.2f}; {how})", flush=True)
     return 0

@@ -37,7 +37,7 @@ from core.clock import Clock
 from core.errors import BadInputError
 from speech.conversation import ConversationRecording
 from speech.errors import AudioFileError
-from speech.recognizers.base import END_SILENCE_S, WHISPER_VETO, Recognition, SpeechToText
+from speech.recognizers.base import END_SILENCE_S, Recognition, SpeechToText, how_decided
 from speech.tts import TextToSpeech
 from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
 
@@ -92,9 +92,7 @@ def engine_label(stt: SpeechToText) -> str:
 def decided_by(stt: SpeechToText, recognition: Recognition) -> str:
     """Which recogniser, model and pass decided one answer: "vosk (vosk-model-small-en-us-0.15), free pass"."""
     label = f"{recognition.engine} ({recognition.model})" if recognition.model else engine_label(stt)
-    if recognition.decided_by == WHISPER_VETO:
-        return f"{label}, the engine's answer vetoed by whisper"
-    return f"{label}, {recognition.decided_by} pass" if recognition.decided_by else label
+    return label + how_decided(recognition.decided_by)
 
 
 def _with_room_silence(audio: np.ndarray) -> np.ndarray:

@@ -139,6 +139,14 @@ def as_pcm16(chunk: np.ndarray) -> bytes:
 
 
 
+def how_decided(decided_by: str) -> str:
+    """``Recognition.decided_by`` as a transcript line ends: ", free pass", ", the engine's answer
+    vetoed by whisper", or "" when no pass decided."""
+    if decided_by == WHISPER_VETO:
+        return ", the engine's answer vetoed by whisper"
+    return f", {decided_by} pass" if decided_by else ""
+
+
 def with_end_of_utterance(audio: np.ndarray) -> np.ndarray:
     """A whole recording as a live answer reaches a recogniser: followed by the listener's
     end-of-utterance quiet (:data:`END_SILENCE_S`; see ``VoskRecognizer.transcribe`` for why)."""

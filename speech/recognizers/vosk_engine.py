@@ -44,7 +44,6 @@ from core.worker import SingleThreadWorker
 from speech.errors import RecognizerError
 from speech.recognizers.base import (
     CHUNK_SAMPLES,
-    END_SILENCE_S,
     FILLER_WORDS,
     FREE_PASS,
     GRAMMAR_PASS,
@@ -63,10 +62,6 @@ log = logging.getLogger(__name__)
 
 UNK = "[unk]"
 
-
-#: Seconds of silence after a whole recording, as the listener's end of utterance gives a live
-#: answer (see :meth:`VoskRecognizer.transcribe`).
-TRAILING_SILENCE_S = END_SILENCE_S
 
 #: N-best hypotheses asked of vosk per segment (see :func:`choose_hypothesis`).
 MAX_ALTERNATIVES = 10
@@ -557,8 +552,8 @@ class VoskRecognizer:
 
         :func:`speech.listen.listen` ends an utterance only after ``end_silence_s`` (0.7 s) of
         quiet and feeds that quiet to the recogniser; a recording cut right after the word (the
-        Speech Commands clips, most WAV answers) gives vosk no such end. :data:`TRAILING_SILENCE_S`
-        of silence is appended so a file and a live answer decode alike: on the tuning part's real
+        Speech Commands clips, most WAV answers) gives vosk no such end. The listener's quiet
+        (:func:`~speech.recognizers.base.with_end_of_utterance`) is appended so a file and a live answer decode alike: on the tuning part's real
         people 105/111 answers instead of 103/111, still 0/140 non-answers as yes or no.
         """
         return await transcribe_by_stream(self, with_end_of_utterance(audio), expected_phrases)

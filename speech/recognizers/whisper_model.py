@@ -1,4 +1,4 @@
-"""Where the Whisper model of vosk's second opinion lives (:mod:`speech.recognizers.second_opinion`).
+"""Where the Whisper model of the engines' second opinion lives (:mod:`speech.recognizers.second_opinion`).
 
 Why one place: the CLI, the benchmark and the tests need the same rule, and the same one-line
 message when no model is there. The order: ``--whisper-model DIR``, then ``$CLARIFY_BT_WHISPER_MODEL``,

@@ -382,10 +382,10 @@ def test_whisper_vetoes_a_no_that_was_a_go_and_keeps_a_real_no() -> None:
 
 
 def test_a_veto_is_named_as_one_where_a_person_reads_who_decided() -> None:
-    from agent.commands.transcribe import _decided
     from agent.users.voice import decided_by
+    from speech.recognizers.base import how_decided
 
     vetoed_no = replace(grammar_no(), text="", rejected=True, decided_by=WHISPER_VETO, model="whisper-base-ct2")
     assert decided_by(HeardNo(), vetoed_no) == "vosk (whisper-base-ct2), the engine's answer vetoed by whisper"
-    assert _decided(WHISPER_VETO) == ", the engine's answer vetoed by whisper"
-    assert _decided(GRAMMAR_PASS) == ", grammar pass" and _decided(None) == ""
+    assert how_decided(WHISPER_VETO) == ", the engine's answer vetoed by whisper"
+    assert how_decided(GRAMMAR_PASS) == ", grammar pass" and how_decided("") == ""
