@@ -68,10 +68,15 @@ sys.path.insert(0, str(ROOT))
 from agent.disambiguation.channel import Question  # noqa: E402
 from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
 from speech import corpora  # noqa: E402
-from speech.recognizers.base import CHUNK_SAMPLES, FILLER_WORDS, as_pcm16  # noqa: E402
+from speech.recognizers.base import (  # noqa: E402
+    CHUNK_SAMPLES,
+    END_SILENCE_S,
+    FILLER_WORDS,
+    as_pcm16,
+    with_end_of_utterance,
+)
 from speech.recognizers.vosk_engine import (  # noqa: E402
     MAX_ALTERNATIVES,
-    TRAILING_SILENCE_S,
     Grammar,
     VOSK_FILLER_WORDS,
     VoskDecision,
@@ -176,8 +181,7 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
     rec.SetMaxAlternatives(MAX_ALTERNATIVES)
     free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
     free.SetWords(True)
-    audio = read_wav(clip.path)  # with the end of utterance VoskRecognizer.transcribe gives a recording
-    audio = np.concatenate([audio, np.zeros(int(TRAILING_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
+    audio = with_end_of_utterance(read_wav(clip.path))  # as VoskRecognizer.transcribe gives a recording
     grammar_results, free_results = [], []
     for start in range(0, len(audio), CHUNK_SAMPLES):
         pcm = as_pcm16(audio[start:start + CHUNK_SAMPLES])
@@ -189,7 +193,7 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
     free_results.append(json.loads(free.FinalResult()))
     family = clip.family if condition == "clean" else f"{clip.family} {condition}"
     return {"path": str(clip.path), "family": family, "text": clip.text, "expected": list(clip.expected),
-            "part": clip.part, "trailing_silence_s": TRAILING_SILENCE_S, "grammar": grammar_results, "free": free_results}
+            "part": clip.part, "trailing_silence_s": END_SILENCE_S, "grammar": grammar_results, "free": free_results}
 
 
 def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision) -> Counter[str]:
@@ -284,7 +288,7 @@ def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cac
 
 def _chunks(path: Path) -> list[bytes]:
     """A clip with the end of utterance ``VoskRecognizer.transcribe`` gives it, in microphone chunks."""
-    audio = np.concatenate([read_wav(path), np.zeros(int(TRAILING_SILENCE_S * SAMPLE_RATE_HZ), dtype=np.int16)])
+    audio = with_end_of_utterance(read_wav(path))
     return [as_pcm16(audio[start:start + CHUNK_SAMPLES]) for start in range(0, len(audio), CHUNK_SAMPLES)]
 
 
@@ -442,7 +446,7 @@ def main() -> int:
     cached: dict[str, dict[str, Any]] = {}
     if args.cache.is_file():  # clips decoded before, with this end of utterance
         cached = {r["path"]: r for r in json.loads(args.cache.read_text(encoding="utf-8"))
-                  if r.get("trailing_silence_s") == TRAILING_SILENCE_S and r.get("part") == corpora.TUNING}
+                  if r.get("trailing_silence_s") == END_SILENCE_S and r.get("part") == corpora.TUNING}
     rows = [cached.get(str(c.path)) or decode_both(recognizer, grammar, c, condition) for c, condition in clips]
     args.cache.write_text(json.dumps(rows), encoding="utf-8")
     variants = grammar_variants(recognizer, rows, args.cache)
