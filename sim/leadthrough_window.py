@@ -77,13 +77,18 @@ class GuiEventSource:
         dt = 0.0 if self._last_poll_s is None else max(0.0, view.now_s - self._last_poll_s)
         self._last_poll_s = view.now_s
         camera = WindowCamera.read(pb, cid)
+        # In order: when a slow frame brings the drag's last moves and its release in one batch, the
+        # handle goes where the pointer was released, not where the previous poll left it.
         for event_type, x, y, button, state in pb.getMouseEvents(physicsClientId=cid):
             self._mouse = (float(x), float(y))
+            if self._grab_offset is not None and camera is not None:
+                self._drag(camera, *self._mouse)
             if event_type == MOUSE_BUTTON_EVENT and button == LEFT_BUTTON and camera is not None:
                 if state & pb.KEY_WAS_TRIGGERED:
                     self._grab(camera, *self._mouse)
                 if state & pb.KEY_WAS_RELEASED:
                     self._grab_offset = None
+        # still held with no motion: the arrows moved the handle's plane, so the pointer's ray meets it elsewhere
         if self._grab_offset is not None and self._mouse is not None and camera is not None:
             self._drag(camera, *self._mouse)
         events: list[LeadEvent] = []

@@ -1,8 +1,8 @@
 """The lead-through in PyBullet's real window, driven as a person drives it: mouse and keys (xdotool).
 
 The window runs on a virtual display (Xvfb); xdotool moves the X pointer and presses keys, so the
-events reach PyBullet exactly as a person's would. The window's camera math is checked without a
-display.
+events reach PyBullet exactly as a person's would. The window's camera math, and how a poll reads a
+batch of mouse events, are checked without a display.
 """
 
 from __future__ import annotations
@@ -14,8 +14,9 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pybullet as pb
@@ -23,6 +24,7 @@ import pytest
 
 from core.clock import RealtimeClock
 from core.demonstrations import load_demonstrations
+from core.pose import Pose
 from sim.gui import WindowCamera, ray_at_height, ray_hits_sphere
 from sim.leadthrough import LeadView, lead_through_async
 from sim.leadthrough_window import GuiEventSource
@@ -61,6 +63,99 @@ def test_window_camera_ray_through_a_points_pixel_passes_through_the_point() -> 
     assert np.allclose(direction, camera.forward, atol=1e-9)
     assert ray_at_height(origin, direction, 2.0) is None
     assert not ray_hits_sphere(origin, direction, origin - direction, 0.5)
+
+
+class ScriptedWindow:
+    """PyBullet with the window's inputs played from a script: its camera, and mouse batches a poll reads.
+
+    Only the display is stood in for (there is none here); bodies, poses and the handle are real
+    PyBullet, on a DIRECT client.
+    """
+
+    def __init__(self, camera: WindowCamera, distance: float, target) -> None:
+        self.camera, self.distance, self.target = camera, distance, target
+        self.batches: list[list[tuple[int, float, float, int, int]]] = []
+
+    def __getattr__(self, name: str):
+        return getattr(pb, name)
+
+    def getDebugVisualizerCamera(self, **_: object):  # noqa: N802 - PyBullet's name
+        c = self.camera
+        return (c.width, c.height, c.view, c.projection, (0, 0, 1), tuple(c.forward), tuple(c.horizontal),
+                tuple(c.vertical), 0.0, 0.0, self.distance, tuple(self.target))
+
+    def getMouseEvents(self, **_: object):  # noqa: N802
+        return self.batches.pop(0) if self.batches else []
+
+    def getKeyboardEvents(self, **_: object):  # noqa: N802
+        return {}
+
+    def configureDebugVisualizer(self, *args, **kwargs) -> None:  # noqa: N802
+        pass
+
+    def addUserDebugParameter(self, *args, **kwargs) -> int:  # noqa: N802
+        return 0
+
+    def readUserDebugParameter(self, *args, **kwargs) -> float:  # noqa: N802
+        return 0.0
+
+
+MOVE, BUTTON = 1, 2  # pybullet's getMouseEvents codes
+
+
+HANDLE_START_M = np.array([0.40, 0.00, 0.20])
+
+
+@pytest.fixture
+def scripted() -> Iterator[tuple[ScriptedWindow, GuiEventSource, LeadView]]:
+    """The window's source set up over a scripted window, its handle at :data:`HANDLE_START_M`."""
+    eye, target = np.array([1.2, 0.1, 0.9]), np.array([0.38, 0.0, 0.05])
+    window = ScriptedWindow(_pinhole(eye, target), float(np.linalg.norm(target - eye)), target)
+    cid = pb.connect(pb.DIRECT)
+    try:
+        tool = Pose(HANDLE_START_M.copy(), np.array([0.0, 0.0, 0.0, 1.0]))
+        world = SimpleNamespace(pb=window, client=cid, tool_pose=lambda arm: tool)
+        source = GuiEventSource()
+        source.setup(world)
+        yield window, source, LeadView(world=world, tool_settled=True, tool=tool)
+    finally:
+        pb.disconnect(cid)
+
+
+@pytest.mark.parametrize("batches", ["press, then moves and release together", "press, moves and release together"])
+def test_a_drag_released_in_the_batch_of_its_last_moves_ends_where_the_pointer_was_released(scripted, batches: str) -> None:
+    """A slow frame hands a poll the drag's last moves and its release at once (CI saw it, 3.8 cm short)."""
+    window, source, view = scripted
+    camera = window.camera
+    end = np.array([0.50, 0.15, 0.20])
+    press = (BUTTON, *camera.pixel(HANDLE_START_M), 0, pb.KEY_WAS_TRIGGERED | pb.KEY_IS_DOWN)
+    moves = [(MOVE, *camera.pixel((0.40 + 0.02 * k, 0.03 * k, 0.20)), -1, 0) for k in range(1, 6)]
+    release = (BUTTON, *camera.pixel(end), 0, pb.KEY_WAS_RELEASED)
+    if batches == "press, then moves and release together":
+        window.batches = [[press], [*moves, release]]
+    else:
+        window.batches = [[press, *moves, release]]
+    for _ in range(len(window.batches)):
+        source.poll(view)
+    assert np.linalg.norm(source.position - end) < 1e-6
+    drawn, _ = pb.getBasePositionAndOrientation(source._handle, physicsClientId=view.world.client)
+    assert np.linalg.norm(np.array(drawn) - end) < 1e-6  # the bubble is drawn where the handle is
+    # released: the pointer moving on drags nothing
+    window.batches = [[(MOVE, *camera.pixel(HANDLE_START_M), -1, 0)]]
+    source.poll(view)
+    assert np.linalg.norm(source.position - end) < 1e-6
+
+
+def test_a_press_beside_the_handle_grabs_nothing(scripted) -> None:
+    window, source, view = scripted
+    camera, elsewhere = window.camera, (0.6, 0.3, 0.2)
+    beside = camera.pixel((0.40, 0.25, 0.20))  # 25 cm off, far outside the bubble
+    window.batches = [[(BUTTON, *beside, 0, pb.KEY_WAS_TRIGGERED | pb.KEY_IS_DOWN)],
+                      [(MOVE, *camera.pixel(elsewhere), -1, 0),
+                       (BUTTON, *camera.pixel(elsewhere), 0, pb.KEY_WAS_RELEASED)]]
+    source.poll(view)
+    source.poll(view)
+    assert np.array_equal(source.position, HANDLE_START_M)
 
 
 # -- the real window ---------------------------------------------------------------------------------
