@@ -70,7 +70,7 @@ SCORE_GRID = (-3.0, -2.5, -2.0, -1.5, -1.3, -1.1, -0.9, -0.7, -0.5, -0.3)
 NO_SPEECH_GRID = (0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0)
 VETO_GRID: tuple[float | None, ...] = (None, -12.0, -10.0, -9.0, -8.0, -7.0, -6.5, -6.0, -5.5, -5.0, -4.5, -4.0,
                                        -3.5, -3.0, -2.5, -2.0)
-CACHE_VERSION = 3
+CACHE_VERSION = 4  # 4: vosk decodes with its dither seeded per utterance (speech.recognizers.vosk_model)
 
 
 def decode(engine: SpeechToText, listener: WhisperListener, phrases: list[str],
@@ -196,6 +196,7 @@ def main() -> int:
                         help="where the tuning part's decodings are kept (default: /tmp, one file per engine)")
     args = parser.parse_args()
     cache: Path = args.cache or Path(f"/tmp/clarify-bt-second-opinion-{args.engine}-tuning.json")
+    cache.parent.mkdir(parents=True, exist_ok=True)  # before minutes of decoding, not after
     if args.engine == "vosk" and not args.vosk_model.is_dir():
         print(f"tune_second_opinion: no vosk model at {args.vosk_model} (use --vosk-model)", file=sys.stderr)
         return 2

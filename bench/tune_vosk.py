@@ -72,7 +72,6 @@ from speech.recognizers.base import (  # noqa: E402
     CHUNK_SAMPLES,
     END_SILENCE_S,
     FILLER_WORDS,
-    as_pcm16,
     with_end_of_utterance,
 )
 from speech.recognizers.vosk_engine import (  # noqa: E402
@@ -84,6 +83,7 @@ from speech.recognizers.vosk_engine import (  # noqa: E402
     decide,
     needs_free_pass,
 )
+from speech.recognizers.vosk_model import DITHER_SEED  # noqa: E402
 from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
 
 DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
@@ -181,10 +181,8 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
     rec.SetMaxAlternatives(MAX_ALTERNATIVES)
     free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
     free.SetWords(True)
-    audio = with_end_of_utterance(read_wav(clip.path))  # as VoskRecognizer.transcribe gives a recording
     grammar_results, free_results = [], []
-    for start in range(0, len(audio), CHUNK_SAMPLES):
-        pcm = as_pcm16(audio[start:start + CHUNK_SAMPLES])
+    for pcm in _chunks(recognizer, clip.path):  # both passes hear the same noise, as in VoskStream
         if rec.AcceptWaveform(pcm):
             grammar_results.append(json.loads(rec.Result()))
         if free.AcceptWaveform(pcm):
@@ -193,7 +191,17 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
     free_results.append(json.loads(free.FinalResult()))
     family = clip.family if condition == "clean" else f"{clip.family} {condition}"
     return {"path": str(clip.path), "family": family, "text": clip.text, "expected": list(clip.expected),
-            "part": clip.part, "trailing_silence_s": END_SILENCE_S, "grammar": grammar_results, "free": free_results}
+            "part": clip.part, "trailing_silence_s": END_SILENCE_S, "decoding": DECODING, "grammar": grammar_results,
+            "free": free_results}
+
+
+#: How the cached rows were decoded; rows decoded otherwise (vosk's own unseeded dither) are decoded again.
+DECODING = f"dither seeded {DITHER_SEED}"
+
+
+def decoded_alike(row: dict[str, Any]) -> bool:
+    """Whether a cached row was decoded as :func:`decode_both` decodes now (end of utterance, dither)."""
+    return row.get("trailing_silence_s") == END_SILENCE_S and row.get("decoding") == DECODING
 
 
 def figures(rows: list[dict[str, Any]], grammar: Grammar, decision: VoskDecision) -> Counter[str]:
@@ -269,27 +277,31 @@ def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cac
             out[extra] = (grammar, rows)
             continue
         path = cache.with_name(f"{cache.stem}-{'-'.join(extra)}{cache.suffix}")
-        known = {r["path"]: r["grammar"] for r in json.loads(path.read_text(encoding="utf-8"))} if path.is_file() else {}
+        known = {r["path"]: r["grammar"] for r in json.loads(path.read_text(encoding="utf-8"))
+                 if r.get("decoding") == DECODING} if path.is_file() else {}
         decoded = []
         for row in rows:
             if row["path"] not in known:
                 rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
                 rec.SetMaxAlternatives(MAX_ALTERNATIVES)
                 results = []
-                for pcm in _chunks(Path(row["path"])):
+                for pcm in _chunks(recognizer, Path(row["path"])):
                     if rec.AcceptWaveform(pcm):
                         results.append(json.loads(rec.Result()))
                 known[row["path"]] = [*results, json.loads(rec.FinalResult())]
             decoded.append({**row, "grammar": known[row["path"]]})
-        path.write_text(json.dumps([{"path": r["path"], "grammar": r["grammar"]} for r in decoded]), encoding="utf-8")
+        path.write_text(json.dumps([{"path": r["path"], "decoding": DECODING, "grammar": r["grammar"]} for r in decoded]),
+                        encoding="utf-8")
         out[extra] = (grammar, decoded)
     return out
 
 
-def _chunks(path: Path) -> list[bytes]:
-    """A clip with the end of utterance ``VoskRecognizer.transcribe`` gives it, in microphone chunks."""
+def _chunks(recognizer: VoskRecognizer, path: Path) -> list[bytes]:
+    """A clip as ``VoskRecognizer.transcribe`` gives it to vosk: with its end of utterance, in
+    microphone chunks, and with the utterance's seeded dither."""
     audio = with_end_of_utterance(read_wav(path))
-    return [as_pcm16(audio[start:start + CHUNK_SAMPLES]) for start in range(0, len(audio), CHUNK_SAMPLES)]
+    dither = recognizer.utterance_dither()
+    return [dither(audio[start:start + CHUNK_SAMPLES]) for start in range(0, len(audio), CHUNK_SAMPLES)]
 
 
 def subset(variants: Variants, keep: Any) -> Variants:
@@ -395,7 +407,8 @@ def cross_validate(recognizer: VoskRecognizer, variants: Variants, cache: Path) 
     """
     base_grammar = variants[()][0]
     held = [c for c in corpora.people_clips(DATASETS) if c.part == corpora.HELD_OUT and c.source == corpora.DEV_SET]
-    cached = {r["path"]: r for r in json.loads(cache.read_text(encoding="utf-8"))} if cache.is_file() else {}
+    cached = {r["path"]: r for r in json.loads(cache.read_text(encoding="utf-8"))
+              if decoded_alike(r)} if cache.is_file() else {}
     held_rows = [cached.get(str(c.path)) or decode_both(recognizer, base_grammar, c, "clean") for c in held]
     cache.write_text(json.dumps(held_rows), encoding="utf-8")
     held_variants = grammar_variants(recognizer, held_rows, cache)
@@ -438,15 +451,17 @@ def main() -> int:
     if not args.vosk_model.is_dir():
         print(f"tune_vosk: no vosk model at {args.vosk_model} (use --vosk-model)", file=sys.stderr)
         return 2
+    for cache in (args.cache, args.cv_cache):  # before minutes of decoding, not after
+        cache.parent.mkdir(parents=True, exist_ok=True)
     recognizer = VoskRecognizer(args.vosk_model, fillers=BASE_FILLERS)
     grammar = recognizer.grammar(tuple(expected_phrases(Q)))
     clips = tuning_clips()
     if args.synthetic_non_answers:
         clips += [(c, "clean") for c in synthetic_non_answers()]
     cached: dict[str, dict[str, Any]] = {}
-    if args.cache.is_file():  # clips decoded before, with this end of utterance
+    if args.cache.is_file():  # clips decoded before, as decode_both decodes now
         cached = {r["path"]: r for r in json.loads(args.cache.read_text(encoding="utf-8"))
-                  if r.get("trailing_silence_s") == END_SILENCE_S and r.get("part") == corpora.TUNING}
+                  if decoded_alike(r) and r.get("part") == corpora.TUNING}
     rows = [cached.get(str(c.path)) or decode_both(recognizer, grammar, c, condition) for c, condition in clips]
     args.cache.write_text(json.dumps(rows), encoding="utf-8")
     variants = grammar_variants(recognizer, rows, args.cache)

@@ -25,7 +25,9 @@ taken. Every threshold and word list here was chosen on the tuning part of
 :mod:`speech.corpora` by the rule of ``bench/tune_vosk.py`` (which prints its grid and choice) and
 is reported on the held-out part (``bench/bench_speech.py``).
 
-Model loading (~0.3 s, 70 MB) and every ``AcceptWaveform`` run on the engine's worker thread.
+Model loading (~0.3 s, 70 MB) and every ``AcceptWaveform`` run on the engine's worker thread. The
+model is loaded with Kaldi's dither off and each utterance gets it from a fixed seed instead
+(:mod:`speech.recognizers.vosk_model`), so the same audio always decodes alike.
 """
 
 from __future__ import annotations
@@ -56,6 +58,7 @@ from speech.recognizers.base import (
     transcribe_by_stream,
     with_end_of_utterance,
 )
+from speech.recognizers.vosk_model import SeededDither, load_without_dither
 from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
@@ -379,6 +382,9 @@ class VoskStream:
         self._audio: list[bytes] = []  # what the free pass decodes at the end, if it is needed
         self._samples = 0
         self._last_partial = ""
+        # one dither per pass, from the same seed: both passes (and the kept audio) hear the same noise
+        self._dither = engine.utterance_dither()
+        self._beside_dither = engine.utterance_dither()
 
     def _feed_blocking(self, chunk: np.ndarray) -> Recognition | None:
         for start in range(0, max(len(chunk), 1), CHUNK_SAMPLES):
@@ -386,7 +392,7 @@ class VoskStream:
             if len(piece) == 0:
                 break
             self._samples += len(piece)
-            pcm = as_pcm16(piece)
+            pcm = self._dither(piece)
             if self._rec is None:  # free vocabulary: the free recogniser is the only pass
                 if self._free.AcceptWaveform(pcm):
                     self._free_results.append(json.loads(self._free.Result()))
@@ -408,7 +414,7 @@ class VoskStream:
     def _beside_blocking(self, chunk: np.ndarray) -> None:
         """The in-step free pass (on the engine's second thread)."""
         for start in range(0, len(chunk), CHUNK_SAMPLES):
-            if self._beside.AcceptWaveform(as_pcm16(chunk[start:start + CHUNK_SAMPLES])):
+            if self._beside.AcceptWaveform(self._beside_dither(chunk[start:start + CHUNK_SAMPLES])):
                 self._free_results.append(json.loads(self._beside.Result()))
 
     def _beside_final_blocking(self) -> None:
@@ -486,6 +492,7 @@ class VoskRecognizer:
         self._thread = SingleThreadWorker("vosk")
         self._free_thread = SingleThreadWorker("vosk-free")  # the in-step free pass (see VoskStream)
         self._model: Any | None = None
+        self._dither = 0.0  # Kaldi's dither, added per utterance by SeededDither (known once loaded)
 
     def _model_blocking(self) -> Any:
         if self._model is None:
@@ -493,11 +500,18 @@ class VoskRecognizer:
 
             vosk.SetLogLevel(-1)
             try:
-                self._model = vosk.Model(str(self.model_path))
+                loaded = load_without_dither(self.model_path)
+            except RecognizerError:
+                raise
             except Exception as exc:
                 raise RecognizerError(f"vosk could not load the model at {self.model_path}: {exc}") from exc
-            log.info("vosk model loaded from %s", self.model_path)
+            self._model, self._dither = loaded.model, loaded.dither
+            log.info("vosk model loaded from %s (dither %.2g, seeded per utterance)", self.model_path, self._dither)
         return self._model
+
+    def utterance_dither(self) -> SeededDither:
+        """The noise one utterance's audio gets before vosk hears it (after the model is loaded)."""
+        return SeededDither(self._dither)
 
     async def load(self) -> None:
         """Load the model now (otherwise the first utterance does)."""

@@ -218,9 +218,9 @@ def test_vosk_gets_back_a_no_it_heard_as_now() -> None:
     alone, helped = asyncio.run(both())
     assert alone.text == "" and alone.rejected  # vosk alone: "now", no answer
     assert (helped.text, helped.decided_by, helped.model) == ("no", WHISPER_PASS, "whisper-base-ct2")
-    # vosk's own readings kept (their posteriors vary by about 1 % from run to run: texts compared)
-    assert [h.text for h in helped.alternatives if h.source == GRAMMAR_PASS] == \
-        [h.text for h in alone.alternatives if h.source == GRAMMAR_PASS]
+    # vosk's own readings kept, posteriors and all (vosk decodes the same audio alike)
+    assert [h for h in helped.alternatives if h.source == GRAMMAR_PASS] == \
+        [h for h in alone.alternatives if h.source == GRAMMAR_PASS]
 
 
 @needs_whisper

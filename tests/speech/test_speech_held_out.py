@@ -6,9 +6,9 @@ against the grammar of "Is the banana to the left of the bowl?", as the dialogue
 answer. Every clip is decoded once per engine for the whole module, and the tests assert on that
 one pass; each engine's tests are an xdist group of their own (``--dist loadgroup``), so two
 workers share the decoding and neither engine's pass is made twice. Figures: ``bench/bench_speech.py``
-(both parts, and the untuned free decoding beside them); decoding is deterministic (vosk, and
-pocketsphinx's noise floor from a fixed seed), so the floors are the figures measured; but vosk's
-posteriors vary by about 1% from run to run, enough to flip a clip on a threshold (see below).
+(both parts, and the untuned free decoding beside them). Decoding is deterministic (vosk's dither
+and pocketsphinx's noise floor from fixed seeds, Whisper's beam search), so the floors are the
+figures measured.
 """
 
 from __future__ import annotations
@@ -58,8 +58,8 @@ VOSK_PEOPLE_RIGHT = 131
 #: took 3: two "down"s of one speaker as "no" by the grammar, sure, and a "learn" as "no" by the free
 #: pass. The veto drops one of the "down"s; the other's readings by Whisper ("Don.", -3.3) lead its
 #: forced " No." (-4.8) by only 1.5 nats, under the 5 the veto needs. The "learn" sits on
-#: the free pass's threshold (0.5) and vosk's posteriors vary by about 1% from run to run, so a run
-#: may take 1.
+#: the free pass's threshold (0.5): before vosk's dither was seeded (speech.recognizers.vosk_model)
+#: it was taken in some runs and not in others; now it is taken in every run.
 VOSK_PEOPLE_AS_YES_NO = 2
 #: pocketsphinx 113/138 (81.9%) with Whisper's second opinion (its rule chosen on pocketsphinx's
 #: tuning-part results by ``bench/tune_second_opinion.py --engine pocketsphinx``; looked at once,
