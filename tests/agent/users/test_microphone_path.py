@@ -25,6 +25,7 @@ import pytest
 import yaml
 
 from speech.recognizers.base import END_SILENCE_S  # VoiceChannel's end of an answer: in every answer → action time
+from speech.recognizers.vosk_model import LoadedVoskModel, SeededDither, load_without_dither
 from tests.agent.users.alsa_room import Room, Utterance
 from tests.conftest import PAPER_DEMOS, REPO, SHARED, VOSK_MODEL, require
 
@@ -57,11 +58,12 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def ear():
+def ear() -> LoadedVoskModel:
+    """The person's ear: vosk, with its dither seeded as the robot's recogniser has it, so it hears alike every run."""
     import vosk
 
     vosk.SetLogLevel(-1)
-    return vosk.Model(str(require(VOSK_MODEL)))
+    return load_without_dither(require(VOSK_MODEL))
 
 
 #: Two bananas on the person's left (objects[0]) and right (objects[1]) and a bowl: the scene of the
@@ -83,15 +85,15 @@ def scene_two_bananas(path: Path, meant: int) -> Path:
     return path
 
 
-def transcribe(model, audio: np.ndarray, vocabulary: set[str] | None = None) -> str:
+def transcribe(ear: LoadedVoskModel, audio: np.ndarray, vocabulary: set[str] | None = None) -> str:
     """What vosk hears in ``audio``: freely, or as words of ``vocabulary`` (anything else is [unk])."""
     import vosk
 
     if vocabulary:
-        rec = vosk.KaldiRecognizer(model, 16000.0, json.dumps([*sorted(vocabulary), "[unk]"]))
+        rec = vosk.KaldiRecognizer(ear.model, 16000.0, json.dumps([*sorted(vocabulary), "[unk]"]))
     else:
-        rec = vosk.KaldiRecognizer(model, 16000.0)
-    rec.AcceptWaveform(np.asarray(audio, dtype="<i2").tobytes())
+        rec = vosk.KaldiRecognizer(ear.model, 16000.0)
+    rec.AcceptWaveform(SeededDither(ear.dither)(np.asarray(audio, dtype=np.int16)))
     return str(json.loads(rec.FinalResult()).get("text", ""))
 
 
@@ -113,26 +115,29 @@ class Person:
     """
 
     side: str  #: "left" or "right" (the person's view)
-    model: object
+    ear: LoadedVoskModel
     answers: dict[str, np.ndarray]
     eager: bool = False  #: says "yes" while the first question is still being spoken
     silent: bool = False
     heard: list[str] = field(default_factory=list)  #: the sides heard in each utterance
     answered: list[tuple[str, float]] = field(default_factory=list)  #: (answer, end of its word)
-    _ear: object = None
+    _listening: object = None  #: this utterance's vosk recogniser
+    _dither: SeededDither | None = None
 
     def on_robot_starts(self, room: Room, t: float) -> None:
         import vosk
 
-        self._ear = vosk.KaldiRecognizer(self.model, 16000.0, json.dumps(["left", "right", "[unk]"]))
+        self._listening = vosk.KaldiRecognizer(self.ear.model, 16000.0, json.dumps(["left", "right", "[unk]"]))
+        self._dither = SeededDither(self.ear.dither)
         if self.eager and not self.answered:
             self._say(room, "yes" if self.side == "left" else "no", t + 0.4)
 
     def on_robot_sound(self, room: Room, samples: np.ndarray) -> None:
-        self._ear.AcceptWaveform(np.asarray(samples, dtype="<i2").tobytes())  # type: ignore[attr-defined]
+        assert self._dither is not None
+        self._listening.AcceptWaveform(self._dither(np.asarray(samples, dtype=np.int16)))  # type: ignore[attr-defined]
 
     def on_robot_quiet(self, room: Room, utterance: Utterance) -> None:
-        words = str(json.loads(self._ear.FinalResult()).get("text", "")).split()  # type: ignore[attr-defined]
+        words = str(json.loads(self._listening.FinalResult()).get("text", "")).split()  # type: ignore[attr-defined]
         self.heard.append(" ".join(w for w in words if w in ("left", "right")))
         if self.silent or not ({"left", "right"} & set(words)):
             return  # not a question about a side ("thank you …"): nothing to say
