@@ -51,8 +51,10 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: without the veto).
 #: Of the other 6 misses, 4 are "nothing heard" (vosk heard no speech, so Whisper is not asked)
 #: and 2 are rejections Whisper mishears too ("gina", "now"); none is another answer. vosk alone's honest estimate,
-#: its 2-fold cross-validation by speaker (``bench/tune_vosk.py --cross-validate``): 187/209
-#: answers, 4/256 non-answers as yes/no. Untuned free decoding: 117/138.
+#: its 2-fold cross-validation by speaker (``bench/tune_vosk.py --cross-validate``): 191/209
+#: answers, 4/256 non-answers as yes/no (187/209 in a run before vosk's dither was seeded); with
+#: Whisper (``bench/tune_second_opinion.py --cross-validate``) 199/209 and 2/256. Untuned free
+#: decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 131
 #: vosk 2/216 (0.9%) non-answers as yes/no: the 0.5% goal (at most 1 of 216) is NOT reached. Alone it
 #: took 3: two "down"s of one speaker as "no" by the grammar, sure, and a "learn" as "no" by the free
