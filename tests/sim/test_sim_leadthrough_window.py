@@ -235,6 +235,8 @@ class Person:
         time.sleep(0.4)
         self.xdo("mouseup", 1)
         self.wait(self.tool_at_handle, what="the tool to follow the dragged handle")
+        short_m = float(np.linalg.norm(self.source.position[:2] - np.asarray(point_xy[:2], dtype=float)))
+        assert short_m < 0.01, f"the handle stopped {short_m * 100:.1f} cm from where the pointer was released"
 
     def height_to(self, z: float, tolerance_m: float = 0.006) -> None:
         """Hold an arrow key until the handle is near ``z``, then tap it there (correcting an overshoot)."""
