@@ -88,13 +88,18 @@ def load_without_dither(model_path: Path) -> LoadedVoskModel:
     """Load the vosk model at ``model_path`` with Kaldi's dither off; the folder itself is not touched."""
     import vosk
 
+    if not model_path.is_dir():
+        raise RecognizerError(f"vosk could not load the model at {model_path}: no such folder")
     conf = model_path / "conf"
     configs = [conf / name for name in FEATURE_CONFIGS if (conf / name).is_file()]
     if not configs:  # no config to set the dither in: vosk's own (unrepeatable) dither stays
         log.warning("vosk model at %s has no %s: its decoding will not repeat exactly", model_path,
                     " or ".join(FEATURE_CONFIGS))
         return LoadedVoskModel(vosk.Model(str(model_path)), 0.0)
-    dither = dither_of(configs[0].read_text(encoding="utf-8"))
+    try:
+        dither = dither_of(configs[0].read_text(encoding="utf-8"))
+    except RecognizerError as exc:
+        raise RecognizerError(f"vosk could not load the model at {model_path}: {exc}") from None
     with tempfile.TemporaryDirectory(prefix="clarify-bt-vosk-") as tmp:
         overlay = Path(tmp)
         for entry in model_path.iterdir():

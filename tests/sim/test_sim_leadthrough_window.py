@@ -26,8 +26,8 @@ from core.clock import RealtimeClock
 from core.demonstrations import load_demonstrations
 from core.pose import Pose
 from sim.gui import WindowCamera, ray_at_height, ray_hits_sphere
-from sim.leadthrough import LeadView, lead_through_async
-from sim.leadthrough_window import GuiEventSource
+from sim.leadthrough import KeyPress, LeadView, lead_through_async
+from sim.leadthrough_window import HEIGHT_TAP_M, GuiEventSource
 from sim.scene import demonstration_scene
 
 REPO = Path(__file__).resolve().parents[2]
@@ -75,6 +75,7 @@ class ScriptedWindow:
     def __init__(self, camera: WindowCamera, distance: float, target) -> None:
         self.camera, self.distance, self.target = camera, distance, target
         self.batches: list[list[tuple[int, float, float, int, int]]] = []
+        self.key_batches: list[dict[int, int]] = []
 
     def __getattr__(self, name: str):
         return getattr(pb, name)
@@ -88,7 +89,7 @@ class ScriptedWindow:
         return self.batches.pop(0) if self.batches else []
 
     def getKeyboardEvents(self, **_: object):  # noqa: N802
-        return {}
+        return self.key_batches.pop(0) if self.key_batches else {}
 
     def configureDebugVisualizer(self, *args, **kwargs) -> None:  # noqa: N802
         pass
@@ -156,6 +157,28 @@ def test_a_press_beside_the_handle_grabs_nothing(scripted) -> None:
     source.poll(view)
     source.poll(view)
     assert np.array_equal(source.position, HANDLE_START_M)
+
+
+def test_a_key_tapped_between_two_polls_counts_once_and_a_held_one_once(scripted) -> None:
+    """Only a release seen (the press fell between polls) is a press too; a press then its release is one."""
+    window, source, view = scripted
+    p = ord("p")
+    window.key_batches = [{p: pb.KEY_WAS_RELEASED},  # tapped between two polls
+                          {p: pb.KEY_WAS_TRIGGERED | pb.KEY_IS_DOWN}, {p: pb.KEY_IS_DOWN}, {p: pb.KEY_WAS_RELEASED}]
+    presses = [e for _ in range(4) for e in source.poll(view) if isinstance(e, KeyPress)]
+    assert presses == [KeyPress("p"), KeyPress("p")]
+
+
+def test_an_arrow_tapped_between_two_polls_still_moves_the_handle_one_step(scripted) -> None:
+    window, source, view = scripted
+    window.key_batches = [{pb.B3G_UP_ARROW: pb.KEY_WAS_RELEASED}, {pb.B3G_DOWN_ARROW: pb.KEY_WAS_RELEASED},
+                          {pb.B3G_DOWN_ARROW: pb.KEY_WAS_RELEASED}]
+    source.poll(view)
+    assert source.position[2] == pytest.approx(HANDLE_START_M[2] + HEIGHT_TAP_M)
+    source.poll(view)
+    source.poll(view)
+    assert source.position[2] == pytest.approx(HANDLE_START_M[2] - HEIGHT_TAP_M)
+    assert np.array_equal(source.position[:2], HANDLE_START_M[:2])  # straight up and down
 
 
 # -- the real window ---------------------------------------------------------------------------------

@@ -79,7 +79,6 @@ def test_the_model_loads_with_its_dither_off_leaving_its_folder_untouched(tmp_pa
     assert list(tmp_path.iterdir()) == []  # the overlay is gone once vosk has read it
 
 
-@needs_vosk
 def test_a_missing_model_is_one_clear_error() -> None:
     async def run() -> None:
         stt = VoskRecognizer("/nonexistent/vosk-model")
@@ -88,8 +87,16 @@ def test_a_missing_model_is_one_clear_error() -> None:
         finally:
             await stt.close()
 
-    with pytest.raises(RecognizerError, match="vosk could not load the model at /nonexistent/vosk-model"):
+    with pytest.raises(RecognizerError, match="^vosk could not load the model at /nonexistent/vosk-model: no such folder$"):
         asyncio.run(run())
+
+
+def test_a_model_whose_config_sets_a_bad_dither_is_refused_naming_the_model(tmp_path: Path) -> None:
+    (tmp_path / "conf").mkdir()
+    (tmp_path / "conf" / "mfcc.conf").write_text("--sample-frequency=16000\n--dither=loud\n")
+    with pytest.raises(RecognizerError, match=f"^vosk could not load the model at {tmp_path}: the model's feature "
+                                              "config sets --dither='loud', not a number$"):
+        load_without_dither(tmp_path)
 
 
 @needs_vosk
