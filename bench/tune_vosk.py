@@ -278,7 +278,7 @@ def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cac
             continue
         path = cache.with_name(f"{cache.stem}-{'-'.join(extra)}{cache.suffix}")
         known = {r["path"]: r["grammar"] for r in json.loads(path.read_text(encoding="utf-8"))
-                 if r.get("decoding") == DECODING} if path.is_file() else {}
+                 if decoded_alike(r)} if path.is_file() else {}
         decoded = []
         for row in rows:
             if row["path"] not in known:
@@ -290,8 +290,8 @@ def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cac
                         results.append(json.loads(rec.Result()))
                 known[row["path"]] = [*results, json.loads(rec.FinalResult())]
             decoded.append({**row, "grammar": known[row["path"]]})
-        path.write_text(json.dumps([{"path": r["path"], "decoding": DECODING, "grammar": r["grammar"]} for r in decoded]),
-                        encoding="utf-8")
+        path.write_text(json.dumps([{"path": r["path"], "trailing_silence_s": END_SILENCE_S, "decoding": DECODING,
+                                     "grammar": r["grammar"]} for r in decoded]), encoding="utf-8")
         out[extra] = (grammar, decoded)
     return out
 
