@@ -282,29 +282,43 @@ class Person:
         assert abs(gap()) <= tolerance_m, f"the handle is at z={self.source.position[2]:.3f}, not {z:.3f}"
         self.wait(self.tool_at_handle, what="the tool to follow the handle's height")
 
-    def key(self, name: str) -> None:
+    def key(self, name: str, shows: str = "") -> None:
+        """Press ``name``; with ``shows``, watch the status line until it says so (as a person would)."""
         self.xdo("key", "--window", self.window, name)
         time.sleep(1.2)  # a gripper closes or opens in 0.5 s
+        if shows:
+            self.wait(lambda: shows in self.source.status, timeout_s=15, what=f"the status to show {shows!r} after {name!r}")
 
 
 def _lead_through_by_hand(tmp_path: Path, xdo: Callable[..., str], act: Callable[[Person], None]):
     source = WatchedWindow()
     person = Person(source, xdo)
     failure: list[BaseException] = []
+    ended = threading.Event()
 
     def drive() -> None:
         try:
             person.start()
             act(person)
+            if not ended.wait(30):
+                raise AssertionError(f"the session did not end after the person's last key: {source.status!r}")
         except BaseException as exc:  # noqa: BLE001 - reported by the test below
             failure.append(exc)
-            if person.window:  # end the session, so the failure is reported rather than waited out
+            # end the session, so the failure is reported rather than waited out (again, should a key be lost)
+            while person.window and not ended.wait(5):
                 person.xdo("key", "--window", person.window, "q")
 
     threading.Thread(target=drive, daemon=True).start()
-    demo_set = asyncio.run(lead_through_async(demonstration_scene(), 1, tmp_path / "demos", RealtimeClock(),
-                                              source=source, seed=2, gui=True, robot_model="yumi",
-                                              robot_visual="coarse"))
+    try:
+        demo_set = asyncio.run(lead_through_async(demonstration_scene(), 1, tmp_path / "demos", RealtimeClock(),
+                                                  source=source, seed=2, gui=True, robot_model="yumi",
+                                                  robot_visual="coarse"))
+    except Exception as exc:
+        if failure:  # the person's failure is the story; the session's ending is its consequence
+            raise failure[0] from exc
+        raise
+    finally:
+        ended.set()
     if failure:
         raise failure[0]
     return demo_set, source
@@ -323,12 +337,12 @@ def test_a_person_demonstrates_with_the_mouse_and_keys(tmp_path: Path, xdotool) 
         person.drag_handle_over(banana[:2])
         seen["dragged"] = (start, person.source.position.copy())
         person.height_to(banana[2] - 0.005)
-        person.key("p")
+        person.key("p", shows="holding")
         person.height_to(0.22)
         bowl = world.object_frames()[ids["bowl"]].position
         person.drag_handle_over(bowl[:2])
         person.height_to(bowl[2] + 0.12)
-        person.key("d")
+        person.key("d", shows="gripper open")
         person.key("n")
 
     _, source = _lead_through_by_hand(tmp_path, xdotool, act)
