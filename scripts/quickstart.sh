@@ -9,9 +9,11 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 venv="${CLARIFY_BT_VENV:-$here/.venv}"
 python="${PYTHON:-python3}"
-apt_packages=(espeak-ng libespeak-ng1 libportaudio2 graphviz)
-# The tests also open PyBullet's window on a virtual display and play a person's mouse and keys.
-test_apt_packages=(xvfb xdotool libgl1-mesa-dri libglx-mesa0)
+# The demo speaks through pyttsx3, which loads espeak-ng's library; nothing else of apt's.
+apt_packages=(libespeak-ng1)
+# The tests also use the microphone path (PortAudio on ALSA files), graphviz's renderer, espeak-ng's command,
+# and open PyBullet's window on a virtual display to play a person's mouse and keys.
+test_apt_packages=(espeak-ng libportaudio2 graphviz xvfb xdotool libgl1-mesa-dri libglx-mesa0)
 
 say() { printf 'quickstart: %s\n' "$*" >&2; }
 
@@ -32,22 +34,37 @@ install_apt() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "${missing[@]}" >/dev/null
 }
 
+# Installs only from the lock files (requirements/, made by scripts/lock.sh): exact versions with hashes,
+# the same on every machine. The demo installs requirements/demo.txt, a subset of test.txt at the same
+# versions, so a venv made for the tests serves the demo unchanged.
 install_venv() {
-  local stamp="$venv/.clarify-bt-installed"
+  local lock="requirements/$cmd.txt" stamp="$venv/.clarify-bt-installed"
   local want
-  want="$(sha256sum pyproject.toml | cut -c1-16) $extras"
-  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && "$venv/bin/python" -c "import agent, bt, core, ros, sim, speech, vision, pybullet" 2>/dev/null; then
-    return 0
+  want="$cmd $(cat requirements/uv.txt "$lock" pyproject.toml | sha256sum | cut -c1-16)"
+  if [ -f "$stamp" ] && "$venv/bin/python" -c "import agent, bt, core, ros, sim, speech, vision" 2>/dev/null; then
+    local have; have="$(cat "$stamp")"
+    [ "$have" = "$want" ] && return 0
+    # A venv synced to test.txt already holds demo.txt's pins.
+    [ "$cmd" = demo ] && [ "${have%% *}" = test ] \
+      && [ "${have#* }" = "$(cat requirements/uv.txt requirements/test.txt pyproject.toml | sha256sum | cut -c1-16)" ] && return 0
   fi
   if [ ! -x "$venv/bin/python" ]; then
     say "creating the virtual environment in $venv"
     "$python" -m venv "$venv"
   fi
-  say "installing clarify-bt and its dependencies (a few minutes the first time)"
-  "$venv/bin/python" -m pip install -q --upgrade pip
-  # The CPU build of torch first, pinned, so no resolver pulls a multi-GB CUDA build.
-  "$venv/bin/python" -m pip install -q "torch==2.13.0"
-  "$venv/bin/python" -m pip install -q -e ".[$extras]"
+  say "installing clarify-bt and its locked dependencies ($lock)"
+  if [ ! -x "$venv/bin/uv" ]; then
+    "$venv/bin/python" -m pip install -q --no-deps --require-hashes -r requirements/uv.txt 2> >(grep -v "is ignored: it is neither" >&2)
+  fi
+  # torch's CPU build is not on PyPI: it comes from pip's configured wheel folder, or CLARIFY_BT_FIND_LINKS.
+  local find_links=() dir
+  for dir in ${CLARIFY_BT_FIND_LINKS:-$("$venv/bin/python" -m pip config get global.find-links 2>/dev/null || true)}; do
+    find_links+=(--find-links "$dir")
+  done
+  local uv=("$venv/bin/uv" pip)
+  local to=(--python "$venv/bin/python" --require-hashes "${find_links[@]}")
+  if [ "$cmd" = test ]; then "${uv[@]}" sync -q "${to[@]}" "$lock"; else "${uv[@]}" install -q "${to[@]}" -r "$lock"; fi
+  "${uv[@]}" install -q --python "$venv/bin/python" --no-deps --no-build-isolation -e .
   echo "$want" > "$stamp"
 }
 
@@ -58,9 +75,8 @@ case "$cmd" in
   *) echo "usage: scripts/quickstart.sh demo|test [ARGS...]" >&2; exit 2 ;;
 esac
 
-# The tests also run the ROS 2 nodes (the "ros" extra: ROS 2 Jazzy wheels, docs/ros2.md).
-extras="test"
-[ "$cmd" = test ] && { apt_packages+=("${test_apt_packages[@]}"); extras="test,ros"; }
+# The tests also run the ROS 2 nodes (the "ros" extra, locked in test.txt: ROS 2 Jazzy wheels, docs/ros2.md).
+[ "$cmd" = test ] && apt_packages+=("${test_apt_packages[@]}")
 install_apt
 install_venv
 export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1
@@ -70,6 +86,8 @@ if [ "$cmd" = demo ]; then
 fi
 # The architecture's import rules and the lint (pyproject.toml), then every test but the window ones in one
 # pytest-xdist session (the longest first, tests/conftest.py), then the window ones alone.
+say "checking that the lock files agree with pyproject.toml (scripts/check_lock.py)"
+"$venv/bin/python" scripts/check_lock.py
 say "checking the import contracts (lint-imports)"
 "$venv/bin/lint-imports" --no-cache
 say "linting (ruff check, rules in pyproject.toml)"
