@@ -153,7 +153,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout),
-        user_position_m=tuple(user_position),
+        user_position_m=(float(user_position[0]), float(user_position[1])),
         table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout,
         expect_segmentation=args.detector == "sim")

@@ -171,7 +171,8 @@ def _check_boxes(boxes: np.ndarray, what: str) -> np.ndarray:
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
-    return 0.5 * (1.0 + np.tanh(0.5 * x))
+    result: np.ndarray = 0.5 * (1.0 + np.tanh(0.5 * x))
+    return result
 
 
 def _offsets(boxes_a: np.ndarray, boxes_b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

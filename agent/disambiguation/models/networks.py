@@ -98,7 +98,8 @@ def _mlp(x: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarr
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
-    return 0.5 * (1.0 + np.tanh(0.5 * x))
+    result: np.ndarray = 0.5 * (1.0 + np.tanh(0.5 * x))
+    return result
 
 
 class NumpyPresence:
