@@ -31,12 +31,24 @@ HOME_Q: dict[str, tuple[float, ...]] = {
     "left": (0.63, -0.835, 0.932, 0.873, -0.08, 0.361, -0.337),
 }
 POSITION_TOLERANCE_M = 1e-3
+#: The looser tolerance of via points between key poses (a few millimetres off is fine there).
+VIA_POSITION_TOLERANCE_M = 0.004
+VIA_ANGLE_TOLERANCE_RAD = 0.05
 #: Null-space pull toward the rest posture per iteration, and the most iterations spent on it.
 POSTURE_GAIN = 0.1
 POSTURE_ITERATIONS = 30
 ANGLE_TOLERANCE_RAD = 0.02
 #: Damping of the least-squares step (J J^T + this) in the solver's iteration.
 _DAMPING = 1e-3 * np.eye(6)
+#: A start is given up when, over the last ``STALL_WINDOW_ITERATIONS``, its error fell by less than
+#: ``STALL_GAIN`` while still well beyond even a via point's tolerance (``STALL_FAR_FACTOR`` times it).
+#: Why: a start that converges does so within a few dozen iterations; one stuck against a joint limit
+#: creeps by about a percent every ten, which over the whole budget cannot bring it within the via
+#: tolerance, and such starts were most of the solver's iterations. Near a tolerance it keeps going,
+#: so every start that the full budget would have brought within one still gets there.
+STALL_WINDOW_ITERATIONS = 10
+STALL_GAIN = 0.02
+STALL_FAR_FACTOR = 2.5
 
 
 @dataclass(frozen=True)
@@ -188,10 +200,14 @@ class KinematicModel:
         goal = (*target.position.tolist(), *target.orientation.tolist())
         q = np.clip(q0, lower, upper)
         pos_err = ang_err = float("inf")
+        costs: list[float] = []
         for _ in range(iterations):
             self._set(arm, q)
             err, pos_err, ang_err = self._tool_error(arm, goal)
             if pos_err < POSITION_TOLERANCE_M * 0.5 and ang_err < ANGLE_TOLERANCE_RAD * 0.5:
+                break
+            costs.append(pos_err + 0.05 * ang_err)
+            if _stalled(costs, pos_err, ang_err):
                 break
             jac = self._jacobian(arm)
             dq = jac.T @ np.linalg.solve(jac @ jac.T + _DAMPING, err)
@@ -257,6 +273,20 @@ class KinematicModel:
         return best
 
 
+def _stalled(costs: list[float], pos_err_m: float, ang_err_rad: float) -> bool:
+    """True when a start creeps (see ``STALL_GAIN``) far from every tolerance; ``costs`` per iteration so far."""
+    window = STALL_WINDOW_ITERATIONS
+    if len(costs) <= 2 * window or costs[-1] <= (1.0 - STALL_GAIN) * costs[-1 - window]:
+        return False
+    return (pos_err_m > STALL_FAR_FACTOR * VIA_POSITION_TOLERANCE_M
+            or ang_err_rad > STALL_FAR_FACTOR * VIA_ANGLE_TOLERANCE_RAD)
+
+
 def reached(sol: IkSolution) -> bool:
     """True when the solution puts the tool within the tolerances."""
     return sol.position_error_m <= POSITION_TOLERANCE_M and sol.angle_error_rad <= ANGLE_TOLERANCE_RAD
+
+
+def via_reached(sol: IkSolution) -> bool:
+    """True when the solution is good enough for a via point between key poses (:func:`reached` for key poses)."""
+    return sol.position_error_m <= VIA_POSITION_TOLERANCE_M and sol.angle_error_rad <= VIA_ANGLE_TOLERANCE_RAD

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from core.robot import UnreachableError
-from sim.kinematics import HOME_Q, IkSolution, KinematicModel, reached
+from sim.kinematics import HOME_Q, IkSolution, KinematicModel, reached, via_reached
 from sim.motion import MotionSettings, Segment
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.reach import down_pose
@@ -99,11 +99,6 @@ def _slerp(a: np.ndarray, b: np.ndarray, t: float) -> np.ndarray:
         return q / np.linalg.norm(q)
     theta = math.acos(dot)
     return (math.sin((1 - t) * theta) * a + math.sin(t * theta) * b) / math.sin(theta)
-
-
-def _via_ok(sol: IkSolution) -> bool:
-    """Via points between key poses may be a few millimetres off; key poses need :func:`reached`."""
-    return sol.position_error_m <= 0.004 and sol.angle_error_rad <= 0.05
 
 
 class ArmPlanner:
@@ -211,7 +206,7 @@ class ArmPlanner:
                 t = min(1.0, done + step)
                 pose = Pose(prev_p + (p - prev_p) * t, _slerp(prev_o, target_o, t))
                 sol = self._ik(arm, pose, q, 0)
-                ok = reached(sol) if t >= 1.0 else _via_ok(sol)
+                ok = reached(sol) if t >= 1.0 else via_reached(sol)
                 jump = float(np.max(np.abs(np.array(sol.q) - np.array(q))))
                 if not ok or jump > JUMP_PER_STEP_RAD:
                     if step > smallest * 1.01:
@@ -253,9 +248,9 @@ class ArmPlanner:
                    _slerp(pa.orientation, pb.orientation, 0.5))
         seed = tuple((a + b) / 2)
         sol = self._ik(arm, mid, seed, 0, lean_home=True)
-        if not _via_ok(sol):
+        if not via_reached(sol):
             sol = self._ik(arm, mid, seed, 3, lean_home=True)
-        if not _via_ok(sol):
+        if not via_reached(sol):
             raise UnreachableError(
                 f"the {arm} arm cannot pass over ({mid.position[0]:.3f}, {mid.position[1]:.3f}, "
                 f"{mid.position[2]:.3f}) on its way"
