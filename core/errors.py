@@ -7,6 +7,7 @@ only :func:`exit_status_of` and no list of errors per command can drift out of d
     ClarifyError                 every error raised on purpose; its message is one line
     ├── BadInputError    exit 2  a file, option, answer or device the user gave cannot be used
     │   (SceneError, TreeFileError, DemonstrationError, SpeechError, ScenarioError, …)
+    │   └── MissingDependencyError  a feature's library is not in this environment
     └── TaskFailedError  exit 1  the input was fine; the robot did not finish the task
         (SkillError, DisambiguationFailedError, …)
 
@@ -29,6 +30,18 @@ class ClarifyError(Exception):
 
 class BadInputError(ClarifyError):
     """A file, option, answer or device the user gave cannot be used (exit 2)."""
+
+
+class MissingDependencyError(BadInputError):
+    """A feature's library is not installed here (the demo's environment holds only what the demo uses)."""
+
+
+def missing_dependency(package: str, feature: str) -> MissingDependencyError:
+    """The one-line refusal of a feature whose ``package`` is not installed, with the way to install it."""
+    return MissingDependencyError(
+        f"{feature} needs the Python package {package}, which this environment does not have (the demo's "
+        f"environment holds only what the demo uses): install it with `pip install {package}`, or the whole "
+        f"locked environment with scripts/quickstart.sh test")
 
 
 class TaskFailedError(ClarifyError):

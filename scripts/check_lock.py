@@ -5,8 +5,9 @@ scripts/lock.sh), so a dependency added to or changed in pyproject.toml without 
 never be installed, and the test command would test something other than what pyproject.toml says.
 Agreement means: every requirement of the package and of the extras the test command uses is pinned
 in test.txt at a version its range admits, nothing is pinned as a direct dependency that pyproject.toml
-no longer names, every pin carries hashes, and demo.txt pins the package's own dependencies at
-exactly test.txt's versions, as uv.txt pins the installer (one resolution, its subsets).
+no longer names, every pin carries hashes, and demo.txt pins what demo.in names (each one of the
+package's dependencies) at exactly test.txt's versions, as uv.txt pins the installer (one resolution,
+its subsets).
 
 Run by the test command before anything else; ``--pyproject`` and ``--requirements`` point it elsewhere
 (its tests do).
@@ -76,6 +77,15 @@ def read_pins(path: Path) -> dict[str, Pin]:
     return pins
 
 
+def demo_inputs(path: Path) -> list[str]:
+    """The package names ``demo.in`` lists (one a line, ``#`` comments)."""
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except OSError as exc:
+        raise LockError(f"{path}: cannot read it ({exc.strerror})") from exc
+    return [canonicalize_name(line.split("#")[0].strip()) for line in lines if line.split("#")[0].strip()]
+
+
 def project_requirements(pyproject: Path, extras: tuple[str, ...]) -> list[Requirement]:
     """The package's requirements and those of ``extras`` that apply on the locked platform."""
     try:
@@ -120,10 +130,12 @@ def disagreements(pyproject: Path, requirements: Path) -> list[str]:
             problems.append(f"{test_lock.name} locks {name} as a direct dependency, which pyproject.toml no longer names")
     for lock, pins in ((test_lock, test_pins), (demo_lock, demo_pins)):
         problems += [f"{lock.name} pins {name} without a hash" for name, pin in sorted(pins.items()) if not pin.hashed]
-    for requirement in project_requirements(pyproject, ()):
-        name = canonicalize_name(requirement.name)
-        if name not in demo_pins:
-            problems.append(f"{demo_lock.name} does not lock {requirement}, a dependency of the package")
+    package_names = {canonicalize_name(r.name) for r in project_requirements(pyproject, ())}
+    for name in demo_inputs(requirements / "demo.in"):
+        if name not in package_names:
+            problems.append(f"demo.in names {name}, which is not among pyproject.toml's dependencies")
+        elif name not in demo_pins:
+            problems.append(f"{demo_lock.name} does not lock {name}, which demo.in names")
     for name, pin in sorted({**read_pins(installer_lock), **demo_pins}.items()):
         other = test_pins.get(name)
         if other is None or other.version != pin.version:

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Refreshes the lock files from pyproject.toml (the one command to run after changing a dependency):
 #   requirements/test.txt   every dependency of the test command (the package, its test and ros extras)
-#   requirements/demo.txt   the package alone, pinned to the same versions as test.txt (the demo)
+#   requirements/demo.txt   what the demo imports (requirements/demo.in), at test.txt's versions
 #   requirements/uv.txt     the installer alone (pip bootstraps it from here; the other two pin it too)
 # Exact versions with hashes, for Linux x86_64 and CPython 3.11 (the platform the quickstart supports).
 # Needs uv on PATH or in .venv/bin, and the CPU torch wheel reachable (pip's find-links folder, or
@@ -23,6 +23,6 @@ compile() {  # OUT SOURCE... [OPTIONS]
   mv "$tmp" "$out"
 }
 compile requirements/test.txt pyproject.toml requirements/build.in requirements/uv.in --extra test --extra ros
-compile requirements/demo.txt pyproject.toml requirements/build.in requirements/uv.in --constraint requirements/test.txt
+compile requirements/demo.txt requirements/demo.in requirements/build.in requirements/uv.in --constraint requirements/test.txt
 compile requirements/uv.txt requirements/uv.in --constraint requirements/test.txt
 echo "lock: wrote requirements/test.txt, demo.txt, uv.txt" >&2

@@ -20,7 +20,7 @@ Inference blocks (torch): call :meth:`DetrDetector.detect` from a worker thread.
 
 from __future__ import annotations
 
-from core.errors import BadInputError
+from core.errors import BadInputError, missing_dependency
 import json
 import logging
 from collections.abc import Mapping, Sequence
@@ -49,13 +49,24 @@ class DetectorError(BadInputError, RuntimeError):
 
 
 def _torch() -> Any:
-    import torch
-
+    try:
+        import torch
+    except ImportError as exc:
+        raise missing_dependency("torch", "the DETR detector") from exc
     return torch
+
+
+def _transformers() -> Any:
+    try:
+        import transformers
+    except ImportError as exc:
+        raise missing_dependency("transformers", "the DETR detector") from exc
+    return transformers
 
 
 def load_detr(checkpoint: str | Path) -> Any:
     """A DETR-style model from a local directory or an already cached hub name, never downloaded."""
+    _transformers()
     from transformers import AutoConfig, AutoModelForObjectDetection, DetrForSegmentation
     from transformers.utils import logging as hf_logging
 

@@ -43,7 +43,7 @@ import numpy as np
 
 from agent.commands import options
 from core.atomic_io import atomic_write_text
-from core.errors import BadInputError
+from core.errors import BadInputError, missing_dependency
 from core.inputs import check_output_file
 
 EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
@@ -309,7 +309,10 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
     """Success and questions per experiment and policy (user sim, analytic relations), noise 0 and 0.1."""
     import io
 
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError as exc:
+        raise missing_dependency("matplotlib", "bench --plot") from exc
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

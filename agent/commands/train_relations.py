@@ -9,12 +9,13 @@ Exit 1 when the agreement is below 95% (the weights are then not written).
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import time
 from pathlib import Path
 
 from agent.commands import options
 
-from core.errors import BadInputError, TaskFailedError
+from core.errors import BadInputError, TaskFailedError, missing_dependency
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,6 +47,8 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.output_dir)
     if out.exists() and not out.is_dir():
         raise BadInputError(f"--output-dir {out} is not a folder")
+    if importlib.util.find_spec("torch") is None:
+        raise missing_dependency("torch", "train-relations")
     options = TrainingOptions(presence_pairs=args.presence_pairs, informativeness_pairs=args.informativeness_pairs,
                               epochs=args.epochs, seed=args.seed)
     t0 = time.perf_counter()

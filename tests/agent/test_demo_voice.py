@@ -3,24 +3,55 @@ conversation as one WAV; ``--user voice`` without a microphone says so at once."
 
 from __future__ import annotations
 
+import importlib.metadata
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from packaging.utils import canonicalize_name
 
 from speech.wav import SAMPLE_RATE_HZ, read_wav
 from tests.conftest import REPO
 
 
-def clarify_in(cwd: Path, *args: str, timeout: float = 400) -> subprocess.CompletedProcess[str]:
+#: Runs the command line as ``python -m agent`` does, and at exit writes the modules it imported to a file.
+_RECORDING_IMPORTS = ("import atexit, json, runpy, sys; out = sys.argv.pop(1); "
+                      "atexit.register(lambda: open(out, 'w').write(json.dumps(sorted(sys.modules)))); "
+                      "runpy.run_module('agent', run_name='__main__', alter_sys=True)")
+
+
+def clarify_in(cwd: Path, *args: str, timeout: float = 400,
+               imports_to: Path | None = None) -> subprocess.CompletedProcess[str]:
     env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONPATH": str(REPO)}
     env.pop("CLARIFY_BT_VOSK_MODEL", None)  # the embedded defaults: no model beside the package
-    return subprocess.run([sys.executable, "-m", "agent", *args], cwd=cwd, env=env, text=True,
+    command = ["-m", "agent"] if imports_to is None else ["-c", _RECORDING_IMPORTS, str(imports_to)]
+    return subprocess.run([sys.executable, *command, *args], cwd=cwd, env=env, text=True,
                           capture_output=True, timeout=timeout)
+
+
+def distributions_of(modules: list[str]) -> set[str]:
+    """The installed distributions (canonical names) that provide ``modules``, our own packages left out."""
+    providers = importlib.metadata.packages_distributions()
+    ours = {"agent", "bt", "core", "ros", "sim", "speech", "vision", "tests"}
+    found = set()
+    for top in {module.split(".")[0] for module in modules} - ours - set(sys.stdlib_module_names):
+        found |= {canonicalize_name(d) for d in providers.get(top, ())}
+    return found
+
+
+#: Imported here only because the test environment has them, and tolerated missing by their importers: the
+#: ROS wheels' start-up hook (a .pth file), and scikit-learn's optional progress display.
+TAKEN_WHEN_PRESENT = {"ros-wheels-bootstrapper", "rich"}
+
+
+def demo_lock_packages() -> set[str]:
+    text = (REPO / "requirements" / "demo.txt").read_text()
+    return {canonicalize_name(name) for name in re.findall(r"^([A-Za-z0-9][\w.-]*)==", text, flags=re.MULTILINE)}
 
 
 def speech_stretches(audio: np.ndarray, frame_s: float = 0.05, quiet_s: float = 0.3) -> int:
@@ -39,9 +70,12 @@ def speech_stretches(audio: np.ndarray, frame_s: float = 0.05, quiet_s: float = 
 @pytest.mark.slow
 def test_the_default_demo_goes_through_voice_and_saves_the_conversation(tmp_path: Path) -> None:
     """The demo as a fresh clone runs it: from an empty folder, no ../shared, every default (the YuMi too)."""
-    report = tmp_path / "demo.json"
-    result = clarify_in(tmp_path, "demo", "--report", str(report))
+    report, imported = tmp_path / "demo.json", tmp_path / "imported.json"
+    result = clarify_in(tmp_path, "demo", "--report", str(report), imports_to=imported)
     assert result.returncode == 0, result.stdout + result.stderr
+    # the demo's own environment (requirements/demo.txt, what the quickstart installs for it) is enough
+    outside = distributions_of(json.loads(imported.read_text())) - demo_lock_packages() - TAKEN_WHEN_PRESENT
+    assert not outside, f"the demo imports packages that requirements/demo.in leaves out: {sorted(outside)}"
     body = json.loads(report.read_text())
     assert body["success"] and body["questions"] and "Is " in result.stdout
     heard = [line for line in result.stdout.splitlines() if "user:" in line]

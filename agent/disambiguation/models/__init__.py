@@ -15,6 +15,7 @@ import numpy as np
 
 from agent.disambiguation.models.networks import NumpyInformativeness, NumpyPresence
 from agent.disambiguation.relations import RelationError
+from core.errors import missing_dependency
 
 WEIGHTS_DIR = Path(__file__).resolve().parent
 PRESENCE_WEIGHTS = WEIGHTS_DIR / "presence.pt"
@@ -23,7 +24,10 @@ INFORMATIVENESS_WEIGHTS = WEIGHTS_DIR / "informativeness.pt"
 
 def load_state(path: str | Path) -> dict[str, np.ndarray]:
     """A state dict (.pt) as numpy arrays; :class:`RelationError` with the reason when unusable."""
-    import torch
+    try:
+        import torch
+    except ImportError as exc:
+        raise missing_dependency("torch", "reading the learned relation networks' weights") from exc
 
     p = Path(path)
     if not p.is_file():
