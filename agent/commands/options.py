@@ -27,7 +27,7 @@ import argparse
 import math
 import sys
 from collections.abc import Callable
-from typing import NoReturn, TypeVar
+from typing import Any, NoReturn, TypeVar
 
 from core.inputs import excerpt
 
@@ -125,3 +125,45 @@ def window_size(text: str) -> tuple[int, int]:
         raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in pixels (640x480), got {excerpt(text)}")
     width, height = side(parts[0].strip()), side(parts[1].strip())
     return width, height
+
+
+# -- the dialogue's options, shared by every command that runs a tree ------------------------------
+
+#: The most times one question may be asked (``--tries``).
+MAX_TRIES = 10
+#: The relation models a run may use (``agent.runtime.RELATION_KINDS``; written here so parsing needs no runtime).
+RELATIONS = ("analytic", "learned")
+#: The error rate the dialogue assumes once a simulated user is noisy at all (it then confirms).
+MIN_ASSUMED_ERROR_RATE = 0.1
+#: The parsers of those options, made once so every command shares them.
+user_noise = probability_below(0.5)
+risk = probability_below(0.5)
+tries = count(MAX_TRIES)
+
+
+def add_dialogue_options(parser: argparse.ArgumentParser) -> None:
+    """``--relations``, ``--risk``, ``--tries`` and ``--user-noise``: how the dialogue asks and when it acts.
+
+    Why one definition: ``run``, ``demo`` and ``ros agent`` run the same dialogue, so they take the
+    same options with the same ranges and words (:func:`dialogue_settings` reads them back).
+    """
+    parser.add_argument("--user-noise", type=user_noise, default=0.0, metavar="P",
+                        help="the simulated user's answers are flipped with probability P")
+    parser.add_argument("--tries", type=tries, default=3, metavar="N",
+                        help="times one question is asked while the answers stay unclear (silence, \"I don't "
+                             "know\", words that are no answer) before the robot gives up without moving (default 3)")
+    parser.add_argument("--relations", choices=RELATIONS, default="analytic",
+                        help="relation models for the questions: analytic, or learned (the shipped networks, the paper's RPN and RIN)")
+    parser.add_argument("--risk", type=risk, default=0.001, metavar="P",
+                        help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")
+
+
+def dialogue_settings(args: argparse.Namespace) -> dict[str, Any]:
+    """The :class:`agent.runtime.RuntimeSettings` fields the dialogue options set (keyword arguments).
+
+    A noisy simulated user is only answered safely if the dialogue expects mistakes (it confirms),
+    so any ``--user-noise`` makes it assume at least :data:`MIN_ASSUMED_ERROR_RATE`.
+    """
+    error_rate = max(args.user_noise, MIN_ASSUMED_ERROR_RATE) if args.user_noise > 0 else 0.0
+    return {"answer_error_rate": error_rate, "risk": args.risk, "relations": args.relations,
+            "max_unclear": args.tries - 1}

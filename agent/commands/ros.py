@@ -98,7 +98,8 @@ def _channel_maker(args: argparse.Namespace, scene: Any) -> Any:
         from agent.ros.channel import RosChannel
 
         return lambda bridge, clock, registry: RosChannel(bridge, clock)
-    factory = channel_factory(UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout))
+    factory = channel_factory(UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout,
+                                           noise_p=args.user_noise))
 
     def make(bridge: Any, clock: Any, registry: Any) -> Any:
         if scene is None:
@@ -152,7 +153,8 @@ def handle_agent(args: argparse.Namespace) -> int:
             raise BadInputError(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
-        runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout),
+        runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
+                                **options.dialogue_settings(args)),
         user_position_m=tuple(user_position),
         table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout,
@@ -267,6 +269,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     agent.add_argument("--seed", type=options.seed, default=0)
     agent.add_argument("--tick-hz", type=options.tick_hz, default=0.4)
     agent.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    options.add_dialogue_options(agent)
     agent.add_argument("--connect-timeout", type=options.seconds, default=60.0, metavar="S",
                        help="wall seconds to wait for the robot node")
     agent.add_argument("--link-timeout", type=options.seconds, default=5.0, metavar="S",

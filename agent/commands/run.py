@@ -17,10 +17,6 @@ if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load 
     from agent.simulation import RunSettings
     from sim.scene import Scene
 
-#: The most times one question may be asked (``--tries``).
-MAX_TRIES = 10
-
-
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``demo``."""
     parser.add_argument("--user", choices=USER_KINDS, default="sim",
@@ -28,8 +24,6 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--answers", metavar="FILE", help="replay answers: one per line, text or a WAV path")
     parser.add_argument("--policy", choices=("paper", "split"), default="paper",
                         help="paper: one candidate per question; split: questions about groups")
-    parser.add_argument("--user-noise", type=options.probability_below(0.5), default=0.0, metavar="P",
-                        help="the simulated user's answers are flipped with probability P")
     parser.add_argument("--seed", type=options.seed, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=options.tick_hz, default=0.4, help="tree ticks per second (paper: 0.4)")
     parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (a person's answers, --user voice or text, always are)")
@@ -43,9 +37,6 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
     parser.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S", help="seconds to wait for an answer")
-    parser.add_argument("--tries", type=options.count(MAX_TRIES), default=3, metavar="N",
-                        help="times one question is asked while the answers stay unclear (silence, \"I don't "
-                             "know\", words that are no answer) before the robot gives up without moving (default 3)")
     parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
                         help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
     parser.add_argument("--detector-checkpoint", metavar="DIR",
@@ -56,10 +47,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="fault injection: a carried object slips out of the gripper with probability P")
     parser.add_argument("--save-audio", metavar="FILE.wav",
                         help="sim-voice: save the whole spoken conversation (robot and person) as one WAV")
-    parser.add_argument("--relations", choices=("analytic", "learned"), default="analytic",
-                        help="relation models for the questions: analytic, or learned (the shipped networks, the paper's RPN and RIN)")
-    parser.add_argument("--risk", type=options.probability_below(0.5), default=0.001, metavar="P",
-                        help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")
+    options.add_dialogue_options(parser)
     parser.add_argument("--ambiguity-wait", type=options.seconds, default=120.0, metavar="S",
                         help="a tree without disambiguation waits S seconds for an ambiguity to go away (default 120)")
     parser.add_argument("--report", metavar="FILE", help="write the run report (JSON) here")
@@ -91,8 +79,6 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         from sim.gui import require_display
 
         require_display()
-    # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
-    error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
     # A person talks and types in wall-clock seconds: their listening timeout must be wall seconds (in simulated
     # time, which runs at the physics' pace while the robot listens, a slow typist would see it pass early).
     # A watched run is paced: simulated time never ahead of the wall clock, nor of its physics.
@@ -101,8 +87,7 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     else:
         pace = Pace.PACED if args.realtime or args.gui else Pace.SIMULATED
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
-                              answer_error_rate=error_rate, risk=args.risk, relations=args.relations,
-                              ambiguity_wait_s=args.ambiguity_wait, max_unclear=args.tries - 1)
+                              ambiguity_wait_s=args.ambiguity_wait, **options.dialogue_settings(args))
     run = RunSettings(runtime=runtime, pace=pace, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,

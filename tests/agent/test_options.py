@@ -46,3 +46,29 @@ def test_a_window_size_is_width_x_height_in_pixels() -> None:
         with pytest.raises(argparse.ArgumentTypeError, match=message.replace("(", r"\(").replace(")", r"\)")
                            .replace("[", r"\[").replace("]", r"\]")):
             options.window_size(text)
+
+
+def _dialogue_actions(parser: argparse.ArgumentParser) -> dict[str, argparse.Action]:
+    return {a.dest: a for a in parser._actions if a.dest in ("relations", "risk", "tries", "user_noise")}
+
+
+def test_run_and_ros_agent_take_the_same_dialogue_options() -> None:
+    """``ros agent`` runs the same dialogue as ``run``: the same options, parsed alike, set the same settings."""
+    from agent.cli import build_parser
+    from agent.runtime import RELATION_KINDS
+
+    top = build_parser()
+    commands = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction)).choices
+    roles = next(a for a in commands["ros"]._actions if isinstance(a, argparse._SubParsersAction)).choices
+    run, agent = _dialogue_actions(commands["run"]), _dialogue_actions(roles["agent"])
+    assert set(run) == set(agent) == {"relations", "risk", "tries", "user_noise"}
+    for dest in run:
+        assert (run[dest].type, run[dest].choices, run[dest].default) == (agent[dest].type, agent[dest].choices,
+                                                                          agent[dest].default), dest
+    assert tuple(run["relations"].choices) == RELATION_KINDS
+    args = top.parse_args(["ros", "agent", "--tree", "t.yaml", "--relations", "learned", "--risk", "0.01",
+                           "--tries", "5", "--user-noise", "0.2"])
+    assert options.dialogue_settings(args) == {"answer_error_rate": 0.2, "risk": 0.01, "relations": "learned",
+                                               "max_unclear": 4}
+    with pytest.raises(SystemExit):
+        top.parse_args(["ros", "agent", "--tree", "t.yaml", "--tries", "11"])
