@@ -5,6 +5,12 @@ spins a private executor (with its own rclpy Context, so several nodes can live 
 as tests need) on a daemon thread and hands every message to the loop with
 ``loop.call_soon_threadsafe``; publishing happens on the loop's thread. Nothing here waits.
 
+Our JSON payloads travel signed (:mod:`ros.auth`): :meth:`RosBridge.signed_publisher` seals what
+is published, :meth:`RosBridge.subscribe_signed` opens what arrives on the ROS thread and hands
+only authentic payloads to the loop, with their sender. A callback that raises is one log line
+and the message is dropped: no message, however made, takes a node down. rclpy's own SIGINT
+handler is not installed (it would shut the context under a running node); the CLI handles signals.
+
 QoS (docs/ros2.md): ``reliable`` keep-last for state and sensors; ``latched`` (reliable,
 transient local) for goals, results, cancels and the dialogue, so a message sent before the
 other side matched is still delivered; ``clock`` (best effort, depth 1) as ROS's own /clock.
@@ -18,6 +24,7 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
+from ros.auth import Authenticator
 from ros.env import require_rclpy
 
 log = logging.getLogger(__name__)
@@ -37,16 +44,21 @@ def _qos(kind: str, depth: int) -> Any:
 
 
 class RosBridge:
-    """A named rclpy node spun on a thread; subscriptions call back on the asyncio loop."""
+    """A named rclpy node spun on a thread; subscriptions call back on the asyncio loop.
 
-    def __init__(self, name: str, loop: asyncio.AbstractEventLoop) -> None:
+    ``auth`` signs and checks the JSON payloads of :meth:`signed_publisher` and :meth:`subscribe_signed`.
+    """
+
+    def __init__(self, name: str, loop: asyncio.AbstractEventLoop, auth: Authenticator) -> None:
         rclpy = require_rclpy()
         from rclpy.context import Context
         from rclpy.executors import SingleThreadedExecutor
+        from rclpy.signals import SignalHandlerOptions
 
         self.loop = loop
+        self.auth = auth
         self._context = Context()
-        rclpy.init(context=self._context)
+        rclpy.init(context=self._context, signal_handler_options=SignalHandlerOptions.NO)
         self.node = rclpy.create_node(name, context=self._context)
         self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self.node)
@@ -70,13 +82,46 @@ class RosBridge:
         """Call ``callback(msg)`` on the event loop for every message on ``topic``."""
 
         def on_message(msg: Any) -> None:
-            if not self._closed:
-                try:
-                    self.loop.call_soon_threadsafe(callback, msg)
-                except RuntimeError:  # the loop closed under us: the node is going away
-                    pass
+            self._post(topic, callback, msg)
 
         return self.node.create_subscription(msg_type, topic, on_message, _qos(qos, depth))
+
+    def signed_publisher(self, topic: str, qos: str = "reliable", depth: int = 10) -> SignedPublisher:
+        """A publisher of signed JSON payloads (``std_msgs/String``) on ``topic``."""
+        from std_msgs.msg import String
+
+        return SignedPublisher(self.publisher(String, topic, qos, depth), topic, self.auth)
+
+    def subscribe_signed(self, topic: str, callback: Callable[[str, str], None], qos: str = "reliable",
+                         depth: int = 10) -> Any:
+        """Call ``callback(payload, sender)`` on the loop for every authentic message on ``topic``.
+
+        The envelope is checked here, on the ROS thread: a flood of forged or oversized messages
+        costs that thread, never the event loop.
+        """
+        from std_msgs.msg import String
+
+        def on_message(msg: Any) -> None:
+            opened = self.auth.open(topic, msg.data)
+            if opened is not None:
+                self._post(topic, callback, opened.payload, opened.sender)
+
+        return self.node.create_subscription(String, topic, on_message, _qos(qos, depth))
+
+    def _post(self, topic: str, callback: Callable[..., None], *args: Any) -> None:
+        """Run ``callback(*args)`` on the loop; an exception there is one line, and the message is gone."""
+
+        def guarded() -> None:
+            try:
+                callback(*args)
+            except Exception as exc:  # noqa: BLE001 - a message must never take the node down
+                log.error("dropped a message on %s: %s: %s", topic, exc.__class__.__name__, str(exc)[:200])
+
+        if not self._closed:
+            try:
+                self.loop.call_soon_threadsafe(guarded)
+            except RuntimeError:  # the loop closed under us: the node is going away
+                pass
 
     def close(self) -> None:
         """Stop spinning and release the node (idempotent)."""
@@ -90,3 +135,20 @@ class RosBridge:
             self._context.try_shutdown()
         except Exception:
             log.debug("ROS shutdown", exc_info=True)
+
+
+class SignedPublisher:
+    """Publishes JSON payloads sealed by the node's :class:`~ros.auth.Authenticator` (on the loop's thread)."""
+
+    def __init__(self, publisher: Any, topic: str, auth: Authenticator) -> None:
+        self._publisher = publisher
+        self.topic = topic
+        self._auth = auth
+
+    def publish(self, payload: str) -> None:
+        from std_msgs.msg import String
+
+        self._publisher.publish(String(data=self._auth.seal(self.topic, payload)))
+
+    def get_subscription_count(self) -> int:
+        return int(self._publisher.get_subscription_count())

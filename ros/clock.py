@@ -4,9 +4,13 @@ Why: a simulator node publishes ``/clock`` (``rosgraph_msgs/Clock``) and runs as
 allows; the agent's 0.4 Hz ticks, 1 Hz perception and listening timeouts must count *those*
 seconds, or a run would mean different things on a fast and a slow machine. ``now()`` is the last
 time heard, less the first (so a run starts at 0 like every other Clock); ``sleep`` and
-``wait_for`` wake when a later time arrives. Time never runs backwards here (an older stamp is
-ignored) and stands still when the publisher goes silent — a watchdog on the wall clock, not this
-clock, notices that (:mod:`agent.ros.node`).
+``wait_for`` wake when a later time arrives. Time stands still when the publisher goes silent — a
+watchdog on the wall clock, not this clock, notices that (:mod:`agent.ros.robot`).
+
+Bounds: a robot node sends its time every physics chunk (1/60 s simulated), so a step of more than
+``max_step_s`` forward, or any step backwards, is no clock to follow — one such time would wake
+every sleeper at once (a jump of 2e9 s), or stop time for ever. :meth:`FollowedClock.advance_to`
+refuses it with :class:`ClockJumpError`, and the agent ends its run with the reason.
 
 Tasks need no bookkeeping (unlike :class:`~core.clock.SimClock`): time is decided elsewhere.
 """
@@ -19,13 +23,27 @@ import itertools
 from collections.abc import Awaitable, Coroutine
 from typing import Any, TypeVar
 
+from core.errors import TaskFailedError
+
 T = TypeVar("T")
+
+#: The largest forward step between two times heard (seconds of the followed clock).
+MAX_STEP_S = 2.0
+#: Backwards steps up to this are rounding, not time running back (seconds).
+BACKWARD_TOLERANCE_S = 1e-6
+
+
+class ClockJumpError(TaskFailedError):
+    """The followed clock jumped forward or ran backwards beyond its bounds."""
 
 
 class FollowedClock:
     """Time set from outside with :meth:`advance_to` (each ``/clock`` message); see the module doc."""
 
-    def __init__(self) -> None:
+    def __init__(self, max_step_s: float = MAX_STEP_S) -> None:
+        if not max_step_s > 0:
+            raise ValueError(f"max_step_s must be positive, got {max_step_s}")
+        self.max_step_s = max_step_s
         self._origin: float | None = None
         self._now = 0.0
         self._wakeups: list[tuple[float, int, asyncio.Future[None]]] = []
@@ -37,11 +55,20 @@ class FollowedClock:
         return self._origin is not None
 
     def advance_to(self, stamp_s: float) -> None:
-        """A time heard from the publisher (seconds of its clock); call it on the loop's thread."""
+        """A time heard from the publisher (seconds of its clock); call it on the loop's thread.
+
+        :class:`ClockJumpError` (the time is not taken) for a step beyond the bounds.
+        """
         if self._origin is None:
             self._origin = stamp_s
         t = stamp_s - self._origin
-        if t < self._now:
+        if t < self._now - BACKWARD_TOLERANCE_S:
+            raise ClockJumpError(f"the robot's clock ran backwards from {self._now + self._origin:.3f} s to "
+                                 f"{stamp_s:.3f} s")
+        if t - self._now > self.max_step_s:
+            raise ClockJumpError(f"the robot's clock jumped {t - self._now:.3g} s forward at once (at most "
+                                 f"{self.max_step_s:g} s between two of its times)")
+        if t <= self._now:
             return
         self._now = t
         self.updates += 1

@@ -17,7 +17,10 @@ from typing import Any
 import numpy as np
 
 from core.errors import BadInputError
+from core.inputs import excerpt
 from core.pose import Pose
+from core.validation import flag, real_number
+from core.validation import text as text_value
 
 # -- frames ---------------------------------------------------------------------------------------
 #: The robot base frame: x away from the robot, z up from the table (metres), as the scene file.
@@ -35,6 +38,7 @@ CAMERA_POSE = "/camera/pose"
 SEGMENTATION_IMAGE = "/camera/segmentation/image_raw"
 SEGMENTATION_LABELS = "/camera/segmentation/labels"
 ROBOT_STATE = "/clarify/robot/state"
+ROBOT_CLOCK = "/clarify/robot/clock"
 SKILL_GOAL = "/clarify/skill/goal"
 SKILL_CANCEL = "/clarify/skill/cancel"
 SKILL_RESULT = "/clarify/skill/result"
@@ -50,8 +54,27 @@ SAY = "/clarify/dialogue/say"
 SKILLS = ("open_gripper", "close_gripper", "pick", "place", "drop")
 #: ``SkillResult.status`` values, after action_msgs/GoalStatus.
 SUCCEEDED, ABORTED, CANCELED, REJECTED = "succeeded", "aborted", "canceled", "rejected"
+STATUSES = (SUCCEEDED, ABORTED, CANCELED, REJECTED)
 #: ``SkillResult.error`` kinds, one per core.robot error.
 ERROR_KINDS = ("unreachable", "grasp_missed", "slipped", "skill", "busy", "invalid")
+
+
+#: Caps on every string (characters): ids, short names, one human line, a sentence to say.
+MAX_ID_CHARS = 64
+MAX_NAME_CHARS = 64
+MAX_REASON_CHARS = 500
+MAX_TEXT_CHARS = 1000
+#: At most this many candidates in a question and labels in a segmentation frame.
+MAX_CANDIDATES = 32
+MAX_LABELS = 256
+#: Positions further than this from the base (metres, any axis) are no pose on a table.
+MAX_POSITION_M = 10.0
+#: How far a quaternion's norm may be from 1 (it is normalised after the check).
+UNIT_QUATERNION_TOLERANCE = 1e-3
+#: The longest listening timeout a question may carry (seconds, as ``--listen-timeout``).
+MAX_LISTEN_TIMEOUT_S = 3600.0
+#: Stamps and durations are seconds in [0, this]: a century, beyond any run.
+MAX_SECONDS = 3.2e9
 
 
 class ContractError(BadInputError, ValueError):
@@ -63,9 +86,68 @@ def _loads(text: str, what: str) -> dict[str, Any]:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise ContractError(f"{what}: not JSON ({exc.msg} at {exc.pos})") from exc
+    except RecursionError as exc:
+        raise ContractError(f"{what}: nested too deeply") from exc
     if not isinstance(data, dict):
         raise ContractError(f"{what}: expected a JSON object, got {type(data).__name__}")
     return data
+
+
+_MISSING = object()
+
+
+class _Fields:
+    """One payload's fields, each read with its type, range and size checked (a :class:`ContractError` names it)."""
+
+    def __init__(self, data: Any, what: str) -> None:
+        if not isinstance(data, dict):
+            raise ContractError(f"{what}: expected a JSON object, got {type(data).__name__}")
+        self.data, self.what = data, what
+
+    def _get(self, key: str, default: Any) -> Any:
+        if key in self.data:
+            return self.data[key]
+        if default is _MISSING:
+            raise ContractError(f"{self.what}: needs {key!r}")
+        return default
+
+    def _check(self, key: str, check: Any, value: Any) -> Any:
+        try:
+            return check(value)
+        except ValueError as exc:
+            raise ContractError(f"{self.what}: {key}: {exc}") from None
+
+    def text(self, key: str, max_chars: int, default: Any = _MISSING, *, nonempty: bool = False) -> str:
+        value = self._check(key, text_value, self._get(key, default))
+        if len(value) > max_chars or (nonempty and not value):
+            raise ContractError(f"{self.what}: {key}: expected {'non-empty ' if nonempty else ''}text of at most "
+                                f"{max_chars} characters, got {len(value)}")
+        return str(value)
+
+    def optional_text(self, key: str, max_chars: int) -> str | None:
+        return None if self.data.get(key) is None else self.text(key, max_chars, nonempty=True)
+
+    def number(self, key: str, low: float, high: float, default: Any = _MISSING) -> float:
+        value = self._check(key, real_number, self._get(key, default))
+        if not low <= value <= high:
+            raise ContractError(f"{self.what}: {key}: expected a number in [{low:g}, {high:g}], got {value:g}")
+        return float(value)
+
+    def flag(self, key: str) -> bool:
+        return bool(self._check(key, flag, self._get(key, _MISSING)))
+
+    def choice(self, key: str, choices: tuple[str | None, ...], default: Any = _MISSING) -> Any:
+        value = self._get(key, default)
+        if value not in choices:
+            shown = ", ".join("null" if v is None else v for v in choices)
+            raise ContractError(f"{self.what}: {key}: expected one of {shown}, got {excerpt(value)}")
+        return value
+
+    def items(self, key: str, max_items: int, default: Any = _MISSING) -> list[Any]:
+        value = self._get(key, default)
+        if not isinstance(value, list | tuple) or len(value) > max_items:
+            raise ContractError(f"{self.what}: {key}: expected a list of at most {max_items} items")
+        return list(value)
 
 
 def pose_to_dict(pose: Pose) -> dict[str, list[float]]:
@@ -74,14 +156,23 @@ def pose_to_dict(pose: Pose) -> dict[str, list[float]]:
 
 
 def pose_from_dict(data: Any, what: str) -> Pose:
+    """A pose of finite numbers within :data:`MAX_POSITION_M` and a unit quaternion (normalised)."""
+    fields = _Fields(data, what)
     try:
-        position = np.asarray(data["position"], dtype=float)
-        orientation = np.asarray(data["orientation"], dtype=float)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ContractError(f"{what}: a pose needs 'position' [x, y, z] and 'orientation' [x, y, z, w]") from exc
-    if position.shape != (3,) or orientation.shape != (4,) or not np.all(np.isfinite(position)):
-        raise ContractError(f"{what}: a pose needs 3 finite position values and 4 orientation values")
-    return Pose(position, orientation)
+        position = [real_number(v) for v in fields.items("position", 3)]
+        orientation = [real_number(v) for v in fields.items("orientation", 4)]
+    except ValueError as exc:
+        raise ContractError(f"{what}: a pose is 3 finite position values and 4 orientation values ({exc})") from None
+    if len(position) != 3 or len(orientation) != 4:
+        raise ContractError(f"{what}: a pose needs 3 position values [x, y, z] and 4 orientation values [x, y, z, w]")
+    if max(abs(v) for v in position) > MAX_POSITION_M:
+        raise ContractError(f"{what}: a position more than {MAX_POSITION_M:g} m from the base")
+    q = np.asarray(orientation, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore"):
+        norm = float(np.sqrt(np.sum(q * q)))
+    if not abs(norm - 1.0) <= UNIT_QUATERNION_TOLERANCE:
+        raise ContractError(f"{what}: the orientation must be a unit quaternion (norm {norm:.4g})")
+    return Pose(np.asarray(position, dtype=float), q / norm)
 
 
 @dataclass(frozen=True)
@@ -100,17 +191,17 @@ class SkillGoal:
 
     @staticmethod
     def from_json(text: str) -> SkillGoal:
-        data = _loads(text, "skill goal")
-        goal_id, skill = data.get("goal_id"), data.get("skill")
-        if not isinstance(goal_id, str) or not goal_id:
-            raise ContractError("skill goal: 'goal_id' must be a non-empty string")
-        if skill not in SKILLS:
-            raise ContractError(f"skill goal {goal_id}: unknown skill {skill!r} (one of {', '.join(SKILLS)})")
-        pose = None if data.get("pose") is None else pose_from_dict(data["pose"], f"skill goal {goal_id}")
+        fields = _Fields(_loads(text, "skill goal"), "skill goal")
+        goal_id = fields.text("goal_id", MAX_ID_CHARS, nonempty=True)
+        fields.what = f"skill goal {goal_id}"
+        skill = fields.choice("skill", SKILLS)
+        data = fields.data
+        pose = None if data.get("pose") is None else pose_from_dict(data["pose"], f"skill goal {goal_id}: pose")
         if skill in ("pick", "place", "drop") and pose is None:
             raise ContractError(f"skill goal {goal_id}: {skill} needs a 'pose'")
         hint = data.get("release_hint")
-        return SkillGoal(goal_id, skill, pose, None if hint is None else pose_from_dict(hint, f"skill goal {goal_id}"))
+        return SkillGoal(goal_id, skill, pose,
+                         None if hint is None else pose_from_dict(hint, f"skill goal {goal_id}: release_hint"))
 
 
 def cancel_json(goal_id: str) -> str:
@@ -119,10 +210,7 @@ def cancel_json(goal_id: str) -> str:
 
 
 def cancelled_goal_id(text: str) -> str:
-    data = _loads(text, "cancel")
-    if not isinstance(data.get("goal_id"), str):
-        raise ContractError("cancel: needs 'goal_id'")
-    return data["goal_id"]
+    return _Fields(_loads(text, "cancel"), "cancel").text("goal_id", MAX_ID_CHARS, nonempty=True)
 
 
 @dataclass(frozen=True)
@@ -143,11 +231,9 @@ class RobotState:
 
     @staticmethod
     def from_dict(data: Any, what: str = "robot state") -> RobotState:
-        try:
-            return RobotState(float(data["stamp_s"]), bool(data["gripper_open"]), bool(data["holding"]),
-                              bool(data["occludes_camera"]), data.get("busy_goal"))
-        except (KeyError, TypeError, ValueError) as exc:
-            raise ContractError(f"{what}: needs stamp_s, gripper_open, holding, occludes_camera") from exc
+        f = _Fields(data, what)
+        return RobotState(f.number("stamp_s", 0.0, MAX_SECONDS), f.flag("gripper_open"), f.flag("holding"),
+                          f.flag("occludes_camera"), f.optional_text("busy_goal", MAX_ID_CHARS))
 
     @staticmethod
     def from_json(text: str) -> RobotState:
@@ -173,13 +259,15 @@ class SkillResult:
 
     @staticmethod
     def from_json(text: str) -> SkillResult:
-        data = _loads(text, "skill result")
-        if not isinstance(data.get("goal_id"), str) or data.get("status") not in (SUCCEEDED, ABORTED, CANCELED, REJECTED):
-            raise ContractError("skill result: needs 'goal_id' and a 'status' of succeeded|aborted|canceled|rejected")
-        state = data.get("state")
-        return SkillResult(data["goal_id"], data["status"], data.get("error"), str(data.get("reason", "")),
-                           None if state is None else RobotState.from_dict(state, "skill result state"),
-                           float(data.get("duration_s", 0.0)), float(data.get("wall_s", 0.0)))
+        f = _Fields(_loads(text, "skill result"), "skill result")
+        goal_id = f.text("goal_id", MAX_ID_CHARS, nonempty=True)
+        f.what = f"skill result {goal_id}"
+        status = f.choice("status", STATUSES)
+        error = f.choice("error", (None,) if status == SUCCEEDED else ERROR_KINDS, None if status == SUCCEEDED else "skill")
+        state = f.data.get("state")
+        return SkillResult(goal_id, status, error, f.text("reason", MAX_REASON_CHARS, ""),
+                           None if state is None else RobotState.from_dict(state, f"skill result {goal_id}: state"),
+                           f.number("duration_s", 0.0, MAX_SECONDS, 0.0), f.number("wall_s", 0.0, MAX_SECONDS, 0.0))
 
 
 @dataclass(frozen=True)
@@ -197,12 +285,16 @@ class QuestionMessage:
 
     @staticmethod
     def from_json(text: str) -> QuestionMessage:
-        data = _loads(text, "question")
-        if not isinstance(data.get("question_id"), str) or not isinstance(data.get("text"), str):
-            raise ContractError("question: needs 'question_id' and 'text'")
-        return QuestionMessage(data["question_id"], data["text"], str(data.get("category", "")),
-                               tuple(str(c) for c in data.get("candidates", ())),
-                               float(data.get("listen_timeout_s", 8.0)))
+        f = _Fields(_loads(text, "question"), "question")
+        question_id = f.text("question_id", MAX_ID_CHARS, nonempty=True)
+        candidates = []
+        for k, name in enumerate(f.items("candidates", MAX_CANDIDATES, [])):
+            candidates.append(_Fields({"name": name}, f"question: candidates[{k}]").text("name", MAX_NAME_CHARS))
+        timeout_s = f.number("listen_timeout_s", 0.0, MAX_LISTEN_TIMEOUT_S, 8.0)
+        if timeout_s <= 0:
+            raise ContractError("question: listen_timeout_s: expected a positive number of seconds")
+        return QuestionMessage(question_id, f.text("text", MAX_TEXT_CHARS, nonempty=True),
+                               f.text("category", MAX_NAME_CHARS, ""), tuple(candidates), timeout_s)
 
 
 @dataclass(frozen=True)
@@ -220,11 +312,19 @@ class AnswerMessage:
 
     @staticmethod
     def from_json(text: str) -> AnswerMessage:
-        data = _loads(text, "answer")
-        if not isinstance(data.get("question_id"), str) or not isinstance(data.get("text"), str):
-            raise ContractError("answer: needs 'question_id' and 'text'")
-        return AnswerMessage(data["question_id"], data["text"], str(data.get("intent", "")),
-                             float(data.get("confidence", 1.0)), str(data.get("source", "")))
+        f = _Fields(_loads(text, "answer"), "answer")
+        return AnswerMessage(f.text("question_id", MAX_ID_CHARS, nonempty=True), f.text("text", MAX_TEXT_CHARS),
+                             f.text("intent", MAX_NAME_CHARS, ""), f.number("confidence", 0.0, 1.0, 1.0),
+                             f.text("source", MAX_NAME_CHARS, ""))
+
+
+def say_json(text: str) -> str:
+    """The payload of ``/clarify/dialogue/say``: a sentence needing no answer (cut to :data:`MAX_TEXT_CHARS`)."""
+    return json.dumps({"text": text[:MAX_TEXT_CHARS]})
+
+
+def said_text(text: str) -> str:
+    return _Fields(_loads(text, "say"), "say").text("text", MAX_TEXT_CHARS, nonempty=True)
 
 
 @dataclass(frozen=True)
@@ -242,8 +342,33 @@ class SegmentationLabels:
 
     @staticmethod
     def from_json(text: str) -> SegmentationLabels:
-        data = _loads(text, "segmentation labels")
-        try:
-            return SegmentationLabels(float(data["stamp_s"]), {int(k): str(v) for k, v in data["labels"].items()})
-        except (KeyError, TypeError, ValueError, AttributeError) as exc:
-            raise ContractError("segmentation labels: needs 'stamp_s' and 'labels' {id: category}") from exc
+        f = _Fields(_loads(text, "segmentation labels"), "segmentation labels")
+        stamp_s = f.number("stamp_s", 0.0, MAX_SECONDS)
+        raw = f._get("labels", _MISSING)
+        if not isinstance(raw, dict) or len(raw) > MAX_LABELS:
+            raise ContractError(f"segmentation labels: labels: expected {{id: category}} with at most {MAX_LABELS} ids")
+        labels: dict[int, str] = {}
+        for key, category in raw.items():
+            if not (isinstance(key, str) and key.isdigit() and len(key) <= 9):
+                raise ContractError(f"segmentation labels: labels: expected an id of at most 9 digits, got {excerpt(key)}")
+            labels[int(key)] = _Fields({"category": category}, f"segmentation labels: labels[{key}]").text(
+                "category", MAX_NAME_CHARS, nonempty=True)
+        return SegmentationLabels(stamp_s, labels)
+
+
+@dataclass(frozen=True)
+class RobotClock:
+    """The robot's clock, signed (``/clarify/robot/clock``): the ``/clock`` an agent may trust.
+
+    ``/clock`` (``rosgraph_msgs/Clock``) cannot carry a signature, so the robot node sends the
+    same time here as well; the agent follows this one, from the robot it connected to only.
+    """
+
+    stamp_s: float  # the robot node's clock, seconds
+
+    def to_json(self) -> str:
+        return json.dumps({"stamp_s": self.stamp_s})
+
+    @staticmethod
+    def from_json(text: str) -> RobotClock:
+        return RobotClock(_Fields(_loads(text, "robot clock"), "robot clock").number("stamp_s", 0.0, MAX_SECONDS))

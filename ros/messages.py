@@ -16,8 +16,11 @@ from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import CameraInfo, Image
 
 from core.pose import Pose
-from ros.contract import BASE_FRAME, CAMERA_FRAME, ContractError
+from ros.contract import BASE_FRAME, CAMERA_FRAME, ContractError, pose_from_dict
 from vision.camera import CameraIntrinsics
+
+#: The largest image side accepted (pixels).
+MAX_IMAGE_SIDE = 4096
 
 _ENCODINGS: dict[str, tuple[Any, int]] = {"rgb8": (np.uint8, 3), "32FC1": (np.float32, 1), "32SC1": (np.int32, 1)}
 
@@ -52,6 +55,10 @@ def image_array(msg: Image) -> np.ndarray:
         raise ContractError(f"image encoding {msg.encoding!r} not supported (use {', '.join(_ENCODINGS)})")
     dtype, channels = _ENCODINGS[msg.encoding]
     itemsize = np.dtype(dtype).itemsize
+    if not (0 < msg.width <= MAX_IMAGE_SIDE and 0 < msg.height <= MAX_IMAGE_SIDE
+            and msg.step >= msg.width * channels * itemsize and len(msg.data) == msg.height * msg.step):
+        raise ContractError(f"image {msg.width} x {msg.height} (step {msg.step}, {len(msg.data)} bytes) does not "
+                            f"add up for {msg.encoding}, or is over {MAX_IMAGE_SIDE} pixels a side")
     rows = np.frombuffer(bytes(msg.data), dtype=np.uint8).reshape(msg.height, msg.step)
     flat = rows[:, : msg.width * channels * itemsize].copy().view(dtype)
     if msg.is_bigendian:
@@ -73,7 +80,10 @@ def camera_info_msg(intrinsics: CameraIntrinsics, stamp_s: float, frame_id: str 
 
 
 def intrinsics_of(msg: CameraInfo) -> CameraIntrinsics:
-    k = list(msg.k)
+    k = [float(v) for v in msg.k]
+    if not (len(k) == 9 and all(math.isfinite(v) for v in k) and k[0] > 0 and k[4] > 0
+            and 0 < msg.width <= MAX_IMAGE_SIDE and 0 < msg.height <= MAX_IMAGE_SIDE):
+        raise ContractError("camera info: needs a finite pinhole k with positive focal lengths and a size")
     return CameraIntrinsics(int(msg.width), int(msg.height), float(k[0]), float(k[4]), float(k[2]), float(k[5]))
 
 
@@ -94,5 +104,6 @@ def pose_stamped(pose: Pose, stamp_s: float, frame_id: str = BASE_FRAME) -> Pose
 
 
 def pose_of(msg: PoseMsg) -> Pose:
+    """A ``geometry_msgs/Pose`` checked as the JSON poses are (:func:`ros.contract.pose_from_dict`)."""
     p, o = msg.position, msg.orientation
-    return Pose(np.array([p.x, p.y, p.z]), np.array([o.x, o.y, o.z, o.w]))
+    return pose_from_dict({"position": [p.x, p.y, p.z], "orientation": [o.x, o.y, o.z, o.w]}, "pose")

@@ -14,12 +14,19 @@ the same topics and nothing else. It composes the simulated world as :mod:`agent
 * skill goals (open/close gripper, pick, place, drop) as tasks, one at a time, with a result, an
   error kind and reason, and cancel.
 
+Every JSON payload it sends is signed and every one it obeys must be (:mod:`ros.auth`: goals and
+cancels from a node holding the key, nobody else); ``/clock`` goes out signed as well, on
+``/clarify/robot/clock``. A goal id heard before is refused without a result (a result under it
+would answer the goal that first used it), and a malformed goal is one log line, with a
+``rejected``/``invalid`` result when its id can be read.
+
 On exit it returns every object's start and end position (scene order) for the report.
 """
 
 from __future__ import annotations
 
 import asyncio
+import json
 import logging
 from dataclasses import dataclass
 from typing import Any
@@ -34,6 +41,7 @@ from core.robot import (
     UnreachableError,
 )
 from ros import contract as c
+from ros.auth import Authenticator
 from ros.bridge import RosBridge
 from sim.camera import SimCamera
 from sim.physics import run_physics
@@ -80,10 +88,20 @@ def _error_kind(error: BaseException) -> str:
     return "skill"
 
 
+def _readable_goal_id(text: str) -> str | None:
+    """The goal id of a malformed goal, when it is one usable id (so the sender hears why)."""
+    try:
+        data = json.loads(text)
+    except (ValueError, RecursionError):
+        return None
+    goal_id = data.get("goal_id") if isinstance(data, dict) else None
+    return goal_id if isinstance(goal_id, str) and 0 < len(goal_id) <= c.MAX_ID_CHARS else None
+
+
 class SimNode:
     """One simulated scene published and driven over ROS 2; :meth:`run` until ``stop`` is set."""
 
-    def __init__(self, scene: Scene, settings: SimNodeSettings) -> None:
+    def __init__(self, scene: Scene, settings: SimNodeSettings, key: bytes) -> None:
         if settings.camera_hz <= 0 or settings.state_hz <= 0:
             raise ValueError("camera_hz and state_hz must be positive")
         self.scene = scene
@@ -96,6 +114,8 @@ class SimNode:
         self._pub: dict[str, Any] = {}
         self._goal: tuple[str, asyncio.Task[None]] | None = None
         self._goals = 0
+        self._seen_goals: set[str] = set()
+        self._auth = Authenticator(key, settings.node_name)
         self._frames_sent = 0
         self._joint_names: list[str] = []
         #: Set once the world is open and every topic is advertised.
@@ -114,8 +134,6 @@ class SimNode:
         from geometry_msgs.msg import PoseStamped
         from rosgraph_msgs.msg import Clock as ClockMsg
         from sensor_msgs.msg import CameraInfo, Image, JointState
-        from std_msgs.msg import String
-
         b = self._bridge
         assert b is not None
         self._pub = {
@@ -124,19 +142,17 @@ class SimNode:
             c.COLOR_IMAGE: b.publisher(Image, c.COLOR_IMAGE, depth=2),
             c.DEPTH_IMAGE: b.publisher(Image, c.DEPTH_IMAGE, depth=2),
             c.SEGMENTATION_IMAGE: b.publisher(Image, c.SEGMENTATION_IMAGE, depth=2),
-            c.SEGMENTATION_LABELS: b.publisher(String, c.SEGMENTATION_LABELS, depth=2),
             c.CAMERA_INFO: b.publisher(CameraInfo, c.CAMERA_INFO, depth=2),
             c.CAMERA_POSE: b.publisher(PoseStamped, c.CAMERA_POSE, depth=2),
-            c.ROBOT_STATE: b.publisher(String, c.ROBOT_STATE),
-            c.SKILL_RESULT: b.publisher(String, c.SKILL_RESULT, "latched"),
         }
-        b.subscribe(String, c.SKILL_GOAL, lambda m: self._on_goal(m.data), "latched")
-        b.subscribe(String, c.SKILL_CANCEL, lambda m: self._on_cancel(m.data), "latched")
+        self._signed = {topic: b.signed_publisher(topic, qos) for topic, qos in (
+            (c.ROBOT_STATE, "reliable"), (c.SKILL_RESULT, "latched"), (c.SEGMENTATION_LABELS, "reliable"),
+            (c.ROBOT_CLOCK, "reliable"))}
+        b.subscribe_signed(c.SKILL_GOAL, lambda text, sender: self._on_goal(text), "latched")
+        b.subscribe_signed(c.SKILL_CANCEL, lambda text, sender: self._on_cancel(text), "latched")
 
     def _string(self, topic: str, text: str) -> None:
-        from std_msgs.msg import String
-
-        self._pub[topic].publish(String(data=text))
+        self._signed[topic].publish(text)
 
     def state(self) -> c.RobotState:
         assert self.robot is not None
@@ -150,7 +166,9 @@ class SimNode:
         from ros.messages import to_time
 
         while not stop.is_set():
-            self._pub[c.CLOCK].publish(ClockMsg(clock=to_time(self.clock.now())))
+            now = self.clock.now()
+            self._pub[c.CLOCK].publish(ClockMsg(clock=to_time(now)))
+            self._string(c.ROBOT_CLOCK, c.RobotClock(round(now, 6)).to_json())
             await self.clock.sleep(1.0 / 60.0)
 
     async def _camera_loop(self, camera: SimCamera, stop: asyncio.Event) -> None:
@@ -225,8 +243,16 @@ class SimNode:
         try:
             goal = c.SkillGoal.from_json(text)
         except c.ContractError as exc:
-            log.warning("ignored a goal: %s", exc)
+            self._auth.drop("malformed", c.SKILL_GOAL, str(exc))
+            goal_id = _readable_goal_id(text)
+            if goal_id is not None and goal_id not in self._seen_goals:
+                self._seen_goals.add(goal_id)
+                self._result(goal_id, c.REJECTED, "invalid", str(exc)[: c.MAX_REASON_CHARS])
             return
+        if goal.goal_id in self._seen_goals:
+            log.warning("refused goal %s: its id was used before (no result, so the first goal's stands)", goal.goal_id)
+            return
+        self._seen_goals.add(goal.goal_id)
         if self._goal is not None:
             self._result(goal.goal_id, c.REJECTED, "busy", f"goal {self._goal[0]} is still running")
             return
@@ -237,8 +263,8 @@ class SimNode:
     def _on_cancel(self, text: str) -> None:
         try:
             goal_id = c.cancelled_goal_id(text)
-        except c.ContractError:
-            log.warning("ignored a cancel: %s", text[:80])
+        except c.ContractError as exc:
+            self._auth.drop("malformed", c.SKILL_CANCEL, str(exc))
             return
         if self._goal is not None and self._goal[0] == goal_id:
             self._goal[1].cancel()
@@ -276,9 +302,9 @@ class SimNode:
             status, reason = c.CANCELED, "canceled on request"
         except SkillError as exc:
             status, error, reason = c.ABORTED, _error_kind(exc), str(exc)
-        except Exception as exc:
-            log.exception("skill %s crashed", goal.skill)
-            status, error, reason = c.ABORTED, "skill", f"{exc.__class__.__name__}: {exc}"
+        except Exception as exc:  # noqa: BLE001 - a goal's failure is its result, never the node's end
+            log.error("skill %s crashed: %s: %s", goal.skill, exc.__class__.__name__, exc)
+            status, error, reason = c.ABORTED, "skill", f"{exc.__class__.__name__}: {exc}"[: c.MAX_REASON_CHARS]
         finally:
             self._goal = None
         self._result(goal.goal_id, status, error, reason, self.clock.now() - started, self.wall.now() - wall_started)
@@ -294,7 +320,7 @@ class SimNode:
             start = await self._positions()
             self.robot = SimRobot(world, self.clock)
             camera = SimCamera(world, self.clock, size=s.camera_size)
-            self._bridge = RosBridge(s.node_name, asyncio.get_running_loop())
+            self._bridge = RosBridge(s.node_name, asyncio.get_running_loop(), self._auth)
             self._open_topics()
             inner = asyncio.Event()
             tasks = [self.clock.create_task(run_physics(world, self.clock, inner), name="sim"),
@@ -317,8 +343,8 @@ class SimNode:
                         await asyncio.wait_for(task, 10.0)
                     except (TimeoutError, asyncio.CancelledError):
                         task.cancel()
-                    except Exception:
-                        log.exception("task %s failed", task.get_name())
+                    except Exception as exc:  # noqa: BLE001 - one line at the end, not a traceback
+                        log.error("task %s failed: %s: %s", task.get_name(), exc.__class__.__name__, exc)
             end = await self._positions()
             return SimNodeResult(start, end, self.clock.now(), self._goals)
         finally:

@@ -2,7 +2,10 @@
 
 The interface between them is docs/ros2.md. The ROS 2 wheels are an optional extra
 (``pip install 'clarify-bt[ros]'``); without them this command says so in one line (exit 2).
-Nodes find each other through ``ROS_DOMAIN_ID`` and ``ROS_AUTOMATIC_DISCOVERY_RANGE`` as usual.
+Nodes find each other through ``ROS_DOMAIN_ID`` and ``ROS_AUTOMATIC_DISCOVERY_RANGE`` as usual,
+and obey only messages signed with the installation's key: ``clarify-bt ros keygen -o FILE``
+makes one; every node reads it from ``--key FILE`` or ``$CLARIFY_BT_ROS_KEY`` and refuses to start
+without it (exit 2).
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from agent.commands import options
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
 
-ROLES = ("sim", "agent", "voice")
+ROLES = ("sim", "agent", "voice", "keygen")
 AGENT_USERS = ("sim", "text", "ros")
 
 
@@ -26,6 +29,13 @@ def _stop_on_signals(stop: asyncio.Event) -> None:
     loop = asyncio.get_running_loop()
     for sig in (signal.SIGINT, signal.SIGTERM):
         loop.add_signal_handler(sig, stop.set)
+
+
+def _key(args: argparse.Namespace) -> bytes:
+    """The installation's key (``--key`` or ``$CLARIFY_BT_ROS_KEY``), checked before any work."""
+    from ros.auth import load_key
+
+    return load_key(args.key)
 
 
 def _load_scene(path: str) -> Any:
@@ -46,6 +56,7 @@ def handle_sim(args: argparse.Namespace) -> int:
 
     if args.report is not None:
         check_output_file(args.report, "report")
+    key = _key(args)
 
     scene = _load_scene(args.scene)
     if args.camera_frames is not None and args.camera_frames < 0:
@@ -61,7 +72,7 @@ def handle_sim(args: argparse.Namespace) -> int:
 
         stop = asyncio.Event()
         _stop_on_signals(stop)
-        node = SimNode(scene, settings)
+        node = SimNode(scene, settings, key)
         started = time.perf_counter()
         waiter = asyncio.get_running_loop().create_task(node.run(stop))
         ready = asyncio.get_running_loop().create_task(node.ready.wait())
@@ -122,6 +133,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     for path, what in ((args.report, "report"), (args.stats, "link statistics")):
         if path is not None:
             check_output_file(path, what)
+    key = _key(args)
 
     from agent.commands.run import (
         check_intended_marks,
@@ -148,22 +160,27 @@ def handle_agent(args: argparse.Namespace) -> int:
         check_tree_fits_scene(tree, scene)
         if args.user == "sim":
             check_intended_marks(scene)
-    for name in ("tick_hz", "listen_timeout", "connect_timeout", "link_timeout"):
+    for name in ("tick_hz", "listen_timeout", "connect_timeout", "link_timeout", "skill_timeout"):
         if getattr(args, name) <= 0:
             raise BadInputError(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                                 **options.dialogue_settings(args)),
-        user_position_m=tuple(user_position),
+        user_position_m=(float(user_position[0]), float(user_position[1])),
         table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
-        connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout,
+        connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout, skill_timeout_s=args.skill_timeout,
         expect_segmentation=args.detector == "sim")
     from agent.simulation import RunSettings, make_detector
 
     detector = make_detector(RunSettings(detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                                          seed=args.seed))
-    run = asyncio.run(run_agent(tree, settings, _channel_maker(args, scene), detector))
+    async def agent() -> Any:
+        interrupt = asyncio.Event()
+        _stop_on_signals(interrupt)
+        return await run_agent(tree, settings, _channel_maker(args, scene), key, detector, interrupt)
+
+    run = asyncio.run(agent())
     if run.outcome is not None:
         picked = placed = None
         if scene is not None:
@@ -188,6 +205,7 @@ def handle_agent(args: argparse.Namespace) -> int:
             "camera": {"frames": run.camera.frames, "bytes": run.camera.bytes, "rate_hz": round(run.camera.rate_hz(), 3),
                        "bytes_per_frame": run.camera.bytes // max(1, run.camera.frames)},
             "skills": trips, "goals_sent": run.goals_sent, "goals_after_link_lost": run.goals_after_link_lost,
+            "dropped": run.dropped,
         }, indent=2) + "\n")
     if not report.success:
         raise TaskFailedError(report.error or "the task failed")
@@ -203,6 +221,8 @@ def handle_voice(args: argparse.Namespace) -> int:
     require_rclpy()
     from agent.ros.voice import VoiceNodeSettings, serve_voice
 
+    key = _key(args)
+
     if args.answers is not None:
         from agent.users.answers import read_answers
 
@@ -214,7 +234,7 @@ def handle_voice(args: argparse.Namespace) -> int:
         raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
     speech = SpeechSettings(engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout,
                             answers_file=args.answers)
-    settings = VoiceNodeSettings(kind="answers" if args.answers else args.input, speech=speech)
+    settings = VoiceNodeSettings(key=key, kind="answers" if args.answers else args.input, speech=speech)
 
     async def serve() -> int:
         stop = asyncio.Event()
@@ -230,8 +250,20 @@ def handle_voice(args: argparse.Namespace) -> int:
     return 0
 
 
+# -- keygen ---------------------------------------------------------------------------------------
+
+
+def handle_keygen(args: argparse.Namespace) -> int:
+    from ros.auth import write_key_file
+
+    write_key_file(args.output)
+    print(f"wrote a new key to {args.output} (mode 0600): give it to every node with --key {args.output}", flush=True)
+    return 0
+
+
 def handle(args: argparse.Namespace) -> int:
-    handler = {"sim": handle_sim, "agent": handle_agent, "voice": handle_voice}.get(args.role or "")
+    handler = {"sim": handle_sim, "agent": handle_agent, "voice": handle_voice,
+               "keygen": handle_keygen}.get(args.role or "")
     if handler is None:
         from ros.env import require_rclpy
 
@@ -258,6 +290,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--camera-frames", type=int, metavar="N",
                      help="fault injection: the camera stops after N frames to a subscriber")
     sim.add_argument("--duration", type=options.duration_s, metavar="S", help="end after S wall seconds (default: on a signal)")
+    _add_key_option(sim)
     sim.set_defaults(handler=handle)
 
     agent = roles.add_parser("agent", help="the learned tree, acting and asking over ROS 2")
@@ -278,7 +311,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help="sim: the segmentation topic (a simulator's); detr: a DETR checkpoint on the colour image")
     agent.add_argument("--detector-checkpoint", metavar="DIR", help="local transformers checkpoint for --detector detr")
     agent.add_argument("--report", metavar="FILE", help="write the run report (JSON)")
-    agent.add_argument("--stats", metavar="FILE", help="write link measurements (camera rate and size, skill round trips)")
+    agent.add_argument("--skill-timeout", type=options.seconds, default=120.0, metavar="S",
+                       help="wall seconds a skill may take before it is cancelled and the run ends (default 120)")
+    agent.add_argument("--stats", metavar="FILE",
+                       help="write link measurements (camera rate and size, skill round trips, dropped messages)")
+    _add_key_option(agent)
     agent.set_defaults(handler=handle)
 
     voice = roles.add_parser("voice", help="speak each question, publish the understood answer")
@@ -288,4 +325,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     voice.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto")
     voice.add_argument("--vosk-model", metavar="DIR")
     voice.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    _add_key_option(voice)
     voice.set_defaults(handler=handle)
+
+    keygen = roles.add_parser("keygen", help="make the key every node signs and checks its messages with")
+    keygen.add_argument("-o", "--output", required=True, metavar="FILE",
+                        help="the key file to write (mode 0600; an existing file is never replaced)")
+    keygen.set_defaults(handler=handle)
+
+
+def _add_key_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--key", metavar="FILE",
+                        help="the installation's key ('clarify-bt ros keygen -o FILE'; default $CLARIFY_BT_ROS_KEY); "
+                             "messages not signed with it are dropped")

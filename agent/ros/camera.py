@@ -9,6 +9,11 @@ no segmentation (``expect_segmentation=False``) and a learned detector reads the
 
 Freshness is judged by when frames *arrived* on this clock, not by their stamps, so a camera on
 another machine with another clock is judged the same way.
+
+Trust: the labels are our JSON and come signed (:mod:`ros.auth`); the images, camera info and pose
+are standard messages that carry no signature — on a ROS installation built with DDS Security,
+SROS2 protects them (docs/ros2.md, "Authentication"). Each part is checked (sizes, encodings,
+finite intrinsics and a unit quaternion) and a bad one dropped with one line.
 """
 
 from __future__ import annotations
@@ -71,8 +76,6 @@ class RosCamera:
                  expect_segmentation: bool = True) -> None:
         from geometry_msgs.msg import PoseStamped
         from sensor_msgs.msg import CameraInfo, Image
-        from std_msgs.msg import String
-
         self.clock = clock
         self.wall = wall
         self.max_wait_s = max_wait_s
@@ -91,15 +94,15 @@ class RosCamera:
         if expect_segmentation:
             sub(Image, c.SEGMENTATION_IMAGE, lambda m: self._part("segmentation", m, m.header.stamp, len(m.data)),
                 depth=2)
-            sub(String, c.SEGMENTATION_LABELS, self._labels, depth=2)
+            bridge.subscribe_signed(c.SEGMENTATION_LABELS, self._labels, depth=2)
 
-    def _labels(self, msg: Any) -> None:
+    def _labels(self, text: str, sender: str) -> None:
         try:
-            labels = c.SegmentationLabels.from_json(msg.data)
+            labels = c.SegmentationLabels.from_json(text)
         except c.ContractError as exc:
             log.warning("ignored segmentation labels: %s", exc)
             return
-        self._add("labels", labels, _key(labels.stamp_s), len(msg.data))
+        self._add("labels", labels, _key(labels.stamp_s), len(text))
 
     def _part(self, name: str, msg: Any, stamp: Any, size: int) -> None:
         from ros.messages import from_time

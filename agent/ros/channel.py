@@ -1,9 +1,10 @@
 """The person over ROS 2 (``--user ros``), and a guard against asking about a scene nobody sees.
 
 :class:`RosChannel` publishes each question (``/clarify/dialogue/question``, JSON with an id) and
-takes the first answer with that id (``/clarify/dialogue/answer``) from whoever sends it: the
-voice node, a keyboard node, a speech stack on another machine. No answer within the listening
-timeout (the run's clock) is silence, as for a microphone.
+takes the first authentic answer with that id (``/clarify/dialogue/answer``): from any node that
+holds the installation's key (:mod:`ros.auth`) — the voice node, a keyboard node, a speech stack
+on another machine — and from no one else. No answer within the listening timeout (the run's
+clock) is silence, as for a microphone.
 
 :class:`FreshSceneChannel` wraps any channel: before a question it checks that the camera's newest
 frame is at most ``max_age_s`` old. When it is older, it first waits for the camera's next frame
@@ -38,12 +39,11 @@ class RosChannel:
     """Questions out, answers in, on the dialogue topics."""
 
     def __init__(self, bridge: RosBridge, clock: Clock) -> None:
-        from std_msgs.msg import String
-
         self.clock = clock
-        self._question_pub = bridge.publisher(String, c.QUESTION, "latched")
-        self._say_pub = bridge.publisher(String, c.SAY, "latched")
-        bridge.subscribe(String, c.ANSWER, lambda m: self._on_answer(m.data), "latched")
+        self._auth = bridge.auth
+        self._question_pub = bridge.signed_publisher(c.QUESTION, "latched")
+        self._say_pub = bridge.signed_publisher(c.SAY, "latched")
+        bridge.subscribe_signed(c.ANSWER, lambda text, sender: self._on_answer(text), "latched")
         self._waiting: dict[str, asyncio.Future[c.AnswerMessage]] = {}
         self._ids = itertools.count(1)
         self._session = uuid.uuid4().hex[:8]
@@ -52,25 +52,23 @@ class RosChannel:
         try:
             answer = c.AnswerMessage.from_json(text)
         except c.ContractError as exc:
-            log.warning("ignored an answer: %s", exc)
+            self._auth.drop("malformed", c.ANSWER, str(exc))
             return
         fut = self._waiting.get(answer.question_id)
         if fut is not None and not fut.done():
             fut.set_result(answer)
+        else:
+            log.info("an answer to %s, which is not waiting for one: ignored", answer.question_id)
 
     async def say(self, text: str) -> None:
-        from std_msgs.msg import String
-
-        self._say_pub.publish(String(data=text))
+        self._say_pub.publish(c.say_json(text))
 
     async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
-        from std_msgs.msg import String
-
         message = c.QuestionMessage(f"{self._session}-{next(self._ids)}", question.text, question.category,
                                     question.candidates, listen_timeout_s)
         fut: asyncio.Future[c.AnswerMessage] = asyncio.get_running_loop().create_future()
         self._waiting[message.question_id] = fut
-        self._question_pub.publish(String(data=message.to_json()))
+        self._question_pub.publish(message.to_json())
         try:
             answer = await self.clock.wait_for(fut, listen_timeout_s)
         except TimeoutError:

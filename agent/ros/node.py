@@ -5,10 +5,15 @@ Why so little here: the node builds a :class:`agent.runtime.World` out of topics
 detector as the simulator's run, a Clock and the person's channel — and calls
 :func:`agent.runtime.run_tree`, the runtime every other world uses. What it adds:
 
-* **the Clock**: once the robot node is found, a ``/clock`` heard within ``clock_probe_s`` means
-  simulated time (:class:`ros.clock.FollowedClock`); otherwise the wall clock;
-* **safety**: the robot link's watchdog (wall clock) ends the run when the robot node goes silent —
-  cancelled at once, no further goal sent, the reason in the error (exit 1);
+* **the Clock**: once the robot node is found, its signed clock (``/clarify/robot/clock``, the
+  copy of ``/clock`` an agent can trust) heard within ``clock_probe_s`` means simulated time
+  (:class:`ros.clock.FollowedClock`, from the bound robot only; a jump ends the run); otherwise
+  the wall clock;
+* **trust**: every JSON payload is signed with the installation's key (:mod:`ros.auth`); what is
+  dropped, and why, is counted in :attr:`AgentRun.dropped` (``--stats``) and logged at the end;
+* **safety**: the robot link's watchdog (wall clock) ends the run when the robot node goes silent,
+  hangs or keeps failing — cancelled at once, no further goal sent, the reason in the error (exit 1);
+* **a stop**: ``stop`` (the CLI sets it on SIGINT/SIGTERM) cancels the run and its skill the same way;
 * **freshness**: questions go through :class:`~agent.ros.channel.FreshSceneChannel`;
 * **what it shows**: the tree's status after each tick (JSON on ``/clarify/tree/status``) and the
   named frames (``banana``, ``banana_1``, …) as a ``visualization_msgs/MarkerArray`` and as a
@@ -36,8 +41,9 @@ from bt.tree_spec import NodeSpec
 from core.clock import Clock, RealtimeClock
 from core.errors import TaskFailedError
 from ros import contract as c
+from ros.auth import Authenticator
 from ros.bridge import RosBridge
-from ros.clock import FollowedClock
+from ros.clock import ClockJumpError, FollowedClock
 from vision.detectors import Detector, SegmentationDetector
 from vision.registry import FrameRegistry
 
@@ -46,6 +52,10 @@ log = logging.getLogger(__name__)
 
 class RobotNodeNotFoundError(TaskFailedError):
     """No robot node answered within the connect timeout."""
+
+
+class RunInterruptedError(KeyboardInterrupt):
+    """The run was stopped by a signal (the CLI's exit 130), after its skill was cancelled."""
 
 
 @dataclass(frozen=True)
@@ -58,6 +68,12 @@ class AgentNodeSettings:
     table_centre_m: tuple[float, float] = (0.45, 0.0)
     connect_timeout_s: float = 60.0
     link_timeout_s: float = 5.0
+    #: the robot's clock standing still this long while it beats ends the run
+    stall_timeout_s: float = 30.0
+    #: a skill without a result after this long ends the run (the goal is cancelled)
+    skill_timeout_s: float = 120.0
+    #: skills failed in a row without a pick, place or drop succeeding, before the run ends
+    max_failures: int = 5
     clock_probe_s: float = 1.0
     #: the run's clock: the longest wait for a new camera frame, and the oldest frame a question may be about
     camera_wait_s: float = 2.0
@@ -84,6 +100,8 @@ class AgentRun:
     goals_sent: int = 0
     goals_after_link_lost: int = 0
     transcript: list[tuple[float, str, str]] = field(default_factory=list)
+    #: messages dropped, by reason (ros.auth.DROP_REASONS)
+    dropped: dict[str, int] = field(default_factory=dict)
 
 
 #: How many namings ``/clarify/frames/names`` keeps for a subscriber that joins late.
@@ -146,39 +164,65 @@ class _Display:
             self._last_names = names
 
 
-async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: ChannelMaker,
-                    detector: Detector | None = None) -> AgentRun:
-    """Connect to the robot node, run the tree to its end, and say what happened."""
-    from rosgraph_msgs.msg import Clock as ClockMsg
+def _retrieve(task: asyncio.Task[Any]) -> None:
+    """Read a finished task's exception, so none is reported as "never retrieved" at exit."""
+    if not task.cancelled():
+        task.exception()
 
-    from ros.messages import from_time
 
+async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: ChannelMaker, key: bytes,
+                    detector: Detector | None = None, interrupt: asyncio.Event | None = None) -> AgentRun:
+    """Connect to the robot node, run the tree to its end, and say what happened.
+
+    ``interrupt`` set (a signal) stops the run as a lost link does, then raises :class:`RunInterruptedError`.
+    """
     wall = RealtimeClock()
     wall_start = time.perf_counter()
     loop = asyncio.get_running_loop()
-    bridge = RosBridge(settings.node_name, loop)
+    auth = Authenticator(key, settings.node_name)
+    bridge = RosBridge(settings.node_name, loop, auth)
     channel: UserChannel | None = None
     stop = asyncio.Event()
+    interrupt = interrupt or asyncio.Event()
     try:
         followed = FollowedClock()
-        bridge.subscribe(ClockMsg, c.CLOCK, lambda m: followed.advance_to(from_time(m.clock)), "clock")
-        robot = RosRobot(bridge, wall, settings.link_timeout_s)
+        robot = RosRobot(bridge, wall, settings.link_timeout_s, stall_timeout_s=settings.stall_timeout_s,
+                         skill_timeout_s=settings.skill_timeout_s, max_failures=settings.max_failures)
+
+        def on_clock(text: str, sender: str) -> None:
+            if robot.robot_sender is None or not robot.is_robot(sender, c.ROBOT_CLOCK):
+                return  # before the robot is bound, no time is followed
+            try:
+                followed.advance_to(c.RobotClock.from_json(text).stamp_s)
+            except c.ContractError as exc:
+                auth.drop("malformed", c.ROBOT_CLOCK, str(exc))
+            except ClockJumpError as exc:
+                robot.halt(f"{exc}: stopped, no further motion requested")
+
+        bridge.subscribe_signed(c.ROBOT_CLOCK, on_clock)
         # Subscribed before the run starts: the camera's topics are discovered while we connect.
         camera = RosCamera(bridge, followed, wall, settings.camera_wait_s, settings.expect_segmentation)
-        if not await robot.wait_connected(settings.connect_timeout_s):
+        connecting = loop.create_task(robot.wait_connected(settings.connect_timeout_s), name="connect")
+        interrupted = loop.create_task(interrupt.wait(), name="interrupt")
+        await asyncio.wait({connecting, interrupted}, return_when=asyncio.FIRST_COMPLETED)
+        if interrupt.is_set():
+            connecting.cancel()
+            raise RunInterruptedError("interrupted while connecting")
+        if not connecting.result():
             raise RobotNodeNotFoundError(
                 f"no robot node within {settings.connect_timeout_s:.0f} s (is 'clarify-bt ros sim' running with the "
                 "same ROS_DOMAIN_ID and ROS_AUTOMATIC_DISCOVERY_RANGE?)")
         probe_end = wall.now() + settings.clock_probe_s
-        while not followed.started and wall.now() < probe_end:
+        while not followed.started and wall.now() < probe_end and not interrupt.is_set():
             await wall.sleep(0.02)
         clock: Clock = followed if followed.started else RealtimeClock()
         if clock is not followed:
             camera.clock = clock
             camera.latest_received_s = None if camera.latest is None else clock.now()
-        log.info("robot node found; the run's clock is %s", "/clock" if followed.started else "the wall clock")
+        log.info("robot node found; the run's clock is %s", "the robot's (/clarify/robot/clock)" if followed.started else "the wall clock")
         first_frame_end = wall.now() + settings.connect_timeout_s
-        while camera.latest is None and wall.now() < first_frame_end and not robot.lost.is_set():
+        while (camera.latest is None and wall.now() < first_frame_end and not robot.lost.is_set()
+               and not interrupt.is_set()):
             await wall.sleep(0.05)  # the first look needs frames; a camera that never comes fails it
         registry = FrameRegistry()
         transcript = Transcript()
@@ -191,7 +235,9 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         lost = loop.create_task(robot.lost.wait(), name="robot-lost")
         running = loop.create_task(run_tree(tree, world, settings.runtime, registry=registry, transcript=transcript,
                                             on_tick=_Display(bridge, registry, clock)), name="run")
-        await asyncio.wait({running, lost}, return_when=asyncio.FIRST_COMPLETED)
+        for task in (watchdog, lost, running, interrupted):
+            task.add_done_callback(_retrieve)
+        await asyncio.wait({running, lost, interrupted}, return_when=asyncio.FIRST_COMPLETED)
         outcome: RunOutcome | None = None
         error: str | None
         goals_at_loss = len(robot.goals_sent)
@@ -199,21 +245,23 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
             outcome = running.result()
             error = outcome.error
         else:
-            running.cancel()  # cancels the tick task, which interrupts the tree (and its skills)
-            try:
-                await asyncio.wait_for(asyncio.shield(running), 5.0)
-            except (TimeoutError, asyncio.CancelledError):
-                pass
-            except Exception:
-                log.debug("the run ended with an error after the link was lost", exc_info=True)
+            running.cancel()  # cancels the tick task, which interrupts the tree (and cancels its skill)
+            await asyncio.wait({running}, timeout=5.0)
             error = robot.lost_reason
         stop.set()
-        lost.cancel()
-        await asyncio.gather(watchdog, lost, return_exceptions=True)
+        for task in (lost, interrupted):
+            task.cancel()
+        await asyncio.gather(watchdog, lost, interrupted, return_exceptions=True)
+        if interrupt.is_set() and outcome is None:
+            await asyncio.sleep(0.2)  # the cancel goes out before the node closes
+            raise RunInterruptedError("interrupted: the skill under way was cancelled")
+        dropped = auth.drop_counts()
+        if any(dropped.values()):
+            log.warning("dropped messages: %s", ", ".join(f"{n} {why}" for why, n in dropped.items() if n))
         return AgentRun(outcome, error, time.perf_counter() - wall_start, "ros" if followed.started else "wall",
                         camera.stats, list(robot.round_trips), len(robot.goals_sent),
                         len(robot.goals_sent) - goals_at_loss if robot.lost.is_set() else 0,
-                        list(transcript.lines))
+                        list(transcript.lines), dropped)
     finally:
         stop.set()
         if channel is not None:

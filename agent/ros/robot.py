@@ -8,6 +8,19 @@ later fails at once, without publishing), and :attr:`lost` is set so the agent s
 
 State queries read the newest state heard; a result carries the state right after its skill, and
 heartbeats older than that are ignored, so a tick never sees the gripper as it was before a skill.
+
+Whom it listens to: every payload is signed (:mod:`ros.auth`), and the first authentic state binds
+the robot — from then on states, results and the robot's clock count only from that sender, and a
+result only for a goal this robot sent and has not yet heard the end of; anything else is dropped
+and counted as ``foreign``. Every wait has a bound, on the wall clock, and each ends the run
+(:attr:`lost`, exit 1, the reason in one line):
+
+* no state for ``link_timeout_s`` (the node died, or hangs);
+* states, but the robot's clock in them stood still for ``stall_timeout_s`` (its physics hangs);
+* a goal without a result for ``skill_timeout_s`` (the goal is cancelled first);
+* ``max_failures`` skills failed in a row without a pick, place or drop succeeding in between
+  (a tree retrying a skill that cannot succeed would otherwise retry for ever);
+* the robot's clock jumped or ran backwards (:meth:`halt`, called by the agent node).
 """
 
 from __future__ import annotations
@@ -35,25 +48,38 @@ _ERRORS: dict[str, type[SkillError]] = {"unreachable": UnreachableError, "grasp_
 
 
 class RobotLinkLostError(SkillError):
-    """The robot node stopped answering (no state for longer than the link timeout)."""
+    """The robot node stopped answering, or the run was halted on its account (see the module docstring)."""
+
+
+#: The skills whose success counts as progress (the gripper alone moves nothing).
+PROGRESS_SKILLS = ("pick", "place", "drop")
 
 
 class RosRobot:
     """A robot node reached over ROS 2 (goals, results, cancels, state)."""
 
-    def __init__(self, bridge: RosBridge, wall: Clock, link_timeout_s: float = 5.0) -> None:
-        from std_msgs.msg import String
-
-        if link_timeout_s <= 0:
-            raise ValueError(f"link_timeout_s must be positive, got {link_timeout_s}")
+    def __init__(self, bridge: RosBridge, wall: Clock, link_timeout_s: float = 5.0, *,
+                 stall_timeout_s: float = 30.0, skill_timeout_s: float = 120.0, max_failures: int = 5) -> None:
+        for name, value in (("link_timeout_s", link_timeout_s), ("stall_timeout_s", stall_timeout_s),
+                            ("skill_timeout_s", skill_timeout_s), ("max_failures", max_failures)):
+            if not value > 0:
+                raise ValueError(f"{name} must be positive, got {value}")
         self._bridge = bridge
         self._wall = wall
         self.link_timeout_s = link_timeout_s
-        self._goal_pub = bridge.publisher(String, c.SKILL_GOAL, "latched")
-        self._cancel_pub = bridge.publisher(String, c.SKILL_CANCEL, "latched")
-        bridge.subscribe(String, c.ROBOT_STATE, lambda m: self._on_state(m.data))
-        bridge.subscribe(String, c.SKILL_RESULT, lambda m: self._on_result(m.data), "latched")
+        self.stall_timeout_s = stall_timeout_s
+        self.skill_timeout_s = skill_timeout_s
+        self.max_failures = max_failures
+        self._goal_pub = bridge.signed_publisher(c.SKILL_GOAL, "latched")
+        self._cancel_pub = bridge.signed_publisher(c.SKILL_CANCEL, "latched")
+        bridge.subscribe_signed(c.ROBOT_STATE, self._on_state)
+        bridge.subscribe_signed(c.SKILL_RESULT, self._on_result, "latched")
+        #: The robot node's sender id, bound by its first authentic state.
+        self.robot_sender: str | None = None
         self._state: c.RobotState | None = None
+        self._newest_stamp_s = float("-inf")
+        self._stamp_moved_s: float | None = None  # wall time the robot's clock last moved
+        self._failures = 0
         self._result_stamp = float("-inf")
         self._last_heard_s: float | None = None
         self._pending: dict[str, asyncio.Future[c.SkillResult]] = {}
@@ -67,32 +93,52 @@ class RosRobot:
 
     # -- the link ------------------------------------------------------------------------------
 
-    def _heard(self) -> None:
-        self._last_heard_s = self._wall.now()
+    def _heard(self, stamp_s: float) -> None:
+        now = self._wall.now()
+        self._last_heard_s = now
+        if stamp_s > self._newest_stamp_s:
+            self._newest_stamp_s = stamp_s
+            self._stamp_moved_s = now
 
-    def _on_state(self, text: str) -> None:
+    def is_robot(self, sender: str, topic: str) -> bool:
+        """Whether ``sender`` is the robot this agent connected to (else the message is counted foreign)."""
+        if sender == self.robot_sender:
+            return True
+        self._bridge.auth.drop("foreign", topic, f"from {sender}, not the robot {self.robot_sender}")
+        return False
+
+    def _on_state(self, text: str, sender: str) -> None:
+        if self.robot_sender is None:
+            self.robot_sender = sender
+            log.info("bound to the robot node %s", sender)
+        if not self.is_robot(sender, c.ROBOT_STATE):
+            return
         try:
             state = c.RobotState.from_json(text)
         except c.ContractError as exc:
-            log.warning("ignored robot state: %s", exc)
+            self._bridge.auth.drop("malformed", c.ROBOT_STATE, str(exc))
             return
-        self._heard()
+        self._heard(state.stamp_s)
         if state.stamp_s > self._result_stamp:
             self._state = state
 
-    def _on_result(self, text: str) -> None:
+    def _on_result(self, text: str, sender: str) -> None:
+        if not self.is_robot(sender, c.SKILL_RESULT):
+            return
         try:
             result = c.SkillResult.from_json(text)
         except c.ContractError as exc:
-            log.warning("ignored a skill result: %s", exc)
+            self._bridge.auth.drop("malformed", c.SKILL_RESULT, str(exc))
             return
-        self._heard()
+        fut = self._pending.pop(result.goal_id, None)
+        if fut is None or fut.done():
+            self._bridge.auth.drop("foreign", c.SKILL_RESULT, f"a result for {result.goal_id}, no goal of ours waiting")
+            return
         if result.state is not None:
+            self._heard(result.state.stamp_s)
             self._state = result.state
             self._result_stamp = result.state.stamp_s
-        fut = self._pending.pop(result.goal_id, None)
-        if fut is not None and not fut.done():
-            fut.set_result(result)
+        fut.set_result(result)
 
     @property
     def connected(self) -> bool:
@@ -106,6 +152,10 @@ class RosRobot:
                 return False
             await self._wall.sleep(0.05)
         return True
+
+    def halt(self, reason: str) -> None:
+        """End the run on the robot's account: pending skills fail, no goal is sent again."""
+        self._lose(reason)
 
     def _lose(self, reason: str) -> None:
         if self.lost.is_set():
@@ -121,13 +171,15 @@ class RosRobot:
     async def watch(self, stop: asyncio.Event) -> None:
         """The watchdog (a plain task on the wall clock): loses the link when the node goes silent."""
         while not stop.is_set() and not self.lost.is_set():
-            if self._last_heard_s is not None:
-                silent_s = self._wall.now() - self._last_heard_s
-                if silent_s > self.link_timeout_s:
-                    busy = [g.skill for g in self.goals_sent if g.goal_id in self._pending]
-                    during = f" during {busy[0]}" if busy else ""
-                    self._lose(f"the robot node went silent{during}: no state for {silent_s:.1f} s "
-                               f"(link timeout {self.link_timeout_s:.1f} s); stopped, no further motion requested")
+            now = self._wall.now()
+            busy = [g.skill for g in self.goals_sent if g.goal_id in self._pending]
+            during = f" during {busy[0]}" if busy else ""
+            if self._last_heard_s is not None and now - self._last_heard_s > self.link_timeout_s:
+                self._lose(f"the robot node went silent{during}: no state for {now - self._last_heard_s:.1f} s "
+                           f"(link timeout {self.link_timeout_s:.1f} s); stopped, no further motion requested")
+            elif self._stamp_moved_s is not None and now - self._stamp_moved_s > self.stall_timeout_s:
+                self._lose(f"the robot node's clock stood still{during} for {now - self._stamp_moved_s:.1f} s "
+                           f"(at most {self.stall_timeout_s:.0f} s); stopped, no further motion requested")
             await self._wall.sleep(0.1)
 
     # -- state ----------------------------------------------------------------------------------
@@ -149,8 +201,6 @@ class RosRobot:
     # -- skills ---------------------------------------------------------------------------------
 
     async def _run(self, skill: str, pose: Pose | None = None, hint: Pose | None = None) -> None:
-        from std_msgs.msg import String
-
         if self.lost.is_set():
             raise RobotLinkLostError(self.lost_reason or "the robot node is gone")
         goal = c.SkillGoal(f"{self._session}-{next(self._ids)}", skill, pose, hint)
@@ -158,20 +208,34 @@ class RosRobot:
         self._pending[goal.goal_id] = fut
         self.goals_sent.append(goal)
         sent_s = self._wall.now()
-        self._goal_pub.publish(String(data=goal.to_json()))
+        self._goal_pub.publish(goal.to_json())
         log.info("goal %s sent: %s", goal.goal_id, skill)
         try:
-            result = await fut
+            result = await self._wall.wait_for(fut, self.skill_timeout_s)
         except asyncio.CancelledError:
-            self._pending.pop(goal.goal_id, None)
-            if not self.lost.is_set():
-                self._cancel_pub.publish(String(data=c.cancel_json(goal.goal_id)))
+            self._cancel(goal.goal_id)
             raise
+        except TimeoutError:
+            self._cancel(goal.goal_id)
+            self._lose(f"the robot node did not finish {skill} within {self.skill_timeout_s:.0f} s; "
+                       "cancelled, no further motion requested")
+            raise RobotLinkLostError(self.lost_reason or "the robot node is gone") from None
         self.round_trips.append((goal.goal_id, skill, self._wall.now() - sent_s, result.wall_s))
         if result.status == c.SUCCEEDED:
+            if skill in PROGRESS_SKILLS:
+                self._failures = 0
             return
         reason = result.reason or f"{skill} {result.status}"
+        self._failures += 1
+        if self._failures >= self.max_failures:
+            self._lose(f"{self._failures} skills failed in a row without progress (last: {skill}: {reason}); "
+                       "stopped, no further motion requested")
         raise _ERRORS.get(result.error or "", SkillError)(reason)
+
+    def _cancel(self, goal_id: str) -> None:
+        self._pending.pop(goal_id, None)
+        if not self.lost.is_set():
+            self._cancel_pub.publish(c.cancel_json(goal_id))
 
     async def open_gripper(self) -> None:
         await self._run("open_gripper")

@@ -6,7 +6,8 @@ another speech stack may take this node's place — the agent only sees answers 
 channels of ``--user voice`` / ``text`` / ``--answers`` (:mod:`agent.users.voice`) to speak and
 listen, and :func:`agent.disambiguation.intents.understand` for the intent it publishes beside
 the text (the agent re-reads the text itself; the intent is for other listeners). Without this
-node the agent's own ``--user`` channels work as before.
+node the agent's own ``--user`` channels work as before. Questions and sentences are heard only
+when signed with the installation's key, and answers go out signed (:mod:`ros.auth`).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from agent.users.factory import make_speech_channel
 from agent.users.voice import SpeechSettings
 from core.clock import RealtimeClock
 from ros import contract as c
+from ros.auth import Authenticator
 from ros.bridge import RosBridge
 
 log = logging.getLogger(__name__)
@@ -29,6 +31,7 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class VoiceNodeSettings:
+    key: bytes = b""  #: the installation's key (ros.auth.load_key)
     kind: str = "voice"  #: voice (microphone and speaker) | text (keyboard) | answers (a file)
     speech: SpeechSettings = field(default_factory=SpeechSettings)
     node_name: str = "clarify_voice"
@@ -36,22 +39,28 @@ class VoiceNodeSettings:
 
 async def serve_voice(settings: VoiceNodeSettings, stop: asyncio.Event, ready: Callable[[], None] | None = None) -> int:
     """Answer questions until ``stop`` (or the answers run out); the number of answers published."""
-    from std_msgs.msg import String
-
     clock = RealtimeClock()
+    auth = Authenticator(settings.key, settings.node_name)
     channel = make_speech_channel(settings.kind, None, settings.speech, clock)
-    bridge = RosBridge(settings.node_name, asyncio.get_running_loop())
-    inbox: asyncio.Queue[c.QuestionMessage | str] = asyncio.Queue()
+    bridge = RosBridge(settings.node_name, asyncio.get_running_loop(), auth)
+    #: Questions waiting to be asked: a few, as a person answers one at a time (more are dropped).
+    inbox: asyncio.Queue[c.QuestionMessage | str] = asyncio.Queue(maxsize=16)
 
-    def on_question(text: str) -> None:
+    def on_message(topic: str, decode: Callable[[str], c.QuestionMessage | str], text: str) -> None:
         try:
-            inbox.put_nowait(c.QuestionMessage.from_json(text))
+            item = decode(text)
         except c.ContractError as exc:
-            log.warning("ignored a question: %s", exc)
+            auth.drop("malformed", topic, str(exc))
+            return
+        try:
+            inbox.put_nowait(item)
+        except asyncio.QueueFull:
+            log.warning("dropped a message on %s: %d are waiting already", topic, inbox.maxsize)
 
-    answers = bridge.publisher(String, c.ANSWER, "latched")
-    bridge.subscribe(String, c.QUESTION, lambda m: on_question(m.data), "latched")
-    bridge.subscribe(String, c.SAY, lambda m: inbox.put_nowait(m.data), "latched")
+    answers = bridge.signed_publisher(c.ANSWER, "latched")
+    bridge.subscribe_signed(c.QUESTION, lambda text, _: on_message(c.QUESTION, c.QuestionMessage.from_json, text),
+                            "latched")
+    bridge.subscribe_signed(c.SAY, lambda text, _: on_message(c.SAY, c.said_text, text), "latched")
     answered = 0
     seen: set[str] = set()
     if ready is not None:
@@ -78,9 +87,10 @@ async def serve_voice(settings: VoiceNodeSettings, stop: asyncio.Event, ready: C
                 log.warning("no more answers: %s", exc)
                 break
             meaning = intents.understand(heard.text, question) if heard.text else None
-            answer = c.AnswerMessage(item.question_id, heard.text, meaning.intent if meaning else "none",
-                                     heard.confidence, source=settings.node_name)
-            answers.publish(String(data=answer.to_json()))
+            answer = c.AnswerMessage(item.question_id, heard.text[: c.MAX_TEXT_CHARS],
+                                     meaning.intent if meaning else "none", min(1.0, max(0.0, heard.confidence)),
+                                     source=settings.node_name)
+            answers.publish(answer.to_json())
             answered += 1
             log.info("answered %s: %r (%s)", item.question_id, heard.text, answer.intent)
     finally:

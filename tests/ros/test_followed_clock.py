@@ -6,16 +6,35 @@ import asyncio
 
 import pytest
 
-from ros.clock import FollowedClock
+from ros.clock import ClockJumpError, FollowedClock
 
 
-def test_time_starts_at_the_first_stamp_and_never_runs_backwards():
+def test_time_starts_at_the_first_stamp_and_a_clock_that_runs_backwards_is_refused():
     clock = FollowedClock()
     assert not clock.started and clock.now() == 0.0
     clock.advance_to(100.0)
     clock.advance_to(101.5)
-    clock.advance_to(100.7)  # an older stamp (reordered) is ignored
+    clock.advance_to(101.5)  # the same time again moves nothing
+    with pytest.raises(ClockJumpError, match="ran backwards from 101.500 s to 100.700 s"):
+        clock.advance_to(100.7)
     assert clock.started and clock.now() == pytest.approx(1.5)
+
+
+def test_a_jump_beyond_the_bound_is_refused_and_wakes_no_sleeper():
+    async def main() -> tuple[bool, float]:
+        clock = FollowedClock(max_step_s=2.0)
+        clock.advance_to(10.0)
+        sleeper = asyncio.get_running_loop().create_task(clock.sleep(5.0))
+        await asyncio.sleep(0)
+        with pytest.raises(ClockJumpError, match="jumped 2e\\+09 s forward"):
+            clock.advance_to(2e9)
+        await asyncio.sleep(0)
+        done = sleeper.done()
+        sleeper.cancel()
+        return done, clock.now()
+
+    done, now = asyncio.run(main())
+    assert not done and now == 0.0
 
 
 def test_sleep_wakes_when_the_followed_time_passes_its_deadline_not_before():

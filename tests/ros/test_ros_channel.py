@@ -17,9 +17,14 @@ from agent.disambiguation.channel import Heard, Question  # noqa: E402
 from agent.ros.channel import FreshSceneChannel, RosChannel, StaleSceneError  # noqa: E402
 from core.clock import RealtimeClock  # noqa: E402
 from ros import contract as c  # noqa: E402
+from ros.auth import KEY_BYTES, Authenticator
 from ros.bridge import RosBridge  # noqa: E402
 
 QUESTION = Question("Is it the banana more to your left?", "banana", ("banana_1",), ("banana_1", "banana_2"))
+
+
+#: The key the nodes of these tests share (one process, one installation).
+KEY = bytes(range(KEY_BYTES))
 
 
 @pytest.fixture(autouse=True)
@@ -31,22 +36,40 @@ def own_domain(monkeypatch: pytest.MonkeyPatch, ros_domain: int) -> None:
 def test_a_plain_node_answers_on_the_topic_and_the_channel_hears_it():
     async def main() -> tuple[Heard, list[c.QuestionMessage]]:
         loop = asyncio.get_running_loop()
-        person, agent = RosBridge("keyboard_node", loop), RosBridge("agent_under_test", loop)
+        person = RosBridge("keyboard_node", loop, Authenticator(KEY, "keyboard_node"))
+        agent = RosBridge("agent_under_test", loop, Authenticator(KEY, "agent_under_test"))
+        intruder = RosBridge("intruder", loop, Authenticator(bytes(KEY_BYTES), "intruder"))
         try:
             asked: list[c.QuestionMessage] = []
-            answers = person.publisher(String, c.ANSWER, "latched")
+            answers = person.signed_publisher(c.ANSWER, "latched")
+            forged, unsigned = intruder.signed_publisher(c.ANSWER, "latched"), intruder.publisher(String, c.ANSWER, "latched")
 
-            def on_question(msg: String) -> None:
-                question = c.QuestionMessage.from_json(msg.data)
+            async def respond(question: c.QuestionMessage) -> None:
+                # The intruder answers first, twice: "no" under a wrong key, then with no signature at all;
+                # the person answers once the agent has had (and dropped) both.
+                no = c.AnswerMessage(question.question_id, "no", "no", source="intruder").to_json()
+                forged.publish(no)
+                unsigned.publish(String(data=no))
+                for _ in range(500):
+                    if agent.auth.drops["forged"] and agent.auth.drops["unsigned"]:
+                        break
+                    await asyncio.sleep(0.02)
+                answers.publish(c.AnswerMessage(question.question_id, "yes, that one", "yes",
+                                                source="keyboard_node").to_json())
+
+            def on_question(text: str, sender: str) -> None:
+                question = c.QuestionMessage.from_json(text)
                 asked.append(question)
-                answers.publish(String(data=c.AnswerMessage(question.question_id, "yes, that one", "yes",
-                                                            source="keyboard_node").to_json()))
+                responding.append(loop.create_task(respond(question)))
 
-            person.subscribe(String, c.QUESTION, on_question, "latched")
+            responding: list[asyncio.Task[None]] = []
+            person.subscribe_signed(c.QUESTION, on_question, "latched")
             channel = RosChannel(agent, RealtimeClock())
             heard = await asyncio.wait_for(channel.ask(QUESTION, listen_timeout_s=20.0), 30.0)
+            assert (agent.auth.drops["forged"], agent.auth.drops["unsigned"]) == (1, 1)
             return heard, asked
         finally:
+            intruder.close()
             agent.close()
             person.close()
 
@@ -57,7 +80,7 @@ def test_a_plain_node_answers_on_the_topic_and_the_channel_hears_it():
 
 def test_nobody_answering_is_silence_after_the_listening_timeout():
     async def main() -> Heard:
-        bridge = RosBridge("agent_alone", asyncio.get_running_loop())
+        bridge = RosBridge("agent_alone", asyncio.get_running_loop(), Authenticator(KEY, "agent_alone"))
         try:
             return await RosChannel(bridge, RealtimeClock()).ask(QUESTION, listen_timeout_s=0.3)
         finally:
