@@ -52,8 +52,11 @@ def in_process(tree: Path, scene: Path, out: Path) -> dict:
 
 
 def across(tree: Path, scene: Path, folder: Path, domain: int) -> dict:
+    key = folder / "ros.key"  # the nodes of one run share a key (ros.auth), as an installation's do
+    if not key.exists():
+        subprocess.run(clarify("ros", "keygen", "-o", str(key)), cwd=REPO, check=True, capture_output=True)
     env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
-           "PYTHONUNBUFFERED": "1"}
+           "PYTHONUNBUFFERED": "1", "CLARIFY_BT_ROS_KEY": str(key)}
     started = time.perf_counter()
     sim = subprocess.Popen(clarify("ros", "sim", "--scene", str(scene), "--report", str(folder / "sim.json")),
                            cwd=REPO, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)

@@ -148,7 +148,7 @@ class Authenticator:
             return self._refused("oversized", topic, f"{len(text)} characters (at most {MAX_MESSAGE_CHARS})")
         try:
             data = json.loads(text)
-        except ValueError:
+        except (ValueError, RecursionError):
             return self._refused("unsigned", topic, "not JSON")
         if not isinstance(data, dict) or "mac" not in data:
             return self._refused("unsigned", topic, "no signed envelope")

@@ -102,7 +102,11 @@ class RosBridge:
         from std_msgs.msg import String
 
         def on_message(msg: Any) -> None:
-            opened = self.auth.open(topic, msg.data)
+            try:
+                opened = self.auth.open(topic, msg.data)
+            except Exception as exc:  # noqa: BLE001 - the ROS thread must keep spinning, whatever arrives
+                log.error("dropped a message on %s: %s: %s", topic, exc.__class__.__name__, str(exc)[:200])
+                return
             if opened is not None:
                 self._post(topic, callback, opened.payload, opened.sender)
 

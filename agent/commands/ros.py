@@ -181,6 +181,8 @@ def handle_agent(args: argparse.Namespace) -> int:
         return await run_agent(tree, settings, _channel_maker(args, scene), key, detector, interrupt)
 
     run = asyncio.run(agent())
+    if run.interrupted:
+        raise KeyboardInterrupt  # the CLI's one line and exit 130; the skill under way was cancelled
     if run.outcome is not None:
         picked = placed = None
         if scene is not None:

@@ -54,10 +54,6 @@ class RobotNodeNotFoundError(TaskFailedError):
     """No robot node answered within the connect timeout."""
 
 
-class RunInterruptedError(KeyboardInterrupt):
-    """The run was stopped by a signal (the CLI's exit 130), after its skill was cancelled."""
-
-
 @dataclass(frozen=True)
 class AgentNodeSettings:
     """How the agent node connects and guards its run; built by the CLI. Wall-clock seconds
@@ -102,6 +98,8 @@ class AgentRun:
     transcript: list[tuple[float, str, str]] = field(default_factory=list)
     #: messages dropped, by reason (ros.auth.DROP_REASONS)
     dropped: dict[str, int] = field(default_factory=dict)
+    #: stopped by ``interrupt`` (a signal: the CLI exits 130), after the skill under way was cancelled
+    interrupted: bool = False
 
 
 #: How many namings ``/clarify/frames/names`` keeps for a subscriber that joins late.
@@ -174,7 +172,7 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
                     detector: Detector | None = None, interrupt: asyncio.Event | None = None) -> AgentRun:
     """Connect to the robot node, run the tree to its end, and say what happened.
 
-    ``interrupt`` set (a signal) stops the run as a lost link does, then raises :class:`RunInterruptedError`.
+    ``interrupt`` set (a signal) stops the run as a lost link does; the run says it was interrupted.
     """
     wall = RealtimeClock()
     wall_start = time.perf_counter()
@@ -203,11 +201,14 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         # Subscribed before the run starts: the camera's topics are discovered while we connect.
         camera = RosCamera(bridge, followed, wall, settings.camera_wait_s, settings.expect_segmentation)
         connecting = loop.create_task(robot.wait_connected(settings.connect_timeout_s), name="connect")
-        interrupted = loop.create_task(interrupt.wait(), name="interrupt")
-        await asyncio.wait({connecting, interrupted}, return_when=asyncio.FIRST_COMPLETED)
+        interrupting = loop.create_task(interrupt.wait(), name="interrupt")
+        await asyncio.wait({connecting, interrupting}, return_when=asyncio.FIRST_COMPLETED)
         if interrupt.is_set():
             connecting.cancel()
-            raise RunInterruptedError("interrupted while connecting")
+            interrupting.cancel()
+            return AgentRun(None, "interrupted while connecting", time.perf_counter() - wall_start, "wall",
+                            dropped=auth.drop_counts(), interrupted=True)
+        interrupting.cancel()
         if not connecting.result():
             raise RobotNodeNotFoundError(
                 f"no robot node within {settings.connect_timeout_s:.0f} s (is 'clarify-bt ros sim' running with the "
@@ -235,6 +236,7 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         lost = loop.create_task(robot.lost.wait(), name="robot-lost")
         running = loop.create_task(run_tree(tree, world, settings.runtime, registry=registry, transcript=transcript,
                                             on_tick=_Display(bridge, registry, clock)), name="run")
+        interrupted = loop.create_task(interrupt.wait(), name="interrupt")
         for task in (watchdog, lost, running, interrupted):
             task.add_done_callback(_retrieve)
         await asyncio.wait({running, lost, interrupted}, return_when=asyncio.FIRST_COMPLETED)
@@ -252,16 +254,17 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         for task in (lost, interrupted):
             task.cancel()
         await asyncio.gather(watchdog, lost, interrupted, return_exceptions=True)
-        if interrupt.is_set() and outcome is None:
+        stopped = interrupt.is_set() and outcome is None
+        if stopped:
             await asyncio.sleep(0.2)  # the cancel goes out before the node closes
-            raise RunInterruptedError("interrupted: the skill under way was cancelled")
+            error = "interrupted: the skill under way was cancelled"
         dropped = auth.drop_counts()
         if any(dropped.values()):
             log.warning("dropped messages: %s", ", ".join(f"{n} {why}" for why, n in dropped.items() if n))
         return AgentRun(outcome, error, time.perf_counter() - wall_start, "ros" if followed.started else "wall",
                         camera.stats, list(robot.round_trips), len(robot.goals_sent),
                         len(robot.goals_sent) - goals_at_loss if robot.lost.is_set() else 0,
-                        list(transcript.lines), dropped)
+                        list(transcript.lines), dropped, stopped)
     finally:
         stop.set()
         if channel is not None:

@@ -133,13 +133,19 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             return
         self.context.skill_ended()
         if task.done():
-            if not task.cancelled():
-                task.exception()  # retrieved: a finished skill's error was already reported
+            _retrieve(task)  # a finished skill's error was already reported
         else:
             task.cancel()
+            task.add_done_callback(_retrieve)  # it may still end with an error of its own, unread
         if self.pauses_perception:
             self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to,
                                          held=self.context.robot.is_holding())
+
+
+def _retrieve(task: asyncio.Task[Any]) -> None:
+    """Read a finished skill's exception, so none is reported as "never retrieved" when the run ends."""
+    if not task.cancelled():
+        task.exception()
 
 
 def _pose(position: list[float], orientation: list[float]) -> Pose:

@@ -75,7 +75,7 @@ def test_forged_unsigned_moved_stale_and_oversized_messages_are_dropped_by_reaso
     changed["payload"] = '{"status": "succeeded"}'
     cases = {
         "forged": [intruder.seal(topic, "{}"), json.dumps(changed), sim.seal("/clarify/skill/cancel", "{}")],
-        "unsigned": ['{"goal_id": "g", "status": "succeeded"}', "not json", "[]",
+        "unsigned": ['{"goal_id": "g", "status": "succeeded"}', "not json", "[]", "[" * 20_000,
                      json.dumps({"mac": "00", "seq": True})],
         "oversized": ["x" * (auth.MAX_MESSAGE_CHARS + 1)],
     }
@@ -85,6 +85,6 @@ def test_forged_unsigned_moved_stale_and_oversized_messages_are_dropped_by_reaso
     old = sim.seal(topic, "{}")
     wall.now += auth.FRESH_S + 1
     assert agent.open(topic, old) is None
-    assert agent.drop_counts() == {"oversized": 1, "unsigned": 4, "forged": 3, "stale": 1, "replayed": 0,
+    assert agent.drop_counts() == {"oversized": 1, "unsigned": 5, "forged": 3, "stale": 1, "replayed": 0,
                                    "malformed": 0, "foreign": 0}
     assert agent.open(topic, sim.seal(topic, "{}")) is not None  # the real sender still gets through

@@ -107,9 +107,11 @@ def _scene(tmp_path: Path, name: str) -> Path:
 
 
 @contextmanager
-def sim_node(scene: Path, env: dict[str, str], report: Path, *extra: str) -> Iterator[subprocess.Popen[str]]:
+def sim_node(scene: Path, env: dict[str, str], report: Path, *extra: str,
+             verbose: bool = False) -> Iterator[subprocess.Popen[str]]:
     """The sim node in its own process, up (it printed so) when the block starts; ended with SIGINT."""
-    proc = subprocess.Popen(_clarify("ros", "sim", "--scene", str(scene), "--report", str(report), *extra),
+    proc = subprocess.Popen(_clarify(*(["-v"] if verbose else []), "ros", "sim", "--scene", str(scene),
+                                     "--report", str(report), *extra),
                             cwd=REPO, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         assert proc.stdout is not None
@@ -264,3 +266,28 @@ def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path, ros_env):
     run = json.loads(report.read_text())
     assert [(q["heard"], q["intent"]) for q in run["questions"]] == [("yes", "yes")]
     assert "1 answer(s) published" in voice_out, voice_out + voice_err
+
+
+def test_ctrl_c_during_a_pick_cancels_it_and_ends_with_one_line(tree, tmp_path, ros_env):
+    scene = _scene(tmp_path, "b")
+    with sim_node(scene, ros_env, tmp_path / "sim.json", verbose=True) as sim:
+        agent = subprocess.Popen(_clarify("-v", "ros", "agent", "--tree", str(tree), "--user", "sim", "--scene",
+                                          str(scene)),
+                                 cwd=REPO, env=ros_env, text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        assert agent.stderr is not None
+        seen = []
+        for line in agent.stderr:
+            seen.append(line)
+            if "sent: pick" in line:
+                break
+        else:
+            pytest.fail("the agent never asked for a pick:\n" + "".join(seen))
+        time.sleep(1.0)
+        agent.send_signal(signal.SIGINT)
+        out, err = agent.communicate(timeout=60)
+        sim.send_signal(signal.SIGINT)
+        sim_out, sim_err = sim.communicate(timeout=60)
+    assert agent.returncode == 130, out + err
+    assert err.strip().splitlines()[-1] == "clarify-bt ros: interrupted", err[-2000:]
+    assert "Traceback" not in err and "never retrieved" not in err, err[-3000:]
+    assert "canceled on request" in sim_err, sim_err[-2000:]  # the pick was cancelled, not left running
