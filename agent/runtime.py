@@ -312,7 +312,9 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
             await clock.sleep(period)
     finally:
         out.statuses = {path: node.status.name for path, node in node_index.items()}
-        tree.interrupt()  # terminate whatever still runs (cancels skills and the dialogue)
+        # Terminate whatever still runs (cancels skills and the dialogue); py_trees' ``interrupt``
+        # only ends a tick-tock loop, which we do not use, and would leave a skill running.
+        tree.root.stop(Status.INVALID)
 
 
 # -- one run ----------------------------------------------------------------------------------------

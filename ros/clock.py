@@ -1,6 +1,7 @@
 """A :class:`core.clock.Clock` that follows another node's time, as ROS's ``use_sim_time`` does.
 
-Why: a simulator node publishes ``/clock`` (``rosgraph_msgs/Clock``) and runs as fast as its CPU
+Why: a simulator node publishes its time (``/clock``, and signed on ``/clarify/robot/clock``, the
+one the agent follows: :mod:`ros.auth`) and runs as fast as its CPU
 allows; the agent's 0.4 Hz ticks, 1 Hz perception and listening timeouts must count *those*
 seconds, or a run would mean different things on a fast and a slow machine. ``now()`` is the last
 time heard, less the first (so a run starts at 0 like every other Clock); ``sleep`` and
@@ -38,7 +39,7 @@ class ClockJumpError(TaskFailedError):
 
 
 class FollowedClock:
-    """Time set from outside with :meth:`advance_to` (each ``/clock`` message); see the module doc."""
+    """Time set from outside with :meth:`advance_to` (each of the robot's clock messages); see the module doc."""
 
     def __init__(self, max_step_s: float = MAX_STEP_S) -> None:
         if not max_step_s > 0:

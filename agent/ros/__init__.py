@@ -6,7 +6,7 @@
   image, camera info, pose and segmentation topics; :class:`RosPerception` over it;
 * :mod:`agent.ros.channel` :class:`RosChannel` — questions and answers on topics (``--user ros``),
   and :class:`FreshSceneChannel`, which asks nothing about a scene the camera no longer shows;
-* :mod:`agent.ros.node`    the agent node: connects, picks its Clock (``/clock`` or the wall),
+* :mod:`agent.ros.node`    the agent node: connects, picks its Clock (the robot's signed clock or the wall),
   and calls :func:`agent.runtime.run_tree` — the same runtime the simulator's run uses;
 * :mod:`agent.ros.voice`   the voice node: speaks each question, publishes the answer.
 

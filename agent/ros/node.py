@@ -89,7 +89,7 @@ class AgentRun:
     outcome: RunOutcome | None
     error: str | None
     wall_s: float
-    clock: str  # "ros" (followed /clock) or "wall"
+    clock: str  # "ros" (the robot's clock followed) or "wall"
     camera: CameraStats = field(default_factory=CameraStats)
     #: (goal id, skill, wall seconds goal -> result, wall seconds the skill took on the robot node)
     round_trips: list[tuple[str, str, float, float]] = field(default_factory=list)
@@ -220,7 +220,8 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         if clock is not followed:
             camera.clock = clock
             camera.latest_received_s = None if camera.latest is None else clock.now()
-        log.info("robot node found; the run's clock is %s", "the robot's (/clarify/robot/clock)" if followed.started else "the wall clock")
+        log.info("robot node found; the run's clock is %s",
+                 "the robot's (/clarify/robot/clock)" if followed.started else "the wall clock")
         first_frame_end = wall.now() + settings.connect_timeout_s
         while (camera.latest is None and wall.now() < first_frame_end and not robot.lost.is_set()
                and not interrupt.is_set()):

@@ -13,7 +13,7 @@ domain; SIGINT ends it and it prints, as JSON, how many messages of each case it
 * ``forged_heartbeat``  robot states (holding, a later stamp) and robot clocks of 2e9 s, wrong key
                         and unsigned; ``/clock`` at 2e9 s;
 * ``malformed``         not JSON, a JSON list, 10 000 nested brackets, on every topic;
-* ``oversized``         a 5 MB answer;
+* ``oversized``         a 210 kB answer (over the 64 KiB cap, small enough for DDS to deliver at once);
 * ``insider``           (with ``--insider-key``: a node holding the key, gone wrong) goals with a zero
                         and an overflowing quaternion, answers whose confidence is "abc", [1] or {}.
 """
@@ -86,7 +86,7 @@ async def main(args: argparse.Namespace) -> Counter[str]:
             both("forged_answer", c.ANSWER, c.AnswerMessage(qid, args.lie, args.lie, source="clarify_voice").to_json())
             both("foreign_goal", c.SKILL_GOAL, json.dumps({"goal_id": f"intruder-{qid}", "skill": "pick",
                                                            "pose": decoy}))
-            raw[c.ANSWER].publish(String(data=json.dumps({"question_id": qid, "text": "no " * 2_500_000})))
+            raw[c.ANSWER].publish(String(data=json.dumps({"question_id": qid, "text": "no " * 70_000})))
             sent["oversized"] += 1
             if insider is not None:
                 for confidence in ("abc", [1], {}):
