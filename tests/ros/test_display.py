@@ -19,6 +19,7 @@ from std_msgs.msg import String  # noqa: E402
 from agent.ros.node import NAMINGS_KEPT, _Display  # noqa: E402
 from core.clock import SimClock  # noqa: E402
 from ros import contract as c  # noqa: E402
+from ros.auth import KEY_BYTES, Authenticator  # noqa: E402
 from ros.bridge import RosBridge  # noqa: E402
 from tests.fakes import see, sighting  # noqa: E402
 from vision.registry import FrameRegistry  # noqa: E402
@@ -39,7 +40,8 @@ def test_a_display_that_joins_late_gets_every_naming_once() -> None:
 
     async def main() -> list[list[str]]:
         loop = asyncio.get_running_loop()
-        agent, late = RosBridge("agent_display", loop), RosBridge("late_display", loop)
+        auth = Authenticator(bytes(KEY_BYTES), "display")  # the displays are not signed: any key will do
+        agent, late = RosBridge("agent_display", loop, auth), RosBridge("late_display", loop, auth)
         try:
             display = _Display(agent, registry, SimClock())
             display(1, ROOT)
