@@ -210,9 +210,12 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
                             dropped=auth.drop_counts(), interrupted=True)
         interrupting.cancel()
         if not connecting.result():
+            forged = auth.drops["forged"]
+            hint = (f"; {forged} message(s) signed with another key were heard: do the nodes share one key file?"
+                    if forged else "")
             raise RobotNodeNotFoundError(
                 f"no robot node within {settings.connect_timeout_s:.0f} s (is 'clarify-bt ros sim' running with the "
-                "same ROS_DOMAIN_ID and ROS_AUTOMATIC_DISCOVERY_RANGE?)")
+                f"same ROS_DOMAIN_ID and ROS_AUTOMATIC_DISCOVERY_RANGE?){hint}")
         probe_end = wall.now() + settings.clock_probe_s
         while not followed.started and wall.now() < probe_end and not interrupt.is_set():
             await wall.sleep(0.02)
