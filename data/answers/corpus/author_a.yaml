@@ -1840,7 +1840,7 @@ items:
     question: "Is it the second apple from your left?"
     about: [apple_2]
     answer: "not the left one"
-    meant: [apple_1, apple_3]
+    meant: [apple_2, apple_3]
   - id: a-231
     category: apple
     candidates: [apple_1, apple_2, apple_3]
