@@ -26,6 +26,8 @@ class Question:
     candidates: tuple[str, ...]  # every candidate still in play when it was asked
     relation: str = ""  # a relations.Relation ("left_of", "table_left"); empty for confirmations
     landmark: str = ""  # e.g. "bowl"
+    #: The robot has told the person the candidates' names, so "banana two" names ``banana_2``.
+    names_said: bool = False
 
 
 @dataclass(frozen=True)

@@ -36,15 +36,13 @@ import logging
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-import numpy as np
-
 from agent.disambiguation.channel import ChannelClosedError, Heard, Question, Transcript, UserChannel
 from core.clock import Clock
-from agent.disambiguation.intents import Understanding, understand
-from agent.disambiguation.policies import LIVE_BELIEF, DialogueState, Policy, make_policy, order_by_informativeness
-from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
-from agent.disambiguation.relations import (RelationError, SceneObject, Viewpoint, depth_order, lateral_order,
-                                            view_boxes)
+from agent.disambiguation.evidence import Evidence, Outcome, weigh
+from agent.disambiguation.intents import understand
+from agent.disambiguation.policies import DialogueState, Policy, make_policy, order_by_informativeness
+from agent.disambiguation.questions import QuestionGenerator
+from agent.disambiguation.relations import RelationError, SceneObject
 from core.errors import TaskFailedError
 
 __all__ = ["DEFAULT_RISK", "Commit", "DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Resolution",
@@ -268,14 +266,14 @@ class DialogueManager:
                 raise DisambiguationFailedError(f"no questions left to tell the {state.category} candidates apart")
             state.asked.add(question.text)
             asked_count += 1
-            understood, confidence = await self._ask_until_clear(question, state)
+            evidence, confidence = await self._ask_until_clear(question, state)
             if watch is not None:
                 fresh = await self._if_changed(state, watch)
                 if fresh is not None:  # the answer was about a set of candidates that is gone
                     state, restarted = fresh, False
                     state.questions = asked_count
                     continue
-            if not self._update(state, question, understood, confidence):
+            if not self._update(state, evidence, confidence):
                 if restarted:
                     raise DisambiguationFailedError(f"the answers contradict each other about every {state.category}")
                 restarted = True
@@ -364,23 +362,27 @@ class DialogueManager:
                     f"only {len(candidates)} {category} in view for {self.blink_wait_s:.0f} s: nothing to ask about")
             await self.clock.sleep(self.watch_poll_s)
 
-    async def _ask_until_clear(self, question: Question, state: DialogueState) -> tuple[Understanding, float]:
-        """Ask ``question`` (again after silence, "repeat" or an unclear answer) until it is answered."""
+    async def _ask_until_clear(self, question: Question, state: DialogueState) -> tuple[Evidence, float]:
+        """Ask ``question`` (again after silence, "repeat" or an answer it may not act on) until it is answered."""
         intents: list[str] = []
         for attempt in range(self.max_unclear + 1):
             heard = await self._ask(question)
             understood = understand(heard.text, question)
+            evidence = weigh(understood, question, state.candidates, state.user_position_m, live=state.live(),
+                             others=state.others)
             intents.append(understood.intent)
             self.records.append(
                 QuestionRecord(question.text, question.candidates, heard.text, understood.intent, question.about,
                                self.clock.now(), heard.engine or heard.source)
             )
             self.transcript.add(self.clock.now(), "user", _heard_line(heard))
-            log.info("asked %r, heard %r: %s", question.text, heard.text, understood.intent)
-            if understood.is_answer:
-                return understood, heard.confidence
+            log.info("asked %r, heard %r: %s (%s)", question.text, heard.text, understood.intent, evidence.outcome.value)
+            if evidence.outcome is Outcome.POSSIBLE:
+                return evidence, heard.confidence
+            if evidence.outcome is Outcome.ASK_AGAIN:
+                self._note(f"not acting on {heard.text!r}: {evidence.reason}")
             if attempt < self.max_unclear:
-                await self._say(_RETRY_LINES[understood.intent if understood.intent in _RETRY_LINES else "unknown"])
+                await self._say(_RETRY_LINES[evidence.outcome])
         reason = "no answer" if set(intents) == {"none"} else "no clear answer"
         raise DisambiguationFailedError(f"{reason} to {question.text!r} after {self.max_unclear + 1} tries")
 
@@ -427,54 +429,27 @@ class DialogueManager:
             error_rate=self.answer_error_rate,
         )
 
-    def _update(self, state: DialogueState, question: Question, understood: Understanding, confidence: float) -> bool:
-        """Bayes update from one answer; False when it contradicts every candidate (belief unchanged)."""
+    def _update(self, state: DialogueState, evidence: Evidence, confidence: float) -> bool:
+        """Bayes update from one answer; False when it contradicts every candidate (belief unchanged).
+
+        The answer says the meant one is among ``evidence.possible``; it is trusted with
+        probability 1 - error, the error being the assumed answer error rate or, for a recogniser
+        unsure of what it heard, more.
+        """
         error = min(0.45, max(self.answer_error_rate, 0.5 * (1.0 - float(confidence))))
-        evidence: list[tuple[set[str], bool]] = []
-        if understood.intent in ("yes", "no", "other"):
-            evidence.append((set(question.about), understood.intent == "yes"))
-        picked = self._picked(state, understood)
-        if picked is not None and understood.intent != "yes":
-            evidence.append(({picked}, True))
-        state.last_intent = understood.intent
-        belief = dict(state.belief)
-        for members, is_yes in evidence:
-            for name in belief:
-                agrees = (name in members) == is_yes
-                belief[name] *= (1.0 - error) if agrees else error
+        belief = {n: b * ((1.0 - error) if n in evidence.possible else error) for n, b in state.belief.items()}
         total = sum(belief.values())
         if total <= 0.0:
             return False
         state.belief = {n: b / total for n, b in belief.items()}
+        state.answers += 1
         log.debug("belief: %s", {n: round(b, 4) for n, b in state.belief.items()})
         return True
 
-    def _picked(self, state: DialogueState, understood: Understanding) -> str | None:
-        """The live candidate a direct pick names ("the left one", "the one near the cup")."""
-        choice = understood.choice
-        if not choice:
-            return None
-        live = [c for c in state.candidates if state.belief[c.name] > LIVE_BELIEF]
-        if len(live) < 2:
-            return live[0].name if live else None
-        view = Viewpoint.facing(state.user_position_m)
-        if choice.landmark:
-            marks = [o for o in usable_landmarks(state.category, state.others) if o.category == choice.landmark]
-            if marks:
-                lm = np.asarray(marks[0].position_m, dtype=float)[:2]
-                return min(live, key=lambda c: float(np.hypot(*(np.asarray(c.position_m, float)[:2] - lm)))).name
-        boxes = view_boxes(live, view, self.generator.table_center_m)
-        if choice.side:
-            order = lateral_order(boxes)
-            return str(live[order[0] if choice.side == "left" else order[-1]].name)
-        if choice.distance:
-            order = depth_order(boxes)
-            return str(live[order[0] if choice.distance == "near" else order[-1]].name)
-        return None
-
 
 _RETRY_LINES = {
-    "none": "I did not hear an answer.",
-    "repeat": "Of course.",
-    "unknown": "Sorry, please answer yes or no.",
+    Outcome.NONE: "I did not hear an answer.",
+    Outcome.REPEAT: "Of course.",
+    Outcome.UNSURE: "Sorry, please answer yes or no.",
+    Outcome.ASK_AGAIN: "Sorry, I could not tell which one you mean. Please answer yes or no.",
 }

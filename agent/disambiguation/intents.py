@@ -3,97 +3,168 @@
 Why one place: the dialogue manager, ``clarify-bt transcribe --json`` and the recordings manifest
 must agree on what "yeah", "know" (a recogniser's "no") or "the left one" mean. Rules, not a
 model: the vocabulary of a yes/no dialogue is small, the rules are readable and testable, and they
-run in microseconds inside the event loop.
+run in microseconds inside the event loop (``bench/bench_answers.py`` prints the time per answer).
 
 Intents (contract, as ``transcribe --json`` prints them)::
 
     yes, no        an answer to the yes/no question
     other          "no, the other one": not the one asked about
     left, right    a direct pick by side ("the left one")
+    pick           any other direct pick: by exclusion ("not the left one", "anything but the
+                   left one"), ordinal ("the middle one", "the second from the left"), by name
+                   ("banana two", once the robot has said the names) or by landmark
     unknown        "I don't know", gibberish, or contradicting itself
     repeat         "can you repeat", "say that again", "pardon"
     none           silence: nothing was heard
 
-A direct pick by landmark ("the one near the cup") has no intent of its own in that vocabulary:
-its :attr:`Understanding.choice` carries the landmark (and a side or distance, when said), and the
-dialogue acts on the choice. Its intent is ``other`` when it also negates ("no, the one near the
-cup"), ``yes`` when it repeats a "close to the cup" question, else ``unknown``.
+The intent is a summary; what the dialogue acts on is the whole :class:`Understanding`: its
+``polarity`` (the yes or no, if said) and its ``picks`` (each a :class:`Choice`, perhaps negated).
+:mod:`agent.disambiguation.evidence` turns them into the candidates the answer leaves possible,
+and an answer whose parts exclude each other ("yes, the right one" about the left one) leaves none:
+the robot asks again instead of acting.
+
+How an answer is read, and why:
+
+1. **Self-corrections**: "the left one, no wait, the right one": what follows the last correction
+   marker ("wait", "I mean", "actually", "sorry") stands, when something was answered before it.
+2. **Clauses** (split at punctuation) are read one by one and combined; a bare "no" right after a
+   pick negates the pick, as people echo the question ("left? no").
+3. **Negation scope**: a negator ("not", "isn't", "anything but", "except", "neither", "nor")
+   applies to the pick that follows it ("the one that is not on the left" excludes the left one)
+   and is then used up; the words left over decide yes or no, where a negator turns agreement into
+   no ("absolutely not", "I don't think so", "that's not right").
+4. **"right"** is a side after "the", "on", "to", "far", "my" or before "one", "side" or the
+   category, and agreement otherwise ("right", "that's right"); "that's the right one" may be
+   either, so both readings must agree for the robot to act.
+5. **Hedges count**: "I think so" is a yes, "probably not" a no; "maybe" alone is not an answer.
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from agent.disambiguation.channel import Question
 from agent.disambiguation.relations import Relation
 
-INTENTS: tuple[str, ...] = ("yes", "no", "other", "left", "right", "unknown", "repeat", "none")
+INTENTS: tuple[str, ...] = ("yes", "no", "other", "left", "right", "pick", "unknown", "repeat", "none")
 
 
 @dataclass(frozen=True)
 class Choice:
-    """Hints of a direct pick: ``side`` is "left"/"right", ``distance`` "near"/"far" (to the person)."""
+    """One direct pick: by ``side`` ("left"/"right"), counted ``rank`` from that side, the
+    ``middle`` one, ``distance`` to the person ("near"/"far"), a ``landmark`` category, or a
+    candidate's ``name``; ``negated`` when the person excludes it ("not the left one").
+
+    ``vague`` marks a pick that was said but names no one candidate here ("the second one" with no
+    side, "banana two" before the robot said any names, "on your left" said to the robot): the
+    dialogue must not act on it.
+    """
 
     side: str | None = None
     distance: str | None = None
     landmark: str | None = None  # a category named as a landmark, e.g. "cup"
+    rank: int = 1  # 1: the one at ``side``; 2: the second from it
+    middle: bool = False
+    name: str | None = None  # a candidate's registry name ("banana_2"), when the robot said the names
+    negated: bool = False
+    vague: bool = False
+    echo: bool = False  # repeats the question's own landmark relation ("the one near the cup" to "close to the cup?")
 
     def __bool__(self) -> bool:
-        return bool(self.side or self.distance or self.landmark)
+        return bool(self.side or self.distance or self.landmark or self.middle or self.name or self.vague)
 
 
 @dataclass(frozen=True)
 class Understanding:
-    """What an answer meant: one of :data:`INTENTS`, plus pick hints and the normalised text."""
+    """What an answer meant: one of :data:`INTENTS`, its yes/no, its picks and the normalised text.
+
+    ``polarity``: True for yes, False for no, None when neither was said. ``conflict``: yes and no
+    in one breath ("yes no"); ``unsure``: the person says they do not know.
+    """
 
     intent: str
-    choice: Choice = Choice()
+    choice: Choice = Choice()  # the first pick, if any (the others are in ``picks``)
     text: str = ""
+    polarity: bool | None = None
+    picks: tuple[Choice, ...] = field(default=())
+    conflict: bool = False
+    unsure: bool = False
 
     @property
     def is_answer(self) -> bool:
-        """True when the answer carries evidence about the question (yes/no/other or a pick)."""
-        return self.intent in ("yes", "no", "other", "left", "right") or bool(self.choice)
+        """True when the answer carries evidence about the question (a yes/no or a pick)."""
+        return not self.conflict and (self.polarity is not None or bool(self.picks))
 
 
 # -- vocabulary ------------------------------------------------------------------------------------
 
+#: Agreement, hedged or not. "right" is agreement only where it is not a side (see _side_words).
 _YES_PHRASES = (
-    "yes", "yeah", "yep", "yup", "yea", "ya", "yah", "yes please", "sure", "correct", "thats right",
-    "that is right", "thats correct", "that is correct", "exactly", "affirmative", "indeed",
-    "of course", "absolutely", "definitely", "right", "it is", "true", "uh huh", "mhm", "thats it",
-    "that is it", "that one", "this one", "ok", "okay", "i think so", "yes it is", "correct yes",
+    "yes", "yeah", "yep", "yup", "yea", "ya", "yah", "yeh", "yess", "yesss", "sure", "correct", "exactly",
+    "affirmative", "indeed", "of course", "absolutely", "definitely", "certainly", "precisely", "true",
+    "uh huh", "mhm", "mm hmm", "mmhmm", "you got it", "got it", "you bet", "bingo", "spot on", "that one",
+    "this one", "that is the one", "thats the one", "thats it", "that is it", "ok", "okay", "alright",
+    "all right", "i think so", "i believe so", "i guess so", "i suppose so", "think so", "believe so",
+    "probably", "pretty sure", "go ahead", "go for it", "do it", "please do", "perfect", "good", "great",
+    "agreed", "totally", "for sure", "you are right", "youre right", "aye", "i reckon so", "reckon so",
+    "i would think so", "i would say so", "id say so", "seems so", "looks like it", "likely", "most likely",
+    "think it is", "believe it is", "that would be it", "thats the one i mean",
 )
+#: Refusal words; a negator ("not", "isn't", "don't") turns agreement into refusal too.
 _NO_PHRASES = (
-    "no", "nope", "nah", "know", "wrong", "incorrect", "negative", "not that one", "it isnt",
-    "it is not", "not really", "no way", "thats wrong", "that is wrong", "not", "false", "nay",
-    "no it isnt", "no it is not", "no no", "not correct", "not right", "thats not right",
-    "that is not right", "thats not it", "that is not it", "not it", "not that", "not this one",
-    "thats not the one", "not the one",
+    "no", "nope", "nah", "nay", "know", "wrong", "incorrect", "negative", "false", "no way", "nuh uh",
+    "uh uh", "nop", "noo", "nooo", "stop", "i doubt it", "doubt it", "hardly", "unlikely", "nowhere near",
 )
+_NEGATORS = ("not", "isnt", "dont", "doesnt", "aint", "wasnt", "never", "nor", "neither")
+#: "It is." agrees only when it is all the clause says ("it is the other one" does not).
+_WEAK_YES = ("it is", "that is", "thats", "its", "it sure is", "sure is", "is it", "this is", "i guess", "i suppose")
 _UNKNOWN_PHRASES = (
-    "i dont know", "dont know", "i do not know", "do not know", "not sure", "im not sure",
-    "i am not sure", "no idea", "i have no idea", "cant tell", "i cant tell", "i cannot tell",
-    "maybe", "who knows", "dunno", "i dunno", "hard to say", "i dont remember",
+    "i dont know", "dont know", "i do not know", "do not know", "not sure", "im not sure", "unsure",
+    "i am not sure", "no idea", "i have no idea", "no clue", "cant tell", "i cant tell", "i cannot tell",
+    "cannot tell", "maybe", "perhaps", "who knows", "dunno", "i dunno", "hard to say", "i dont remember",
+    "not certain", "beats me", "cant say", "i cant say", "either", "either one", "whichever",
 )
 _REPEAT_PHRASES = (
-    "repeat", "can you repeat", "could you repeat", "please repeat", "repeat that",
-    "repeat the question", "say that again", "say again", "say it again", "again", "pardon",
-    "pardon me", "come again", "what", "what did you say", "sorry", "excuse me", "huh",
-    "i didnt hear", "i did not hear", "i didnt catch that", "one more time",
-)
+    "repeat", "can you repeat", "could you repeat", "please repeat", "repeat that", "repeat the question",
+    "say that again", "say again", "say it again", "again", "pardon", "pardon me", "come again", "what",
+    "what did you say", "sorry", "excuse me", "i didnt hear", "i did not hear", "didnt catch",
+    "did not catch", "i didnt catch that", "one more time", "what was that", "what was the question",
+)  # not "huh" inside a clause: "uh huh" agrees
+_FILLERS = frozenset((
+    "um", "uh", "uhm", "hmm", "hm", "er", "erm", "well", "oh", "ah", "so", "like", "please", "sir", "maam",
+    "just", "i", "think", "guess", "believe", "mean", "want", "take", "pick", "grab", "use", "the", "a", "one",
+    "ones", "it", "its", "is", "thats", "that", "this", "im", "am", "id", "say", "would", "be", "then", "and",
+    "okay", "ok", "hey", "robot", "side", "of", "on", "at", "to", "in", "meant", "actually", "wait", "honestly",
+    "really", "quite", "very", "very", "pretty", "for", "me", "my", "you", "your", "there", "here", "now",
+))
 _OTHER_WORDS = ("other", "another", "different")
-#: "That one" points without saying where: as an answer it agrees, but a side named with it
-#: ("that one on the left", how vosk's bigram often recombines "the one on the left") is the pick.
+#: "That one" points without saying where: alone it agrees, beside a pick it only points (how vosk's
+#: bigram often recombines "the one on the left": "that one on the left").
 _POINTING_PHRASES = ("that one", "this one")
+#: Alone they agree; beside a pick they only say how sure ("definitely the right one" is a pick).
+_INTENSIFIERS = ("most likely", "absolutely", "definitely", "certainly", "probably", "likely", "surely", "for sure",
+                 "totally", "exactly")
 #: How recognisers recombine "the other one" from grammar words ("the not that one"): other.
 _OTHER_PHRASES = ("the not that one", "the not the one")
-_LEFT_WORDS = ("left", "leftmost")
-_RIGHT_WORDS = ("right", "rightmost")
+#: Self-correction markers: what follows the last one stands.
+_CORRECTIONS = ("no wait", "wait no", "wait", "i mean", "i meant", "actually", "no sorry", "sorry", "scratch that",
+                "or rather", "rather", "oops", "my bad", "correction", "hang on", "hold on")
+_ORDINAL_WORDS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
+                  "fifth": 5, "5th": 5, "sixth": 6, "6th": 6, "last": 1}
+_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+                 "nine": 9, "ten": 10}
 _NEAR_WORDS = ("closer", "closest", "nearer", "nearest", "front")
-_FAR_WORDS = ("farther", "further", "farthest", "furthest", "behind", "back")
-_LANDMARK_LEAD = ("near", "next to", "close to", "by", "beside", "besides", "at", "with")
+_FAR_WORDS = ("farther", "further", "farthest", "furthest", "behind", "back", "far")
+_LANDMARK_LEAD = ("near", "next to", "close to", "by", "beside", "besides", "with")
+_NOT_LANDMARKS = frozenset(("me", "you", "it", "one", "left", "right", "other", "them", "way", "side", "table",
+                            "edge", "end", "middle", "center", "centre", "far", "front", "back"))
+_AFTER_RIGHT_SIDE = frozenset(("one", "ones", "side", "hand", "handside", "end", "most", "corner", "edge"))
+_BEFORE_RIGHT_SIDE = frozenset(("the", "far", "my", "your", "on", "to", "at", "from", "furthest", "farthest",
+                                "most", "left", "leftmost"))
+_RELATION_ECHO = {"left of": Relation.LEFT_OF, "right of": Relation.RIGHT_OF, "in front of": Relation.IN_FRONT_OF,
+                  "behind": Relation.BEHIND, "close to": Relation.CLOSE_TO, "next to": Relation.CLOSE_TO,
+                  "near": Relation.CLOSE_TO, "by": Relation.CLOSE_TO, "beside": Relation.CLOSE_TO}
 
 #: What people answer to a yes/no question, in a few forms per intent: the *grammar* a recogniser
 #: decodes one turn against (:func:`expected_phrases`). Small on purpose: every extra phrase is a
@@ -125,6 +196,8 @@ def expected_phrases(question: Question | None = None) -> list[str]:
 _APOSTROPHE_RE = re.compile(r"[’'`]")
 _NON_WORD_RE = re.compile(r"[^a-z0-9 ]+")
 _SPACE_RE = re.compile(r"\s+")
+#: Where one clause ends and the next begins ("left? no", "no, the right one").
+_CLAUSE_RE = re.compile(r"[,.;:!?]+|\s[-–—]+\s|[–—]|\.\.\.")
 
 
 def normalise(text: str) -> str:
@@ -139,96 +212,286 @@ def _has_phrase(text: str, phrases: tuple[str, ...]) -> bool:
     return any(f" {p} " in padded for p in phrases)
 
 
-def _strip_phrases(text: str, phrases: tuple[str, ...]) -> str:
-    padded = f" {text} "
-    for p in sorted(phrases, key=len, reverse=True):
-        padded = padded.replace(f" {p} ", " ")
-    return _SPACE_RE.sub(" ", padded).strip()
+def _clauses(text: str) -> list[str]:
+    """The answer cut into normalised clauses, without empty ones."""
+    parts = (normalise(p) for p in _CLAUSE_RE.split(_APOSTROPHE_RE.sub("", text)))
+    return [p for p in parts if p]
 
 
-def _words(text: str) -> list[str]:
-    return text.split() if text else []
+def _after_last_correction(clauses: list[str]) -> list[str]:
+    """What follows the last self-correction marker, when something follows it."""
+    best: tuple[int, int] | None = None  # (clause index, word index just after the marker)
+    for ci, clause in enumerate(clauses):
+        words = clause.split()
+        for wi in range(len(words)):
+            for marker in _CORRECTIONS:
+                m = marker.split()
+                if words[wi:wi + len(m)] == m:
+                    end = (ci, wi + len(m))
+                    if best is None or end > best:
+                        best = end
+    if best is None:
+        return clauses
+    ci, wi = best
+    rest = [" ".join(clauses[ci].split()[wi:])] + clauses[ci + 1:]
+    rest = [r for r in rest if r]
+    content = [w for r in rest for w in r.split() if w not in _FILLERS]
+    if len(rest) > 1 and rest[0] in ("no", "nope", "sorry", "no sorry"):
+        rest = rest[1:]  # "…, wait, no, the left one": that no takes back the words before, not the question
+    return rest if content else clauses
 
 
-def _landmark(text: str) -> str | None:
-    """The noun after "near/next to/close to … the", e.g. "cup" in "the one near the cup"."""
-    for lead in sorted(_LANDMARK_LEAD, key=len, reverse=True):
-        m = re.search(rf"(?:^| ){lead} (?:the |a |that |this )?([a-z]+)", text)
-        if m and m.group(1) not in ("me", "you", "it", "one", "left", "right", "other", "them"):
-            return m.group(1)
-    return None
+@dataclass
+class _Clause:
+    words: list[str]
+    used: list[bool]
+    picks: list[Choice] = field(default_factory=list)
+    yes: bool = False
+    no: bool = False
+    negator: bool = False
+    other: bool = False
+    unsure: bool = False
+    repeat: bool = False
+
+    @property
+    def polarity(self) -> bool | None:
+        if self.conflict:
+            return None
+        if self.negator or self.no or self.other:
+            return False
+        return True if self.yes else None
+
+    @property
+    def conflict(self) -> bool:
+        """Yes and no at once ("yes no", "yes, the other one"; "not the other one" is no plain no either)."""
+        return (self.yes and not self.negator and (self.no or self.other)) or (self.other and self.negator)
+
+    @property
+    def bare_no(self) -> bool:
+        return self.no and not (self.yes or self.negator or self.other or self.picks)
 
 
-_AGREEING_RIGHT = {
-    "right", "thats right", "that is right", "yes right", "right yes", "yeah right", "right right",
-    "its right", "quite right", "all right", "alright", "yes thats right", "yeah thats right",
-}
+_NEGATION_BEFORE = (("anything", "but"), ("everything", "but"), ("all", "but"), ("any", "but"), ("except", "for"),
+                    ("other", "than"), ("instead", "of"), ("rather", "than"), ("apart", "from"), ("not",), ("isnt",),
+                    ("aint",), ("except",), ("neither",), ("nor",), ("but",), ("never",), ("wasnt",), ("dont",))
+#: Words that may stand between a negator and the pick it negates ("not ON THE left").
+_NEGATION_GAP = frozenset(("the", "a", "one", "on", "at", "to", "in", "from", "my", "of", "side", "hand", "is", "that",
+                           "which", "thats", "its", "it", "want", "take", "pick", "mean", "need", "grab", "choose",
+                           "use", "like", "do"))
 
 
-def _choice(text: str, question: Question | None) -> Choice:
-    words = set(_words(text))
-    side = None
-    if words & set(_LEFT_WORDS):
-        side = "left"
-    if words & set(_RIGHT_WORDS) and text not in _AGREEING_RIGHT:
-        side = "right" if side is None else None  # "left … right" names no single side
-    distance = None
-    if words & set(_NEAR_WORDS) or re.search(r"(close|near|next) to (me|you)\b", text):
-        distance = "near"
-    if words & set(_FAR_WORDS) or re.search(r"far from (me|you)\b", text):
-        distance = "far" if distance is None else None
-    landmark = _landmark(text)
-    if question is not None and landmark == question.category:
-        landmark = None  # "the banana near …" names the target, not a landmark
-    return Choice(side=side, distance=distance, landmark=landmark)
+def _negate_before(clause: _Clause, start: int) -> bool:
+    """Whether a negator governs the pick starting at word ``start``; uses the negator up if so."""
+    i = start
+    gap = 0
+    while i > 0 and gap <= 5:
+        for phrase in _NEGATION_BEFORE:
+            k = len(phrase)
+            if i - k >= 0 and tuple(clause.words[i - k:i]) == phrase and not any(clause.used[i - k:i]):
+                if phrase == ("but",) and not (i - 2 >= 0 and clause.words[i - 2] in ("anything", "everything", "all")):
+                    continue
+                for j in range(i - k, i):
+                    clause.used[j] = True
+                return True
+        if clause.words[i - 1] not in _NEGATION_GAP or clause.used[i - 1]:
+            return False
+        i -= 1
+        gap += 1
+    return False
+
+
+def _mark(clause: _Clause, start: int, end: int) -> None:
+    for j in range(start, end):
+        clause.used[j] = True
+
+
+def _find(clause: _Clause, pattern: str | re.Pattern[str]) -> list[tuple[re.Match[str], int, int]]:
+    """Matches of ``pattern`` over the clause's unused words (a used word breaks a match), each with
+    the word span it covers."""
+    text = " ".join(w if not u else "\x00" for w, u in zip(clause.words, clause.used))
+    if isinstance(pattern, str):
+        pattern = re.compile(rf"(?<![^ ]){pattern}(?![^ ])")
+    out = []
+    for m in pattern.finditer(text):
+        start = text[:m.start()].count(" ")
+        out.append((m, start, start + len(m.group(0).split())))
+    return out
+
+
+def _alternation(phrases: tuple[str, ...]) -> re.Pattern[str]:
+    """One pattern for whole-word phrases, the longest first (so "uh huh" is not read as "huh")."""
+    body = "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
+    return re.compile(rf"(?<![^ ])(?:{body})(?![^ ])")
+
+
+def _mark_phrases(clause: _Clause, pattern: re.Pattern[str]) -> bool:
+    """Use up every phrase of ``pattern`` in the clause; whether there was one."""
+    matches = _find(clause, pattern)
+    for _, start, end in matches:
+        _mark(clause, start, end)
+    return bool(matches)
+
+
+def _add_pick(clause: _Clause, found: tuple[re.Match[str], int, int], choice: Choice) -> None:
+    _, start, end = found
+    _mark(clause, start, end)
+    negated = _negate_before(clause, start)
+    clause.picks.append(Choice(**{**choice.__dict__, "negated": negated}))
+_UNKNOWN_RE = _alternation(_UNKNOWN_PHRASES)
+_REPEAT_RE = _alternation(_REPEAT_PHRASES)
+_POINTING_RE = _alternation((*_POINTING_PHRASES, *_INTENSIFIERS))
+_OTHER_RE = _alternation(_OTHER_PHRASES)
+_YES_RE = _alternation(_YES_PHRASES)
+_NO_RE = _alternation(_NO_PHRASES)
+_SIDE_MODIFIER = r"(?:far|furthest|farthest|most|all the way|very)(?: to| on| over on)?(?: the| your| my)?"
+
+
+def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _Clause:
+    """Picks (with their negation), then yes/no from the words no pick used.
+
+    ``more_sides``: another clause of the answer names a side, so a bare "right" here is one too.
+    """
+    words = text.split()
+    clause = _Clause(words, [False] * len(words))
+    category = question.category.replace("_", " ") if question is not None else ""
+    cat = re.escape(category) if category else "(?!x)x"
+    q_text = normalise(question.text) if question is not None else ""
+    # 1. not answers: "I don't know" holds "know", a recogniser's "no"
+    clause.unsure = _mark_phrases(clause, _UNKNOWN_RE)
+    clause.repeat = _mark_phrases(clause, _REPEAT_RE)
+    # 2. picks, most specific first
+    for found in _find(clause, r"(?:close|closer|closest|near|nearer|nearest|next) to (?:me|you)|near (?:me|you)"):
+        m = found[0]
+        _add_pick(clause, found, Choice(distance="near"))
+    for found in _find(clause, r"far(?:ther|thest)? (?:away )?from (?:me|you)"):
+        m = found[0]
+        _add_pick(clause, found, Choice(distance="far"))
+    for found in _find(clause, r"(?:to the |on the )?(left of|right of|in front of|behind|close to|next to|near|by|beside|besides|with)"
+                           r" (?:the |a |that |this )?([a-z]+)"):
+        m = found[0]
+        landmark = m.group(2)
+        if landmark in _NOT_LANDMARKS or landmark == category or (category and landmark == category.split()[-1]):
+            continue
+        relation = _RELATION_ECHO.get(m.group(1).replace("besides", "beside"), Relation.CLOSE_TO)
+        echo = question is not None and landmark == question.landmark and relation == question.relation
+        proximity = relation == Relation.CLOSE_TO
+        _add_pick(clause, found, Choice(landmark=landmark, echo=echo, vague=not (echo or proximity)))
+    number = "|".join((*_NUMBER_WORDS, r"\d{1,2}"))
+    for found in _find(clause, rf"(?:{cat}|number) ({number})"):
+        m = found[0]
+        n = _NUMBER_WORDS.get(m.group(1)) or int(m.group(1))
+        named = question is not None and question.names_said
+        _add_pick(clause, found, Choice(name=f"{question.category}_{n}" if named and question else None, vague=not named))
+    ordinal = "|".join(_ORDINAL_WORDS)
+    for found in _find(clause, rf"(?:the )?({ordinal})(?: one| {cat})?(?: from| on| at| to)(?: the| your| my)? (left|right)"):
+        m = found[0]
+        _add_pick(clause, found, Choice(side=m.group(2), rank=_ORDINAL_WORDS[m.group(1)]))
+    for found in _find(clause, r"(?:the )?(?:middle|center|centre|central)(?: one)?|in between"):
+        m = found[0]
+        _add_pick(clause, found, Choice(middle=True))
+    for found in _find(clause, rf"(?:the )?({ordinal})(?: one| {cat})"):
+        m = found[0]
+        side = "left" if "from your left" in q_text else "right" if "from your right" in q_text else None
+        rank = _ORDINAL_WORDS[m.group(1)]
+        _add_pick(clause, found, Choice(side=side, rank=rank, vague=side is None or m.group(1) == "last"))
+    ambiguous_right = bool(_find(clause, rf"(?:thats|that is|its|it is|this is) the right(?: one| {cat})"))
+    for found in _find(clause, rf"(?:{_SIDE_MODIFIER} )?(left|right|leftmost|rightmost)(?: hand)?(?: side)?"):
+        m = found[0]
+        side = m.group(1).removesuffix("most")
+        _, start, end = found
+        if side == "right" and m.group(0) == "right" and not more_sides:
+            before = words[start - 1] if start > 0 else ""
+            after = words[end] if end < len(words) else ""
+            names_category = bool(category) and " ".join(words[end:end + len(category.split())]) == category
+            if before not in _BEFORE_RIGHT_SIDE and after not in _AFTER_RIGHT_SIDE and not names_category:
+                continue  # agreement: "that's right", "right"
+        said_to_robot = "your" in words[max(0, start - 2):start] and "your" not in q_text.split()
+        _add_pick(clause, found, Choice(side=side, vague=said_to_robot))
+        if side == "right" and ambiguous_right:
+            clause.yes = True  # "that's the right one": the correct one, or the one on the right
+    for found in _find(clause, r"(?:in )?(?:the )?(" + "|".join(_NEAR_WORDS + _FAR_WORDS) + ")(?: one)?"):
+        m = found[0]
+        _add_pick(clause, found, Choice(distance="near" if m.group(1) in _NEAR_WORDS else "far"))
+    # 3. yes and no in what is left; "that one" beside a pick only points ("that one on the left")
+    if clause.picks:
+        _mark_phrases(clause, _POINTING_RE)
+    clause.other = _mark_phrases(clause, _OTHER_RE)
+    clause.yes = _mark_phrases(clause, _YES_RE) or clause.yes
+    clause.no = _mark_phrases(clause, _NO_RE)
+    for i, w in enumerate(words):
+        if clause.used[i]:
+            continue
+        if w in _OTHER_WORDS:
+            clause.other = True
+        elif w == "right":
+            clause.yes = True
+        elif w in _NEGATORS:
+            clause.negator = True
+        else:
+            continue
+        clause.used[i] = True
+    if not (clause.yes or clause.no or clause.negator or clause.other or clause.picks):
+        if " ".join(words) in _WEAK_YES:
+            clause.yes = True
+        elif " ".join(words) in ("huh", "eh"):
+            clause.repeat = True
+    return clause
 
 
 def understand(text: str, question: Question | None = None) -> Understanding:
     """Map a recognised answer to an :class:`Understanding`; ``question`` is what was asked, if any.
 
-    Order matters: silence, then "I don't know" (it contains "know", a recogniser's "no"), then
-    repeat requests, "the other one", direct picks, and finally yes/no words. A bare "right" is
-    an agreement after a question and a side without one.
+    See the module docstring for the rules. A bare "right" is agreement after a question and a side
+    without one.
     """
     norm = normalise(text)
     if not norm:
         return Understanding("none", text=norm)
-    if _has_phrase(norm, _UNKNOWN_PHRASES):
-        return Understanding("unknown", text=norm)
-    words = _words(norm)
-    if _has_phrase(norm, _OTHER_PHRASES):
-        return Understanding("other", choice=_choice(norm, question), text=norm)
-    yes_phrases = tuple(p for p in _YES_PHRASES if p != "right")
-    # "not that one", "that's not right": a yes phrase inside a negation is a no
-    unnegated = _strip_phrases(norm, tuple(p for p in _NO_PHRASES if " " in p))
-    says_yes = _has_phrase(unnegated, yes_phrases) or (norm in _AGREEING_RIGHT and (norm != "right" or question is not None))
-    says_no = _has_phrase(norm, _NO_PHRASES)
-    if _has_phrase(norm, _REPEAT_PHRASES) and not (says_yes or says_no):
-        return Understanding("repeat", text=norm)
     if norm == "right" and question is None:
-        return Understanding("right", choice=Choice(side="right"), text=norm)
-    choice = _choice(unnegated, question)
-    if says_yes and choice.side and not _has_phrase(_strip_phrases(unnegated, _POINTING_PHRASES), yes_phrases):
-        says_yes = False  # "that one on the left": the side is the answer, "that one" only points
-    if any(w in _OTHER_WORDS for w in words):
-        return Understanding("other", choice=choice, text=norm)
-    if says_yes and says_no:
-        return Understanding("unknown", text=norm)  # "yes no": contradicts itself
-    if says_yes:
-        return Understanding("yes", choice=choice, text=norm)
-    if choice.side:
-        return Understanding(choice.side, choice=choice, text=norm)
-    if choice:
-        if says_no:
-            return Understanding("other", choice=choice, text=norm)
-        if (
-            question is not None
-            and question.relation == Relation.CLOSE_TO
-            and choice.landmark is not None
-            and choice.landmark == question.landmark
-        ):
-            return Understanding("yes", choice=choice, text=norm)
-        return Understanding("unknown", choice=choice, text=norm)
-    if says_no:
-        return Understanding("no", text=norm)
-    return Understanding("unknown", text=norm)
+        return Understanding("right", choice=Choice(side="right"), text=norm, picks=(Choice(side="right"),))
+    clauses_text = _after_last_correction(_clauses(text))
+    sides = [bool(re.search(r"\b(left|leftmost|rightmost)\b|\b(the|on|far|my) right\b|\bright (one|side)\b", c))
+             for c in clauses_text]
+    clauses: list[_Clause] = []
+    for i, c in enumerate(clauses_text):
+        more_sides = any(sides[:i] + sides[i + 1:]) or (
+            c == "right" and i + 1 < len(clauses_text) and clauses_text[i + 1] in ("no", "nope", "nah"))
+        clauses.append(_read_clause(c, question, more_sides=more_sides))
+    # "left? no": a bare no right after a bare pick negates the pick
+    for prev, cur in zip(clauses, clauses[1:]):
+        if cur.bare_no and prev.picks and prev.polarity is None and not prev.conflict:
+            prev.picks = [Choice(**{**p.__dict__, "negated": not p.negated}) for p in prev.picks]
+            cur.no = False
+    polarities = {c.polarity for c in clauses if c.polarity is not None}
+    conflict = any(c.conflict for c in clauses) or len(polarities) > 1
+    picks = tuple(p for c in clauses for p in c.picks)
+    polarity = None if conflict or not polarities else polarities.pop()
+    other = any(c.other for c in clauses)
+    unsure = any(c.unsure for c in clauses)
+    choice = picks[0] if picks else Choice()
+    if conflict:
+        return Understanding("unknown", choice=choice, text=norm, picks=picks, conflict=True)
+    if polarity is None and not picks:
+        if unsure:
+            return Understanding("unknown", text=norm, unsure=True)
+        if any(c.repeat for c in clauses):
+            return Understanding("repeat", text=norm)
+        return Understanding("unknown", text=norm)
+    intent = _intent(polarity, other, picks)
+    return Understanding(intent, choice=choice, text=norm, polarity=polarity, picks=picks)
+
+
+def _intent(polarity: bool | None, other: bool, picks: tuple[Choice, ...]) -> str:
+    """The contract's one-word summary of an answer (the dialogue acts on the whole Understanding)."""
+    if polarity is True:
+        return "yes"
+    plain_side = [p for p in picks if p.side and p.rank == 1 and not (p.negated or p.vague or p.middle or p.name)]
+    if picks and all(p.echo for p in picks) and polarity is None:
+        return "yes"
+    if other or (polarity is False and picks and all(p.landmark for p in picks)):
+        return "other"
+    if len(picks) == 1 and plain_side and not picks[0].distance and not picks[0].landmark:
+        return str(plain_side[0].side)
+    if picks:
+        return "pick"
+    return "no"

@@ -41,8 +41,8 @@ class DialogueState:
     belief: dict[str, float]
     error_rate: float
     asked: set[str] = field(default_factory=set)  # question texts asked this round
-    last_intent: str = ""
     questions: int = 0  # questions asked so far this round
+    answers: int = 0  # answers the belief was updated with this round
 
     def live(self) -> list[SceneObject]:
         """Candidates still in play, in informativeness order."""
