@@ -131,6 +131,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     from agent.report import RunReport
     from agent.ros.node import AgentNodeSettings, run_agent
     from agent.runtime import RuntimeSettings
+    from agent.users import assumed_error_rate
     from agent.simulation import (
         picked_and_placed,
         report_from_outcome,
@@ -152,7 +153,8 @@ def handle_agent(args: argparse.Namespace) -> int:
             raise BadInputError(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
-        runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout),
+        runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
+                                answer_error_rate=assumed_error_rate(args.user)),
         user_position_m=tuple(user_position),
         table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout,

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, TextIO
 from agent.commands import options
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
-from agent.users import USER_KINDS, UserSettings, channel_factory
+from agent.users import USER_KINDS, UserSettings, assumed_error_rate, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load them only when a run starts
@@ -28,8 +28,11 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--answers", metavar="FILE", help="replay answers: one per line, text or a WAV path")
     parser.add_argument("--policy", choices=("paper", "split"), default="paper",
                         help="paper: one candidate per question; split: questions about groups")
-    parser.add_argument("--user-noise", type=options.probability_below(0.5), default=0.0, metavar="P",
-                        help="the simulated user's answers are flipped with probability P")
+    parser.add_argument("--user-noise", type=options.probability_below(0.5), default=None, metavar="P",
+                        help="answer noise, both sides: the simulated person (sim, sim-voice) flips each answer "
+                             "with probability P and the dialogue assumes max(P, 0.1) wrong; for a person "
+                             "(text, voice, --answers) the dialogue assumes P wrong instead of the channel's "
+                             "measured figure (2%% typed, 5%% spoken)")
     parser.add_argument("--seed", type=options.seed, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=options.tick_hz, default=0.4, help="tree ticks per second (paper: 0.4)")
     parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (a person's answers, --user voice or text, always are)")
@@ -91,8 +94,13 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         from sim.gui import require_display
 
         require_display()
-    # A noisy simulated user is only answered safely if the dialogue expects mistakes (confirms).
-    error_rate = max(args.user_noise, 0.1) if args.user_noise > 0 else 0.0
+    kind = "answers" if args.answers else args.user
+    spoken = False
+    if args.answers:
+        from agent.users.answers import is_wav_line, read_answers
+
+        spoken = any(is_wav_line(line) for line in read_answers(args.answers))
+    error_rate = assumed_error_rate(kind, args.user_noise, spoken=spoken)
     # A person talks and types in wall-clock seconds: their listening timeout must be wall seconds (in simulated
     # time, which runs at the physics' pace while the robot listens, a slow typist would see it pass early).
     # A watched run is paced: simulated time never ahead of the wall clock, nor of its physics.
@@ -114,7 +122,7 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         require_audio_devices()
     if args.save_audio and args.user != "sim-voice":
         raise BadInputError(f"--save-audio records the sim-voice conversation; --user {args.user} has none to save")
-    user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
+    user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise or 0.0, seed=args.seed,
                         save_audio=args.save_audio, engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user
 

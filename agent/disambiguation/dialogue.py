@@ -256,7 +256,7 @@ class DialogueManager:
                 if fresh is not None:
                     state, restarted = fresh, False
                     continue
-            question = self.policy.next_question(state, self.generator)
+            question = self._confirmation(state, best) or self.policy.next_question(state, self.generator)
             if question is None and state.asked:
                 # Every wording was asked and the belief is still short of 1 - risk: ask them again
                 # (a noisy answer repeated independently still tells something), within max_questions.
@@ -273,6 +273,7 @@ class DialogueManager:
                     state, restarted = fresh, False
                     state.questions = asked_count
                     continue
+            state.last_question = question
             if not self._update(state, evidence, confidence):
                 if restarted:
                     raise DisambiguationFailedError(f"the answers contradict each other about every {state.category}")
@@ -280,6 +281,27 @@ class DialogueManager:
                 self._note("answers contradict each other: starting over")
                 await self._say("I am confused by the answers. Let me ask again.")
                 state.belief = {n: 1.0 / len(state.order) for n in state.order}
+
+    def _confirmation(self, state: DialogueState, best: str) -> Question | None:
+        """After one answer that is not enough, "I will use the banana next to the apple. Is that right?".
+
+        Why a different description: an answer may be wrong because the question was misheard or
+        misread; describing the chosen one another way (another landmark, else another relation)
+        lets the person catch it. Asked once a round, when one answer made one candidate the lead.
+        """
+        last = state.last_question
+        if state.answers != 1 or last is None or not state.descriptions.get(best):
+            return None
+        if sum(1 for n in state.order if state.belief[n] >= state.belief[best]) > 1:
+            return None  # no single lead to confirm
+        descs = [d for d in state.descriptions[best] if d.question_text(state.category) != last.text]
+        if not descs:
+            return None
+        d = min(descs, key=lambda d: (bool(last.landmark) and d.landmark == last.landmark, d.relation == last.relation))
+        text = f"I will use the {state.category.replace('_', ' ')} {d.phrase}. Is that right?"
+        if text in state.asked:
+            return None
+        return self.generator.question(d, state.candidates, text=text)
 
     # -- the candidates as they are now ------------------------------------------------------------
 

@@ -109,7 +109,8 @@ _YES_PHRASES = (
     "probably", "pretty sure", "go ahead", "go for it", "do it", "please do", "perfect", "good", "great",
     "agreed", "totally", "for sure", "you are right", "youre right", "aye", "i reckon so", "reckon so",
     "i would think so", "i would say so", "id say so", "seems so", "looks like it", "likely", "most likely",
-    "think it is", "believe it is", "that would be it", "thats the one i mean",
+    "think it is", "believe it is", "that would be it", "thats the one i mean", "the one you said",
+    "the one you mentioned", "what you said", "the one you described",
 )
 #: Refusal words; a negator ("not", "isn't", "don't") turns agreement into refusal too.
 _NO_PHRASES = (
@@ -141,7 +142,7 @@ _FILLERS = frozenset((
 _OTHER_WORDS = ("other", "another", "different")
 #: "That one" points without saying where: alone it agrees, beside a pick it only points (how vosk's
 #: bigram often recombines "the one on the left": "that one on the left").
-_POINTING_PHRASES = ("that one", "this one")
+_POINTING_PHRASES = ("that one", "this one", "thats the one", "that is the one", "its the one", "it is the one")
 #: Alone they agree; beside a pick they only say how sure ("definitely the right one" is a pick).
 _INTENSIFIERS = ("most likely", "absolutely", "definitely", "certainly", "probably", "likely", "surely", "for sure",
                  "totally", "exactly")
@@ -154,7 +155,7 @@ _ORDINAL_WORDS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd"
                   "fifth": 5, "5th": 5, "sixth": 6, "6th": 6, "last": 1}
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
                  "nine": 9, "ten": 10}
-_NEAR_WORDS = ("closer", "closest", "nearer", "nearest", "front")
+_NEAR_WORDS = ("closer", "closest", "nearer", "nearest", "near", "front")
 _FAR_WORDS = ("farther", "further", "farthest", "furthest", "behind", "back", "far")
 _LANDMARK_LEAD = ("near", "next to", "close to", "by", "beside", "besides", "with")
 _NOT_LANDMARKS = frozenset(("me", "you", "it", "one", "left", "right", "other", "them", "way", "side", "table",
@@ -212,10 +213,22 @@ def _has_phrase(text: str, phrases: tuple[str, ...]) -> bool:
     return any(f" {p} " in padded for p in phrases)
 
 
+#: Drawn-out and one-letter answers, typed or transcribed ("noooo", "yesss", "y").
+_STRETCHED = ((re.compile(r"(?<![^ ])no+(?![^ ])"), "no"), (re.compile(r"(?<![^ ])ye+s+(?![^ ])"), "yes"),
+              (re.compile(r"(?<![^ ])yea+h+(?![^ ])"), "yeah"), (re.compile(r"(?<![^ ])nope+(?![^ ])"), "nope"),
+              (re.compile(r"^y$"), "yes"), (re.compile(r"^n$"), "no"))
+
+
 def _clauses(text: str) -> list[str]:
     """The answer cut into normalised clauses, without empty ones."""
-    parts = (normalise(p) for p in _CLAUSE_RE.split(_APOSTROPHE_RE.sub("", text)))
-    return [p for p in parts if p]
+    parts = []
+    for p in _CLAUSE_RE.split(_APOSTROPHE_RE.sub("", text)):
+        p = normalise(p)
+        for pattern, word in _STRETCHED:
+            p = pattern.sub(word, p)
+        if p:
+            parts.append(p)
+    return parts
 
 
 def _after_last_correction(clauses: list[str]) -> list[str]:
@@ -366,26 +379,32 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
     for found in _find(clause, r"far(?:ther|thest)? (?:away )?from (?:me|you)"):
         m = found[0]
         _add_pick(clause, found, Choice(distance="far"))
-    for found in _find(clause, r"(?:to the |on the )?(left of|right of|in front of|behind|close to|next to|near|by|beside|besides|with)"
+    for found in _find(clause, r"(?:far|farther|further|farthest|furthest) (?:away )?from (?:the |a )?[a-z]+"):
+        m = found[0]
+        _add_pick(clause, found, Choice(vague=True))  # away from a landmark: not a pick the robot resolves
+    for found in _find(clause, r"(?:to the |on the )?(left of|right of|in front of|behind|close to|closer to|closest to|"
+                           r"nearer to|nearest to|nearest|closest|next to|near|by|beside|besides|with)"
                            r" (?:the |a |that |this )?([a-z]+)"):
         m = found[0]
         landmark = m.group(2)
         if landmark in _NOT_LANDMARKS or landmark == category or (category and landmark == category.split()[-1]):
             continue
-        relation = _RELATION_ECHO.get(m.group(1).replace("besides", "beside"), Relation.CLOSE_TO)
+        relation = _RELATION_ECHO.get(m.group(1), Relation.CLOSE_TO)
         echo = question is not None and landmark == question.landmark and relation == question.relation
         proximity = relation == Relation.CLOSE_TO
         _add_pick(clause, found, Choice(landmark=landmark, echo=echo, vague=not (echo or proximity)))
+    ordinal = "|".join(_ORDINAL_WORDS)
     number = "|".join((*_NUMBER_WORDS, r"\d{1,2}"))
+    for found in _find(clause, rf"(?:the )?(?:number )?({ordinal}|{number})(?: one| {cat})?(?: from| on| at| to)"
+                               rf"(?: the| your| my)? (left|right)"):
+        m = found[0]
+        rank = _ORDINAL_WORDS.get(m.group(1)) or _NUMBER_WORDS.get(m.group(1)) or int(m.group(1))
+        _add_pick(clause, found, Choice(side=m.group(2), rank=rank))
     for found in _find(clause, rf"(?:{cat}|number) ({number})"):
         m = found[0]
         n = _NUMBER_WORDS.get(m.group(1)) or int(m.group(1))
         named = question is not None and question.names_said
         _add_pick(clause, found, Choice(name=f"{question.category}_{n}" if named and question else None, vague=not named))
-    ordinal = "|".join(_ORDINAL_WORDS)
-    for found in _find(clause, rf"(?:the )?({ordinal})(?: one| {cat})?(?: from| on| at| to)(?: the| your| my)? (left|right)"):
-        m = found[0]
-        _add_pick(clause, found, Choice(side=m.group(2), rank=_ORDINAL_WORDS[m.group(1)]))
     for found in _find(clause, r"(?:the )?(?:middle|center|centre|central)(?: one)?|in between"):
         m = found[0]
         _add_pick(clause, found, Choice(middle=True))

@@ -43,6 +43,7 @@ class DialogueState:
     asked: set[str] = field(default_factory=set)  # question texts asked this round
     questions: int = 0  # questions asked so far this round
     answers: int = 0  # answers the belief was updated with this round
+    last_question: Question | None = None  # the question the last of them answered
 
     def live(self) -> list[SceneObject]:
         """Candidates still in play, in informativeness order."""

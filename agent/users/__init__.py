@@ -8,6 +8,6 @@
 ==============  ==============================================================================
 """
 
-from agent.users.factory import USER_KINDS, UserSettings, channel_factory
+from agent.users.factory import USER_KINDS, UserSettings, assumed_error_rate, channel_factory
 
-__all__ = ["USER_KINDS", "UserSettings", "channel_factory"]
+__all__ = ["USER_KINDS", "UserSettings", "assumed_error_rate", "channel_factory"]

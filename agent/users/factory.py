@@ -28,6 +28,35 @@ USER_KINDS = ("sim", "sim-voice", "text", "voice")
 #: The channels that go through speech or text (``answers`` replays ``--answers FILE``).
 CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
+#: How often the dialogue assumes a typed answer (``text``, a text line of ``--answers``) is wrong:
+#: the understanding's own share is at most about 1 % (no answer of the corpus's held-out authors
+#: acted on wrongly, ``bench/bench_answers.py``: by the rule of three, under 3/280 at 95 %), and as
+#: much again is allowed for the person's slips (a wrong key, left for right), which nothing here
+#: measures.
+TYPED_ERROR_RATE = 0.02
+#: For a spoken answer (``voice``, ``ros``, a WAV line of ``--answers``), the typed rate plus the
+#: recogniser's held-out figures (README, Speech models): real people's non-answers taken as an
+#: answer 2/216 (0.9 %) and answers heard as another answer 0/138 (under 2.2 % at 95 %); rounded up.
+SPOKEN_ERROR_RATE = 0.05
+#: The least error rate assumed for a noisy simulated person: below it the dialogue would trust a
+#: flipped answer more than the bench's rounds can check.
+SIMULATED_NOISE_FLOOR = 0.1
+
+
+def assumed_error_rate(kind: str, user_noise: float | None = None, *, spoken: bool = False) -> float:
+    """The answer error rate the dialogue assumes for the channel ``kind``.
+
+    A simulated person (``sim``, ``sim-voice``) is trusted unless ``--user-noise P`` makes it flip
+    answers, and then assumed wrong with probability ``max(P, 0.1)``. A person's channel (``text``,
+    ``voice``, ``ros``, ``answers``; ``spoken`` when a replayed file holds WAVs) is never trusted
+    fully: :data:`TYPED_ERROR_RATE` or :data:`SPOKEN_ERROR_RATE`, or ``P`` when given.
+    """
+    if kind in ("sim", "sim-voice"):
+        return max(user_noise, SIMULATED_NOISE_FLOOR) if user_noise else 0.0
+    if user_noise is not None:
+        return user_noise
+    return SPOKEN_ERROR_RATE if spoken or kind in ("voice", "ros") else TYPED_ERROR_RATE
+
 
 @dataclass(frozen=True)
 class UserSettings:

@@ -236,11 +236,13 @@ def test_without_a_voice_node_the_keyboard_still_answers(tree, tmp_path, ros_env
     with sim_node(scene, env, tmp_path / "sim.json"):
         agent = subprocess.run(_clarify("ros", "agent", "--tree", str(tree), "--user", "text", "--scene", str(scene),
                                         "--report", str(report)),
-                               cwd=REPO, env=env, capture_output=True, text=True, timeout=400, input="yes\n")
+                               cwd=REPO, env=env, capture_output=True, text=True, timeout=400, input="yes\nyes\n")
     assert agent.returncode == 0, agent.stdout + agent.stderr
     run = json.loads(report.read_text())
-    assert [q["heard"] for q in run["questions"]] == ["yes"]
-    # "yes" to the one question chose the banana it described; it went into the only bowl.
+    # A person may be wrong: after the first "yes" the robot confirms in other words before it acts.
+    assert [q["heard"] for q in run["questions"]] == ["yes", "yes"]
+    assert run["questions"][1]["text"].startswith("I will use the banana")
+    # "yes" to the question chose the banana it described; it went into the only bowl.
     assert run["picked"] in ("objects[0] (banana)", "objects[1] (banana)") and run["placed_in"] == "objects[2] (bowl)"
 
 
@@ -248,7 +250,7 @@ def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path, ros_env):
     scene = _scene(tmp_path, "c")  # two bananas: one question
     env = ros_env
     answers = tmp_path / "answers.txt"
-    answers.write_text("yes\n")
+    answers.write_text("yes\nyes\nyes\n")  # a spoken answer is trusted less: a question and two confirmations
     report = tmp_path / "agent.json"
     with sim_node(scene, env, tmp_path / "sim.json"):
         voice = subprocess.Popen(_clarify("ros", "voice", "--answers", str(answers)), cwd=REPO, env=env, text=True,
@@ -262,5 +264,5 @@ def test_the_voice_node_answers_on_the_dialogue_topics(tree, tmp_path, ros_env):
             voice_out, voice_err = voice.communicate(timeout=60)
     assert agent.returncode == 0, agent.stdout + agent.stderr
     run = json.loads(report.read_text())
-    assert [(q["heard"], q["intent"]) for q in run["questions"]] == [("yes", "yes")]
-    assert "1 answer(s) published" in voice_out, voice_out + voice_err
+    assert [(q["heard"], q["intent"]) for q in run["questions"]] == [("yes", "yes")] * 3
+    assert "3 answer(s) published" in voice_out, voice_out + voice_err
