@@ -156,18 +156,51 @@ def _question(item: CorpusItem) -> Question:
     return Question(item.question, item.category, item.about, item.candidates, relation, landmark, item.names_said)
 
 
-def _row(item: CorpusItem) -> list[SceneObject]:
-    """The candidates in a row across the person's view, left to right as the item lists them."""
+def _scene(item: CorpusItem, question: Question) -> tuple[list[SceneObject], list[SceneObject]]:
+    """The candidates in a row across the person's view, left to right as the item lists them, and
+    what the question says of the scene: the candidates it asks about nearer or farther when it asks
+    by distance, and its landmark where its relation puts it (beside the candidates it is about)."""
     n = len(item.candidates)
-    # The person at (1.2, 0) looks toward the robot (-x): their right is +y.
+    # The person at (1.2, 0) looks toward the robot (-x): their right is +y, toward them is +x.
     ys = (np.arange(n) - (n - 1) / 2) * _SPACING_M
-    return [SceneObject(name, item.category, np.array([0.45, y, 0.0])) for name, y in zip(item.candidates, ys)]
+    xs = np.full(n, 0.45)
+    about = np.array([c in item.about for c in item.candidates])
+    text = item.question.lower()
+    if re.search(r"\b(closer|closest) to you\b", text):
+        xs[about] += _SPACING_M
+    elif re.search(r"\b(farther|further|farthest|furthest) from you\b", text):
+        xs[about] -= _SPACING_M
+    others: list[SceneObject] = []
+    lm = _landmark_position(question.relation, about, xs, ys)
+    if question.landmark and lm is not None:
+        others.append(SceneObject(question.landmark, question.landmark, np.array([*lm, 0.0])))
+    cands = [SceneObject(name, item.category, np.array([x, y, 0.0])) for name, x, y in zip(item.candidates, xs, ys)]
+    return cands, others
+
+
+def _landmark_position(relation: str, about: np.ndarray, xs: np.ndarray, ys: np.ndarray) -> tuple[float, float] | None:
+    """Where the question's landmark stands for its relation to hold of exactly the ``about`` candidates;
+    None when no such place follows from a row (the candidates asked about not at one end of it)."""
+    k = int(about.sum())
+    half = _SPACING_M / 2
+    if relation == Relation.LEFT_OF and about[:k].all():
+        return 0.45, float(ys[k - 1] + half)
+    if relation == Relation.RIGHT_OF and about[len(about) - k:].all():
+        return 0.45, float(ys[len(about) - k] - half)
+    if relation in (Relation.IN_FRONT_OF, Relation.BEHIND):
+        xs[about] += _SPACING_M if relation == Relation.IN_FRONT_OF else -_SPACING_M
+        return 0.45 + (half if relation == Relation.IN_FRONT_OF else -half), 0.0
+    if relation == Relation.CLOSE_TO and k == 1:
+        i = int(np.flatnonzero(about)[0])
+        return 0.45 - 0.06, float(ys[i])
+    return None
 
 
 def outcome_of(item: CorpusItem) -> tuple[str, ...] | str:
     """What the robot does with the item's answer: the candidates left possible, or unsure/repeat/ask_again."""
     question = _question(item)
-    evidence = weigh(understand(item.answer, question), question, _row(item), _USER_M)
+    candidates, others = _scene(item, question)
+    evidence = weigh(understand(item.answer, question), question, candidates, _USER_M, others=others)
     if evidence.outcome is Outcome.POSSIBLE:
         return tuple(n for n in item.candidates if n in evidence.possible)
     if evidence.outcome is Outcome.NONE:

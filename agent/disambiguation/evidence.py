@@ -75,6 +75,8 @@ def weigh(
         return Evidence(Outcome.REPEAT, reason="asked to hear the question again")
     if understood.conflict:
         return Evidence(Outcome.ASK_AGAIN, reason="the answer says yes and no")
+    if understood.unread:
+        return Evidence(Outcome.ASK_AGAIN, reason=f"words it does not understand ({' '.join(understood.unread)})")
     if not understood.is_answer:
         return Evidence(Outcome.UNSURE, reason="no yes, no or pick in the answer")
     names = frozenset(c.name for c in candidates)
@@ -84,35 +86,61 @@ def weigh(
         possible &= about if understood.polarity else names - about
     in_play = list(live) if live is not None else list(candidates)
     for pick in understood.picks:
-        if pick.echo:
-            possible &= set(question.about)
+        if pick.echo:  # the question's own description, said back: its candidates
+            about = set(question.about) & names
+            possible &= (names - about) if pick.negated else about
             continue
-        picked = _resolve(pick, in_play, question.category, user_position_m, others)
+        picked = _resolve(pick, in_play, question, user_position_m, others)
         if picked is None:
             return Evidence(Outcome.ASK_AGAIN, reason="the pick names no one candidate here")
-        possible &= (names - {picked}) if pick.negated else {picked}
+        possible &= (names - picked) if pick.negated else picked
     if not possible:
         return Evidence(Outcome.ASK_AGAIN, reason="the parts of the answer exclude each other")
     return Evidence(Outcome.POSSIBLE, frozenset(possible))
 
 
-def _resolve(pick: Choice, live: Sequence[SceneObject], category: str, user_position_m: Sequence[float],
-             others: Sequence[SceneObject]) -> str | None:
-    """The one live candidate ``pick`` names, or None when it names none or several."""
+def _resolve(pick: Choice, live: Sequence[SceneObject], question: Question, user_position_m: Sequence[float],
+             others: Sequence[SceneObject]) -> frozenset[str] | None:
+    """The live candidates ``pick`` names (one, or for a pair relation those it holds for), or None
+    when it names none clearly."""
     if pick.vague or not live:
         return None
     if pick.name is not None:
-        return pick.name if any(c.name == pick.name for c in live) else None
-    if len(live) == 1:
-        return live[0].name
+        return frozenset((pick.name,)) if any(c.name == pick.name for c in live) else None
+    if len(live) == 1 and not pick.relation:
+        return frozenset((live[0].name,))
+    one = _resolve_one(pick, live, question, user_position_m, others)
+    if isinstance(one, frozenset) or one is None:
+        return one
+    return frozenset((one,))
+
+
+def _resolve_one(pick: Choice, live: Sequence[SceneObject], question: Question, user_position_m: Sequence[float],
+                 others: Sequence[SceneObject]) -> str | frozenset[str] | None:
     xy = np.array([np.asarray(c.position_m, dtype=float).reshape(-1)[:2] for c in live])
+    view = Viewpoint.facing(user_position_m).to_view(xy)  # (to the person's right, toward the person), metres
     if pick.landmark:
-        marks = [o for o in usable_landmarks(category, others) if o.category == pick.landmark]
+        marks = [o for o in usable_landmarks(question.category, others) if o.category == pick.landmark]
         if not marks:
             return None
-        lm = np.asarray(marks[0].position_m, dtype=float).reshape(-1)[:2]
-        return _clear_extreme(live, -np.hypot(*(xy - lm).T))
-    view = Viewpoint.facing(user_position_m).to_view(xy)  # (to the person's right, toward the person), metres
+        lm_xy = np.asarray(marks[0].position_m, dtype=float).reshape(-1)[:2]
+        if not pick.relation:
+            return _clear_extreme(live, -np.hypot(*(xy - lm_xy).T))
+        lm = Viewpoint.facing(user_position_m).to_view(lm_xy[None, :])[0]
+        side = {"left_of": lm[0] - view[:, 0], "right_of": view[:, 0] - lm[0],
+                "in_front_of": view[:, 1] - lm[1], "behind": lm[1] - view[:, 1]}.get(pick.relation)
+        if side is None or np.any(np.abs(side) < PICK_MARGIN_M):
+            return None  # a candidate too close to the line to say on which side of the landmark it is
+        held = frozenset(c.name for c, d in zip(live, side) if d > 0)
+        return held or None
+    if pick.neighbour:  # "the one next to it": beside the one asked about, when it has one neighbour only
+        names = [c.name for c in live]
+        if len(question.about) != 1 or question.about[0] not in names:
+            return None
+        order = [names[i] for i in np.argsort(view[:, 0], kind="stable")]
+        i = order.index(question.about[0])
+        beside = [order[j] for j in (i - 1, i + 1) if 0 <= j < len(order)]
+        return beside[0] if len(beside) == 1 else None
     if pick.middle:
         if len(live) % 2 == 0:
             return None

@@ -70,9 +70,14 @@ class Choice:
     negated: bool = False
     vague: bool = False
     echo: bool = False  # repeats the question's own landmark relation ("the one near the cup" to "close to the cup?")
+    neighbour: bool = False  # "the one next to it": beside the one the question was about
+    #: With ``landmark``, a pair relation ("left_of": "the one to the left of the bowl"), which may
+    #: hold for several candidates; empty for "near the bowl", the one nearest it.
+    relation: str = ""
 
     def __bool__(self) -> bool:
-        return bool(self.side or self.distance or self.landmark or self.middle or self.name or self.vague)
+        return bool(self.side or self.distance or self.landmark or self.middle or self.name or self.vague
+                    or self.neighbour)
 
 
 @dataclass(frozen=True)
@@ -90,6 +95,8 @@ class Understanding:
     picks: tuple[Choice, ...] = field(default=())
     conflict: bool = False
     unsure: bool = False
+    #: Words the rules did not read: they may change what the rest means, so the dialogue asks again.
+    unread: tuple[str, ...] = ()
 
     @property
     def is_answer(self) -> bool:
@@ -102,19 +109,21 @@ class Understanding:
 #: Agreement, hedged or not. "right" is agreement only where it is not a side (see _side_words).
 _YES_PHRASES = (
     "yes", "yeah", "yep", "yup", "yea", "ya", "yah", "yeh", "yess", "yesss", "sure", "correct", "exactly",
-    "affirmative", "indeed", "of course", "absolutely", "definitely", "certainly", "precisely", "true",
+    "affirmative", "indeed", "yse", "yas", "ye", "yeap", "yesh", "yeas", "ys", "yep yep", "of course", "absolutely", "definitely", "certainly", "precisely", "true",
     "uh huh", "mhm", "mm hmm", "mmhmm", "you got it", "got it", "you bet", "bingo", "spot on", "that one",
     "this one", "that is the one", "thats the one", "thats it", "that is it", "ok", "okay", "alright",
     "all right", "i think so", "i believe so", "i guess so", "i suppose so", "think so", "believe so",
     "probably", "pretty sure", "go ahead", "go for it", "do it", "please do", "perfect", "good", "great",
-    "agreed", "totally", "for sure", "you are right", "youre right", "aye", "i reckon so", "reckon so",
-    "i would think so", "i would say so", "id say so", "seems so", "looks like it", "likely", "most likely",
+    "agreed", "totally", "for sure", "you are right", "youre right", "aye", "one of those", "one of them", "one of these",
+    "those", "these", "those two", "these two", "afraid so", "i reckon so", "reckon so",
+    "i would think so", "i would say so", "id say so", "seems so", "looks like it", "look like it", "looks that way", "seems like it", "likely", "most likely",
     "think it is", "believe it is", "that would be it", "thats the one i mean", "the one you said",
     "the one you mentioned", "what you said", "the one you described",
 )
 #: Refusal words; a negator ("not", "isn't", "don't") turns agreement into refusal too.
 _NO_PHRASES = (
-    "no", "nope", "nah", "nay", "know", "wrong", "incorrect", "negative", "false", "no way", "nuh uh",
+    "no", "nope", "nah", "nay", "know", "wrong", "incorrect", "negative", "false", "no way", "nuh uh", "not at all",
+    "afraid not", "neither of those", "neither of them",
     "uh uh", "nop", "noo", "nooo", "stop", "i doubt it", "doubt it", "hardly", "unlikely", "nowhere near",
 )
 _NEGATORS = ("not", "isnt", "dont", "doesnt", "aint", "wasnt", "never", "nor", "neither")
@@ -124,12 +133,14 @@ _UNKNOWN_PHRASES = (
     "i dont know", "dont know", "i do not know", "do not know", "not sure", "im not sure", "unsure",
     "i am not sure", "no idea", "i have no idea", "no clue", "cant tell", "i cant tell", "i cannot tell",
     "cannot tell", "maybe", "perhaps", "who knows", "dunno", "i dunno", "hard to say", "i dont remember",
-    "not certain", "beats me", "cant say", "i cant say", "either", "either one", "whichever",
+    "not certain", "beats me", "cant say", "i cant say", "either", "either one", "whichever", "maybe not",
+    "perhaps not", "maybe yes", "maybe no", "good question", "no comment", "not a clue", "i forget", "idk",
+    "hard to tell", "cant remember", "i cant remember", "i forgot", "cannot remember", "dont remember",
 )
 _REPEAT_PHRASES = (
     "repeat", "can you repeat", "could you repeat", "please repeat", "repeat that", "repeat the question",
-    "say that again", "say again", "say it again", "again", "pardon", "pardon me", "come again", "what",
-    "what did you say", "sorry", "excuse me", "i didnt hear", "i did not hear", "didnt catch",
+    "say that again", "say again", "say it again", "pardon", "pardon me", "come again",
+    "what did you say", "what was it", "what did you ask", "what do you mean", "sorry", "excuse me", "i didnt hear", "i did not hear", "didnt catch",
     "did not catch", "i didnt catch that", "one more time", "what was that", "what was the question",
 )  # not "huh" inside a clause: "uh huh" agrees
 _FILLERS = frozenset((
@@ -137,7 +148,11 @@ _FILLERS = frozenset((
     "just", "i", "think", "guess", "believe", "mean", "want", "take", "pick", "grab", "use", "the", "a", "one",
     "ones", "it", "its", "is", "thats", "that", "this", "im", "am", "id", "say", "would", "be", "then", "and",
     "okay", "ok", "hey", "robot", "side", "of", "on", "at", "to", "in", "meant", "actually", "wait", "honestly",
-    "really", "quite", "very", "very", "pretty", "for", "me", "my", "you", "your", "there", "here", "now",
+    "really", "quite", "very", "pretty", "for", "me", "my", "you", "your", "there", "here", "now",
+    "thanks", "thank", "cheers", "mate", "buddy", "dude", "man", "an", "said", "told", "already", "was", "are",
+    "we", "us", "can", "could", "should", "go", "with", "sorry", "hmmm", "mmm", "lol", "haha", "bot",
+    "again", "yet", "too", "also", "still", "definitely", "choose", "need", "do", "get", "move", "but",
+    "much", "if", "kind", "lot", "appreciated", "which", "wanted", "afraid", "two", "three", "four", "five", "any", "them",
 ))
 _OTHER_WORDS = ("other", "another", "different")
 #: "That one" points without saying where: alone it agrees, beside a pick it only points (how vosk's
@@ -216,14 +231,19 @@ def _has_phrase(text: str, phrases: tuple[str, ...]) -> bool:
 #: Drawn-out and one-letter answers, typed or transcribed ("noooo", "yesss", "y").
 _STRETCHED = ((re.compile(r"(?<![^ ])no+(?![^ ])"), "no"), (re.compile(r"(?<![^ ])ye+s+(?![^ ])"), "yes"),
               (re.compile(r"(?<![^ ])yea+h+(?![^ ])"), "yeah"), (re.compile(r"(?<![^ ])nope+(?![^ ])"), "nope"),
-              (re.compile(r"^y$"), "yes"), (re.compile(r"^n$"), "no"))
+              (re.compile(r"^y$"), "yes"), (re.compile(r"^n$"), "no"), (re.compile(r"(?<![^ ])u+h+(?![^ ])"), "uh"),
+              (re.compile(r"(?<![^ ])h+m+(?![^ ])"), "hmm"), (re.compile(r"(?<![^ ])u+m+(?![^ ])"), "um"))
+#: Slips of the keyboard common enough to read as meant.
+_TYPOS = {"nto": "not", "thta": "that", "taht": "that", "teh": "the", "exaclty": "exactly", "exacty": "exactly",
+          "corect": "correct", "correcct": "correct", "rigth": "right", "rihgt": "right", "lfet": "left",
+          "letf": "left", "wrnog": "wrong"}
 
 
 def _clauses(text: str) -> list[str]:
     """The answer cut into normalised clauses, without empty ones."""
     parts = []
     for p in _CLAUSE_RE.split(_APOSTROPHE_RE.sub("", text)):
-        p = normalise(p)
+        p = " ".join(_TYPOS.get(w, w) for w in normalise(p).split())
         for pattern, word in _STRETCHED:
             p = pattern.sub(word, p)
         if p:
@@ -379,6 +399,8 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
     for found in _find(clause, r"far(?:ther|thest)? (?:away )?from (?:me|you)"):
         m = found[0]
         _add_pick(clause, found, Choice(distance="far"))
+    for found in _find(clause, r"(?:just |right )?(?:next to|beside|by) (?:it|that one|that|this one)"):
+        _add_pick(clause, found, Choice(neighbour=True))
     for found in _find(clause, r"(?:far|farther|further|farthest|furthest) (?:away )?from (?:the |a )?[a-z]+"):
         m = found[0]
         _add_pick(clause, found, Choice(vague=True))  # away from a landmark: not a pick the robot resolves
@@ -391,8 +413,8 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
             continue
         relation = _RELATION_ECHO.get(m.group(1), Relation.CLOSE_TO)
         echo = question is not None and landmark == question.landmark and relation == question.relation
-        proximity = relation == Relation.CLOSE_TO
-        _add_pick(clause, found, Choice(landmark=landmark, echo=echo, vague=not (echo or proximity)))
+        _add_pick(clause, found, Choice(landmark=landmark, echo=echo,
+                                        relation="" if relation == Relation.CLOSE_TO else relation.value))
     ordinal = "|".join(_ORDINAL_WORDS)
     number = "|".join((*_NUMBER_WORDS, r"\d{1,2}"))
     for found in _find(clause, rf"(?:the )?(?:number )?({ordinal}|{number})(?: one| {cat})?(?: from| on| at| to)"
@@ -408,13 +430,16 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
     for found in _find(clause, r"(?:the )?(?:middle|center|centre|central)(?: one)?|in between"):
         m = found[0]
         _add_pick(clause, found, Choice(middle=True))
-    for found in _find(clause, rf"(?:the )?({ordinal})(?: one| {cat})"):
+    # "second? no, first": an ordinal alone is a clause of its own
+    for found in _find(clause, rf"(?:(?:the )?({ordinal})(?: one| {cat})|^(?:the )?({ordinal})$)"):
         m = found[0]
+        word = m.group(1) or m.group(2)
         side = "left" if "from your left" in q_text else "right" if "from your right" in q_text else None
-        rank = _ORDINAL_WORDS[m.group(1)]
-        _add_pick(clause, found, Choice(side=side, rank=rank, vague=side is None or m.group(1) == "last"))
+        if word == "last" and side is not None:  # the last one counted from the left is the rightmost
+            side = "right" if side == "left" else "left"
+        _add_pick(clause, found, Choice(side=side, rank=_ORDINAL_WORDS[word], vague=side is None))
     ambiguous_right = bool(_find(clause, rf"(?:thats|that is|its|it is|this is) the right(?: one| {cat})"))
-    for found in _find(clause, rf"(?:{_SIDE_MODIFIER} )?(left|right|leftmost|rightmost)(?: hand)?(?: side)?"):
+    for found in _find(clause, rf"(?:{_SIDE_MODIFIER} )?(left|right|leftmost|rightmost)(?: most)?(?: hand)?(?: side)?"):
         m = found[0]
         side = m.group(1).removesuffix("most")
         _, start, end = found
@@ -450,10 +475,13 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
             continue
         clause.used[i] = True
     if not (clause.yes or clause.no or clause.negator or clause.other or clause.picks):
-        if " ".join(words) in _WEAK_YES:
+        whole = " ".join(words)
+        if whole in _WEAK_YES:
             clause.yes = True
-        elif " ".join(words) in ("huh", "eh"):
+        elif whole in ("huh", "eh", "what", "again", "what what", "hm what", "huh what"):
             clause.repeat = True
+        if clause.yes or clause.repeat:
+            clause.used = [True] * len(words)
     return clause
 
 
@@ -478,7 +506,8 @@ def understand(text: str, question: Question | None = None) -> Understanding:
         clauses.append(_read_clause(c, question, more_sides=more_sides))
     # "left? no": a bare no right after a bare pick negates the pick
     for prev, cur in zip(clauses, clauses[1:]):
-        if cur.bare_no and prev.picks and prev.polarity is None and not prev.conflict:
+        if cur.bare_no and prev.picks and prev.polarity is None and not prev.conflict \
+                and not any(p.negated for p in prev.picks):
             prev.picks = [Choice(**{**p.__dict__, "negated": not p.negated}) for p in prev.picks]
             cur.no = False
     polarities = {c.polarity for c in clauses if c.polarity is not None}
@@ -488,16 +517,26 @@ def understand(text: str, question: Question | None = None) -> Understanding:
     other = any(c.other for c in clauses)
     unsure = any(c.unsure for c in clauses)
     choice = picks[0] if picks else Choice()
+    known = _FILLERS | _category_words(question)
+    unread = tuple(w for c in clauses for w, used in zip(c.words, c.used) if not used and w not in known)
     if conflict:
-        return Understanding("unknown", choice=choice, text=norm, picks=picks, conflict=True)
+        return Understanding("unknown", choice=choice, text=norm, picks=picks, conflict=True, unread=unread)
     if polarity is None and not picks:
         if unsure:
             return Understanding("unknown", text=norm, unsure=True)
         if any(c.repeat for c in clauses):
             return Understanding("repeat", text=norm)
-        return Understanding("unknown", text=norm)
+        return Understanding("unknown", text=norm, unread=unread)
     intent = _intent(polarity, other, picks)
-    return Understanding(intent, choice=choice, text=norm, polarity=polarity, picks=picks)
+    return Understanding(intent, choice=choice, text=norm, polarity=polarity, picks=picks, unread=unread)
+
+
+def _category_words(question: Question | None) -> frozenset[str]:
+    """The asked category's words, singular and plural ("banana", "bananas")."""
+    if question is None:
+        return frozenset()
+    words = question.category.replace("_", " ").split()
+    return frozenset((*words, *(w + "s" for w in words), *(w + "es" for w in words)))
 
 
 def _intent(polarity: bool | None, other: bool, picks: tuple[Choice, ...]) -> str:
