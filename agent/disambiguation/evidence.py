@@ -133,14 +133,17 @@ def _resolve_one(pick: Choice, live: Sequence[SceneObject], question: Question, 
             return None  # a candidate too close to the line to say on which side of the landmark it is
         held = frozenset(c.name for c, d in zip(live, side) if d > 0)
         return held or None
-    if pick.neighbour:  # "the one next to it": beside the one asked about, when it has one neighbour only
-        names = [c.name for c in live]
+    names = [c.name for c in live]
+    order = [names[i] for i in np.argsort(view[:, 0], kind="stable")]  # left to right
+    if pick.neighbour:  # "the one next to it": beside the one asked about (on the side said, or its only one)
         if len(question.about) != 1 or question.about[0] not in names:
             return None
-        order = [names[i] for i in np.argsort(view[:, 0], kind="stable")]
         i = order.index(question.about[0])
-        beside = [order[j] for j in (i - 1, i + 1) if 0 <= j < len(order)]
+        steps = {"left": (-1,), "right": (1,)}.get(pick.side or "", (-1, 1))
+        beside = [order[i + d] for d in steps if 0 <= i + d < len(order)]
         return beside[0] if len(beside) == 1 else None
+    if pick.group:
+        return _group(pick, order, view[np.argsort(view[:, 0], kind="stable"), 0], question)
     if pick.middle:
         if len(live) % 2 == 0:
             return None
@@ -153,6 +156,30 @@ def _resolve_one(pick: Choice, live: Sequence[SceneObject], question: Question, 
     if pick.distance:
         return _clear_extreme(live, view[:, 1] if pick.distance == "near" else -view[:, 1])
     return None
+
+
+def _group(pick: Choice, order: list[str], along_m: np.ndarray, question: Question) -> frozenset[str] | None:
+    """"The two on the right": that many from the side; "the right ones": the question's group when it
+    lies at that side, the rest when the rest does (a group question splits the row in two)."""
+    n = len(order)
+    if pick.rank > 0:
+        k = pick.rank
+        if k >= n:
+            return None
+        cut = n - k if pick.side == "right" else k  # the group is order[cut:] or order[:cut]
+        if abs(along_m[cut] - along_m[cut - 1]) < PICK_MARGIN_M:
+            return None
+        return frozenset(order[cut:] if pick.side == "right" else order[:cut])
+    about = [i for i, name in enumerate(order) if name in question.about]
+    if not about or len(about) == n or about != list(range(about[0], about[-1] + 1)):
+        return None
+    at_left, at_right = about[0] == 0, about[-1] == n - 1
+    rest = frozenset(order) - frozenset(question.about)
+    if at_left == at_right:
+        return None
+    if (pick.side == "left") == at_left:
+        return frozenset(question.about)
+    return rest
 
 
 def _clear_rank(live: Sequence[SceneObject], along_m: np.ndarray, rank: int) -> str | None:

@@ -70,14 +70,15 @@ class Choice:
     negated: bool = False
     vague: bool = False
     echo: bool = False  # repeats the question's own landmark relation ("the one near the cup" to "close to the cup?")
-    neighbour: bool = False  # "the one next to it": beside the one the question was about
+    neighbour: bool = False  # "the one next to it": beside the one the question was about (on ``side``, if said)
+    group: bool = False  # "the two on the right" (``rank`` of them), "the right ones" (rank 0: the side's group)
     #: With ``landmark``, a pair relation ("left_of": "the one to the left of the bowl"), which may
     #: hold for several candidates; empty for "near the bowl", the one nearest it.
     relation: str = ""
 
     def __bool__(self) -> bool:
         return bool(self.side or self.distance or self.landmark or self.middle or self.name or self.vague
-                    or self.neighbour)
+                    or self.neighbour or self.group)
 
 
 @dataclass(frozen=True)
@@ -114,7 +115,8 @@ _YES_PHRASES = (
     "this one", "that is the one", "thats the one", "thats it", "that is it", "ok", "okay", "alright",
     "all right", "i think so", "i believe so", "i guess so", "i suppose so", "think so", "believe so",
     "probably", "pretty sure", "go ahead", "go for it", "do it", "please do", "perfect", "good", "great",
-    "agreed", "totally", "for sure", "you are right", "youre right", "aye", "one of those", "one of them", "one of these",
+    "agreed", "totally", "for sure", "you are right", "youre right", "aye", "no doubt", "no doubt about it", "without a doubt",
+    "no question about it", "one of those", "one of them", "one of these",
     "those", "these", "those two", "these two", "afraid so", "i reckon so", "reckon so",
     "i would think so", "i would say so", "id say so", "seems so", "looks like it", "look like it", "looks that way", "seems like it", "likely", "most likely",
     "think it is", "believe it is", "that would be it", "thats the one i mean", "the one you said",
@@ -123,7 +125,8 @@ _YES_PHRASES = (
 #: Refusal words; a negator ("not", "isn't", "don't") turns agreement into refusal too.
 _NO_PHRASES = (
     "no", "nope", "nah", "nay", "know", "wrong", "incorrect", "negative", "false", "no way", "nuh uh", "not at all",
-    "afraid not", "neither of those", "neither of them",
+    "afraid not", "not quite", "not exactly", "not that one", "not this one", "not that", "not it", "not even close",
+    "that one is wrong", "that is wrong", "thats wrong", "is wrong", "thats the wrong one", "neither of those", "neither of them",
     "uh uh", "nop", "noo", "nooo", "stop", "i doubt it", "doubt it", "hardly", "unlikely", "nowhere near",
 )
 _NEGATORS = ("not", "isnt", "dont", "doesnt", "aint", "wasnt", "never", "nor", "neither")
@@ -135,7 +138,7 @@ _UNKNOWN_PHRASES = (
     "cannot tell", "maybe", "perhaps", "who knows", "dunno", "i dunno", "hard to say", "i dont remember",
     "not certain", "beats me", "cant say", "i cant say", "either", "either one", "whichever", "maybe not",
     "perhaps not", "maybe yes", "maybe no", "good question", "no comment", "not a clue", "i forget", "idk",
-    "hard to tell", "cant remember", "i cant remember", "i forgot", "cannot remember", "dont remember",
+    "hard to tell", "cant really tell", "really cant tell", "cant really say", "let me think", "cant remember", "i cant remember", "i forgot", "cannot remember", "dont remember",
 )
 _REPEAT_PHRASES = (
     "repeat", "can you repeat", "could you repeat", "please repeat", "repeat that", "repeat the question",
@@ -152,7 +155,7 @@ _FILLERS = frozenset((
     "thanks", "thank", "cheers", "mate", "buddy", "dude", "man", "an", "said", "told", "already", "was", "are",
     "we", "us", "can", "could", "should", "go", "with", "sorry", "hmmm", "mmm", "lol", "haha", "bot",
     "again", "yet", "too", "also", "still", "definitely", "choose", "need", "do", "get", "move", "but",
-    "much", "if", "kind", "lot", "appreciated", "which", "wanted", "afraid", "two", "three", "four", "five", "any", "them",
+    "much", "if", "kind", "lot", "appreciated", "which", "wanted", "afraid", "two", "three", "four", "five", "any", "them", "away", "even",
 ))
 _OTHER_WORDS = ("other", "another", "different")
 #: "That one" points without saying where: alone it agrees, beside a pick it only points (how vosk's
@@ -234,14 +237,21 @@ _STRETCHED = ((re.compile(r"(?<![^ ])no+(?![^ ])"), "no"), (re.compile(r"(?<![^ 
               (re.compile(r"^y$"), "yes"), (re.compile(r"^n$"), "no"), (re.compile(r"(?<![^ ])u+h+(?![^ ])"), "uh"),
               (re.compile(r"(?<![^ ])h+m+(?![^ ])"), "hmm"), (re.compile(r"(?<![^ ])u+m+(?![^ ])"), "um"))
 #: Slips of the keyboard common enough to read as meant.
-_TYPOS = {"nto": "not", "thta": "that", "taht": "that", "teh": "the", "exaclty": "exactly", "exacty": "exactly",
+_TYPOS = {"write": "right", "nto": "not", "thta": "that", "taht": "that", "teh": "the", "exaclty": "exactly", "exacty": "exactly",
           "corect": "correct", "correcct": "correct", "rigth": "right", "rihgt": "right", "lfet": "left",
           "letf": "left", "wrnog": "wrong"}
+
+
+#: "left no right", "the middle one no the left one": a no between two picks takes back the first.
+_RETRACTION_RE = re.compile(r"\b(left|right|middle|one|first|second|third|fourth|last|closer|farther|further|nearer)"
+                            r" no (?=the\b|left\b|right\b|middle\b|first\b|second\b|third\b|last\b|closer\b|farther\b)",
+                            re.IGNORECASE)
 
 
 def _clauses(text: str) -> list[str]:
     """The answer cut into normalised clauses, without empty ones."""
     parts = []
+    text = _RETRACTION_RE.sub(r"\1, wait, ", text)
     for p in _CLAUSE_RE.split(_APOSTROPHE_RE.sub("", text)):
         p = " ".join(_TYPOS.get(w, w) for w in normalise(p).split())
         for pattern, word in _STRETCHED:
@@ -252,7 +262,7 @@ def _clauses(text: str) -> list[str]:
 
 
 def _after_last_correction(clauses: list[str]) -> list[str]:
-    """What follows the last self-correction marker, when something follows it."""
+    """What follows the last self-correction marker, when something follows it (see :func:`understand`)."""
     best: tuple[int, int] | None = None  # (clause index, word index just after the marker)
     for ci, clause in enumerate(clauses):
         words = clause.split()
@@ -285,6 +295,8 @@ class _Clause:
     other: bool = False
     unsure: bool = False
     repeat: bool = False
+    picks_end: int = 0  # the word after the last pick
+    retracted: bool = False  # a no after the picks took them back
 
     @property
     def polarity(self) -> bool | None:
@@ -368,14 +380,17 @@ def _mark_phrases(clause: _Clause, pattern: re.Pattern[str]) -> bool:
 def _add_pick(clause: _Clause, found: tuple[re.Match[str], int, int], choice: Choice) -> None:
     _, start, end = found
     _mark(clause, start, end)
+    clause.picks_end = max(clause.picks_end, end)
     negated = _negate_before(clause, start)
     clause.picks.append(Choice(**{**choice.__dict__, "negated": negated}))
 _UNKNOWN_RE = _alternation(_UNKNOWN_PHRASES)
 _REPEAT_RE = _alternation(_REPEAT_PHRASES)
 _POINTING_RE = _alternation((*_POINTING_PHRASES, *_INTENSIFIERS))
 _OTHER_RE = _alternation(_OTHER_PHRASES)
-_YES_RE = _alternation(_YES_PHRASES)
-_NO_RE = _alternation(_NO_PHRASES)
+#: Yes and no phrases in one pattern, the longest first: "not that one" is a no although it holds
+#: the yes "that one", "no doubt about it" a yes although it starts with "no".
+_POLAR_RE = _alternation((*_YES_PHRASES, *_NO_PHRASES))
+_NO_SET = frozenset(_NO_PHRASES)
 _SIDE_MODIFIER = r"(?:far|furthest|farthest|most|all the way|very)(?: to| on| over on)?(?: the| your| my)?"
 
 
@@ -401,6 +416,8 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
         _add_pick(clause, found, Choice(distance="far"))
     for found in _find(clause, r"(?:just |right )?(?:next to|beside|by) (?:it|that one|that|this one)"):
         _add_pick(clause, found, Choice(neighbour=True))
+    for found in _find(clause, r"(?:just )?(?:to the |on the )?(left|right) of (?:it|that one|that|this one)"):
+        _add_pick(clause, found, Choice(neighbour=True, side=found[0].group(1)))
     for found in _find(clause, r"(?:far|farther|further|farthest|furthest) (?:away )?from (?:the |a )?[a-z]+"):
         m = found[0]
         _add_pick(clause, found, Choice(vague=True))  # away from a landmark: not a pick the robot resolves
@@ -417,11 +434,14 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
                                         relation="" if relation == Relation.CLOSE_TO else relation.value))
     ordinal = "|".join(_ORDINAL_WORDS)
     number = "|".join((*_NUMBER_WORDS, r"\d{1,2}"))
-    for found in _find(clause, rf"(?:the )?(?:number )?({ordinal}|{number})(?: one| {cat})?(?: from| on| at| to)"
-                               rf"(?: the| your| my)? (left|right)"):
+    # "the second from the left", "the first one on the right", "number two from the left" (a
+    # number counts only with "from": "the two on the right" are two candidates, not the second)
+    for found in _find(clause, rf"(?:the )?({ordinal})(?: one| {cat})?(?: from| on| at| to)(?: the| (your)| my)? (left|right)"
+                               rf"|(?:the )?(?:number )?({number})(?: {cat})? from(?: the| (your)| my)? (left|right)"):
         m = found[0]
-        rank = _ORDINAL_WORDS.get(m.group(1)) or _NUMBER_WORDS.get(m.group(1)) or int(m.group(1))
-        _add_pick(clause, found, Choice(side=m.group(2), rank=rank))
+        word, yours, side = (m.group(1), m.group(2), m.group(3)) if m.group(1) else (m.group(4), m.group(5), m.group(6))
+        rank = _ORDINAL_WORDS.get(word) or _NUMBER_WORDS.get(word) or int(word)
+        _add_pick(clause, found, Choice(side=side, rank=rank, vague=bool(yours)))
     for found in _find(clause, rf"(?:{cat}|number) ({number})"):
         m = found[0]
         n = _NUMBER_WORDS.get(m.group(1)) or int(m.group(1))
@@ -431,15 +451,28 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
         m = found[0]
         _add_pick(clause, found, Choice(middle=True))
     # "second? no, first": an ordinal alone is a clause of its own
-    for found in _find(clause, rf"(?:(?:the )?({ordinal})(?: one| {cat})|^(?:the )?({ordinal})$)"):
-        m = found[0]
-        word = m.group(1) or m.group(2)
+    # "second? no, first": an ordinal alone counts too, from the side the question counted from;
+    # with no side said it names no one ("the second one": from which end?)
+    for found in _find(clause, rf"(?:the )?({ordinal})(?: one| {cat})?"):
+        m, start, _ = found
+        if start > 0 and words[start - 1] in ("a", "one"):
+            continue  # "wait a second"
+        word = m.group(1)
         side = "left" if "from your left" in q_text else "right" if "from your right" in q_text else None
         if word == "last" and side is not None:  # the last one counted from the left is the rightmost
             side = "right" if side == "left" else "left"
         _add_pick(clause, found, Choice(side=side, rank=_ORDINAL_WORDS[word], vague=side is None))
+    count = "|".join(("two", "three", "four", "2", "3", "4"))
+    for found in _find(clause, rf"(?:the )?({count}) (?:{cat}s? |{cat}es )?(?:on|to|at) (?:the |my )?(left|right)"
+                               rf"|(?:the )?(left|right) ({count})"):
+        m = found[0]
+        k, side = (m.group(1), m.group(2)) if m.group(1) else (m.group(4), m.group(3))
+        _add_pick(clause, found, Choice(side=side, rank=_NUMBER_WORDS.get(k) or int(k), group=True))
+    for found in _find(clause, r"(?:the )?(left|right) ones|(?:the )?ones (?:on|to|at) (?:the |my )?(left|right)"):
+        m = found[0]
+        _add_pick(clause, found, Choice(side=m.group(1) or m.group(2), rank=0, group=True))
     ambiguous_right = bool(_find(clause, rf"(?:thats|that is|its|it is|this is) the right(?: one| {cat})"))
-    for found in _find(clause, rf"(?:{_SIDE_MODIFIER} )?(left|right|leftmost|rightmost)(?: most)?(?: hand)?(?: side)?"):
+    for found in _find(clause, rf"(?:{_SIDE_MODIFIER} )?(left|right|leftmost|rightmost)(?: most)?(?: hand)?(?: side| end)?"):
         m = found[0]
         side = m.group(1).removesuffix("most")
         _, start, end = found
@@ -449,19 +482,30 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
             names_category = bool(category) and " ".join(words[end:end + len(category.split())]) == category
             if before not in _BEFORE_RIGHT_SIDE and after not in _AFTER_RIGHT_SIDE and not names_category:
                 continue  # agreement: "that's right", "right"
-        said_to_robot = "your" in words[max(0, start - 2):start] and "your" not in q_text.split()
+        said_to_robot = "your" in words[max(0, start - 2):start]  # the robot's left, or the person's?
         _add_pick(clause, found, Choice(side=side, vague=said_to_robot))
         if side == "right" and ambiguous_right:
             clause.yes = True  # "that's the right one": the correct one, or the one on the right
     for found in _find(clause, r"(?:in )?(?:the )?(" + "|".join(_NEAR_WORDS + _FAR_WORDS) + ")(?: one)?"):
         m = found[0]
         _add_pick(clause, found, Choice(distance="near" if m.group(1) in _NEAR_WORDS else "far"))
+    # "right no": a no after the picks, with nothing else after them, takes them back ("left? no")
+    after = [i for i in range(clause.picks_end, len(words)) if not clause.used[i] and words[i] not in _FILLERS]
+    if clause.picks and len(after) == 1 and words[after[0]] in ("no", "nope", "nah") \
+            and not any(p.negated for p in clause.picks) and "no" not in words[:clause.picks_end]:
+        clause.picks = [Choice(**{**p.__dict__, "negated": True}) for p in clause.picks]
+        clause.used[after[0]] = True
+        clause.retracted = True
     # 3. yes and no in what is left; "that one" beside a pick only points ("that one on the left")
     if clause.picks:
         _mark_phrases(clause, _POINTING_RE)
     clause.other = _mark_phrases(clause, _OTHER_RE)
-    clause.yes = _mark_phrases(clause, _YES_RE) or clause.yes
-    clause.no = _mark_phrases(clause, _NO_RE)
+    for m, start, end in _find(clause, _POLAR_RE):
+        _mark(clause, start, end)
+        if m.group(0) in _NO_SET:
+            clause.no = True
+        else:
+            clause.yes = True
     for i, w in enumerate(words):
         if clause.used[i]:
             continue
@@ -496,12 +540,14 @@ def understand(text: str, question: Question | None = None) -> Understanding:
         return Understanding("none", text=norm)
     if norm == "right" and question is None:
         return Understanding("right", choice=Choice(side="right"), text=norm, picks=(Choice(side="right"),))
-    clauses_text = _after_last_correction(_clauses(text))
-    sides = [bool(re.search(r"\b(left|leftmost|rightmost)\b|\b(the|on|far|my) right\b|\bright (one|side)\b", c))
-             for c in clauses_text]
+    said = _clauses(text)
+    clauses_text = _after_last_correction(said)
+    side_re = r"\b(left|leftmost|rightmost)\b|\b(the|on|far|my) right\b|\bright (one|side)\b"
+    sides = [bool(re.search(side_re, c)) for c in clauses_text]
+    taken_back_side = clauses_text != said and any(re.search(side_re, c) for c in said if c not in clauses_text)
     clauses: list[_Clause] = []
     for i, c in enumerate(clauses_text):
-        more_sides = any(sides[:i] + sides[i + 1:]) or (
+        more_sides = taken_back_side or any(sides[:i] + sides[i + 1:]) or (
             c == "right" and i + 1 < len(clauses_text) and clauses_text[i + 1] in ("no", "nope", "nah"))
         clauses.append(_read_clause(c, question, more_sides=more_sides))
     # "left? no": a bare no right after a bare pick negates the pick
@@ -510,8 +556,11 @@ def understand(text: str, question: Question | None = None) -> Understanding:
                 and not any(p.negated for p in prev.picks):
             prev.picks = [Choice(**{**p.__dict__, "negated": not p.negated}) for p in prev.picks]
             cur.no = False
+            prev.retracted = True
     polarities = {c.polarity for c in clauses if c.polarity is not None}
-    conflict = any(c.conflict for c in clauses) or len(polarities) > 1
+    # "left, I mean right... no": taking back the correction too leaves nothing that stands
+    corrected_twice = clauses_text != said and any(c.retracted for c in clauses)
+    conflict = any(c.conflict for c in clauses) or len(polarities) > 1 or corrected_twice
     picks = tuple(p for c in clauses for p in c.picks)
     polarity = None if conflict or not polarities else polarities.pop()
     other = any(c.other for c in clauses)

@@ -24,7 +24,7 @@ ITEM = """\
 def test_no_answer_of_the_corpus_is_acted_on_wrongly_and_at_least_97_percent_are_right() -> None:
     items = load_corpus()
     exclusions = load_exclusions()
-    assert len(items) - len(exclusions) >= 300
+    assert len(items) - len(exclusions) >= 500
     s = score(items, exclusions)
     assert not s.wrong, [(i.id, i.answer, i.meant, got) for i, got in s.wrong]
     assert s.right_rate >= 0.97, [(i.id, i.answer, i.meant, got) for i, got in s.missed]
@@ -32,7 +32,7 @@ def test_no_answer_of_the_corpus_is_acted_on_wrongly_and_at_least_97_percent_are
 
 def test_every_author_writes_in_the_shared_format_with_unique_ids() -> None:
     items = load_corpus()
-    assert {i.author for i in items} >= {"a"}
+    assert {i.author for i in items} == {"a", "b", "c"}
     assert all(i.id.startswith(f"{i.author}-") for i in items)
 
 
