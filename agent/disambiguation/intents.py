@@ -490,11 +490,11 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
         m = found[0]
         _add_pick(clause, found, Choice(distance="near" if m.group(1) in _NEAR_WORDS else "far"))
     # "right no": a no after the picks, with nothing else after them, takes them back ("left? no")
-    after = [i for i in range(clause.picks_end, len(words)) if not clause.used[i] and words[i] not in _FILLERS]
-    if clause.picks and len(after) == 1 and words[after[0]] in ("no", "nope", "nah") \
+    trailing = [i for i in range(clause.picks_end, len(words)) if not clause.used[i] and words[i] not in _FILLERS]
+    if clause.picks and len(trailing) == 1 and words[trailing[0]] in ("no", "nope", "nah") \
             and not any(p.negated for p in clause.picks) and "no" not in words[:clause.picks_end]:
         clause.picks = [Choice(**{**p.__dict__, "negated": True}) for p in clause.picks]
-        clause.used[after[0]] = True
+        clause.used[trailing[0]] = True
         clause.retracted = True
     # 3. yes and no in what is left; "that one" beside a pick only points ("that one on the left")
     if clause.picks:
