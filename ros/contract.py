@@ -211,7 +211,7 @@ class AnswerMessage:
 
     question_id: str
     text: str
-    intent: str = ""  # yes | no | left | right | unknown | repeat | other | none (agent re-reads text)
+    intent: str = ""  # one of agent.disambiguation.intents.INTENTS (the agent re-reads text)
     confidence: float = 1.0
     source: str = ""  # who answered: "voice", "keyboard", a node name
 

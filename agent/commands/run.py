@@ -32,7 +32,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="answer noise, both sides: the simulated person (sim, sim-voice) flips each answer "
                              "with probability P and the dialogue assumes max(P, 0.1) wrong; for a person "
                              "(text, voice, --answers) the dialogue assumes P wrong instead of the channel's "
-                             "measured figure (2%% typed, 5%% spoken)")
+                             "assumed figure (3%% typed, 6%% spoken; README, Answers as people give them)")
     parser.add_argument("--seed", type=options.seed, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=options.tick_hz, default=0.4, help="tree ticks per second (paper: 0.4)")
     parser.add_argument("--realtime", action="store_true", help="pace to the wall clock instead of simulated time (a person's answers, --user voice or text, always are)")

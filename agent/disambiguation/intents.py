@@ -37,6 +37,8 @@ How an answer is read, and why:
    category, and agreement otherwise ("right", "that's right"); "that's the right one" may be
    either, so both readings must agree for the robot to act.
 5. **Hedges count**: "I think so" is a yes, "probably not" a no; "maybe" alone is not an answer.
+6. **Words the rules do not read** (:attr:`Understanding.unread`) make the dialogue ask again: an
+   unread word may change what the rest means ("no, the one just beside the lamp").
 """
 
 from __future__ import annotations
@@ -224,11 +226,6 @@ def normalise(text: str) -> str:
     text = _APOSTROPHE_RE.sub("", text.lower())
     text = _NON_WORD_RE.sub(" ", text)
     return _SPACE_RE.sub(" ", text).strip()
-
-
-def _has_phrase(text: str, phrases: tuple[str, ...]) -> bool:
-    padded = f" {text} "
-    return any(f" {p} " in padded for p in phrases)
 
 
 #: Drawn-out and one-letter answers, typed or transcribed ("noooo", "yesss", "y").

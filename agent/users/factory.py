@@ -29,15 +29,15 @@ USER_KINDS = ("sim", "sim-voice", "text", "voice")
 CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
 #: How often the dialogue assumes a typed answer (``text``, a text line of ``--answers``) is wrong:
-#: the understanding's own share is at most about 1 % (no answer of the corpus's held-out authors
-#: acted on wrongly, ``bench/bench_answers.py``: by the rule of three, under 3/280 at 95 %), and as
-#: much again is allowed for the person's slips (a wrong key, left for right), which nothing here
-#: measures.
-TYPED_ERROR_RATE = 0.02
+#: on answers nobody had tuned the rules on, the understanding acted against the person's word on
+#: 4 of 280 (author c of the answer corpus, 1.4 %; author b, scored before any tuning on it, 9 of
+#: 280, 3.2 %; docs/answer_corpus.md). Those are fixed, new phrasings will find new gaps; 3 % also
+#: leaves room for slips of the keyboard, which nothing here measures.
+TYPED_ERROR_RATE = 0.03
 #: For a spoken answer (``voice``, ``ros``, a WAV line of ``--answers``), the typed rate plus the
 #: recogniser's held-out figures (README, Speech models): real people's non-answers taken as an
-#: answer 2/216 (0.9 %) and answers heard as another answer 0/138 (under 2.2 % at 95 %); rounded up.
-SPOKEN_ERROR_RATE = 0.05
+#: answer 2/216 (0.9 %) and answers heard as another answer 0/138 (under 2.2 % at 95 %).
+SPOKEN_ERROR_RATE = 0.06
 #: The least error rate assumed for a noisy simulated person: below it the dialogue would trust a
 #: flipped answer more than the bench's rounds can check.
 SIMULATED_NOISE_FLOOR = 0.1

@@ -11,6 +11,7 @@ import pytest
 from agent.disambiguation.channel import ChannelClosedError, Heard, Question
 from agent.disambiguation.dialogue import DEFAULT_RISK, DialogueManager, DisambiguationFailedError
 from agent.disambiguation.relations import SceneObject
+from agent.users.factory import SPOKEN_ERROR_RATE, TYPED_ERROR_RATE
 from core.clock import SimClock
 
 USER = (1.2, 0.0)
@@ -57,7 +58,7 @@ def _round(answers: list[str], error_rate: float) -> tuple[DialogueManager, Scri
     return dm, user, asyncio.run(main())
 
 
-@pytest.mark.parametrize("error_rate", [0.02, 0.05])
+@pytest.mark.parametrize("error_rate", [TYPED_ERROR_RATE, SPOKEN_ERROR_RATE])
 def test_one_yes_from_a_person_is_not_enough_and_the_robot_does_not_move_on_it(error_rate: float) -> None:
     dm, user, chosen = _round(["yes"], error_rate)
     assert chosen is None and not dm.resolutions
@@ -65,7 +66,7 @@ def test_one_yes_from_a_person_is_not_enough_and_the_robot_does_not_move_on_it(e
 
 
 def test_the_confirmation_describes_the_chosen_one_in_other_words() -> None:
-    dm, user, chosen = _round(["yes", "yes"], 0.02)
+    dm, user, chosen = _round(["yes", "yes"], TYPED_ERROR_RATE)
     first, confirm = user.asked
     assert confirm.text.startswith("I will use the banana ") and confirm.text.endswith("Is that right?")
     assert confirm.about == first.about and chosen == first.about[0]
@@ -77,10 +78,10 @@ def test_the_confirmation_describes_the_chosen_one_in_other_words() -> None:
 
 
 def test_after_a_no_the_robot_confirms_the_other_one_and_a_no_to_that_keeps_it_asking() -> None:
-    dm, user, chosen = _round(["no", "yes"], 0.02)
+    dm, user, chosen = _round(["no", "yes"], TYPED_ERROR_RATE)
     first, confirm = user.asked
     assert confirm.about != first.about and chosen == confirm.about[0]
-    dm, user, chosen = _round(["no", "no", "yes", "yes", "yes"], 0.02)
+    dm, user, chosen = _round(["no", "no", "yes", "yes", "yes"], TYPED_ERROR_RATE)
     assert len(user.asked) > 3 and not any(q.text.startswith("I will use") for q in user.asked[2:])
 
 
