@@ -283,6 +283,8 @@ def _after_last_correction(clauses: list[str]) -> list[str]:
 
 @dataclass
 class _Clause:
+    """One clause being read: its words, which of them the rules used, and what they said."""
+
     words: list[str]
     used: list[bool]
     picks: list[Choice] = field(default_factory=list)
