@@ -132,8 +132,9 @@ _NO_PHRASES = (
     "uh uh", "nop", "noo", "nooo", "stop", "i doubt it", "doubt it", "hardly", "unlikely", "nowhere near",
 )
 _NEGATORS = ("not", "isnt", "dont", "doesnt", "aint", "wasnt", "never", "nor", "neither")
-#: "It is." agrees only when it is all the clause says ("it is the other one" does not).
-_WEAK_YES = ("it is", "that is", "thats", "its", "it sure is", "sure is", "is it", "this is", "i guess", "i suppose")
+#: "It is." agrees only when it is all the clause says ("it is the other one" does not); not a
+#: bare "that's" or "is it", which a recogniser may have cut from "that's not it".
+_WEAK_YES = ("it is", "it sure is", "sure is", "i guess", "i suppose", "i guess so", "i suppose so")
 _UNKNOWN_PHRASES = (
     "i dont know", "dont know", "i do not know", "do not know", "not sure", "im not sure", "unsure",
     "i am not sure", "no idea", "i have no idea", "no clue", "cant tell", "i cant tell", "i cannot tell",
