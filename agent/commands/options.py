@@ -133,8 +133,6 @@ def window_size(text: str) -> tuple[int, int]:
 MAX_TRIES = 10
 #: The relation models a run may use (``agent.runtime.RELATION_KINDS``; written here so parsing needs no runtime).
 RELATIONS = ("analytic", "learned")
-#: The error rate the dialogue assumes once a simulated user is noisy at all (it then confirms).
-MIN_ASSUMED_ERROR_RATE = 0.1
 #: The parsers of those options, made once so every command shares them.
 user_noise = probability_below(0.5)
 risk = probability_below(0.5)
@@ -147,8 +145,11 @@ def add_dialogue_options(parser: argparse.ArgumentParser) -> None:
     Why one definition: ``run``, ``demo`` and ``ros agent`` run the same dialogue, so they take the
     same options with the same ranges and words (:func:`dialogue_settings` reads them back).
     """
-    parser.add_argument("--user-noise", type=user_noise, default=0.0, metavar="P",
-                        help="the simulated user's answers are flipped with probability P")
+    parser.add_argument("--user-noise", type=user_noise, default=None, metavar="P",
+                        help="answer noise, both sides: the simulated person (sim, sim-voice) flips each answer "
+                             "with probability P and the dialogue assumes max(P, 0.1) wrong; for a person "
+                             "(text, voice, ros, --answers) the dialogue assumes P wrong instead of the channel's "
+                             "assumed figure (3%% typed, 6%% spoken; README, Answers as people give them)")
     parser.add_argument("--tries", type=tries, default=3, metavar="N",
                         help="times one question is asked while the answers stay unclear (silence, \"I don't "
                              "know\", words that are no answer) before the robot gives up without moving (default 3)")
@@ -158,12 +159,14 @@ def add_dialogue_options(parser: argparse.ArgumentParser) -> None:
                         help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")
 
 
-def dialogue_settings(args: argparse.Namespace) -> dict[str, Any]:
+def dialogue_settings(args: argparse.Namespace, *, channel: str, spoken: bool = False) -> dict[str, Any]:
     """The :class:`agent.runtime.RuntimeSettings` fields the dialogue options set (keyword arguments).
 
-    A noisy simulated user is only answered safely if the dialogue expects mistakes (it confirms),
-    so any ``--user-noise`` makes it assume at least :data:`MIN_ASSUMED_ERROR_RATE`.
+    ``channel`` is the user kind (``"answers"`` for a replayed file, ``spoken`` when it holds WAVs): the
+    answer error rate the dialogue assumes for it is :func:`agent.users.factory.assumed_error_rate`'s.
     """
-    error_rate = max(args.user_noise, MIN_ASSUMED_ERROR_RATE) if args.user_noise > 0 else 0.0
+    from agent.users.factory import assumed_error_rate
+
+    error_rate = assumed_error_rate(channel, args.user_noise, spoken=spoken)
     return {"answer_error_rate": error_rate, "risk": args.risk, "relations": args.relations,
             "max_unclear": args.tries - 1}

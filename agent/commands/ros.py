@@ -110,7 +110,7 @@ def _channel_maker(args: argparse.Namespace, scene: Any) -> Any:
 
         return lambda bridge, clock, registry: RosChannel(bridge, clock)
     factory = channel_factory(UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout,
-                                           noise_p=args.user_noise))
+                                           noise_p=args.user_noise or 0.0))
 
     def make(bridge: Any, clock: Any, registry: Any) -> Any:
         if scene is None:
@@ -166,7 +166,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
-                                **options.dialogue_settings(args)),
+                                **options.dialogue_settings(args, channel=args.user)),
         user_position_m=(float(user_position[0]), float(user_position[1])),
         table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout, skill_timeout_s=args.skill_timeout,

@@ -79,6 +79,12 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         from sim.gui import require_display
 
         require_display()
+    kind = "answers" if args.answers else args.user
+    spoken = False
+    if args.answers:
+        from agent.users.answers import is_wav_line, read_answers
+
+        spoken = any(is_wav_line(line) for line in read_answers(args.answers))
     # A person talks and types in wall-clock seconds: their listening timeout must be wall seconds (in simulated
     # time, which runs at the physics' pace while the robot listens, a slow typist would see it pass early).
     # A watched run is paced: simulated time never ahead of the wall clock, nor of its physics.
@@ -87,7 +93,8 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     else:
         pace = Pace.PACED if args.realtime or args.gui else Pace.SIMULATED
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
-                              ambiguity_wait_s=args.ambiguity_wait, **options.dialogue_settings(args))
+                              ambiguity_wait_s=args.ambiguity_wait,
+                              **options.dialogue_settings(args, channel=kind, spoken=spoken))
     run = RunSettings(runtime=runtime, pace=pace, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
@@ -99,7 +106,7 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         require_audio_devices()
     if args.save_audio and args.user != "sim-voice":
         raise BadInputError(f"--save-audio records the sim-voice conversation; --user {args.user} has none to save")
-    user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise, seed=args.seed,
+    user = UserSettings(kind=args.user, answers_file=args.answers, noise_p=args.user_noise or 0.0, seed=args.seed,
                         save_audio=args.save_audio, engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout)
     return run, user
 

@@ -68,7 +68,7 @@ def test_run_and_ros_agent_take_the_same_dialogue_options() -> None:
     assert tuple(run["relations"].choices) == RELATION_KINDS
     args = top.parse_args(["ros", "agent", "--tree", "t.yaml", "--relations", "learned", "--risk", "0.01",
                            "--tries", "5", "--user-noise", "0.2"])
-    assert options.dialogue_settings(args) == {"answer_error_rate": 0.2, "risk": 0.01, "relations": "learned",
-                                               "max_unclear": 4}
+    assert options.dialogue_settings(args, channel="ros") == {"answer_error_rate": 0.2, "risk": 0.01,
+                                                              "relations": "learned", "max_unclear": 4}
     with pytest.raises(SystemExit):
         top.parse_args(["ros", "agent", "--tree", "t.yaml", "--tries", "11"])
