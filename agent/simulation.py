@@ -32,7 +32,8 @@ from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
 from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
-from sim.world import SimWorld
+from sim.visibility import ViewSettings
+from sim.world import DEFAULT_ROBOT_VISUAL, SimWorld
 from vision.detectors import Detector, SegmentationDetector
 from vision.noise import DetectionNoise
 from vision.registry import FrameError, FrameRegistry
@@ -82,6 +83,16 @@ class RunSettings:
 
     def with_runtime(self, **changes: Any) -> RunSettings:
         return replace(self, runtime=replace(self.runtime, **changes))
+
+    @property
+    def robot_visual(self) -> str:
+        """The window shows the robot's fine meshes to the person watching; headless, the coarse ones."""
+        return "full" if self.gui else DEFAULT_ROBOT_VISUAL
+
+    def view(self) -> ViewSettings:
+        """How this run's camera sees the scene, for the scene check made before it starts."""
+        return ViewSettings(robot_model=self.robot_model, camera_size=self.camera_size,
+                            min_pixels=2 * SegmentationDetector().min_pixels, robot_visual=self.robot_visual)
 
 
 #: Builds the person's channel once the world exists; gets ``is_intended(instance_name) -> bool``.
@@ -167,14 +178,14 @@ class SimulatedRun:
 
     async def _open_world(self) -> SimWorld:
         world_type: type[SimWorld] = SimWorld
-        extra: dict[str, Any] = {}
-        if self.settings.gui:  # PyBullet's window, with the robot's fine meshes for the person watching
+        if self.settings.gui:  # PyBullet's window
             from sim.gui import GuiSimWorld
 
-            world_type, extra = GuiSimWorld.sized(self.settings.window_size), {"robot_visual": "full"}
+            world_type = GuiSimWorld.sized(self.settings.window_size)
         return await world_type.open(self.scene, robot_model=self.settings.robot_model,
                                      camera_size=self.settings.camera_size, seed=self.settings.seed,
-                                     slip_probability=self.settings.slip_probability, **extra)
+                                     slip_probability=self.settings.slip_probability,
+                                     robot_visual=self.settings.robot_visual)
 
     async def run(self) -> RunReport:
         wall_start = time.perf_counter()

@@ -20,12 +20,15 @@ import math
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from core.errors import BadInputError
 from core.safe_yaml import load_yaml_file
 from core.validation import validate_document
 from sim.objects import CATEGORIES, footprint_in_table, footprints_overlap
+
+if TYPE_CHECKING:  # sim.visibility imports this module
+    from sim.visibility import ViewSettings
 
 #: The part of the table objects may stand on, base frame, metres (the robot's body is behind x = 0.15).
 TABLE_X_RANGE_M = (0.15, 0.80)
@@ -65,14 +68,15 @@ class Scene:
 
     @staticmethod
     def from_dict(data: object, source: str = "<scene>", check_reach: bool = True,
-                  check_view: bool | None = None) -> Scene:
+                  check_view: bool | None = None, view: ViewSettings | None = None) -> Scene:
         """Build and validate a scene from parsed YAML; raises :class:`SceneError`.
 
-        ``check_view`` (default: as ``check_reach``) renders the first camera frame and refuses an
-        object the robot would not see (:mod:`sim.visibility`).
+        ``check_view`` (default: as ``check_reach``) renders the first camera frame as ``view`` (the
+        run's robot model and camera; default the YuMi's) and refuses an object the robot would not
+        see (:mod:`sim.visibility`).
         """
         scene = _parse(data, source)
-        validate(scene, check_reach=check_reach, check_view=check_view)
+        validate(scene, check_reach=check_reach, check_view=check_view, view=view)
         return scene
 
     def to_dict(self) -> dict[str, Any]:
@@ -123,7 +127,8 @@ def _parse(data: object, source: str) -> Scene:
 
 
 def validate(scene: Scene, check_reach: bool = True,
-             reach: Callable[[PlacedObject], bool] | None = None, check_view: bool | None = None) -> None:
+             reach: Callable[[PlacedObject], bool] | None = None, check_view: bool | None = None,
+             view: ViewSettings | None = None) -> None:
     """Raise :class:`SceneError` for the first object off the table, overlapping, out of reach, or unseen."""
     src = scene.source
     for obj in scene.objects:
@@ -148,14 +153,14 @@ def validate(scene: Scene, check_reach: bool = True,
     if check_reach:
         _check_reach(scene, reach)
     if check_reach if check_view is None else check_view:
-        check_in_view(scene)
+        check_in_view(scene, view)
 
 
-def check_in_view(scene: Scene, **view: Any) -> None:
+def check_in_view(scene: Scene, view: ViewSettings | None = None) -> None:
     """Raise :class:`SceneError` for the first object the camera does not see from the home pose."""
     from sim.visibility import unseen_objects
 
-    for miss in unseen_objects(scene, **view):
+    for miss in unseen_objects(scene, view):
         obj = miss.obj
         raise SceneError(f"{scene.source}: {obj.id} ({obj.category}) at ({obj.x_m:.3f}, {obj.y_m:.3f}) is "
                          f"{miss.reason}; the robot acts only on what it sees")
@@ -183,15 +188,16 @@ def _check_reach(scene: Scene, reach: Callable[[PlacedObject], bool] | None) -> 
             )
 
 
-def load_scene(path: str | os.PathLike[str], check_reach: bool = True, check_view: bool | None = None) -> Scene:
+def load_scene(path: str | os.PathLike[str], check_reach: bool = True, check_view: bool | None = None,
+               view: ViewSettings | None = None) -> Scene:
     """Read and validate a scene file; raises :class:`SceneError` with a one-line reason.
 
     The file must be a regular file under the scene size cap, YAML without aliases or repeated
     keys (:mod:`core.safe_yaml`), and match :class:`sim.scene_schema.SceneFile`; then the world's
-    checks of :func:`validate` run.
+    checks of :func:`validate` run, the view as ``view`` (the run's configuration) sees it.
     """
     data = load_yaml_file(path, "scene", SceneError)
-    return Scene.from_dict(data, os.fspath(path), check_reach=check_reach, check_view=check_view)
+    return Scene.from_dict(data, os.fspath(path), check_reach=check_reach, check_view=check_view, view=view)
 
 
 def default_scene() -> Scene:

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from core.clock import SimClock
 from sim.camera import CameraMount, SimCamera
 from sim.scene import Scene, PlacedObject
+from sim.world import DEFAULT_ROBOT_VISUAL
 from vision.camera import CameraFrame
 from vision.detectors import SegmentationDetector, detection_from_mask, mask_bbox
 
@@ -25,6 +26,24 @@ from vision.detectors import SegmentationDetector, detection_from_mask, mask_bbo
 DEFAULT_CAMERA_SIZE = (320, 240)
 #: Twice SegmentationDetector's default ``min_pixels``.
 MIN_VISIBLE_PIXELS = 2 * SegmentationDetector().min_pixels
+
+
+@dataclass(frozen=True)
+class ViewSettings:
+    """How a run sees its scene: the robot whose arms may hide an object, the camera's mount and image.
+
+    Why a type of its own: the check must use the run's configuration, not a default one. The
+    primitive robot's arms stand where the YuMi's meshes leave a gap, so a banana the YuMi's camera
+    sees can be hidden in a primitive run, and the robot then acts on the one it sees.
+    """
+
+    robot_model: str = "yumi"
+    camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE
+    #: None: the run's default mount (:class:`sim.camera.CameraMount`).
+    mount: CameraMount | None = None
+    min_pixels: int = MIN_VISIBLE_PIXELS
+    #: How the YuMi looks to the camera ("coarse" headless, "full" in the window: sim.world).
+    robot_visual: str = DEFAULT_ROBOT_VISUAL
 
 
 @dataclass(frozen=True)
@@ -38,15 +57,17 @@ class Unseen:
 class ViewChecker:
     """One world, kept for several checks of scenes with the same objects (a test walks the table with it)."""
 
-    def __init__(self, scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE,
-                 mount: CameraMount | None = None, min_pixels: int = MIN_VISIBLE_PIXELS) -> None:
+    def __init__(self, scene: Scene, view: ViewSettings | None = None) -> None:
         from sim.world import SimWorld
 
+        view = view if view is not None else ViewSettings()
         self.scene = scene
-        self.min_pixels = min_pixels
-        self.world = SimWorld.create(scene, robot_model=robot_model, camera_size=camera_size)
+        self.view = view
+        self.min_pixels = view.min_pixels
+        self.world = SimWorld.create(scene, robot_model=view.robot_model, camera_size=view.camera_size,
+                                     robot_visual=view.robot_visual)
         try:
-            self.camera = SimCamera(self.world, SimClock(), size=camera_size, mount=mount)
+            self.camera = SimCamera(self.world, SimClock(), size=view.camera_size, mount=view.mount)
         except BaseException:
             self.world.close()
             raise
@@ -92,10 +113,9 @@ class ViewChecker:
         return unseen
 
 
-def unseen_objects(scene: Scene, robot_model: str = "yumi", camera_size: tuple[int, int] = DEFAULT_CAMERA_SIZE,
-                   mount: CameraMount | None = None, min_pixels: int = MIN_VISIBLE_PIXELS) -> list[Unseen]:
+def unseen_objects(scene: Scene, view: ViewSettings | None = None) -> list[Unseen]:
     """The objects of ``scene`` the camera would not detect at the start of a run (blocking, about 1 s)."""
-    checker = ViewChecker(scene, robot_model, camera_size, mount, min_pixels)
+    checker = ViewChecker(scene, view)
     try:
         return checker.unseen()
     finally:

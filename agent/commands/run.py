@@ -156,14 +156,15 @@ def check_intended_marks(scene: Scene) -> None:
                                 "marked 'intended: true'; the simulated user needs exactly one")
 
 
-def execute(tree: NodeSpec, scene: Scene, args: argparse.Namespace) -> int:
+def execute(tree: NodeSpec, scene: Scene, args: argparse.Namespace,
+            settings: tuple[RunSettings, UserSettings]) -> int:
     """Run, print the dialogue and the outcome, save the report; the exit status of a run."""
     check_tree_fits_scene(tree, scene)
     if args.user in ("sim", "sim-voice") and not args.answers:
         check_intended_marks(scene)
     from agent.simulation import run_task
 
-    run_settings, user_settings = settings_from(args)
+    run_settings, user_settings = settings
     factory = channel_factory(user_settings)
 
     report = run_task(tree, scene, run_settings, factory)
@@ -185,8 +186,10 @@ def handle(args: argparse.Namespace) -> int:
 
     check_run_inputs(args)
     tree = load_tree(args.tree)
-    scene = load_scene(args.scene)
-    return execute(tree, scene, args)
+    settings = settings_from(args)
+    # The scene is checked as this run's camera will see it (robot model, camera, window meshes).
+    scene = load_scene(args.scene, view=settings[0].view())
+    return execute(tree, scene, args, settings)
 
 
 def register(sub: argparse._SubParsersAction) -> None:

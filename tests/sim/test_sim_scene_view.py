@@ -19,7 +19,7 @@ from sim.objects import CATEGORIES, footprint_in_table
 from sim.reach import ReachChecker
 from sim.scene import (TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene, SceneError, PlacedObject, check_in_view,
                        default_scene)
-from sim.visibility import ViewChecker
+from sim.visibility import ViewChecker, ViewSettings
 
 
 def _one(category: str, x: float, y: float, yaw: float) -> Scene:
@@ -37,7 +37,7 @@ def _on_table(scene: Scene) -> bool:
 def test_an_object_the_camera_does_not_see_is_refused_with_one_line() -> None:
     aside = CameraMount(x_m=0.45, y_m=0.9, height_m=0.45)  # looking at the floor beside the table
     with pytest.raises(SceneError) as info:
-        check_in_view(default_scene(), mount=aside)
+        check_in_view(default_scene(), ViewSettings(mount=aside))
     message = str(info.value)
     assert "obj0 (banana)" in message and "camera's view" in message and "\n" not in message
 
@@ -116,7 +116,7 @@ def _walk(step_m: float, yaws: tuple[float, ...], categories: tuple[str, ...],
             placements = [(float(x), float(y), yaw) for x, y, yaw in itertools.product(xs, ys, yaws)
                           if _on_table(_one(category, float(x), float(y), yaw))]
             walked += len(placements)
-            checker = ViewChecker(_frame_scene(category, []), mount=mount)
+            checker = ViewChecker(_frame_scene(category, []), ViewSettings(mount=mount))
             try:
                 for batch in _batches(placements):
                     frame = checker.frame(_frame_scene(category, batch))
@@ -142,7 +142,7 @@ def test_a_shared_frame_judges_each_placement_as_a_frame_of_its_own() -> None:
     """With the camera turned half off the table, the walk's seen count is the one-at-a-time count."""
     aside = CameraMount(x_m=0.45, y_m=0.3, height_m=0.45)
     walked, seen, _ = _walk(0.2, (0.0, 90.0), ("banana",), mount=aside)
-    checker = ViewChecker(_one("banana", 0.4, 0.0, 0.0), mount=aside)
+    checker = ViewChecker(_one("banana", 0.4, 0.0, 0.0), ViewSettings(mount=aside))
     try:
         alone = sum(not checker.unseen(_one("banana", float(x), float(y), yaw))
                     for x, y, yaw in itertools.product(np.arange(TABLE_X_RANGE_M[0], TABLE_X_RANGE_M[1] + 1e-9, 0.2),
