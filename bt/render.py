@@ -100,14 +100,24 @@ def to_dot(spec: NodeSpec, statuses: Mapping[str, str] | None = None) -> str:
     return graph.source
 
 
+def check_render_path(path: str | os.PathLike[str]) -> str:
+    """The format a rendering to ``path`` takes (from its suffix); :class:`RenderError` for one we cannot draw.
+
+    Called by the commands before any work, so a bad name never costs a run or a replaced tree.
+    """
+    target = Path(path)
+    fmt = target.suffix.lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise RenderError(f"{target}: cannot render to '.{fmt}' (use {', '.join('.' + f for f in FORMATS)})")
+    return fmt
+
+
 def render(spec: NodeSpec, statuses: Mapping[str, str] | None, path: str | os.PathLike[str]) -> None:
     """Draw ``spec`` to ``path`` (format from its suffix), nodes coloured by ``statuses`` (node path -> status)."""
     import graphviz
 
     target = Path(path)
-    fmt = target.suffix.lstrip(".").lower()
-    if fmt not in FORMATS:
-        raise RenderError(f"{target}: cannot render to '.{fmt}' (use {', '.join('.' + f for f in FORMATS)})")
+    fmt = check_render_path(target)
     source = to_dot(spec, statuses)
     if fmt == "dot":
         atomic_write_text(target, source)

@@ -13,30 +13,19 @@ Format (``format: clarify-bt-tree/1``; ``children`` only on ``sequence`` and ``f
 
 from __future__ import annotations
 
-import math
 from typing import Annotated, Literal, Union
 
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field
 
-from core.validation import real_number, text
+from core.validation import MAX_NAME_CHARS, MAX_OFFSET_M, frame_name, real_number, text, unit_quaternion
 
 FORMAT = "clarify-bt-tree/1"
-#: Positions further than this from their frame's origin are no tree of ours (metres).
-MAX_OFFSET_M = 5.0
 #: A composite's most children (learned trees have a handful).
 MAX_CHILDREN = 256
 
 
-def _name(value: str) -> str:
-    if not value.strip() or any(c in value for c in "\n\r\t"):
-        raise ValueError(f"expected a frame or object name, got {value[:40]!r}")
-    return value
-
-
 def _quaternion(value: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
-    norm = math.sqrt(sum(v * v for v in value))
-    if not 0.5 <= norm <= 2.0:
-        raise ValueError(f"expected a unit quaternion [x, y, z, w], got one of length {norm:.3g}")
+    unit_quaternion(value)
     return value
 
 
@@ -49,7 +38,7 @@ class TreeModel(BaseModel):
 # The value types (core.validation's checks, run before pydantic's own: no string as a number).
 FiniteFloat = Annotated[float, BeforeValidator(real_number), Field(allow_inf_nan=False)]
 Text = Annotated[str, BeforeValidator(text), Field(max_length=200)]
-Name = Annotated[Text, AfterValidator(_name), Field(max_length=64)]
+Name = Annotated[Text, AfterValidator(frame_name), Field(max_length=MAX_NAME_CHARS)]
 Offset = Annotated[FiniteFloat, Field(ge=-MAX_OFFSET_M, le=MAX_OFFSET_M)]
 Position = Annotated[tuple[Offset, Offset, Offset],
                      Field(description="[x, y, z] in metres in the node's frame")]

@@ -158,7 +158,19 @@ def dump_tree(root: NodeSpec) -> str:
     return yaml.dump({"format": FORMAT, "root": root.to_dict()}, Dumper=_TreeDumper, sort_keys=False, width=100)
 
 
+def check_tree(root: NodeSpec, source: str = "the tree") -> None:
+    """Refuse (:class:`TreeFileError`) a tree that :func:`load_tree` would refuse once written.
+
+    Why: a file is written only when the next command (``run``, ``export``) can read it back.
+    """
+    from bt.tree_schema import TreeFile
+
+    validate_document(TreeFile, {"format": FORMAT, "root": root.to_dict()}, source, TreeFileError)
+
+
 def save_tree(root: NodeSpec, path: str | os.PathLike[str]) -> None:
+    """Write ``root`` atomically, after checking it against the tree schema (the earlier file is kept)."""
+    check_tree(root, f"the tree for {os.fspath(path)}")
     atomic_write_text(path, dump_tree(root))
 
 

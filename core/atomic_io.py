@@ -1,7 +1,9 @@
 """Atomic file writes: a reader (or a crash) sees the old file or the new one, never half of it.
 
 Why: trees, demonstrations and reports are what the user recorded or learned; losing one to an
-interrupted write is not acceptable.
+interrupted write is not acceptable. A write that fails (a full or read-only disk, a quota) leaves
+the earlier file as it was and raises :class:`OutputWriteError`, one line naming the file and the
+reason (exit 2: the place the user chose cannot take the file).
 """
 
 from __future__ import annotations
@@ -10,6 +12,19 @@ import os
 import tempfile
 from collections.abc import Iterable
 from pathlib import Path
+
+from core.errors import BadInputError
+
+
+class OutputWriteError(BadInputError, OSError):
+    """An output file could not be written (ENOSPC, EROFS, EACCES, …); the earlier file is kept.
+
+    Also an ``OSError`` (with the cause's ``errno`` and ``strerror``), so a caller that handles the
+    operating system's errors handles it too.
+    """
+
+    def __str__(self) -> str:  # the one line, not OSError's "[Errno N] strerror"
+        return str(self.args[0]) if self.args else ""
 
 
 def _read_umask() -> int:
@@ -30,6 +45,15 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
 def atomic_write_chunks(path: str | os.PathLike[str], chunks: Iterable[bytes]) -> None:
     """``path`` made of ``chunks`` in order, atomically (a large file need not be in memory at once)."""
     target = Path(path)
+    try:
+        _write(target, chunks)
+    except OSError as exc:
+        error = OutputWriteError(f"cannot write {target}: {exc.strerror or exc}; the earlier file, if any, is kept")
+        error.errno, error.strerror = exc.errno, exc.strerror
+        raise error from exc
+
+
+def _write(target: Path, chunks: Iterable[bytes]) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:

@@ -27,7 +27,8 @@ from core.errors import BadInputError
 from core.inputs import excerpt
 from core.pose import Pose
 from core.safe_yaml import load_yaml_file
-from core.validation import integer, one_line, path_text, real_number, text, unknown_key
+from core.validation import (MAX_NAME_CHARS, frame_name, integer, offset_m, one_line, path_text, real_number,
+                             unit_quaternion, unknown_key)
 
 T = TypeVar("T")
 
@@ -70,8 +71,6 @@ class DemonstrationSet:
 MAX_DEMONSTRATIONS = 1000
 MAX_ACTIONS = 100
 MAX_FRAMES = 64
-#: The longest frame name (characters).
-MAX_NAME_CHARS = 100
 
 
 # -- the two documents, checked by plain code ---------------------------------------------------
@@ -125,10 +124,7 @@ def _mapping(data: object, loc: Loc, fields: Mapping[str, Check], required: tupl
 
 
 def _name(value: object, loc: Loc) -> str:
-    name = _checked(text, value, loc)
-    if not 1 <= len(name) <= MAX_NAME_CHARS:
-        raise _DocumentError(_at(loc), f"expected a name of 1 to {MAX_NAME_CHARS} characters, got {excerpt(name)}")
-    return name
+    return _checked(frame_name, value, loc)
 
 
 def _optional(check: Check) -> Check:
@@ -157,8 +153,8 @@ def _action_type(value: object, loc: Loc) -> str:
     return value
 
 
-def _vectors(size: int) -> Check:
-    """A mapping frame name -> ``size`` finite numbers (a position, or a quaternion)."""
+def _vectors(size: int, number: Callable[[object], float]) -> Check:
+    """A mapping frame name -> ``size`` numbers checked by ``number`` (a position, or a quaternion)."""
 
     def vector(value: object, loc: Loc) -> tuple[float, ...]:
         if not isinstance(value, list | tuple):
@@ -167,7 +163,7 @@ def _vectors(size: int) -> Check:
             raise _DocumentError(_at(loc), f"tuple should have at most {size} items, not {len(value)}, got {excerpt(value)}")
         if len(value) < size:
             raise _DocumentError(_at(loc), f"too few items (item [{len(value)}] is missing)")
-        return tuple(_checked(real_number, item, (*loc, k)) for k, item in enumerate(value))
+        return tuple(_checked(number, item, (*loc, k)) for k, item in enumerate(value))
 
     def vectors(value: object, loc: Loc) -> dict[str, tuple[float, ...]]:
         if not isinstance(value, dict):
@@ -175,9 +171,11 @@ def _vectors(size: int) -> Check:
         _sized(value, loc, "dictionary", 0, MAX_FRAMES)
         checked: dict[str, tuple[float, ...]] = {}
         for frame, given in value.items():
-            if not isinstance(frame, str) or not 1 <= len(frame) <= MAX_NAME_CHARS:
+            try:
+                frame_name(frame)
+            except ValueError:
                 raise _DocumentError(_at(loc), f"{excerpt(frame)} is not a frame name (expected text of 1 to "
-                                         f"{MAX_NAME_CHARS} characters)")
+                                         f"{MAX_NAME_CHARS} characters, no line break)") from None
             checked[frame] = vector(given, (*loc, frame))
         return checked
 
@@ -209,8 +207,8 @@ class ActionFile:
 
     @staticmethod
     def check(data: object) -> ActionFile:
-        return ActionFile(**_mapping(data, (), {"type": _action_type, "vec_pos": _vectors(3),
-                                                "vec_quat": _vectors(4)}, ("type", "vec_pos", "vec_quat")))
+        return ActionFile(**_mapping(data, (), {"type": _action_type, "vec_pos": _vectors(3, offset_m),
+                                                "vec_quat": _vectors(4, real_number)}, ("type", "vec_pos", "vec_quat")))
 
 
 def _read_yaml(path: Path, check: Callable[[object], T]) -> T:
@@ -236,9 +234,10 @@ def load_action(path: Path, frames: Iterable[str]) -> DemonstratedAction:
             raise DemonstrationError(f"{path}: {field_name}: {excerpt(extra[0])} is a frame info.yaml does not list "
                                      f"(frames: {', '.join(wanted)})")
     for frame in wanted:
-        quat = np.array(data.vec_quat[frame])
-        if np.linalg.norm(quat) < 1e-6:
-            raise DemonstrationError(f"{path}: vec_quat.{frame}: has zero length; expected a unit quaternion")
+        try:
+            quat = np.array(unit_quaternion(data.vec_quat[frame]))
+        except ValueError as exc:
+            raise DemonstrationError(f"{path}: vec_quat.{frame}: {exc}") from None
         poses[frame] = Pose(np.array(data.vec_pos[frame]), quat)
     return DemonstratedAction(data.type, poses, str(path))
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 import stat
+from collections.abc import Iterable
 from pathlib import Path
 
 from core.errors import BadInputError
@@ -189,3 +190,66 @@ def check_output_dir(path: str | os.PathLike[str], what: str, force: bool = Fals
     except OSError as exc:
         raise error(f"{name}: cannot write the {what} there ({exc.__class__.__name__})") from exc
     _require_writable_folder(name, ancestor, what, error)
+
+
+#: A place a command reads or writes, as it names it on the command line: (``"--report"``, path).
+NamedPath = tuple[str, str | None]
+
+
+def _resolved(path: str) -> Path:
+    try:
+        return Path(path).resolve()
+    except (OSError, RuntimeError):  # a symlink loop: compare as written
+        return Path(os.path.abspath(path))
+
+
+def _same_place(a: str, b: str) -> bool:
+    """Two paths that name one file: the same resolved path, or (hard links, bind mounts) the same inode."""
+    if _resolved(a) == _resolved(b):
+        return True
+    try:
+        return os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def _inside(path: str, folder: str) -> bool:
+    inner, outer = _resolved(path), _resolved(folder)
+    return inner == outer or outer in inner.parents
+
+
+def check_outputs_apart(outputs: Iterable[NamedPath], inputs: Iterable[NamedPath] = (),
+                        input_folders: Iterable[NamedPath] = (), output_folders: Iterable[NamedPath] = (),
+                        error: type[BadInputError] = BadInputError) -> None:
+    """Refuse, before any work, an output that would replace an input or another output.
+
+    Why: ``run --report tree.yaml`` used to overwrite the tree it had just run, and ``--render``
+    onto the ``--report`` path kept only one of them. An output file may not be an input file, lie
+    in an input folder (``learn -o DEMOS/info.yaml``), or be another output; an output folder
+    (replaced whole) may not hold an input. Paths are compared resolved, and as files (samefile).
+    """
+    files = [(name, os.fspath(p)) for name, p in outputs if p is not None and os.fspath(p)]
+    read = [(name, os.fspath(p)) for name, p in inputs if p is not None and os.fspath(p)]
+    read_folders = [(name, os.fspath(p)) for name, p in input_folders if p is not None and os.fspath(p)]
+    folders = [(name, os.fspath(p)) for name, p in output_folders if p is not None and os.fspath(p)]
+    for k, (name, path) in enumerate(files):
+        for in_name, in_path in read:
+            if _same_place(path, in_path):
+                raise error(f"{name} {path}: is the {in_name} file this command reads; an output never "
+                            "replaces an input (choose another name)")
+        for in_name, folder in read_folders:
+            if _inside(path, folder):
+                raise error(f"{name} {path}: lies in {folder}, the {in_name} folder this command reads; "
+                            "write it elsewhere")
+        for other_name, other in files[:k]:
+            if _same_place(path, other):
+                raise error(f"{name} {path}: is also the {other_name} output; give each output its own name")
+    for name, folder in folders:
+        for in_name, in_path in [*read, *read_folders]:
+            if _inside(in_path, folder):
+                raise error(f"{name} {folder}: holds {in_path}, the {in_name} this command reads, and would "
+                            "be replaced; choose another folder")
+        for out_name, path in files:
+            if _inside(path, folder):
+                raise error(f"{out_name} {path}: lies in {folder}, the {name} folder this command replaces; "
+                            "write it elsewhere")

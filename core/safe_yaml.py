@@ -9,7 +9,10 @@ anchors, aliases or merge keys, so they are refused outright:
 - an alias (``*name``) or a merge key (``<<``) is an error naming its line;
 - a mapping that repeats a key is an error naming the key and both lines;
 - nesting deeper than :data:`MAX_DEPTH` mappings and lists is an error (our deepest real file, a
-  learned tree, nests about 20 deep; the loader's own recursion stays far below Python's limit).
+  learned tree, nests about 20 deep; the loader's own recursion stays far below Python's limit);
+- an integer written with more than :data:`MAX_INT_DIGITS` characters is an error naming its line:
+  Python refuses to convert (or print) one of over 4300 digits. A shorter one is loaded, and the
+  schema then says which field is out of range.
 
 :func:`load_yaml_file` adds the rules of :mod:`core.inputs` (regular file, size cap). Errors are
 :class:`YamlError` (a :class:`core.errors.BadInputError`, exit 2) or the caller's subclass, one
@@ -28,6 +31,9 @@ from core.inputs import excerpt, read_input_text
 
 #: The deepest nesting of mappings and lists a file may have.
 MAX_DEPTH = 64
+#: The longest integer a file may write (characters, sign and underscores included): below Python's
+#: own limit on converting text to int (``sys.int_info.default_max_str_digits``, 4300).
+MAX_INT_DIGITS = 4000
 
 
 class YamlError(BadInputError, ValueError):
@@ -67,6 +73,13 @@ class _StrictLoader(yaml.SafeLoader):
             finally:
                 self._depth -= 1
         return super().compose_node(parent, index)
+
+    def construct_yaml_int(self, node: yaml.ScalarNode) -> int:
+        text = str(node.value)
+        if len(text) > MAX_INT_DIGITS:
+            raise _RefusedError(node.start_mark.line + 1,
+                                f"an integer of {len(text)} characters; at most {MAX_INT_DIGITS} are accepted")
+        return int(super().construct_yaml_int(node))  # type: ignore[no-untyped-call]
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
         seen: dict[Any, int] = {}
@@ -112,6 +125,9 @@ def load_yaml(text: str, source: str, error: type[BadInputError] = YamlError, ma
         raise error(f"{source}: nested too deeply") from None
     finally:
         loader.dispose()
+
+
+_StrictLoader.add_constructor("tag:yaml.org,2002:int", _StrictLoader.construct_yaml_int)
 
 
 def load_yaml_file(path: str | os.PathLike[str], what: str, error: type[BadInputError] = YamlError,

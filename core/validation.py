@@ -72,6 +72,46 @@ def flag(value: object) -> bool:
     return value
 
 
+# -- limits that demonstrations and trees share -------------------------------------------------
+# Why shared: a tree is learned from demonstrations, so a value its file would refuse must already be
+# refused in the demonstration it came from (one limit per field, used by both formats).
+
+#: A frame or object name's most characters.
+MAX_NAME_CHARS = 64
+#: A position's furthest offset from its frame's origin on any axis (metres): a table-top robot's
+#: end effector is within a metre or two of every object.
+MAX_OFFSET_M = 5.0
+#: A quaternion whose length is in this range is a unit quaternion written with few digits.
+UNIT_QUATERNION_NORM = (0.5, 2.0)
+
+
+def frame_name(value: object) -> str:
+    """A frame or object name: text of 1 to :data:`MAX_NAME_CHARS` characters, no line break or tab."""
+    name = text(value)
+    if not 1 <= len(name) <= MAX_NAME_CHARS:
+        raise ValueError(f"expected a name of 1 to {MAX_NAME_CHARS} characters, got {excerpt(name)}")
+    if not name.strip() or any(c in name for c in "\n\r\t"):
+        raise ValueError(f"expected a frame or object name, got {excerpt(name)}")
+    return name
+
+
+def offset_m(value: object) -> float:
+    """A coordinate in metres within :data:`MAX_OFFSET_M` of its frame's origin."""
+    number = real_number(value)
+    if not -MAX_OFFSET_M <= number <= MAX_OFFSET_M:
+        raise ValueError(f"expected metres in [-{MAX_OFFSET_M:g}, {MAX_OFFSET_M:g}], got {excerpt(value)}")
+    return number
+
+
+def unit_quaternion(values: Sequence[float]) -> tuple[float, ...]:
+    """Four finite numbers of about unit length (``math.hypot``: no overflow for huge components)."""
+    norm = math.hypot(*values)
+    low, high = UNIT_QUATERNION_NORM
+    if not low <= norm <= high:
+        raise ValueError(f"expected a unit quaternion [x, y, z, w], got one of length {norm:.3g}")
+    return tuple(values)
+
+
 # -- paths and messages -------------------------------------------------------------------------
 
 _PLAIN_KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_ .-]{0,60}")

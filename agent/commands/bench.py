@@ -44,7 +44,7 @@ import numpy as np
 from agent.commands import options
 from core.atomic_io import atomic_write_text
 from core.errors import BadInputError
-from core.inputs import check_output_file
+from core.inputs import check_output_file, check_outputs_apart
 
 EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
 USER_AXIS = ("sim", "sim-voice")
@@ -213,6 +213,7 @@ def handle(args: argparse.Namespace) -> int:
     for path, what in ((args.json, "benchmark JSON"), (args.plot, "plot")):
         if path is not None:
             check_output_file(path, what)
+    check_outputs_apart([("--json", args.json), ("--plot", args.plot)])
     experiments = _axis(args.experiment, EXPERIMENT_AXIS, "experiment")
     users = _axis(args.user, USER_AXIS, "user")
     policies = _axis(args.policy, POLICY_AXIS, "policy")

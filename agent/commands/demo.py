@@ -70,7 +70,7 @@ def handle(args: argparse.Namespace) -> int:
         for name in names:
             experiment = EXPERIMENTS[name]
             try:
-                scene = Scene.from_dict(experiment.scene, f"<experiment {name}>")
+                scene = Scene.from_dict(experiment.scene, f"<experiment {name}>", view=run_settings.view())
             except SceneError as exc:  # a built-in scene must be valid: this is a bug, say so plainly
                 raise BadInputError(f"built-in experiment {name}: {exc}") from exc
             subtree = "with" if experiment.disambiguation else "WITHOUT"

@@ -5,9 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from core.errors import BadInputError
 from core.atomic_io import atomic_write_text
-from core.inputs import check_output_file
+from core.inputs import check_output_file, check_outputs_apart
 from bt.export import EXPORT_FORMATS, export_tree
 from bt.tree_spec import load_tree
 
@@ -28,13 +27,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.output is not None:
         check_output_file(args.output, "exported tree")
+        check_outputs_apart([("-o", args.output)], inputs=[("TREE", args.tree)])
     tree = load_tree(args.tree)
     text = export_tree(tree, args.format)
     if args.output:
-        try:
-            atomic_write_text(args.output, text)
-        except OSError as exc:
-            raise BadInputError(f"cannot write {args.output}: {exc.strerror or exc}") from exc
+        atomic_write_text(args.output, text)
     else:
         sys.stdout.write(text)
     return 0

@@ -9,7 +9,7 @@ import argparse
 
 from agent.commands import options
 from core.errors import BadInputError
-from core.inputs import check_output_file
+from core.inputs import check_output_file, check_outputs_apart
 from core.demonstrations import load_demonstrations
 from bt.learning import FrameOptions, LearningOptions, PlanningError, learn_tree
 from bt.tree_spec import ascii_tree, save_tree
@@ -37,17 +37,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     check_output_file(args.output, "tree")
     if args.render is not None:
+        from bt.render import check_render_path
+
         check_output_file(args.render, "rendering")
+        check_render_path(args.render)
+    check_outputs_apart([("-o", args.output), ("--render", args.render)],
+                        input_folders=[("DEMOS_DIR", args.demos_dir)])
     try:
         demo_set = load_demonstrations(args.demos_dir)
         options = LearningOptions(frames=FrameOptions(eps_m=args.eps, tolerance=args.tolerance))
         task = learn_tree(demo_set, disambiguation=not args.no_disambiguation, options=options)
     except PlanningError as exc:  # the demonstrations do not reach their own goal: bad input too
         raise BadInputError(f"cannot build a tree from {args.demos_dir}: {exc}") from exc
-    try:
-        save_tree(task.tree, args.output)
-    except OSError as exc:
-        raise BadInputError(f"cannot write {args.output}: {exc.strerror or exc}") from exc
+    save_tree(task.tree, args.output)  # checked against the tree schema first; the earlier file kept on failure
     print(ascii_tree(task.tree))
     print()
     print(task.describe())

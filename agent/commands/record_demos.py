@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 from agent.commands import options
 from core.demonstrations import DemonstrationSet
 from core.errors import BadInputError, TaskFailedError
-from core.inputs import check_output_dir
+from core.inputs import check_output_dir, check_outputs_apart
 from core.robot import SkillError
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when recording starts
@@ -58,6 +58,7 @@ def run(args: argparse.Namespace) -> int:
     from sim.scene import demonstration_scene, load_scene
 
     check_output_dir(args.output, "demonstrations", force=args.force)
+    check_outputs_apart([], inputs=[("--scene", args.scene)], output_folders=[("-o", args.output)])
     if args.object.replace("_", " ").strip().lower() == args.target.replace("_", " ").strip().lower():
         raise BadInputError(f"--object and --target are both {args.object!r}; the object goes into something else")
     args.robot_model = args.robot_model or ("yumi" if args.gui else "primitive")

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, TextIO
 
 from agent.commands import options
 from core.errors import BadInputError, TaskFailedError
-from core.inputs import check_output_file
+from core.inputs import check_output_file, check_outputs_apart
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
 
@@ -67,18 +67,32 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 
 
 def check_run_inputs(args: argparse.Namespace) -> None:
-    """Before any work: the output paths can be written and the answers file can be replayed.
+    """Before any work: the outputs can be written, none replaces an input or another output, and the
+    answers file can be replayed.
 
     (Numeric options are checked by their argparse types, :mod:`agent.commands.options`.)
     """
+    render = getattr(args, "render", None)
     if args.report is not None:
         check_output_file(args.report, "report")
-    if getattr(args, "render", None) is not None:
-        check_output_file(args.render, "rendering")
-    if args.answers is not None:
-        from agent.users.answers import read_answers
+    if render is not None:
+        from bt.render import check_render_path
 
-        read_answers(args.answers)
+        check_output_file(render, "rendering")
+        check_render_path(render)
+    if args.save_audio is not None:
+        check_output_file(args.save_audio, "conversation WAV")
+    recordings: list[str] = []
+    if args.answers is not None:
+        from agent.users.answers import is_wav_line, read_answers
+
+        recordings = [line for line in read_answers(args.answers) if is_wav_line(line)]
+    check_outputs_apart(
+        outputs=[("--report", args.report), ("--render", render), ("--save-audio", args.save_audio)],
+        inputs=[("--tree", getattr(args, "tree", None)), ("--scene", getattr(args, "scene", None)),
+                ("--answers", args.answers), *(("--answers recording", wav) for wav in recordings)],
+        input_folders=[("--detector-checkpoint", args.detector_checkpoint), ("--vosk-model", args.vosk_model)],
+        output_folders=[("--demos-dir", getattr(args, "demos_dir", None))])
 
 
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:

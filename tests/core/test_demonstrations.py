@@ -41,7 +41,7 @@ def test_a_good_action_loads(tmp_path: Path) -> None:
     ("type: pick\nvec_pos: {banana: [0, .nan, 0]}", "vec_pos.banana[1]: expected a finite number, got nan"),
     ("type: pick\nvec_pos: {banana: [0, true, 0]}", "vec_pos.banana[1]: expected a number, got True"),
     ("type: pick\nvec_pos: {banana: zero}", "vec_pos.banana: expected a list, got 'zero'"),
-    ("type: pick\nvec_pos: {5: [0, 0, 0]}", "vec_pos: 5 is not a frame name (expected text of 1 to 100 characters)"),
+    ("type: pick\nvec_pos: {5: [0, 0, 0]}", "vec_pos: 5 is not a frame name (expected text of 1 to 64 characters, no line break)"),
     ("type: pick\nvec_pos: {}", "top level: missing key 'vec_quat'"),
 ])
 def test_each_problem_is_one_line_with_its_path(tmp_path: Path, text: str, expected: str) -> None:
