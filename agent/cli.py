@@ -10,8 +10,12 @@ import argparse
 import importlib
 import logging
 import os
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from types import FrameType
 
 from agent.commands import COMMAND_MODULES
 from agent.commands.options import OneLineParser
@@ -40,6 +44,41 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Signals that end a command as Ctrl-C does: ``kill`` (SIGTERM), a closed terminal (SIGHUP).
+ENDING_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+
+
+@contextmanager
+def _ending_signals_as_interrupt(received: list[int]) -> Iterator[None]:
+    """While the command runs, SIGTERM and SIGHUP act as SIGINT, so the cleanup Ctrl-C gets runs for them too.
+
+    Why SIGINT itself: every command already ends well on it (asyncio cancels its tasks, the ``finally``
+    blocks remove staging and temporary folders, atomic writes keep the earlier file), while the default
+    action of SIGTERM and SIGHUP kills the process where it stands. ``received`` gets the signal's number,
+    for the exit status (128 + N).
+    """
+    if threading.current_thread() is not threading.main_thread():  # signal handlers belong to the main thread
+        yield
+        return
+
+    def forward(signum: int, frame: FrameType | None) -> None:
+        received.append(signum)
+        on_interrupt = signal.getsignal(signal.SIGINT)
+        if callable(on_interrupt):  # Python's default_int_handler, or asyncio's (it cancels the main task)
+            on_interrupt(signal.SIGINT, frame)
+            return
+        raise KeyboardInterrupt  # SIGINT ignored (a background job) or default: end all the same
+
+    previous: dict[int, Callable[[int, FrameType | None], object] | int | None] = {}
+    for number in ENDING_SIGNALS:
+        previous[number] = signal.signal(number, forward)
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler if handler is not None else signal.SIG_DFL)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
@@ -53,11 +92,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
+    received: list[int] = []
     try:
-        status = int(args.handler(args) or 0)
+        with _ending_signals_as_interrupt(received):
+            status = int(args.handler(args) or 0)
     except KeyboardInterrupt:
-        print(f"clarify-bt {args.command}: interrupted", file=sys.stderr)
-        status = 130
+        number = received[0] if received else signal.SIGINT
+        how = "interrupted" if number == signal.SIGINT else f"ended by {signal.Signals(number).name}"
+        try:
+            print(f"clarify-bt {args.command}: {how}", file=sys.stderr)
+        except OSError:  # SIGHUP: the terminal may be gone
+            pass
+        status = 128 + number
     except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, not a traceback
         status = exit_status_of(exc)
         if status != EXIT_INTERNAL_ERROR:  # the contract: one line, however the message was made
