@@ -8,6 +8,7 @@ must read as one clear sentence with a hint, never as a traceback from scipy, vo
     │   ├── AudioFileError         a WAV file is unusable
     │   │   ├── NotWavError        not a RIFF/WAVE file at all
     │   │   ├── CorruptWavError    a WAV header or data chunk that cannot be decoded (or truncated)
+    │   │   ├── AudioTooLongError  longer than its use allows (an answer, a file to transcribe)
     │   │   └── EmptyAudioError    a valid file with no samples
     │   └── AudioDeviceError       no microphone or speaker, or PortAudio failed
     ├── RecognizerError            a speech-to-text engine cannot be used
@@ -38,6 +39,10 @@ class NotWavError(AudioFileError):
 
 class CorruptWavError(AudioFileError):
     """The WAV header or data cannot be decoded."""
+
+
+class AudioTooLongError(AudioFileError):
+    """The recording lasts longer than its use allows; found from the header, before decoding."""
 
 
 class EmptyAudioError(AudioFileError):

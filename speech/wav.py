@@ -24,7 +24,7 @@ from scipy.io import wavfile
 from scipy.signal import resample_poly
 
 from core.atomic_io import atomic_write_bytes
-from speech.errors import CorruptWavError, EmptyAudioError, NotWavError
+from speech.errors import AudioTooLongError, CorruptWavError, EmptyAudioError, NotWavError
 
 log = logging.getLogger(__name__)
 
@@ -89,6 +89,12 @@ MAX_CHANNELS = 8
 #: Bytes of a WAV file read at most (about 6 minutes of 44.1 kHz stereo 16-bit).
 MAX_WAV_BYTES = 64 << 20
 _HEADER_BYTES = 1 << 16
+#: The encodings the decoder reads (the fmt chunk's format tag): integer PCM and IEEE float.
+#: A-law (6) and mu-law (7) headers are valid RIFF, but scipy cannot decode them.
+WAVE_FORMAT_PCM = 1
+WAVE_FORMAT_IEEE_FLOAT = 3
+WAVE_FORMAT_EXTENSIBLE = 0xFFFE
+_FORMAT_NAMES = {2: "ADPCM", 6: "A-law", 7: "mu-law", 0x11: "IMA ADPCM", 0x55: "MP3"}
 
 
 @dataclass(frozen=True)
@@ -99,6 +105,23 @@ class WavHeader:
     channels: int
     bits: int
     data_bytes: int
+
+    @property
+    def duration_s(self) -> float:
+        """The recording's length as its header declares it."""
+        return self.data_bytes / float(self.rate_hz * self.channels * (self.bits // 8))
+
+
+def _check_encoding(path: Path, tag: int, bits: int, head: bytes, body: int, size: int, endian: str) -> None:
+    """Refuse an encoding the decoder cannot read, before the run rather than in the middle of it."""
+    if tag == WAVE_FORMAT_EXTENSIBLE and size >= 40 and body + 26 <= len(head):
+        tag = struct.unpack(endian + "H", head[body + 24:body + 26])[0]  # the sub-format GUID's first field
+    if tag not in (WAVE_FORMAT_PCM, WAVE_FORMAT_IEEE_FLOAT):
+        name = _FORMAT_NAMES.get(tag, f"format {tag}")
+        raise CorruptWavError(f"{path}: WAV encoded as {name}, which is not read; expected PCM or float samples "
+                              "(convert it, e.g. sox in.wav -e signed-integer out.wav)")
+    if tag == WAVE_FORMAT_IEEE_FLOAT and bits not in (32, 64):
+        raise CorruptWavError(f"{path}: WAV header says {bits}-bit float samples, expected 32 or 64")
 
 
 def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
@@ -122,7 +145,7 @@ def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
         if chunk == b"fmt ":
             if size < 16 or body + 16 > len(head):
                 raise CorruptWavError(f"{path}: corrupt WAV: its fmt chunk has {size} bytes, expected at least 16")
-            _, channels, rate, _, _, bits = struct.unpack(endian + "HHIIHH", head[body:body + 16])
+            tag, channels, rate, _, _, bits = struct.unpack(endian + "HHIIHH", head[body:body + 16])
             if not 1 <= channels <= MAX_CHANNELS:
                 raise CorruptWavError(f"{path}: WAV header says {channels} channels, expected 1 to {MAX_CHANNELS}")
             if not MIN_RATE_HZ <= rate <= MAX_RATE_HZ:
@@ -130,6 +153,7 @@ def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
                                       f"{MIN_RATE_HZ} to {MAX_RATE_HZ} Hz")
             if bits not in (8, 16, 24, 32, 64):
                 raise CorruptWavError(f"{path}: WAV header says {bits} bits per sample, expected 8, 16, 24, 32 or 64")
+            _check_encoding(path, tag, bits, head, body, size, endian)
             fmt = (rate, channels, bits)
         elif chunk == b"data":
             if fmt is None:
@@ -149,31 +173,34 @@ def check_wav_header(path: Path, head: bytes, file_bytes: int) -> WavHeader:
     raise CorruptWavError(f"{path}: corrupt WAV: no data chunk")
 
 
-def read_wav_info(path: str | os.PathLike[str], header_only: bool = False) -> tuple[np.ndarray, int, WavInfo]:
+def read_wav_info(path: str | os.PathLike[str], header_only: bool = False,
+                  max_duration_s: float | None = None) -> tuple[np.ndarray, int, WavInfo]:
     """Read a WAV as stored: (samples, rate in Hz, info). Raises :class:`AudioFileError` subtypes.
 
-    Only a regular file of at most :data:`MAX_WAV_BYTES` is read (:mod:`core.inputs`), and its
-    header is checked (:func:`check_wav_header`) before scipy decodes it. ``header_only`` stops
-    after the check (samples empty), for checking answers files before a run.
+    The header is read first (the file's first 64 KiB) and checked (:func:`check_wav_header`): a
+    recording longer than ``max_duration_s`` is refused from it, before the rest is read. Then only
+    a regular file of at most :data:`MAX_WAV_BYTES` is read (:mod:`core.inputs`) and decoded, and
+    NaN or infinite samples are refused. ``header_only`` stops after the header (samples empty).
     """
-    p = Path(path)
-    if header_only:
-        from core.inputs import check_regular_file
+    from core.inputs import check_regular_file, read_input_bytes
 
-        info_stat = check_regular_file(p, "WAV", NotWavError)
-        try:
-            with open(p, "rb", buffering=0) as handle:  # a regular file: open cannot block
-                head = handle.read(_HEADER_BYTES)
-        except OSError as exc:
-            raise CorruptWavError(f"{p}: cannot read: {exc.strerror or exc}") from exc
-        header = check_wav_header(p, head, info_stat.st_size)
+    p = Path(path)
+    info_stat = check_regular_file(p, "WAV", NotWavError)
+    try:
+        with open(p, "rb", buffering=0) as handle:  # a regular file: open cannot block
+            head = handle.read(_HEADER_BYTES)
+    except OSError as exc:
+        raise CorruptWavError(f"{p}: cannot read: {exc.strerror or exc}") from exc
+    header = check_wav_header(p, head, info_stat.st_size)
+    if max_duration_s is not None and header.duration_s > max_duration_s:
+        raise AudioTooLongError(f"{p}: a recording of {header.duration_s:.1f} s, longer than the "
+                                f"{max_duration_s:g} s accepted here")
+    if header_only:
         frames = header.data_bytes // max(1, header.channels * header.bits // 8)
         return (np.zeros(0, np.int16), header.rate_hz,
                 WavInfo(header.rate_hz, header.channels, header.bits // 8, frames / header.rate_hz))
-    from core.inputs import read_input_bytes
-
     data = read_input_bytes(p, "WAV", max_bytes=MAX_WAV_BYTES, error=NotWavError)
-    check_wav_header(p, data[:_HEADER_BYTES], len(data))
+    check_wav_header(p, data[:_HEADER_BYTES], len(data))  # again: the file may have changed since
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error")  # scipy only *warns* on a truncated data chunk
@@ -188,14 +215,17 @@ def read_wav_info(path: str | os.PathLike[str], header_only: bool = False) -> tu
     frames = int(samples.shape[0])
     if frames == 0 or rate <= 0:
         raise EmptyAudioError(f"{p}: WAV holds no audio samples")
+    if np.issubdtype(samples.dtype, np.floating) and not np.isfinite(samples).all():
+        bad = int(np.count_nonzero(~np.isfinite(samples)))
+        raise CorruptWavError(f"{p}: WAV holds {bad} NaN or infinite samples; expected finite float samples")
     info = WavInfo(rate_hz=int(rate), channels=channels, sample_width_bytes=int(samples.dtype.itemsize),
                    duration_s=frames / float(rate))
     return samples, int(rate), info
 
 
-def read_wav(path: str | os.PathLike[str]) -> np.ndarray:
-    """Read any PCM/float WAV and return it as 16 kHz mono ``int16``."""
-    samples, rate, info = read_wav_info(path)
+def read_wav(path: str | os.PathLike[str], max_duration_s: float | None = None) -> np.ndarray:
+    """Read any PCM/float WAV of at most ``max_duration_s`` and return it as 16 kHz mono ``int16``."""
+    samples, rate, info = read_wav_info(path, max_duration_s=max_duration_s)
     audio = to_mono16k(samples, rate)
     log.debug("read %s: %d Hz x%d %d-byte -> %.2f s at 16 kHz", path, info.rate_hz, info.channels,
               info.sample_width_bytes, duration_s(audio))

@@ -9,7 +9,8 @@ place answers are understood). ``--json`` prints one object per file per line:
 opinion, :mod:`speech.recognizers.second_opinion`), ``whisper-veto`` when that second opinion dropped the
 engine's one-word answer, or null when nothing was taken), ``rejected`` (speech was heard but no answer in it) and ``alternatives`` (every pass's
 n-best: ``{"text", "confidence", "pass", "answer"}``), so a user can see why an answer was not
-taken. A bad WAV stops with one line and exit status 2 before anything is decoded.
+taken. A bad WAV, or one longer than :data:`MAX_TRANSCRIBE_S`, stops with one line and exit status 2
+before anything is decoded (its header says so).
 """
 
 from __future__ import annotations
@@ -19,6 +20,9 @@ import asyncio
 import json
 import os
 
+#: The longest file transcribed (seconds): a file is decoded whole, and ten minutes of 16 kHz audio
+#: already take a recogniser minutes.
+MAX_TRANSCRIBE_S = 600.0
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -60,9 +64,11 @@ async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
 
 def run(args: argparse.Namespace) -> int:
     from speech.recognizers.base import how_decided
-    from speech.wav import read_wav
+    from speech.wav import read_wav, read_wav_info
 
-    audios = [(path, read_wav(os.fspath(path))) for path in args.wavs]
+    for path in args.wavs:  # every header first: a bad or long last file costs no decoding of the others
+        read_wav_info(os.fspath(path), header_only=True, max_duration_s=MAX_TRANSCRIBE_S)
+    audios = [(path, read_wav(os.fspath(path), MAX_TRANSCRIBE_S)) for path in args.wavs]
     rows = asyncio.run(_transcribe(args, audios))
     for row in rows:
         if args.json:

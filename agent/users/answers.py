@@ -7,8 +7,10 @@ line is text once the file is decoded, so a schema would check nothing the lengt
 
 Rules: a regular UTF-8 text file of at most 1 MiB and :data:`MAX_ANSWERS` lines; blank lines are
 silence, ``#`` starts a comment line; an answer is at most :data:`MAX_ANSWER_CHARS` characters; a
-line ending in ``.wav`` is a recording (relative to the answers file's folder), and its header is
-checked now (:func:`speech.wav.read_wav_info`).
+line ending in ``.wav`` is a recording (relative to the answers file's folder) of at most
+:data:`MAX_ANSWER_S` seconds (from its header, before it is read), and it is decoded now
+(:func:`speech.wav.read_wav_info`): an encoding the decoder cannot read or a NaN sample is refused
+here, not in the middle of the run.
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ from core.inputs import read_input_text
 
 MAX_ANSWERS = 1000
 MAX_ANSWER_CHARS = 200
+#: The longest spoken answer (seconds): "yes, the one on the left" takes two.
+MAX_ANSWER_S = 30.0
 
 
 class AnswersFileError(BadInputError, ValueError):
@@ -53,7 +57,7 @@ def read_answers(path: str | os.PathLike[str]) -> list[str]:
         if is_wav_line(line):
             wav = Path(line) if Path(line).is_absolute() else base / line
             try:
-                read_wav_info(wav, header_only=True)
+                read_wav_info(wav, max_duration_s=MAX_ANSWER_S)
             except AudioFileError as exc:
                 raise AnswersFileError(f"{name}: line {number}: {exc}") from exc
             line = str(wav)

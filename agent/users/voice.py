@@ -27,6 +27,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from agent.disambiguation import intents
+from agent.users.answers import MAX_ANSWER_S
 from agent.disambiguation.channel import (
     ChannelClosedError,
     Heard,
@@ -178,7 +179,7 @@ class ReplayChannel:
             if _is_wav_line(line):  # checked whole here: the run replays it later
                 path = Path(line) if Path(line).is_absolute() else base / line
                 try:
-                    read_wav_info(path)
+                    read_wav_info(path, max_duration_s=MAX_ANSWER_S)
                 except AudioFileError as exc:
                     raise ChannelSetupError(f"answer {number}: {exc}") from exc
                 if stt is None:
@@ -228,7 +229,7 @@ class ReplayChannel:
         if not _is_wav_line(line):
             return Heard(text=line, confidence=1.0, source="answers")
         assert self._stt is not None  # checked in __init__
-        audio = await asyncio.to_thread(read_wav, line)
+        audio = await asyncio.to_thread(read_wav, line, MAX_ANSWER_S)
         recognition = await self._stt.transcribe(audio, expected_phrases(question))
         await self._clock.sleep(duration_s(audio))
         return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=duration_s(audio),
