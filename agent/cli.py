@@ -69,14 +69,14 @@ def _ending_signals_as_interrupt(received: list[int]) -> Iterator[None]:
             return
         raise KeyboardInterrupt  # SIGINT ignored (a background job) or default: end all the same
 
-    previous: dict[int, Callable[[int, FrameType | None], object] | int | None] = {}
-    for number in ENDING_SIGNALS:
-        previous[number] = signal.signal(number, forward)
+    previous: dict[signal.Signals, Callable[[int, FrameType | None], object] | int | None] = {}
+    for ending in ENDING_SIGNALS:
+        previous[ending] = signal.signal(ending, forward)
     try:
         yield
     finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler if handler is not None else signal.SIG_DFL)
+        for ending, handler in previous.items():
+            signal.signal(ending, handler if handler is not None else signal.SIG_DFL)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -97,7 +97,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         with _ending_signals_as_interrupt(received):
             status = int(args.handler(args) or 0)
     except KeyboardInterrupt:
-        number = received[0] if received else signal.SIGINT
+        number = received[0] if received else int(signal.SIGINT)
         how = "interrupted" if number == signal.SIGINT else f"ended by {signal.Signals(number).name}"
         try:
             print(f"clarify-bt {args.command}: {how}", file=sys.stderr)

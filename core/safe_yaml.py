@@ -79,7 +79,7 @@ class _StrictLoader(yaml.SafeLoader):
         if len(text) > MAX_INT_DIGITS:
             raise _RefusedError(node.start_mark.line + 1,
                                 f"an integer of {len(text)} characters; at most {MAX_INT_DIGITS} are accepted")
-        return int(super().construct_yaml_int(node))  # type: ignore[no-untyped-call]
+        return int(super().construct_yaml_int(node))
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
         seen: dict[Any, int] = {}

@@ -169,3 +169,14 @@ def test_every_reachable_placement_is_seen_on_a_fine_walk() -> None:
     walked, seen, unseen = banana[0] + others[0], banana[1] + others[1], banana[2] + others[2]
     print(f"\n{walked} placements on the table walked, {seen} seen, {len(unseen)} reachable but unseen")
     assert seen > 800 and unseen == [], unseen[:5]
+
+
+def test_the_check_sees_the_scene_with_the_runs_robot_model() -> None:
+    """A banana the YuMi's camera sees is hidden by the primitive robot's arm: refused for that model only."""
+    scene = Scene.from_dict({"objects": [
+        {"category": "banana", "position": [0.30, -0.47]},
+        {"category": "banana", "position": [0.48, -0.47], "intended": True},
+        {"category": "bowl", "position": [0.52, 0.0]}]}, check_reach=False, check_view=False)
+    check_in_view(scene, ViewSettings(robot_model="yumi"))
+    with pytest.raises(SceneError, match=r"obj0 \(banana\) at \(0.300, -0.470\) is barely in the camera's view"):
+        check_in_view(scene, ViewSettings(robot_model="primitive"))
