@@ -90,9 +90,10 @@ class RunSettings:
         return "full" if self.gui else DEFAULT_ROBOT_VISUAL
 
     def view(self) -> ViewSettings:
-        """How this run's camera sees the scene, for the scene check made before it starts."""
+        """How this run's camera sees the scene, for the scene check made before it starts (the check's
+        pixel threshold is twice the detector's: sim.visibility.MIN_VISIBLE_PIXELS)."""
         return ViewSettings(robot_model=self.robot_model, camera_size=self.camera_size,
-                            min_pixels=2 * SegmentationDetector().min_pixels, robot_visual=self.robot_visual)
+                            robot_visual=self.robot_visual)
 
 
 #: Builds the person's channel once the world exists; gets ``is_intended(instance_name) -> bool``.

@@ -22,7 +22,6 @@ Both are slow (``-m slow``); each prints its figures.
 from __future__ import annotations
 
 import asyncio
-import itertools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -51,7 +50,7 @@ EDGE_BAND_M = 0.12
 WORK_X_M, WORK_Y_M = (0.25, 0.62), (-0.50, 0.50)
 ROBOT_MODELS = ("yumi", "primitive")
 SIDES = {"front": [1.2, 0.0], "left": [0.45, 1.0], "right": [0.45, -1.0]}
-#: Whole runs per combination of robot model, detection noise and side (2 x 2 x 3 combinations).
+#: Whole runs per combination of detection noise and side (2 x 3), for each robot model.
 RUNS_PER_COMBINATION = 1
 CATEGORIES = ("banana", "banana", "bowl")
 
@@ -97,25 +96,28 @@ class Sweep:
     not_detected: list[str] = field(default_factory=list)
 
 
-@pytest.fixture(scope="module")
-def sweep() -> Sweep:
-    rng = np.random.default_rng(26)
+def _sweep(seed: int, placements: int, edge_every: int, enough_for_both: int | None = None) -> Sweep:
+    """Judge ``placements`` drawn placements (every ``edge_every``-th at an edge) as each model's run would.
+
+    ``enough_for_both``: stop once that many are accepted for both models (a sample for whole runs).
+    """
+    rng = np.random.default_rng(seed)
     result = Sweep()
-    bodies: list[tuple[dict[str, Any], Scene]] = []
-    while len(bodies) < PLACEMENTS:
-        body = _placement(rng, at_edge=len(bodies) % 2 == 1)
-        result.draws += 1
-        try:
-            bodies.append((body, _scene(body)))
-        except SceneError:
-            continue
-    result.placements, result.at_edge = len(bodies), PLACEMENTS // 2
     first = _scene({"objects": [{"category": c, "position": [0.3 + 0.2 * k, 0.1 * k]} for k, c in enumerate(CATEGORIES)]})
     checkers = {m: ViewChecker(first, RunSettings(robot_model=m).view()) for m in ROBOT_MODELS}
     reach = ReachChecker()
     detector = SegmentationDetector()  # the run's detector without noise (agent.simulation.make_detector)
     try:
-        for k, (body, scene) in enumerate(bodies):
+        while result.placements < placements:
+            at_edge = result.placements % edge_every == edge_every - 1
+            body = _placement(rng, at_edge)
+            result.draws += 1
+            try:
+                scene = _scene(body)
+            except SceneError:
+                continue
+            result.placements += 1
+            result.at_edge += int(at_edge)
             frames = {m: checker.frame(scene) for m, checker in checkers.items()}
             seen_whole = {m: not checkers[m].unseen_in(frame) for m, frame in frames.items()}
             if not any(seen_whole.values()):
@@ -129,7 +131,9 @@ def sweep() -> Sweep:
                 result.accepted[model].append(body)
                 seen = sorted(d.category for d in detector.detect(frame))
                 if seen != sorted(CATEGORIES):
-                    result.not_detected.append(f"placement {k}, {model}: the detector reports {seen}")
+                    result.not_detected.append(f"placement {result.placements}, {model}: the detector reports {seen}")
+            if enough_for_both is not None and len(_accepted_by_both(result)) >= enough_for_both:
+                break
     finally:
         reach.close()
         for checker in checkers.values():
@@ -137,7 +141,12 @@ def sweep() -> Sweep:
     return result
 
 
-def test_every_accepted_placement_is_detected_whole(sweep: Sweep) -> None:
+def _accepted_by_both(result: Sweep) -> list[dict[str, Any]]:
+    return [b for b in result.accepted["yumi"] if b in result.accepted["primitive"]]
+
+
+def test_every_accepted_placement_is_detected_whole() -> None:
+    sweep = _sweep(seed=26, placements=PLACEMENTS, edge_every=2)
     print(f"\nsweep: {sweep.placements} placements on the table without overlap ({sweep.draws} drawn; "
           f"{sweep.at_edge} with an object in the {EDGE_BAND_M} m edge band); accepted: "
           + ", ".join(f"{m} {len(v)}" for m, v in sweep.accepted.items())
@@ -156,21 +165,28 @@ def _run(tree: NodeSpec, body: dict[str, Any], model: str, noise: bool, side: st
     return {**judge(body, report), "picked": report.picked, "error": report.error}
 
 
-def test_whole_runs_on_the_edge_most_accepted_scenes_never_pick_wrong(sweep: Sweep) -> None:
+@pytest.mark.parametrize("noise", [False, True], ids=["clean", "detection-noise"])
+@pytest.mark.parametrize("model", ROBOT_MODELS)
+def test_whole_runs_on_scenes_at_the_edges_never_pick_wrong(model: str, noise: bool) -> None:
+    """A sample of its own (placements with an object at an edge, accepted for both models), run whole with
+    the person on each side; one robot model and one detector setting a test, so each command stays short.
+    The four tests share the sample (the same seed) and each runs its own part of it."""
+    part = [False, True].index(noise)
+    wanted = 2 * len(SIDES) * RUNS_PER_COMBINATION
+    drawn = _sweep(seed=27, placements=PLACEMENTS, edge_every=1, enough_for_both=wanted)
+    sample = sorted(_accepted_by_both(drawn), key=_edge_distance)
+    assert len(sample) >= wanted, f"only {len(sample)} edge placements accepted for both models"
     tree = load_tree(CORPUS / "tree.yaml")
-    both = [b for b in sweep.accepted["yumi"] if b in sweep.accepted["primitive"]]
-    sample = sorted(both, key=_edge_distance)
-    combinations = list(itertools.product(ROBOT_MODELS, (False, True), SIDES))
-    assert len(sample) >= len(combinations) * RUNS_PER_COMBINATION
     results = []
-    for k, (model, noise, side) in enumerate(combinations * RUNS_PER_COMBINATION):
-        verdict = _run(tree, sample[k], model, noise, side, seed=k)
-        results.append((model, noise, side, verdict))
-    wrong = [r for r in results if r[3]["wrong_pick"]]
-    print(f"\nwhole runs: {len(results)} ({len(combinations)} combinations x {RUNS_PER_COMBINATION}), nearest edge "
-          f"{_edge_distance(sample[0]):.3f}..{_edge_distance(sample[len(results) - 1]):.3f} m; "
-          f"succeeded {sum(r[3]['success'] for r in results)}, wrong picks {len(wrong)}")
-    for model, noise, side, verdict in results:
+    for k, side in enumerate(list(SIDES) * RUNS_PER_COMBINATION):
+        index = part * len(SIDES) * RUNS_PER_COMBINATION + k
+        results.append((side, _edge_distance(sample[index]), _run(tree, sample[index], model, noise, side, seed=index)))
+    wrong = [r for r in results if r[2]["wrong_pick"]]
+    print(f"\nwhole runs, {model}, detection noise {'on' if noise else 'off'}: {len(results)} (sides "
+          f"{', '.join(SIDES)} x {RUNS_PER_COMBINATION}) from {drawn.placements} edge placements judged, nearest edge "
+          f"{min(r[1] for r in results):.3f}..{max(r[1] for r in results):.3f} m; "
+          f"succeeded {sum(r[2]['success'] for r in results)}, wrong picks {len(wrong)}")
+    for side, _, verdict in results:
         if not verdict["success"]:
-            print(f"  not a success ({model}, noise {noise}, {side}): {verdict['error']}")
+            print(f"  not a success ({side}): {verdict['error']}")
     assert wrong == []
