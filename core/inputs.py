@@ -43,7 +43,9 @@ EXCERPT_CHARS = 40
 def excerpt(value: object, limit: int = EXCERPT_CHARS) -> str:
     """``repr(value)`` cut to ``limit`` characters, so an error stays one short line."""
     if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**30:
-        return f"an integer of {len(str(abs(value)))} digits"
+        # str() of an int over 4300 digits raises: count the digits without writing them out
+        digits = len(str(abs(value))) if value.bit_length() < 14000 else int(value.bit_length() * 0.30103) + 1
+        return f"an integer of {digits} digits"
     try:
         text = repr(value)
     except Exception:  # noqa: BLE001 - a repr that fails must not hide the real error

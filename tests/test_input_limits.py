@@ -84,6 +84,14 @@ def test_a_large_integer_python_can_convert_is_named_by_its_field(tmp_path: Path
               r"objects\[0\]\.position\[0\]: expected a number in range, got an integer of 3000 digits", capsys)
 
 
+def test_a_hex_integer_short_to_write_but_too_long_to_print_is_named_by_its_field(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """3990 hex digits pass the loader's length limit but are 4805 decimal digits, more than str() writes."""
+    (tmp_path / "scene.yaml").write_text(f"objects:\n  - {{category: banana, position: [0x{'f' * 3990}, 0.0]}}\n")
+    _one_line(["run", "--tree", str(CORPUS / "tree.yaml"), "--scene", str(tmp_path / "scene.yaml")], 2,
+              r"objects\[0\]\.position\[0\]: expected a number in range, got an integer of 4805 digits", capsys)
+
+
 @pytest.mark.parametrize("edit, pattern", [
     ({"vec_pos": {"banana": ["HUGE", 0, 0]}}, r"an integer of 5000 characters"),
     ({"vec_quat": {"banana": [1e308, 1e308, 1e308, 1e308], "bowl": [0, 0, 0, 1],
