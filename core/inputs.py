@@ -3,7 +3,8 @@
 Why one place: a FIFO given as a scene used to hang the command, ``/dev/zero`` filled the memory,
 and ``--report DIR`` failed only after a whole run. Every parser reads through
 :func:`read_input_bytes` / :func:`read_input_text`, and every command checks its output paths with
-:func:`check_output_file` / :func:`check_output_dir` before it starts any work.
+:func:`check_output_file` / :func:`check_output_dir`, and that none replaces an input or another output
+with :func:`check_outputs_apart`, before it starts any work.
 
 The rules:
 
