@@ -3,7 +3,8 @@
 Why one place: a FIFO given as a scene used to hang the command, ``/dev/zero`` filled the memory,
 and ``--report DIR`` failed only after a whole run. Every parser reads through
 :func:`read_input_bytes` / :func:`read_input_text`, and every command checks its output paths with
-:func:`check_output_file` / :func:`check_output_dir` before it starts any work.
+:func:`check_output_file` / :func:`check_output_dir`, and that none replaces an input or another output
+with :func:`check_outputs_apart`, before it starts any work.
 
 The rules:
 
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import os
 import stat
+from collections.abc import Iterable
 from pathlib import Path
 
 from core.errors import BadInputError
@@ -42,7 +44,9 @@ EXCERPT_CHARS = 40
 def excerpt(value: object, limit: int = EXCERPT_CHARS) -> str:
     """``repr(value)`` cut to ``limit`` characters, so an error stays one short line."""
     if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**30:
-        return f"an integer of {len(str(abs(value)))} digits"
+        # str() of an int over 4300 digits raises: count the digits without writing them out
+        digits = len(str(abs(value))) if value.bit_length() < 14000 else int(value.bit_length() * 0.30103) + 1
+        return f"an integer of {digits} digits"
     try:
         text = repr(value)
     except Exception:  # noqa: BLE001 - a repr that fails must not hide the real error
@@ -189,3 +193,66 @@ def check_output_dir(path: str | os.PathLike[str], what: str, force: bool = Fals
     except OSError as exc:
         raise error(f"{name}: cannot write the {what} there ({exc.__class__.__name__})") from exc
     _require_writable_folder(name, ancestor, what, error)
+
+
+#: A place a command reads or writes, as it names it on the command line: (``"--report"``, path).
+NamedPath = tuple[str, str | None]
+
+
+def _resolved(path: str) -> Path:
+    try:
+        return Path(path).resolve()
+    except (OSError, RuntimeError):  # a symlink loop: compare as written
+        return Path(os.path.abspath(path))
+
+
+def _same_place(a: str, b: str) -> bool:
+    """Two paths that name one file: the same resolved path, or (hard links, bind mounts) the same inode."""
+    if _resolved(a) == _resolved(b):
+        return True
+    try:
+        return os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def _inside(path: str, folder: str) -> bool:
+    inner, outer = _resolved(path), _resolved(folder)
+    return inner == outer or outer in inner.parents
+
+
+def check_outputs_apart(outputs: Iterable[NamedPath], inputs: Iterable[NamedPath] = (),
+                        input_folders: Iterable[NamedPath] = (), output_folders: Iterable[NamedPath] = (),
+                        error: type[BadInputError] = BadInputError) -> None:
+    """Refuse, before any work, an output that would replace an input or another output.
+
+    Why: ``run --report tree.yaml`` used to overwrite the tree it had just run, and ``--render``
+    onto the ``--report`` path kept only one of them. An output file may not be an input file, lie
+    in an input folder (``learn -o DEMOS/info.yaml``), or be another output; an output folder
+    (replaced whole) may not hold an input. Paths are compared resolved, and as files (samefile).
+    """
+    files = [(name, os.fspath(p)) for name, p in outputs if p is not None and os.fspath(p)]
+    read = [(name, os.fspath(p)) for name, p in inputs if p is not None and os.fspath(p)]
+    read_folders = [(name, os.fspath(p)) for name, p in input_folders if p is not None and os.fspath(p)]
+    folders = [(name, os.fspath(p)) for name, p in output_folders if p is not None and os.fspath(p)]
+    for k, (name, path) in enumerate(files):
+        for in_name, in_path in read:
+            if _same_place(path, in_path):
+                raise error(f"{name} {path}: is the {in_name} file this command reads; an output never "
+                            "replaces an input (choose another name)")
+        for in_name, folder in read_folders:
+            if _inside(path, folder):
+                raise error(f"{name} {path}: lies in {folder}, the {in_name} folder this command reads; "
+                            "write it elsewhere")
+        for other_name, other in files[:k]:
+            if _same_place(path, other):
+                raise error(f"{name} {path}: is also the {other_name} output; give each output its own name")
+    for name, folder in folders:
+        for in_name, in_path in [*read, *read_folders]:
+            if _inside(in_path, folder):
+                raise error(f"{name} {folder}: holds {in_path}, the {in_name} this command reads, and would "
+                            "be replaced; choose another folder")
+        for out_name, path in files:
+            if _inside(path, folder):
+                raise error(f"{out_name} {path}: lies in {folder}, the {name} folder this command replaces; "
+                            "write it elsewhere")
