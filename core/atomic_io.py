@@ -50,14 +50,14 @@ def atomic_write_chunks(path: str | os.PathLike[str], chunks: Iterable[bytes], m
     """
     target = Path(path)
     try:
-        _write(target, chunks)
+        _write(target, chunks, mode)
     except OSError as exc:
         error = OutputWriteError(f"cannot write {target}: {exc.strerror or exc}; the earlier file, if any, is kept")
         error.errno, error.strerror = exc.errno, exc.strerror
         raise error from exc
 
 
-def _write(target: Path, chunks: Iterable[bytes]) -> None:
+def _write(target: Path, chunks: Iterable[bytes], mode: int | None) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
