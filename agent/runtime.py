@@ -105,6 +105,9 @@ class RuntimeSettings:
     answer_error_rate: float = 0.0
     max_sim_time_s: float = 900.0
     max_failed_ticks: int = 4  # ticks that fail for a reason other than ambiguity before giving up
+    #: How many times each action of the tree may start its skill; one more stops the run with the
+    #: goal that still does not hold (a goal the skills cannot reach is not retried for ever).
+    max_attempts: int = 3
     #: The chance of acting on the wrong candidate the dialogue accepts (it asks until 1 - risk).
     risk: float = DEFAULT_RISK
     #: "analytic" relation models, or "learned": the shipped networks (the paper's RPN and RIN).
@@ -368,7 +371,7 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
         return await dialogue.disambiguate(category, candidates, others, world.user_position_m,
                                            watch=lambda: _scene_objects(registry, category), commit=commit)
 
-    ctx = ExecutionContext(world.robot, registry, clock, disambiguate)
+    ctx = ExecutionContext(world.robot, registry, clock, disambiguate, max_attempts=settings.max_attempts)
     ctx_box.append(ctx)
     tree, node_index = build_tree(tree_spec, ctx)
     tree.setup()

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, TextIO
 from agent.commands import options
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
+from core.robot import SLIP_PHASES
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
 
@@ -19,6 +20,8 @@ if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load 
 
 #: The most times one question may be asked (``--tries``).
 MAX_TRIES = 10
+#: The most times one action may start its skill (``--max-attempts``).
+MAX_ATTEMPTS = 20
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -46,6 +49,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tries", type=options.count(MAX_TRIES), default=3, metavar="N",
                         help="times one question is asked while the answers stay unclear (silence, \"I don't "
                              "know\", words that are no answer) before the robot gives up without moving (default 3)")
+    parser.add_argument("--max-attempts", type=options.count(MAX_ATTEMPTS), default=3, metavar="N",
+                        help="times each action (pick, drop, place, open gripper) may run its skill; when its goal "
+                             "still does not hold after that, the run stops and says so, exit 1 (default 3)")
     parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
                         help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
     parser.add_argument("--detector-checkpoint", metavar="DIR",
@@ -54,6 +60,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
     parser.add_argument("--slip-probability", type=options.probability_below(1.0), default=0.0, metavar="P",
                         help="fault injection: a carried object slips out of the gripper with probability P")
+    parser.add_argument("--slip-once-in", choices=SLIP_PHASES, metavar="PHASE",
+                        help="fault injection: the object slips out of the gripper once, in this phase: pick (the "
+                             "lift), carry (on the way to the target) or drop (over it)")
     parser.add_argument("--save-audio", metavar="FILE.wav",
                         help="sim-voice: save the whole spoken conversation (robot and person) as one WAV")
     parser.add_argument("--relations", choices=("analytic", "learned"), default="analytic",
@@ -102,11 +111,12 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
         pace = Pace.PACED if args.realtime or args.gui else Pace.SIMULATED
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                               answer_error_rate=error_rate, risk=args.risk, relations=args.relations,
-                              ambiguity_wait_s=args.ambiguity_wait, max_unclear=args.tries - 1)
+                              ambiguity_wait_s=args.ambiguity_wait, max_unclear=args.tries - 1,
+                              max_attempts=args.max_attempts)
     run = RunSettings(runtime=runtime, pace=pace, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
-                      slip_probability=args.slip_probability)
+                      slip_probability=args.slip_probability, slip_once_in=args.slip_once_in)
     check_detector(run)
     if args.user == "voice" and not args.answers:  # before any work: a person needs a microphone and a speaker
         from speech.audio import require_audio_devices

@@ -15,6 +15,7 @@ import numpy as np
 import py_trees
 from py_trees.common import Status
 
+from bt.behaviours.conditions import ObjectRoughlyAt
 from bt.behaviours.context import EventKind, ExecutionContext
 from core.robot import ObjectSlippedError, SkillError
 from core.pose import Pose, rotate
@@ -57,6 +58,8 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         if self.context.pending_frames:
             self._pending = True  # a condition found a frame not settled yet: do not act on a guess
             return
+        if self._out_of_attempts():
+            return
         try:
             coro = self.start()
         except PendingFrameError:
@@ -71,10 +74,29 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             return
         if coro is None:
             return
+        self.context.attempts[self.id] = self.context.attempts.get(self.id, 0) + 1
         if self.pauses_perception:
             self.context.registry.pause()
         self.context.skill_started()
         self._task = self.context.spawn(coro, name=f"skill:{self.name}")
+
+    def _out_of_attempts(self) -> bool:
+        """Stop the run when this action already ran its skill ``max_attempts`` times.
+
+        Why: a goal the skills cannot reach (a carrot that never rests inside the place tolerance)
+        would otherwise be retried for as long as the run may last, each try shoving the container a
+        little further. A tree is reactive, so a skill that ran and succeeded is asked for again only
+        when its goal still does not hold: the bound says so and ends the run (exit 1).
+        """
+        tried = self.context.attempts.get(self.id, 0)
+        if tried < self.context.max_attempts:
+            return False
+        goal = _goal_of(self)
+        still = f"; {goal!r} still does not hold" if goal else ""
+        self._failed = (f"tried {tried} times (the most allowed, --max-attempts {self.context.max_attempts}){still}: "
+                        "stopping rather than trying again")
+        self.context.abort_reason = f"{self.name}: {self._failed}"
+        return True
 
     def update(self) -> Status:
         if self._pending:
@@ -140,6 +162,18 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         if self.pauses_perception:
             self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to,
                                          held=self.context.robot.is_holding())
+
+
+def _goal_of(action: py_trees.behaviour.Behaviour) -> str | None:
+    """The name of the goal condition an action works towards: the first child of the nearest
+    fallback above it whose first child is an ``obj roughly at`` check (None if there is none)."""
+    node = action.parent
+    while node is not None:
+        if isinstance(node, py_trees.composites.Selector) and node.children \
+                and isinstance(node.children[0], ObjectRoughlyAt):
+            return node.children[0].name
+        node = node.parent
+    return None
 
 
 def _pose(position: list[float], orientation: list[float]) -> Pose:

@@ -77,6 +77,10 @@ class ExecutionContext:
     #: perf_counter() of the tick that found an ambiguity, for the runtime's latency figure
     ambiguity_seen_wall_s: float | None = None
     held_from: Any = None  # where the held object was picked (base frame), to find it if it slips
+    #: How many times each action may start its skill in one run (RuntimeSettings.max_attempts).
+    max_attempts: int = 3
+    #: Skills started so far, per action node (its id): the bound above is counted here.
+    attempts: dict[Any, int] = field(default_factory=dict)
     _frozen_state: tuple[bool, bool] | None = None  # (gripper open, holding) as a running skill began
 
     def __post_init__(self) -> None:

@@ -373,3 +373,34 @@ async def test_a_drop_preempted_while_it_runs_is_cancelled_on_the_robot() -> Non
     await settle()
     assert robot.cancelled == ["drop"] and not registry.paused
     assert not [t for t in asyncio.all_tasks() if t is not asyncio.current_task()]
+
+
+# -- bounded attempts ---------------------------------------------------------------------------
+
+
+@async_test
+async def test_an_action_runs_its_skill_at_most_max_attempts_times_then_stops_the_run_naming_its_goal() -> None:
+    """A goal the skills never reach: each pick succeeds and is asked for again; the fourth is not
+    started, and the run is stopped with the goal that still does not hold."""
+    registry = seen(BANANA, BOWL)
+    robot = ManualRobot()
+    ctx = context(robot, registry)
+    ctx.max_attempts = 3
+    goal = ObjectRoughlyAt("banana roughly at (0, 0, 0) ± 0.03 in bowl?", ctx, "banana", "bowl", [0.0, 0.0, 0.0],
+                           0.03, "sphere")
+    action = pick(ctx)
+    fallback = py_trees.composites.Selector("goal", memory=False, children=[goal, action])
+    for attempt in range(3):
+        assert await tick(fallback, ctx) == Status.RUNNING
+        assert len(robot.calls) == attempt + 1
+        robot.finish()
+        robot.holding, robot.gripper_open = False, True  # the banana is back where it was: the goal fails again
+        await settle()
+        assert await tick(fallback, ctx) == Status.SUCCESS  # the skill succeeded
+        see(registry, [BANANA, BOWL], frames=2)
+        assert ctx.abort_reason is None
+    assert await tick(fallback, ctx) == Status.FAILURE
+    assert len(robot.calls) == 3, "no fourth attempt"
+    assert ctx.abort_reason is not None
+    assert "pick banana: tried 3 times" in ctx.abort_reason and "--max-attempts 3" in ctx.abort_reason
+    assert "'banana roughly at (0, 0, 0) ± 0.03 in bowl?' still does not hold" in ctx.abort_reason
