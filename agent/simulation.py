@@ -78,6 +78,9 @@ class RunSettings:
     detection_noise: DetectionNoise | None = None
     #: Fault injection: the chance that a carried object slips out of the gripper on the way.
     slip_probability: float = 0.0
+    #: Fault injection: the first transport in this phase loses the object ("pick": the lift, "carry":
+    #: on the way to the target, "drop": over it; core.robot.SLIP_PHASES); None: no forced slip.
+    slip_once_in: str | None = None
     seed: int = 0
 
     def with_runtime(self, **changes: Any) -> RunSettings:
@@ -189,8 +192,11 @@ class SimulatedRun:
                 background.append(lambda stop: timed_events(self.events, self._take_away, self.clock, stop))
             try:
                 camera = SimCamera(world, self.clock, size=self.settings.camera_size)
+                robot = SimRobot(world, self.clock)
+                if self.settings.slip_once_in is not None:
+                    robot.force_slip(self.settings.slip_once_in)
                 sim_world = World(
-                    robot=SimRobot(world, self.clock),
+                    robot=robot,
                     perception=CameraPerception(camera, self.detector),
                     clock=self.clock,
                     channel=channel,

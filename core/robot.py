@@ -36,6 +36,11 @@ class ObjectSlippedError(SkillError):
     """The object was lost from the gripper during the motion."""
 
 
+#: The phases of moving an object in which a fault injection may make it slip: the lift of a pick,
+#: the carry to the target, the last descent over it (a robot's driver may ignore them).
+SLIP_PHASES = ("pick", "carry", "drop")
+
+
 class Robot(Protocol):
     """A manipulator with a parallel gripper, acting in the robot base frame (metres).
 

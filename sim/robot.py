@@ -7,12 +7,12 @@ the arm in between. Under a SimClock a pick-and-drop takes about ten simulated s
 second of wall time.
 
 This facade adds what a caller of the protocol needs beyond the skills: instantaneous queries of
-cached state, a check that physics runs, and parking: a skill cancelled mid-way (the tree was
-preempted) leaves its empty arm over the table, so the arm is taken home in the background, the
-next skill waits for it, and :meth:`SimRobot.occludes_camera` says perception should wait too.
+cached state, a check that physics runs, and parking: a skill cancelled (the tree was
+preempted) or failed (a slip, a missed grasp) mid-way leaves its empty arm over the table, so the
+arm is taken home in the background, the next skill waits for it, and :meth:`SimRobot.occludes_camera` says perception should wait too.
 
 Fault injection: ``slip_probability`` (per transport, from the world's seeded generator) or
-:meth:`SimRobot.force_slip` lets the next transport drop the object, which the skill reports as
+:meth:`SimRobot.force_slip` (in the pick, the carry or over the target) lets the next transport drop the object, which the skill reports as
 :class:`~core.robot.ObjectSlippedError`.
 """
 
@@ -26,6 +26,7 @@ import numpy as np
 from core.clock import Clock
 from core.pose import Pose
 from sim.motion import MotionSettings
+from core.robot import SLIP_PHASES, SkillError
 from sim.skills import PhysicsNotRunningError, Skills, require_physics
 from sim.world import SimWorld
 
@@ -64,9 +65,15 @@ class SimRobot:
         """Scene id of the held object, or None (ground truth, for tests and reports)."""
         return self.world.held_object()
 
-    def force_slip(self) -> None:
-        """Make the next transport of a held object lose it (fault injection for tests)."""
-        self._skills.slip_next = True
+    def force_slip(self, phase: str = "pick") -> None:
+        """Make the next transport of a held object in ``phase`` lose it (fault injection).
+
+        Phases (:data:`core.robot.SLIP_PHASES`): ``pick`` the lift, ``carry`` on the way to the
+        target, ``drop`` over it, on the last descent of a drop or place.
+        """
+        if phase not in SLIP_PHASES:
+            raise ValueError(f"unknown slip phase {phase!r} (choose from {', '.join(SLIP_PHASES)})")
+        self._skills.slip_next = phase
 
     def _acting_arm(self) -> str:
         for arm, state in self.world.arms.items():
@@ -91,8 +98,8 @@ class SimRobot:
         await self._await_parking()
         try:
             await self._skills.pick(grasp_in_base, release_hint)
-        except asyncio.CancelledError:
-            self._park_after_cancel()
+        except (asyncio.CancelledError, SkillError):
+            self._park_after_stop()
             raise
 
     async def drop(self, release_in_base: Pose) -> None:
@@ -113,8 +120,8 @@ class SimRobot:
         await self._await_parking()
         try:
             await self._skills.release(pose, lower)
-        except asyncio.CancelledError:
-            self._park_after_cancel()
+        except (asyncio.CancelledError, SkillError):
+            self._park_after_stop()
             raise
 
     # -- parking after a cancelled skill ------------------------------------------------------------
@@ -131,11 +138,12 @@ class SimRobot:
         """Wait until a cancelled skill's arm is home again (perception may look then)."""
         await self._await_parking(timeout_s)
 
-    def _park_after_cancel(self) -> None:
-        """A skill was cancelled mid-way: take its empty arm home in the background.
+    def _park_after_stop(self) -> None:
+        """A skill was cancelled or failed mid-way: take its empty arm home in the background.
 
         Why: an arm left hovering over the table occludes the objects from the camera and is in
-        the other arm's way. An arm holding an object keeps it (the next drop carries it on).
+        the other arm's way. After a slip in the lift it hovers right over the fallen object: the
+        camera would miss it long enough to forget it, and the tree could not pick it up again. An arm holding an object keeps it (the next drop carries it on).
         The next skill waits for the parking first.
         """
         if self.is_parking() or not self.world.physics_running:

@@ -62,6 +62,11 @@ DROP_TURNS_RAD = tuple(k * math.pi / 4 for k in (0, 1, -1, 2, -2, 3, -3, 4))
 DROP_SHIFTS_M = (0.0, 0.015, 0.03)
 
 
+#: How far along its control steps a transport loses the object in each slip phase
+#: (core.robot.SLIP_PHASES): the carry and the last descent over the target are one streamed route.
+SLIP_AT_FRACTION: dict[str, float] = {"pick": 0.5, "carry": 0.3, "drop": 0.85}
+
+
 #: A planned pick: the arm's release score (higher reaches better), the arm, its route, the slide (metres).
 _Candidate = tuple[int, str, list[Segment], float]
 
@@ -89,8 +94,8 @@ class Skills:
         self.motion = ArmMotion(world, clock, settings)
         #: The arm a pick chose last: the one whose gripper "the" gripper is while nothing is held.
         self.next_arm = "right"
-        #: Fault injection: the next transport of a held object loses it.
-        self.slip_next = False
+        #: Fault injection: the next transport of a held object in this phase loses it (None: none armed).
+        self.slip_next: str | None = None
         self.last_arm: str | None = None
         #: The release point of the latest drop/place, after the rim adjustment (for tests, reports).
         self.last_release_m: np.ndarray | None = None
@@ -192,7 +197,7 @@ class Skills:
         start_z = world.object_frames()[obj_id].position[2]
         travel_z = self.planner.travel_z()
         lift = await world.kinematics.call(self.planner.plan_vertical, arm, travel_z)
-        await self._run(arm, [lift], None, may_slip=True)
+        await self._run(arm, [lift], None, slip_phase="pick")
         await self._verify_hold(arm, obj_id, min_rise_m=0.5 * (travel_z - target[2]), start_z=start_z)
         log.info("picked %s (%s) with the %s arm", obj_id, world.specs[obj_id].name, arm)
 
@@ -247,7 +252,7 @@ class Skills:
         else:
             assert first_error is not None
             raise UnreachableError(f"{verb}: {first_error}") from first_error
-        await self._run(arm, route, None, may_slip=True)
+        await self._run(arm, route, None, slip_phase=("carry", "drop"))
         await self._verify_hold(arm, obj_id, min_rise_m=None, start_z=None)
         await self.motion.settle_tool(arm)
         await world.physics.call(world.release, arm)
@@ -303,15 +308,23 @@ class Skills:
             scores[arm] = await world.kinematics.call(self.planner.release_reach, arm, release_hint)
         return scores[arm], arm, route, grasp.slide_m
 
-    async def _run(self, arm: str, segments: list[Segment], finger_m: float | None, may_slip: bool = False) -> None:
-        """Stream the segments' joint paths; a transport of a held object may lose it (fault injection)."""
+    async def _run(self, arm: str, segments: list[Segment], finger_m: float | None,
+                   slip_phase: str | tuple[str, ...] = ()) -> None:
+        """Stream the segments' joint paths; a transport of a held object may lose it (fault injection).
+
+        ``slip_phase``: the phases (:data:`core.robot.SLIP_PHASES`) this transport is, where an armed slip
+        (:attr:`slip_next`) or a random one (``world.slip_probability``, half-way) may happen.
+        """
         world = self.world
         steps = self.motion.control_steps(arm, segments)
+        phases = (slip_phase,) if isinstance(slip_phase, str) else slip_phase
         slip_at = -1
-        if may_slip and world.arms[arm].held is not None:
-            if self.slip_next or (world.slip_probability > 0 and world.rng.random() < world.slip_probability):
+        if phases and world.arms[arm].held is not None:
+            if self.slip_next in phases:
+                slip_at = int(len(steps) * SLIP_AT_FRACTION[self.slip_next])
+                self.slip_next = None
+            elif world.slip_probability > 0 and world.rng.random() < world.slip_probability:
                 slip_at = len(steps) // 2
-                self.slip_next = False
         await self.motion.stream(arm, steps, finger_m, slip_at)
 
     async def _verify_hold(self, arm: str, obj_id: str, min_rise_m: float | None, start_z: float | None) -> None:
@@ -362,4 +375,4 @@ def _arms_for(y_m: float) -> tuple[str, ...]:
     return ARMS if y_m < 0 else tuple(reversed(ARMS))
 
 
-__all__ = ["Skills", "PhysicsNotRunningError", "require_physics", "MIN_GRASP_FINGER_M", "HOLD_TOLERANCE_M"]
+__all__ = ["SLIP_AT_FRACTION", "Skills", "PhysicsNotRunningError", "require_physics", "MIN_GRASP_FINGER_M", "HOLD_TOLERANCE_M"]
