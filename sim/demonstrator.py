@@ -23,9 +23,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from core.clock import Clock, SimClock
+from core.robot import SkillError
 from core.demonstrations import DemonstratedAction, Demonstration, DemonstrationSet, write_demonstrations
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.physics import run_physics
+from sim.robot_model import FINGER_TRAVEL_M, PAD_TIPS_BELOW_TOOL_M
 from sim.robot import SimRobot
 from sim.scene import Scene, SceneError, validate
 from sim.world import ROBOT_BASE_FRAME, SimWorld
@@ -46,6 +48,32 @@ class DemonstrationTask:
     yaw_noise_deg: float = 8.0
     placement_jitter_m: float = 0.04
     yaw_jitter_deg: float = 25.0
+    #: How far below the object's grasp frame (its top) the fingers close; a ball, less (grasp_depth_m).
+    grasp_depth_m: float = 0.01
+    #: Around a ball's cap, each open finger stays at least this far clear of it, metres.
+    ball_clearance_m: float = 0.005
+
+    def grasp_depth_for(self, category: str) -> float:
+        """How deep below the top of ``category`` the fingers close, metres.
+
+        Why: a ball is wider than the open fingers (an apple, 7.4 cm, in a 5 cm opening), and the pad
+        tips reach 11 mm below the tool point: with the tool 1 cm below its top the tips come down
+        where the apple is 7 cm wide, on it. The tips go only as deep into the cap as it is narrow
+        enough to come down between them with room to spare (the tool point then above the top:
+        a negative depth).
+        """
+        spec = CATEGORIES[category]
+        if not spec.is_sphere:
+            return self.grasp_depth_m
+        radius = spec.shape["radius"]
+        half_width = FINGER_TRAVEL_M - self.ball_clearance_m
+        tips_depth = radius - math.sqrt(max(radius**2 - half_width**2, 0.0))
+        return min(self.grasp_depth_m, tips_depth - PAD_TIPS_BELOW_TOOL_M)
+
+
+#: How many random placements one demonstration may draw: one the arms cannot demonstrate (out of
+#: reach, a wrist that would flip) is drawn again, and said so, rather than ending the recording.
+MAX_DRAWS = 10
 
 
 def candidate_frames(scene: Scene) -> tuple[str, ...]:
@@ -111,7 +139,8 @@ def demonstration_frames(scene: Scene, task: DemonstrationTask) -> tuple[tuple[s
     for category in (task.object_category, task.target_category):
         if counts[category] != 1:
             raise SceneError(
-                f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]})"
+                f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]}); "
+                "give a --scene with one of each, or leave --scene out for a built-in one"
             )
     frames = candidate_frames(scene)
     return frames, {c: scene.first_of(c).id for c in frames if c != ROBOT_BASE_FRAME}
@@ -135,9 +164,19 @@ async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.Pa
     demos: list[Demonstration] = []
     try:
         for k in range(n):
-            placed = randomised(scene, rng, task)
-            await world.physics.call(world.reset_scene, placed)
-            demos.append(await _one(world, clock, task, frames, frame_ids, obj_id, target_id, rng, f"demo{k + 1}"))
+            name = f"demo{k + 1}"
+            for draw in range(1, MAX_DRAWS + 1):
+                placed = randomised(scene, rng, task)
+                await world.physics.call(world.reset_scene, placed)
+                try:
+                    demos.append(await _one(world, clock, task, frames, frame_ids, obj_id, target_id, rng, name))
+                    break
+                except SkillError as exc:
+                    if draw == MAX_DRAWS:
+                        raise SkillError(f"{name}: no placement of {MAX_DRAWS} drawn could be demonstrated; "
+                                         f"the last: {exc}") from exc
+                    log.warning("%s: %s; drawing the objects' placement again (%d of at most %d)",
+                                name, exc, draw + 1, MAX_DRAWS)
             log.info("recorded demonstration %d/%d", k + 1, n)
     finally:
         await asyncio.to_thread(world.close)
@@ -167,7 +206,8 @@ async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: t
         obj_frame = world.object_frames()[obj_id]
         noise = rng.normal(0.0, task.position_noise_m, 3)
         yaw = obj_frame.yaw_rad + math.radians(rng.normal(0.0, task.yaw_noise_deg))
-        grasp = Pose(obj_frame.position + np.array([noise[0], noise[1], -0.01 + 0.3 * noise[2]]),
+        depth = task.grasp_depth_for(task.object_category)
+        grasp = Pose(obj_frame.position + np.array([noise[0], noise[1], -depth + 0.3 * noise[2]]),
                      quat_from_rpy(math.pi, 0.0, yaw))
         # the pose the person holds the gripper at when it closes, in the frames of that moment
         frames_at_grasp = frames_now(world, frame_ids)

@@ -50,6 +50,11 @@ class CategorySpec:
         return self.grasp_width_m is not None
 
     @property
+    def is_sphere(self) -> bool:
+        """A ball (apple, orange, sports ball): wider than the open fingers below its top cap."""
+        return set(self.shape) == {"radius"}
+
+    @property
     def rotationally_symmetric(self) -> bool:
         """Turned about its vertical axis it looks the same (one centred footprint circle: bowl, cup,
         apple, bottle). Its frame then has no yaw of its own: vision gives it yaw 0 (vision/grasp.py),

@@ -43,6 +43,8 @@ ROBOT_VISUALS: tuple[str, ...] = ("full", "coarse")
 #: Tool point (between the fingertips) along the gripper base's z axis, metres. The fingers'
 #: joints sit at 0.0837 m and the finger pads reach 0.136 m.
 TOOL_OFFSET_M = 0.125
+#: How far the finger pads reach below the tool point (0.136 m from the gripper base), metres.
+PAD_TIPS_BELOW_TOOL_M = 0.136 - TOOL_OFFSET_M
 #: One finger's travel: the gap between the pads is about twice the joint value.
 FINGER_TRAVEL_M = 0.025
 #: The fingers' motor force while they close on or hold an object, newtons: firm, yet soft enough

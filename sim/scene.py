@@ -211,16 +211,34 @@ def default_scene() -> Scene:
     )
 
 
-def demonstration_scene() -> Scene:
-    """A built-in unambiguous scene to demonstrate in: one banana, a bowl, an apple."""
+#: The built-in demonstration scene (base frame, metres and degrees): the object to move, the target, and
+#: one object more, so that learning has a frame to tell the task's frames apart from.
+DEMONSTRATION_OBJECT_AT = (0.40, 0.06, 20.0)
+DEMONSTRATION_TARGET_AT = (0.47, 0.24)
+DEMONSTRATION_OTHER_AT = (0.33, -0.10)
+#: The object more: the first of these that is neither the object nor the target.
+DEMONSTRATION_OTHERS = ("apple", "banana", "orange")
+
+
+def demonstration_scene(object_category: str = "banana", target_category: str = "bowl") -> Scene:
+    """A built-in unambiguous scene to demonstrate in: the object to move, its target, one more object.
+
+    Why built from the task: ``record-demos --object apple --target cup`` must not need a scene
+    written by hand; the default is one banana, a bowl and an apple.
+    """
+    for role, category in (("object", object_category), ("target", target_category)):
+        if category not in CATEGORIES:
+            raise SceneError(f"<demonstration scene>: unknown {role} {category!r} (known: {', '.join(CATEGORIES)})")
+    other = next(c for c in DEMONSTRATION_OTHERS if c not in (object_category, target_category))
+    x, y, yaw = DEMONSTRATION_OBJECT_AT
     return Scene.from_dict(
         {
             "objects": [
-                {"category": "banana", "position": [0.40, 0.06], "yaw": 20},
-                {"category": "bowl", "position": [0.47, 0.24]},
-                {"category": "apple", "position": [0.33, -0.10]},
+                {"category": object_category, "position": [x, y], "yaw": yaw},
+                {"category": target_category, "position": list(DEMONSTRATION_TARGET_AT)},
+                {"category": other, "position": list(DEMONSTRATION_OTHER_AT)},
             ],
-            "user": {"position": [1.2, 0.0]},
+            "user": {"position": list(DEFAULT_USER_POSITION_M)},
         },
         "<demonstration scene>",
         check_reach=False,

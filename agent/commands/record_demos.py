@@ -35,7 +35,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="record demonstrations in the simulator",
         description="Record pick-and-drop demonstrations of the simulated YuMi in the paper's format.",
     )
-    parser.add_argument("--scene", help="scene YAML (default: a built-in banana, bowl and apple)")
+    parser.add_argument("--scene", help="scene YAML with one --object and one --target (default: a built-in scene of "
+                        "the two and one object more; for the banana and the bowl, an apple)")
     parser.add_argument("-n", type=options.count(100), default=3, help="number of demonstrations (1..100, default: 3)")
     parser.add_argument("-o", "--output", required=True, metavar="DEMOS_DIR",
                         help="folder to write: a new or empty one (written whole at the end, or not at all)")
@@ -62,9 +63,10 @@ def run(args: argparse.Namespace) -> int:
         raise BadInputError(f"--object and --target are both {args.object!r}; the object goes into something else")
     args.robot_model = args.robot_model or ("yumi" if args.gui else "primitive")
     try:
-        scene = load_scene(args.scene) if args.scene else demonstration_scene()
         task = DemonstrationTask(object_category=args.object.replace("_", " "),
                                  target_category=args.target.replace("_", " "), action=args.action)
+        scene = (load_scene(args.scene) if args.scene
+                 else demonstration_scene(task.object_category, task.target_category))
         with staged_folder(args.output) as staging:
             if args.gui:
                 demo_set = _lead_through(scene, task, args, staging)

@@ -9,7 +9,7 @@ import pytest
 
 from agent.cli import main
 from core.demonstrations import load_demonstrations
-from sim.demonstrator import record_demonstrations
+from sim.demonstrator import DemonstrationTask, record_demonstrations
 from sim.scene import SceneError, default_scene, demonstration_scene
 
 
@@ -54,3 +54,56 @@ def test_record_demos_gui_without_display_is_bad_input(tmp_path: Path, monkeypat
     assert main(["record-demos", "-o", str(tmp_path / "d"), "--gui"]) == 2
     err = capsys.readouterr().err.strip()
     assert "needs a display" in err and len(err.splitlines()) == 1
+
+
+# -- any task among the simulator's categories --------------------------------------------------
+
+
+@pytest.mark.parametrize(("obj", "target", "other"), [("apple", "cup", "banana"), ("carrot", "bowl", "apple"),
+                                                      ("banana", "apple", "orange")])
+def test_the_built_in_scene_holds_the_named_object_and_target_and_one_more(obj: str, target: str, other: str) -> None:
+    scene = demonstration_scene(obj, target)
+    assert scene.categories() == [obj, target, other]
+
+
+def test_an_unknown_category_for_the_built_in_scene_is_refused_naming_the_known_ones() -> None:
+    with pytest.raises(SceneError, match="unknown target 'teapot' .*known: banana"):
+        demonstration_scene("banana", "teapot")
+
+
+def test_a_scene_without_the_target_says_that_a_scene_or_none_is_needed() -> None:
+    with pytest.raises(SceneError, match="exactly one cup .*found 0.*--scene"):
+        record_demonstrations(demonstration_scene(), 1, None, task=DemonstrationTask("banana", "cup"))
+
+
+@pytest.mark.parametrize("robot_model", ["primitive", "yumi"])
+def test_apples_into_the_cup_without_a_scene_are_grasped_clear_of_the_open_fingers(
+        tmp_path: Path, robot_model: str, caplog: pytest.LogCaptureFixture) -> None:
+    """A ball is wider than the open fingers: the demonstrator closes them high on its cap, so the
+    pick never falls back on landing the fingers on it."""
+    assert main(["record-demos", "--object", "apple", "--target", "cup", "-n", "2", "-o", str(tmp_path / "d"),
+                 "--robot-model", robot_model]) == 0
+    assert not [r for r in caplog.records if "clears the object" in r.getMessage()]
+    loaded = load_demonstrations(tmp_path / "d")
+    assert loaded.frames[:2] == ("apple", "cup")
+    picks = np.array([d.actions[0].position("apple") for d in loaded.demonstrations])
+    assert (picks[:, 2] > 0.0).all(), "the tool point above the apple's top: the pad tips on its cap"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot_model", ["primitive", "yumi"])
+@pytest.mark.parametrize("action", ["drop", "place"])
+def test_a_placement_the_arms_cannot_demonstrate_is_drawn_again_and_said_so(
+        tmp_path: Path, robot_model: str, action: str, caplog: pytest.LogCaptureFixture) -> None:
+    """Seeds 0 to 4 of this scene drew placements no arm could place the carrot at (out of reach by
+    millimetres, a wrist that would flip); each such draw is drawn again, with a warning."""
+    scene = tmp_path / "carrot.yaml"
+    scene.write_text("objects:\n  - {category: carrot, position: [0.40, 0.02], yaw: 10}\n"
+                     "  - {category: bowl, position: [0.48, 0.24]}\n  - {category: apple, position: [0.33, -0.14]}\n")
+    for seed in range(5):
+        assert main(["record-demos", "--scene", str(scene), "--object", "carrot", "--target", "bowl", "--action", action,
+                     "-n", "3", "-o", str(tmp_path / f"d{seed}"), "--seed", str(seed), "--robot-model", robot_model]) == 0
+        assert len(load_demonstrations(tmp_path / f"d{seed}").demonstrations) == 3
+    redrawn = [r for r in caplog.records if "drawing the objects' placement again" in r.getMessage()]
+    if action == "place":
+        assert redrawn, "seeds 0 to 4 drew placements the place could not reach; if the simulator changed, widen them"
