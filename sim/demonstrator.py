@@ -224,6 +224,9 @@ async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: t
             await robot.drop(release)
         else:
             await robot.place(release)
+            # A person lowers until the object rests, and that is what is recorded: where the tool was then.
+            if robot.last_release_m is not None:
+                release = Pose(robot.last_release_m.copy(), release.orientation)
         actions.append(DemonstratedAction(task.action, pose_in_frames(release, frames_then), name))
 
     try:

@@ -108,11 +108,14 @@ class ArmMotion:
         return steps
 
     async def stream(self, arm: str, steps: list[tuple[float, ...]], finger_m: float | None,
-                     slip_at: int = -1) -> None:
+                     slip_at: int = -1, stop_on_touch_from: int = -1) -> bool:
         """Send ``steps`` at the control rate, then wait (up to the settle timeout) for the arm to get there.
 
         ``finger_m``: the fingers' target (None: as they are); ``slip_at``: the step at which the
-        held object is let go (fault injection; -1: never).
+        held object is let go (fault injection; -1: never); ``stop_on_touch_from``: from this step on
+        (-1: never), stop where the held object touches anything but the robot (a guarded descent:
+        a place comes to rest on what is under it, it does not press on into it). Returns whether
+        it stopped so.
         """
         dt = 1.0 / self.settings.control_hz
         world = self.world
@@ -122,21 +125,29 @@ class ArmMotion:
         else:
             finger = finger_m if finger_m is not None else (FINGER_TRAVEL_M if state.gripper_open else 0.0)
             force = finger_force_n(finger)
+        goal = steps[-1] if steps else None
+        touched = False
         for k, q in enumerate(steps):
             if k == slip_at:
                 log.info("fault injection: %s slips from the %s gripper", state.held, arm)
                 await world.physics.call(world.release, arm)
                 finger, force = FINGER_TRAVEL_M, finger_force_n(FINGER_TRAVEL_M)  # nothing holds it any more
                 world.set_gripper_open(arm, True)
+            if 0 <= stop_on_touch_from <= k and await world.physics.call(world.held_touches, arm):
+                goal = tuple(await world.physics.call(world.joint_positions, arm))
+                await world.physics.call(world.hold_arm, arm, goal, finger, force)
+                touched = True
+                break
             await world.physics.call(world.hold_arm, arm, q, finger, force)
             await self.clock.sleep(dt)
-        if steps:
+        if goal is not None:
             deadline = self.clock.now() + self.settings.settle_timeout_s
             while self.clock.now() < deadline:
                 actual = await world.physics.call(world.joint_positions, arm)
-                if float(np.max(np.abs(np.array(actual) - np.array(steps[-1])))) < 0.01:
+                if float(np.max(np.abs(np.array(actual) - np.array(goal)))) < 0.01:
                     break
                 await self.clock.sleep(dt)
+        return touched
 
     async def settle_tool(self, arm: str) -> None:
         """Wait until the tool has stopped (under 0.5 mm per control step) before letting go."""

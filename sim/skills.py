@@ -24,7 +24,8 @@ elongated object; else those grasps with the gripper rolled about its long axis 
 over a neighbour's tip); else, for an object no grasp clears (on its side after a slip), its middle
 with the fingers allowed to land on it. Never one that lands on a neighbour: that is refused.
 
-Releasing (drop and place) is gentle: the arm stops over the target, settles, lets go and opens,
+A place comes down only until the held object touches what is under it (a guarded descent), so
+it rests where it can, never pressed on into a container. Releasing (drop and place) is gentle: the arm stops over the target, settles, lets go and opens,
 waits until the object has left the fingers, and retreats straight up before going home. A drop
 lowers the held object only as far as its lowest point stays ``drop_clearance_m`` above the rims
 of the containers under it (measured from the object's actual hold), so it falls in rather than
@@ -252,7 +253,13 @@ class Skills:
         else:
             assert first_error is not None
             raise UnreachableError(f"{verb}: {first_error}") from first_error
-        await self._run(arm, route, None, slip_phase=("carry", "drop"))
+        # A place comes down until what it holds rests on what is under it, never pressing on into it
+        # (a carrot longer than the bowl's bottom rests on its wall, above the pose asked for).
+        guard_from = len(self.motion.control_steps(arm, route[:-1])) if lower else -1
+        if await self._run(arm, route, None, slip_phase=("carry", "drop"), stop_on_touch_from=guard_from):
+            self.last_release_m = world.snapshot.tools[arm].position.copy()
+            log.info("place: %s rests on what is under it with the tool at %.3f m, %.0f mm above the pose asked for",
+                     obj_id, self.last_release_m[2], 1000 * (self.last_release_m[2] - target[2]))
         await self._verify_hold(arm, obj_id, min_rise_m=None, start_z=None)
         await self.motion.settle_tool(arm)
         await world.physics.call(world.release, arm)
@@ -309,11 +316,12 @@ class Skills:
         return scores[arm], arm, route, grasp.slide_m
 
     async def _run(self, arm: str, segments: list[Segment], finger_m: float | None,
-                   slip_phase: str | tuple[str, ...] = ()) -> None:
+                   slip_phase: str | tuple[str, ...] = (), stop_on_touch_from: int = -1) -> bool:
         """Stream the segments' joint paths; a transport of a held object may lose it (fault injection).
 
         ``slip_phase``: the phases (:data:`core.robot.SLIP_PHASES`) this transport is, where an armed slip
         (:attr:`slip_next`) or a random one (``world.slip_probability``, half-way) may happen.
+        ``stop_on_touch_from``: see :meth:`sim.motion.ArmMotion.stream`; returns whether it stopped so.
         """
         world = self.world
         steps = self.motion.control_steps(arm, segments)
@@ -325,7 +333,7 @@ class Skills:
                 self.slip_next = None
             elif world.slip_probability > 0 and world.rng.random() < world.slip_probability:
                 slip_at = len(steps) // 2
-        await self.motion.stream(arm, steps, finger_m, slip_at)
+        return await self.motion.stream(arm, steps, finger_m, slip_at, stop_on_touch_from)
 
     async def _verify_hold(self, arm: str, obj_id: str, min_rise_m: float | None, start_z: float | None) -> None:
         """The object must be near the tool (the grasp point between the fingers) and have risen.

@@ -323,6 +323,15 @@ class SimWorld:
         reach = max(math.hypot(x - tool[0], y - tool[1]) for x, y in corners)
         return max(0.0, float(tool[2] - lo[2])), float(reach)
 
+    def held_touches(self, arm_name: str) -> bool:
+        """Does the held object touch anything but the robot: the table, another object (worker thread)?"""
+        held = self.arms[arm_name].held
+        if held is None:
+            return False
+        body = self.bodies[held]
+        return any(int(c[2]) not in (self.robot, body)
+                   for c in self.pb.getContactPoints(bodyA=body, physicsClientId=self.client))
+
     def _release(self, arm_name: str) -> str | None:
         state = self.arms.get(arm_name)
         if state is None:

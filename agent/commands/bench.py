@@ -1,5 +1,9 @@
 """``clarify-bt bench``: the paper's experiments over many randomised scenes, in simulated time.
 
+Each task (``--task``: banana-bowl, apple-cup, carrot-bowl) is taught by three scripted
+demonstrations, learned, and run in the experiments with its object in the banana's part and its
+container in the bowl's.
+
 For every combination of the axes (each narrowed from the command line) it runs ``--rounds``
 random scenes of the experiment — positions, yaw, distractors from the COCO objects the
 simulator has, 2 to 6 instances of the ambiguous category (bowls: 2 to 3, they are large; in e, 2 to 3
@@ -14,7 +18,7 @@ A scene depends only on the experiment, the round and ``--seed``, so every user,
 relation model and noise level meets the same scenes. Runs go to ``--jobs`` processes, with a
 progress bar. It prints a markdown table and writes, with ``--json``::
 
-    {"rows": [{experiment, user, policy, relations, noise, rounds, success_rate, wrong_pick_rate,
+    {"rows": [{task, experiment, user, policy, relations, noise, rounds, success_rate, wrong_pick_rate,
                questions_mean, sim_s_mean, wall_s_mean}],
      "figures": {question_ready_ms_p50, question_ready_ms_p99, tick_ms_p99, loop_lag_ms_p99,
                  learn_s, demo_wall_s}}
@@ -47,6 +51,14 @@ from core.errors import BadInputError
 from core.inputs import check_output_file
 
 EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
+#: The tasks taught and run: name -> (the object to move, the container it goes in, drop or place). In every
+#: experiment the object plays the banana's part and the container the bowl's.
+TASKS: dict[str, tuple[str, str, str]] = {
+    "banana-bowl": ("banana", "bowl", "drop"),
+    "apple-cup": ("apple", "cup", "drop"),
+    "carrot-bowl": ("carrot", "bowl", "place"),
+}
+TASK_AXIS = tuple(TASKS)
 USER_AXIS = ("sim", "sim-voice")
 POLICY_AXIS = ("paper", "split")
 RELATIONS_AXIS = ("analytic", "learned")
@@ -72,38 +84,45 @@ def _counts(experiment: str, rng: np.random.Generator) -> tuple[int, int]:
     return int(rng.integers(2, 4)), 2  # e, e-remove: two bowls and two or three bananas fit in reach
 
 
-def random_scene(experiment: str, seed: int, round_index: int) -> dict[str, Any]:
-    """A valid, reachable random scene of ``experiment`` (the same for the same seed and round)."""
+def random_scene(experiment: str, seed: int, round_index: int, task: str = "banana-bowl") -> dict[str, Any]:
+    """A valid, reachable random scene of ``experiment`` for ``task`` (the same for the same seed and round).
+
+    ``meant`` names the meant object and container (indices into ``objects``); banana-bowl keeps the
+    scenes it had before there were other tasks.
+    """
     from sim.scene import Scene, SceneError
 
-    rng = np.random.default_rng([seed, zlib.crc32(experiment.encode()), round_index])
+    thing, container, _ = TASKS[task]
+    streams = [seed, zlib.crc32(experiment.encode()), round_index]
+    rng = np.random.default_rng(streams if task == "banana-bowl" else [*streams, zlib.crc32(task.encode())])
+    distractors = [d for d in DISTRACTORS if d not in (thing, container)]
     for _ in range(500):
         bananas, bowls = _counts(experiment, rng)
         objects: list[dict[str, Any]] = []
 
         def put(category: str, x_range: tuple[float, float], y_half: float, yaw: bool = True,
                 objects: list[dict[str, Any]] = objects) -> None:
-            """One object away from the others (centres: bowls 15 cm, the rest 10 cm), 50 tries."""
+            """One object away from the others (centres: containers 15 cm, the rest 10 cm), 50 tries."""
             for _ in range(50):
                 xy = [float(rng.uniform(*x_range)), float(rng.uniform(-y_half, y_half))]
-                gap = [0.15 if "bowl" in (category, o["category"]) else 0.10 for o in objects]
+                gap = [0.15 if container in (category, o["category"]) else 0.10 for o in objects]
                 if all(math.dist(xy, o["position"]) >= g for o, g in zip(objects, gap, strict=True)):
                     objects.append({"category": category, "position": xy,
                                     **({"yaw": float(rng.uniform(-90, 90))} if yaw else {})})
                     return
 
         for _ in range(bowls):
-            put("bowl", (0.38, 0.56), 0.30, yaw=False)
+            put(container, (0.38, 0.56), 0.30, yaw=False)
         for _ in range(bananas):
             # where both the learned grasp and the drop are in an arm's reach (x 0.34-0.50 m, |y| <= 0.25 m)
-            put("banana", (0.34, 0.50), 0.25)
-        for name in rng.choice(DISTRACTORS, size=int(rng.integers(0, 3)), replace=False):
+            put(thing, (0.34, 0.50), 0.25)
+        for name in rng.choice(distractors, size=int(rng.integers(0, 3)), replace=False):
             put(str(name), (0.28, 0.62), 0.35)
-        if [o["category"] for o in objects].count("banana") != bananas or \
-                [o["category"] for o in objects].count("bowl") != bowls:
+        if [o["category"] for o in objects].count(thing) != bananas or \
+                [o["category"] for o in objects].count(container) != bowls:
             continue
-        banana_idx = [i for i, o in enumerate(objects) if o["category"] == "banana"]
-        bowl_idx = [i for i, o in enumerate(objects) if o["category"] == "bowl"]
+        banana_idx = [i for i, o in enumerate(objects) if o["category"] == thing]
+        bowl_idx = [i for i, o in enumerate(objects) if o["category"] == container]
         meant_banana = int(rng.choice(banana_idx))
         meant_bowl = int(rng.choice(bowl_idx))
         if len(banana_idx) > 1 or experiment == "a":
@@ -117,12 +136,12 @@ def random_scene(experiment: str, seed: int, round_index: int) -> dict[str, Any]
         elif experiment == "e-remove":
             body["events"] = [{"during_question": 1, "remove": int(rng.choice(others))}]
         try:
-            Scene.from_dict(body, f"<bench {experiment} round {round_index}>")
+            Scene.from_dict(body, f"<bench {task} {experiment} round {round_index}>")
         except SceneError:
             continue
-        body["meant"] = {"banana": meant_banana, "bowl": meant_bowl}
+        body["meant"] = {"object": meant_banana, "container": meant_bowl}
         return body
-    raise RuntimeError(f"could not draw a valid random scene for experiment {experiment} in 500 tries")
+    raise RuntimeError(f"could not draw a valid random scene for {task} experiment {experiment} in 500 tries")
 
 
 # -- one run (in a worker process) ----------------------------------------------------------------
@@ -130,10 +149,11 @@ def random_scene(experiment: str, seed: int, round_index: int) -> dict[str, Any]
 
 def judge(body: dict[str, Any], report: Any) -> dict[str, Any]:
     """Success and wrong pick of one report against the scene's ground truth."""
-    meant_banana, meant_bowl = body["meant"]["banana"], body["meant"]["bowl"]
+    meant_banana, meant_bowl = body["meant"]["object"], body["meant"]["container"]
     taken = {e["remove"] for e in body.get("events", [])}
     objects = report.objects
-    wrong = report.picked is not None and report.picked != f"objects[{meant_banana}] (banana)"
+    category = body["objects"][meant_banana]["category"]
+    wrong = report.picked is not None and report.picked != f"objects[{meant_banana}] ({category})"
     for i, o in enumerate(objects):
         if i in (meant_banana,) or i in taken:
             continue
@@ -157,7 +177,7 @@ def run_one(job: dict[str, Any]) -> dict[str, Any]:
     from sim.scene import Scene
 
     body = job["scene"]
-    scene = Scene.from_dict({k: v for k, v in body.items() if k != "meant"}, f"<bench {job['experiment']}>")
+    scene = Scene.from_dict({k: v for k, v in body.items() if k != "meant"}, f"<bench {job['task']} {job['experiment']}>")
     tree = job["tree"]
     noise = job["noise"]
     runtime = RuntimeSettings(policy=job["policy"], relations=job["relations"],
@@ -182,7 +202,7 @@ def run_one(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def _key(job: dict[str, Any]) -> dict[str, Any]:
-    return {k: job[k] for k in ("experiment", "user", "policy", "relations", "noise", "round")}
+    return {k: job[k] for k in ("task", "experiment", "user", "policy", "relations", "noise", "round")}
 
 
 # -- the command ----------------------------------------------------------------------------------
@@ -206,13 +226,10 @@ def _pct(values: list[float], q: float) -> float | None:
 
 
 def handle(args: argparse.Namespace) -> int:
-    from bt.learning import learn_tree
-    from sim.demonstrator import record_demonstrations
-    from sim.scene import demonstration_scene
-
     for path, what in ((args.json, "benchmark JSON"), (args.plot, "plot")):
         if path is not None:
             check_output_file(path, what)
+    tasks = _axis(args.task, TASK_AXIS, "task")
     experiments = _axis(args.experiment, EXPERIMENT_AXIS, "experiment")
     users = _axis(args.user, USER_AXIS, "user")
     policies = _axis(args.policy, POLICY_AXIS, "policy")
@@ -220,36 +237,37 @@ def handle(args: argparse.Namespace) -> int:
     noises = _axis(args.noise, NOISE_AXIS, "noise", float)
 
     started = time.perf_counter()
-    demos = record_demonstrations(demonstration_scene(), n=3, out_dir=None, seed=args.seed, robot_model=args.robot_model)
-    trees = {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
-    learn_s = time.perf_counter() - started
+    trees = {task: learned_trees(task, args.seed, args.robot_model) for task in tasks}
+    learn_s = (time.perf_counter() - started) / len(tasks)
 
     jobs = []
-    for experiment, k in itertools.product(experiments, range(args.rounds)):
-        scene = random_scene(experiment, args.seed, k)
+    for task, experiment, k in itertools.product(tasks, experiments, range(args.rounds)):
+        scene = random_scene(experiment, args.seed, k, task)
         for user, policy, rel, noise in itertools.product(users, policies, relations, noises):
-            jobs.append({"experiment": experiment, "user": user, "policy": policy, "relations": rel, "noise": noise,
-                         "round": k, "scene": scene, "tree": trees[experiment != "a"], "seed": args.seed + k,
-                         "robot_model": args.robot_model})
-    if args.demo_run:
+            jobs.append({"task": task, "experiment": experiment, "user": user, "policy": policy, "relations": rel,
+                         "noise": noise, "round": k, "scene": scene, "tree": trees[task][experiment != "a"],
+                         "seed": args.seed + k, "robot_model": args.robot_model})
+    if args.demo_run and "banana-bowl" in trees:
         from agent.experiments import EXPERIMENTS
 
-        demo_job = {"experiment": "demo-c", "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
-                    "round": 0, "scene": {**EXPERIMENTS["c"].scene, "meant": {"banana": 1, "bowl": 2}},
-                    "tree": trees[True], "seed": args.seed, "robot_model": args.robot_model}
+        demo_job = {"task": "banana-bowl", "experiment": "demo-c", "user": "sim", "policy": "paper",
+                    "relations": "analytic", "noise": 0.0, "round": 0,
+                    "scene": {**EXPERIMENTS["c"].scene, "meant": {"object": 1, "container": 2}},
+                    "tree": trees["banana-bowl"][True], "seed": args.seed, "robot_model": args.robot_model}
         jobs.append(demo_job)
     results = _run_all(jobs, args.jobs)
     demo = [r for r in results if r["experiment"] == "demo-c"]
     results = [r for r in results if r["experiment"] != "demo-c"]
 
     rows = []
-    for combo in itertools.product(experiments, users, policies, relations, noises):
-        mine = [r for r in results if (r["experiment"], r["user"], r["policy"], r["relations"], r["noise"]) == combo]
+    for combo in itertools.product(tasks, experiments, users, policies, relations, noises):
+        mine = [r for r in results
+                if (r["task"], r["experiment"], r["user"], r["policy"], r["relations"], r["noise"]) == combo]
         if not mine:
             continue
         n = len(mine)
-        rows.append({"experiment": combo[0], "user": combo[1], "policy": combo[2], "relations": combo[3],
-                     "noise": combo[4], "rounds": n,
+        rows.append({"task": combo[0], "experiment": combo[1], "user": combo[2], "policy": combo[3],
+                     "relations": combo[4], "noise": combo[5], "rounds": n,
                      "success_rate": round(sum(r["success"] for r in mine) / n, 4),
                      "wrong_pick_rate": round(sum(r["wrong_pick"] for r in mine) / n, 4),
                      "questions_mean": round(statistics.fmean(r["questions"] for r in mine), 3),
@@ -266,7 +284,7 @@ def handle(args: argparse.Namespace) -> int:
     print("figures: " + ", ".join(f"{k} {v}" for k, v in figures.items()))
     failures = [r for r in results if not r["success"]]
     for r in failures[:20]:
-        print(f"  not a success: {r['experiment']} {r['user']} {r['policy']} {r['relations']} noise {r['noise']} "
+        print(f"  not a success: {r['task']} {r['experiment']} {r['user']} {r['policy']} {r['relations']} noise {r['noise']} "
               f"round {r['round']}: {'WRONG PICK; ' if r['wrong_pick'] else ''}{r['error']}")
     if args.json:
         command = "clarify-bt " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["bench"] else "clarify-bt bench"
@@ -276,6 +294,19 @@ def handle(args: argparse.Namespace) -> int:
     if args.plot:
         plot(rows, args.plot)
     return 0
+
+
+def learned_trees(task: str, seed: int, robot_model: str) -> dict[bool, Any]:
+    """The trees of ``task`` (with and without disambiguation) from three scripted demonstrations in
+    the built-in demonstration scene of its object and container."""
+    from bt.learning import learn_tree
+    from sim.demonstrator import DemonstrationTask, record_demonstrations
+    from sim.scene import demonstration_scene
+
+    thing, container, action = TASKS[task]
+    demos = record_demonstrations(demonstration_scene(thing, container), n=3, out_dir=None, seed=seed,
+                                  robot_model=robot_model, task=DemonstrationTask(thing, container, action))
+    return {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
 
 
 def _run_all(jobs: list[dict[str, Any]], workers: int) -> list[dict[str, Any]]:
@@ -296,10 +327,12 @@ def _run_all(jobs: list[dict[str, Any]], workers: int) -> list[dict[str, Any]]:
 
 
 def markdown_table(rows: list[dict[str, Any]]) -> str:
-    lines = ["| experiment | user | policy | relations | noise | rounds | success | wrong picks | questions | sim s | wall s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| task | experiment | user | policy | relations | noise | rounds | success | wrong picks | questions | "
+             "sim s | wall s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['experiment']} | {r['user']} | {r['policy']} | {r['relations']} | {r['noise']:g} | "
+        # rows measured before the task axis are all banana-bowl
+        lines.append(f"| {r.get('task', 'banana-bowl')} | {r['experiment']} | {r['user']} | {r['policy']} | {r['relations']} | {r['noise']:g} | "
                      f"{r['rounds']} | {r['success_rate']:.0%} | {r['wrong_pick_rate']:.0%} | {r['questions_mean']:.2f} | "
                      f"{r['sim_s_mean']:.1f} | {r['wall_s_mean']:.1f} |")
     return "\n".join(lines)
@@ -351,6 +384,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("bench", help="the paper's experiments over many random scenes", description=__doc__,
                             formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rounds", type=options.count(1000), default=2, help="random scenes per experiment (default 2)")
+    parser.add_argument("--task", metavar="LIST",
+                        help=f"comma-separated, of {', '.join(TASK_AXIS)} (object-container; default all)")
     parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
     parser.add_argument("--user", metavar="LIST", help="comma-separated, of sim, sim-voice (default both)")
     parser.add_argument("--policy", metavar="LIST", help="comma-separated, of paper, split (default both)")

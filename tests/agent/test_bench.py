@@ -6,7 +6,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from agent.commands.bench import EXPERIMENT_AXIS, judge, markdown_table, random_scene
+from agent.commands.bench import EXPERIMENT_AXIS, TASKS, judge, markdown_table, random_scene
 from agent.report import ObjectEntry
 from sim.scene import Scene
 
@@ -24,11 +24,25 @@ def test_random_scenes_are_valid_repeatable_and_ambiguous_as_the_experiment_need
                 "d": bananas == 1 and 2 <= bowls <= 3, "e": bananas >= 2 and bowls >= 2,
                 "e-remove": bananas >= 2 and bowls >= 2}[experiment]
         meant = body["meant"]
-        assert cats[meant["banana"]] == "banana" and cats[meant["bowl"]] == "bowl"
+        assert cats[meant["object"]] == "banana" and cats[meant["container"]] == "bowl"
         if bananas > 1:
             assert [i for i, o in enumerate(body["objects"]) if o.get("intended") and o["category"] == "banana"] \
-                == [meant["banana"]]
+                == [meant["object"]]
     assert random_scene("c", 3, 0) != random_scene("c", 3, 1)
+
+
+@pytest.mark.parametrize("task", [t for t in TASKS if t != "banana-bowl"])
+@pytest.mark.parametrize("experiment", ["c", "e"])
+def test_every_task_has_its_object_and_container_in_the_parts_of_the_banana_and_the_bowl(task: str, experiment: str) -> None:
+    thing, container, _ = TASKS[task]
+    for k in range(3):
+        body = random_scene(experiment, seed=3, round_index=k, task=task)
+        Scene.from_dict({key: v for key, v in body.items() if key != "meant"})
+        cats = [o["category"] for o in body["objects"]]
+        assert cats.count(thing) >= 2, "two or more of the object to pick: an ambiguity to ask about"
+        assert cats[body["meant"]["object"]] == thing and cats[body["meant"]["container"]] == container
+        assert body["objects"][body["meant"]["object"]].get("intended")
+        assert cats.count(container) == (2 if experiment == "e" else 1)
 
 
 def _report(picked: str | None, moves: dict[int, tuple[float, float]], n: int = 4, success: bool = True):
@@ -38,7 +52,8 @@ def _report(picked: str | None, moves: dict[int, tuple[float, float]], n: int = 
 
 
 def test_a_wrong_pick_is_another_object_grasped_or_moved_more_than_3_cm() -> None:
-    body = {"meant": {"banana": 1, "bowl": 3}, "objects": []}
+    body = {"meant": {"object": 1, "container": 3},
+            "objects": [{"category": c} for c in ("banana", "banana", "apple", "bowl")]}
     into_bowl = {1: (0.0, 0.2)}  # objects[1] ends on objects[3]
     assert judge(body, _report("objects[1] (banana)", into_bowl)) == {"success": True, "wrong_pick": False}
     assert judge(body, _report("objects[0] (banana)", into_bowl))["wrong_pick"]
@@ -50,12 +65,12 @@ def test_a_wrong_pick_is_another_object_grasped_or_moved_more_than_3_cm() -> Non
 
 
 def test_the_table_has_a_row_per_combination() -> None:
-    row = {"experiment": "c", "user": "sim", "policy": "split", "relations": "learned", "noise": 0.1, "rounds": 20,
+    row = {"task": "apple-cup", "experiment": "c", "user": "sim", "policy": "split", "relations": "learned", "noise": 0.1, "rounds": 20,
            "success_rate": 1.0, "wrong_pick_rate": 0.0, "questions_mean": 1.5, "sim_s_mean": 22.0, "wall_s_mean": 9.0}
-    assert markdown_table([row]).splitlines()[-1] == "| c | sim | split | learned | 0.1 | 20 | 100% | 0% | 1.50 | 22.0 | 9.0 |"
+    assert markdown_table([row]).splitlines()[-1] == "| apple-cup | c | sim | split | learned | 0.1 | 20 | 100% | 0% | 1.50 | 22.0 | 9.0 |"
 
 
-@pytest.mark.parametrize("option", [["--experiment", "z"], ["--policy", "greedy"], ["--noise", "x"], ["--jobs", "0"]])
+@pytest.mark.parametrize("option", [["--task", "tea-cup"], ["--experiment", "z"], ["--policy", "greedy"], ["--noise", "x"], ["--jobs", "0"]])
 def test_a_bad_axis_is_exit_2_with_one_line(option: list[str], capsys: pytest.CaptureFixture[str]) -> None:
     from agent.cli import main
 
@@ -66,13 +81,10 @@ def test_a_bad_axis_is_exit_2_with_one_line(option: list[str], capsys: pytest.Ca
 
 @pytest.fixture(scope="module")
 def learned_trees():
-    """The bench's trees: three scripted demonstrations in the demonstration scene, seed 0."""
-    from bt.learning import learn_tree
-    from sim.demonstrator import record_demonstrations
-    from sim.scene import demonstration_scene
+    """The bench's banana-bowl trees: three scripted demonstrations in the demonstration scene, seed 0."""
+    from agent.commands.bench import learned_trees as bench_trees
 
-    demos = record_demonstrations(demonstration_scene(), n=3, out_dir=None, seed=0, robot_model="yumi")
-    return {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
+    return bench_trees("banana-bowl", seed=0, robot_model="yumi")
 
 
 @pytest.mark.slow
@@ -85,7 +97,7 @@ def learned_trees():
 def test_bench_rounds_that_missed_now_succeed(learned_trees, experiment: str, round_index: int) -> None:
     from agent.commands.bench import run_one
 
-    job = {"experiment": experiment, "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
+    job = {"task": "banana-bowl", "experiment": experiment, "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
            "round": round_index, "scene": random_scene(experiment, 0, round_index),
            "tree": learned_trees[experiment != "a"], "seed": round_index, "robot_model": "yumi"}
     result = run_one(job)

@@ -186,3 +186,25 @@ def test_a_person_taking_an_object_away_from_another_task_during_a_pick_hangs_no
     else:
         assert isinstance(seen.get("error"), error)
     assert world.object_poses()[taken].position[0] > 2.0  # parked off the table
+
+
+def test_a_place_below_where_the_object_can_rest_stops_on_contact_and_leaves_the_bowl_in_place(world_factory) -> None:
+    """Asked to put the tool at the bowl's bottom, which the banana cannot reach through the base, the
+    place comes down until the banana rests, there lets go, and the bowl has not been shoved."""
+    world = world_factory()
+    bowl_before = world.object_poses()["obj2"].position.copy()
+    asked = Pose(world.object_frames()["obj2"].transform_point(np.array([0.0, 0.0, -0.02])), quat_from_rpy(math.pi, 0.0, 0.0))
+    seen: dict[str, object] = {}
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        await robot.pick(grasp_of(world, "obj1"))
+        await robot.place(asked)
+        seen["release"] = robot.last_release_m
+        await clock.sleep(0.5)
+
+    run_skills(world, body)
+    release = seen["release"]
+    assert isinstance(release, np.ndarray) and release[2] > asked.position[2] + 0.01, "stopped above the pose asked for"
+    assert np.linalg.norm(world.object_poses()["obj2"].position[:2] - bowl_before[:2]) < 0.005
+    banana, bowl = world.object_frames()["obj1"], world.object_frames()["obj2"]
+    assert np.linalg.norm(banana.position[:2] - bowl.position[:2]) < 0.09
