@@ -39,6 +39,19 @@ class ObjectEntry:
     end: list[float]
 
 
+@dataclass(frozen=True)
+class StepEntry:
+    """One step of the task (one object put somewhere): what was picked, where it went, what was asked.
+
+    ``questions`` are the texts of the questions about this step's object or container, in order.
+    """
+
+    object: str  # the category the step moves
+    picked: str | None  # as in RunReport.picked: "objects[1] (banana)"
+    placed_in: str | None
+    questions: list[str] = field(default_factory=list)
+
+
 @dataclass
 class RunReport:
     success: bool
@@ -57,6 +70,8 @@ class RunReport:
     relations: str = "analytic"  # the relation models the questions came from: analytic or learned
     #: each disambiguation round: {category, chosen, belief, questions}; 1 - belief is the risk taken
     beliefs: list[dict[str, Any]] = field(default_factory=list)
+    #: one entry per step of the task, in the order they were done (``picked``/``placed_in`` are the first's)
+    steps: list[StepEntry] = field(default_factory=list)
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2)
@@ -102,6 +117,13 @@ class ObjectRecord(ReportModel):
     end: _Position
 
 
+class StepRecord(ReportModel):
+    object: str
+    picked: str | None
+    placed_in: str | None
+    questions: list[str] = []
+
+
 class ReportFile(ReportModel):
     """The report's schema (DESIGN.md, contract): what ``run --report`` writes and readers may rely on."""
 
@@ -120,6 +142,7 @@ class ReportFile(ReportModel):
     tree_status: dict[str, str] = {}
     relations: Literal["analytic", "learned"] = "analytic"
     beliefs: list[dict[str, Any]] = []
+    steps: list[StepRecord] = []
 
 
 def load_report(path: str | os.PathLike[str]) -> ReportFile:

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from agent.disambiguation.channel import Transcript, UserChannel
-from agent.report import ObjectEntry, QuestionEntry, RunReport
+from agent.report import ObjectEntry, QuestionEntry, RunReport, StepEntry
 from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
 from agent.scenario import ScriptedPerson, parse_events, timed_events
 from bt.behaviours.context import RELEASE_STARTED, EventKind
@@ -226,6 +226,7 @@ class SimulatedRun:
             outcome, wall_s,
             picked=self._label(picked),
             placed_in=self._label(placed_in),
+            steps=task_steps(self.scene, outcome, start),
             objects=[ObjectEntry(o.category, [round(float(v), 4) for v in start[i]],
                                  [round(float(v), 4) for v in end[i]]) for i, o in enumerate(self.scene.objects)],
         )
@@ -278,13 +279,45 @@ def picked_and_placed(scene: Scene, outcome: RunOutcome, start: dict[int, np.nda
     return picked, placed_in
 
 
+def task_steps(scene: Scene, outcome: RunOutcome, start: dict[int, np.ndarray]) -> list[StepEntry]:
+    """One entry per object category the run moved, in the order first picked: which scene object was
+    picked, where it was released, and the questions of the rounds about its category or its container's.
+
+    Why by category: a step of a learned task moves one category into one frame; a re-pick after a slip
+    is the same step.
+    """
+    picks: dict[str, int | None] = {}
+    releases: dict[str, tuple[int | None, str]] = {}
+    for event in outcome.events:
+        category = str(event.detail.get("object", ""))
+        if event.kind == EventKind.PICK_STARTED and category not in picks:
+            picks[category] = scene_index_at(scene, np.asarray(event.detail["grasp_in_base"]), start, category)
+        elif event.kind in RELEASE_STARTED and category not in releases:
+            poses = {i: p for i, p in start.items() if i != picks.get(category)}
+            releases[category] = (scene_index_at(scene, np.asarray(event.detail["release_in_base"]), poses,
+                                                 event.detail["frame"]), str(event.detail["frame"]))
+    rounds = [(e.at_s, str(e.detail["category"])) for e in outcome.events if e.kind == EventKind.DISAMBIGUATION_STARTED]
+
+    def about(at_s: float) -> str | None:
+        earlier = [category for started, category in rounds if started <= at_s]
+        return earlier[-1] if earlier else None
+
+    steps = []
+    for category, picked in picks.items():
+        placed, frame = releases.get(category, (None, ""))
+        mine = {category, frame}
+        steps.append(StepEntry(category, scene_object_label(scene, picked), scene_object_label(scene, placed),
+                               [q.text for q in outcome.questions if about(q.at_s) in mine]))
+    return steps
+
+
 def scene_object_label(scene: Scene, index: int | None) -> str | None:
     """A scene object as the report names it: ``objects[1] (banana)``."""
     return None if index is None else f"objects[{index}] ({scene.objects[index].category})"
 
 
 def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None = None, placed_in: str | None = None,
-                        objects: list[ObjectEntry] | None = None) -> RunReport:
+                        objects: list[ObjectEntry] | None = None, steps: list[StepEntry] | None = None) -> RunReport:
     """The run report (DESIGN.md) of an outcome; what only ground truth knows is passed in."""
     return RunReport(
         success=outcome.success,
@@ -302,6 +335,7 @@ def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None =
         tree_status=dict(outcome.statuses),
         relations=outcome.relations,
         beliefs=[r.to_dict() for r in outcome.resolutions],
+        steps=steps or [],
     )
 
 

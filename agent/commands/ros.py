@@ -135,6 +135,7 @@ def handle_agent(args: argparse.Namespace) -> int:
         picked_and_placed,
         report_from_outcome,
         scene_object_label,
+        task_steps,
     )
     from bt.tree_spec import load_tree
     from sim.scene import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
@@ -164,11 +165,13 @@ def handle_agent(args: argparse.Namespace) -> int:
     run = asyncio.run(run_agent(tree, settings, _channel_maker(args, scene), detector))
     if run.outcome is not None:
         picked = placed = None
+        steps = []
         if scene is not None:
             start = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
             p, q = picked_and_placed(scene, run.outcome, start)
             picked, placed = scene_object_label(scene, p), scene_object_label(scene, q)
-        report = report_from_outcome(run.outcome, run.wall_s, picked=picked, placed_in=placed)
+            steps = task_steps(scene, run.outcome, start)
+        report = report_from_outcome(run.outcome, run.wall_s, picked=picked, placed_in=placed, steps=steps)
     else:
         report = RunReport(success=False, error=run.error, wall_s=round(run.wall_s, 3),
                            transcript=[{"t_s": round(t, 2), "speaker": w, "text": x} for t, w, x in run.transcript])

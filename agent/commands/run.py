@@ -139,7 +139,9 @@ def print_outcome(report: RunReport, out: TextIO = sys.stdout) -> None:
         print(f"acted on {belief['category']} = {belief['chosen']} at belief {belief['belief']:.4%} "
               f"after {belief['questions']} question(s) ({report.relations} relations)", file=out)
     if report.success:
-        print(f"success: picked {report.picked}, put in {report.placed_in}; {len(report.questions)} question(s), "
+        moved = ("; ".join(f"picked {step.picked}, put in {step.placed_in}" for step in report.steps)
+                 if len(report.steps) > 1 else f"picked {report.picked}, put in {report.placed_in}")
+        print(f"success: {moved}; {len(report.questions)} question(s), "
               f"{report.ticks} ticks, {report.sim_time_s:.1f} s simulated, {report.wall_s:.1f} s wall", file=out)
     else:
         print(f"task failed: {report.error} ({report.ticks} ticks, {report.sim_time_s:.1f} s simulated)", file=out)
