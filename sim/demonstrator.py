@@ -18,6 +18,7 @@ import logging
 import math
 import os
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -82,7 +83,8 @@ def candidate_frames(scene: Scene) -> tuple[str, ...]:
     return tuple(unique) + (ROBOT_BASE_FRAME,)
 
 
-def randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask) -> Scene:
+def randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask,
+               also_picked: tuple[str, ...] = ()) -> Scene:
     """The scene with every object moved a little, re-drawn until the placement is valid."""
     for _ in range(200):
         placements = {
@@ -96,7 +98,7 @@ def randomised(scene: Scene, rng: np.random.Generator, task: DemonstrationTask) 
             validate(candidate, check_reach=False)
         except SceneError:
             continue
-        if not gripper_fits(candidate, task.object_category):
+        if not all(gripper_fits(candidate, c) for c in (task.object_category, *also_picked)):
             continue
         return candidate
     raise SceneError(f"{scene.source}: could not find a valid random placement of the objects")
@@ -129,14 +131,14 @@ def pose_in_frames(tool: Pose, frames: dict[str, Pose]) -> dict[str, Pose]:
     return {name: tool.relative_to(frame) for name, frame in frames.items()}
 
 
-def demonstration_frames(scene: Scene, task: DemonstrationTask) -> tuple[tuple[str, ...], dict[str, str]]:
+def demonstration_frames(scene: Scene, *tasks: DemonstrationTask) -> tuple[tuple[str, ...], dict[str, str]]:
     """The candidate frames of ``scene`` and the object id behind each (all but the robot base).
 
     Raises :class:`SceneError` unless the object to move and the target each appear exactly once:
     a demonstration in a scene with two bananas would not say which one it meant.
     """
     counts = Counter(scene.categories())
-    for category in (task.object_category, task.target_category):
+    for category in dict.fromkeys(c for task in tasks for c in (task.object_category, task.target_category)):
         if counts[category] != 1:
             raise SceneError(
                 f"{scene.source}: demonstrations need exactly one {category} in the scene (found {counts[category]}); "
@@ -148,16 +150,25 @@ def demonstration_frames(scene: Scene, task: DemonstrationTask) -> tuple[tuple[s
 
 async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, seed: int = 0,
                                       clock: Clock | None = None, robot_model: str = "primitive",
-                                      task: DemonstrationTask | None = None) -> DemonstrationSet:
-    """Record ``n`` demonstrations of ``task`` in ``scene``; write them to ``out_dir`` when given."""
-    task = task or DemonstrationTask()
+                                      task: DemonstrationTask | Sequence[DemonstrationTask] | None = None
+                                      ) -> DemonstrationSet:
+    """Record ``n`` demonstrations of ``task`` in ``scene``; write them to ``out_dir`` when given.
+
+    ``task`` may be several steps, done one after the other in each demonstration (the banana into
+    the bowl, then the apple into the cup): each demonstration then holds a pick and a release per step.
+    """
+    steps = (task or DemonstrationTask(),) if task is None or isinstance(task, DemonstrationTask) else tuple(task)
     if n < 1:
         raise SceneError(f"need at least one demonstration, got {n}")
-    if task.action not in ("drop", "place"):
-        raise SceneError(f"demonstrated action must be drop or place, got {task.action!r}")
-    frames, frame_ids = demonstration_frames(scene, task)
-    obj_id = frame_ids[task.object_category]
-    target_id = frame_ids[task.target_category]
+    if not steps:
+        raise SceneError("a task needs at least one step")
+    for step in steps:
+        if step.action not in ("drop", "place"):
+            raise SceneError(f"demonstrated action must be drop or place, got {step.action!r}")
+    moved = [step.object_category for step in steps]
+    if len(set(moved)) != len(moved):
+        raise SceneError(f"each step moves another object; {', '.join(moved)} names one twice")
+    frames, frame_ids = demonstration_frames(scene, *steps)
     rng = np.random.default_rng(seed)
     clock = clock or SimClock()
     world = await SimWorld.open(scene, robot_model=robot_model, seed=seed)
@@ -166,10 +177,10 @@ async def record_demonstrations_async(scene: Scene, n: int, out_dir: str | os.Pa
         for k in range(n):
             name = f"demo{k + 1}"
             for draw in range(1, MAX_DRAWS + 1):
-                placed = randomised(scene, rng, task)
+                placed = randomised(scene, rng, steps[0], tuple(moved[1:]))
                 await world.physics.call(world.reset_scene, placed)
                 try:
-                    demos.append(await _one(world, clock, task, frames, frame_ids, obj_id, target_id, rng, name))
+                    demos.append(await _one(world, clock, steps, frame_ids, rng, name))
                     break
                 except SkillError as exc:
                     if draw == MAX_DRAWS:
@@ -194,15 +205,15 @@ def frames_now(world: SimWorld, frame_ids: dict[str, str]) -> dict[str, Pose]:
     return frames
 
 
-async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: tuple[str, ...],
-               frame_ids: dict[str, str], obj_id: str, target_id: str, rng: np.random.Generator,
-               name: str) -> Demonstration:
+async def _one(world: SimWorld, clock: Clock, steps: tuple[DemonstrationTask, ...], frame_ids: dict[str, str],
+               rng: np.random.Generator, name: str) -> Demonstration:
     stop = asyncio.Event()
     robot = SimRobot(world, clock)
     physics = clock.create_task(run_physics(world, clock, stop), f"sim-{name}")
     actions: list[DemonstratedAction] = []
 
-    async def guide() -> None:
+    async def step(task: DemonstrationTask) -> None:
+        obj_id, target_id = frame_ids[task.object_category], frame_ids[task.target_category]
         obj_frame = world.object_frames()[obj_id]
         noise = rng.normal(0.0, task.position_noise_m, 3)
         yaw = obj_frame.yaw_rad + math.radians(rng.normal(0.0, task.yaw_noise_deg))
@@ -229,6 +240,10 @@ async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: t
                 release = Pose(robot.last_release_m.copy(), release.orientation)
         actions.append(DemonstratedAction(task.action, pose_in_frames(release, frames_then), name))
 
+    async def guide() -> None:
+        for task in steps:
+            await step(task)
+
     try:
         await clock.create_task(guide(), f"demonstrator-{name}")
     finally:
@@ -239,7 +254,7 @@ async def _one(world: SimWorld, clock: Clock, task: DemonstrationTask, frames: t
 
 def record_demonstrations(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, seed: int = 0,
                           clock: Clock | None = None, robot_model: str = "primitive",
-                          task: DemonstrationTask | None = None) -> DemonstrationSet:
+                          task: DemonstrationTask | Sequence[DemonstrationTask] | None = None) -> DemonstrationSet:
     """Blocking form of :func:`record_demonstrations_async` (runs its own event loop).
 
     Inside a running loop, await :func:`record_demonstrations_async` instead.

@@ -145,17 +145,20 @@ class LeadThrough:
     """One lead-through session: the tool follows the source's moves, keys record the demonstrations."""
 
     def __init__(self, world: SimWorld, clock: Clock, source: EventSource, n: int,
-                 out_dir: str | os.PathLike[str] | None, task: DemonstrationTask | None = None,
-                 seed: int = 0) -> None:
+                 out_dir: str | os.PathLike[str] | None,
+                 task: DemonstrationTask | Sequence[DemonstrationTask] | None = None, seed: int = 0) -> None:
         self.world = world
         self.clock = clock
         self.source = source
         self.n = n
         self.out_dir = out_dir
-        self.task = task or DemonstrationTask()
+        # Several steps (a task file's, or repeated --step): one demonstration holds a pick and a
+        # release per step, recorded as the person does them; each step's categories must be unique.
+        self.steps = (task or DemonstrationTask(),) if task is None or isinstance(task, DemonstrationTask) else tuple(task)
+        self.task = self.steps[0]
         self.scene: Scene = world.scene
         try:
-            self.frames, self.frame_ids = demonstration_frames(self.scene, self.task)
+            self.frames, self.frame_ids = demonstration_frames(self.scene, *self.steps)
         except SceneError as exc:
             raise LeadThroughError(str(exc)) from exc
         self.rng = np.random.default_rng(seed)
@@ -355,7 +358,7 @@ class LeadThrough:
 
     async def _new_scene(self) -> None:
         """Objects to a fresh random placement (as the scripted demonstrator does), arms home."""
-        placed = randomised(self.scene, self.rng, self.task)
+        placed = randomised(self.scene, self.rng, self.task, tuple(t.object_category for t in self.steps[1:]))
         await self.world.physics.call(self.world.reset_scene, placed)
         tool = self.world.snapshot.tools[self.arm]
         self.cmd = tool.position.copy()
@@ -376,7 +379,8 @@ def _joint_step(q: tuple[float, ...], from_q: tuple[float, ...]) -> float:
 
 
 async def lead_through_async(scene: Scene, n: int, out_dir: str | os.PathLike[str] | None, clock: Clock,
-                             source: EventSource | None = None, task: DemonstrationTask | None = None,
+                             source: EventSource | None = None,
+                             task: DemonstrationTask | Sequence[DemonstrationTask] | None = None,
                              seed: int = 0, robot_model: str = "primitive", gui: bool = True,
                              robot_visual: str = "full") -> DemonstrationSet:
     """Open the world (in the window when ``gui``) and record by lead-through; the window closes after."""

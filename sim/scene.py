@@ -216,30 +216,39 @@ def default_scene() -> Scene:
 DEMONSTRATION_OBJECT_AT = (0.40, 0.06, 20.0)
 DEMONSTRATION_TARGET_AT = (0.47, 0.24)
 DEMONSTRATION_OTHER_AT = (0.33, -0.10)
-#: The object more: the first of these that is neither the object nor the target.
-DEMONSTRATION_OTHERS = ("apple", "banana", "orange")
+#: A second step's object and target (the first's "one more" place holds its object), and then the one more.
+DEMONSTRATION_SECOND_TARGET_AT = (0.47, -0.25)
+DEMONSTRATION_SECOND_OTHER_AT = (0.28, 0.24)
+#: The object more: the first of these that no step moves or targets.
+DEMONSTRATION_OTHERS = ("apple", "banana", "orange", "sports ball")
 
 
-def demonstration_scene(object_category: str = "banana", target_category: str = "bowl") -> Scene:
-    """A built-in unambiguous scene to demonstrate in: the object to move, its target, one more object.
+def demonstration_scene(object_category: str = "banana", target_category: str = "bowl",
+                        second_step: tuple[str, str] | None = None) -> Scene:
+    """A built-in unambiguous scene to demonstrate in: the object to move, its target, one more object
+    (with ``second_step``, that step's object and target too).
 
     Why built from the task: ``record-demos --object apple --target cup`` must not need a scene
     written by hand; the default is one banana, a bowl and an apple.
     """
-    for role, category in (("object", object_category), ("target", target_category)):
+    named = [object_category, target_category, *(second_step or ())]
+    for category in named:
         if category not in CATEGORIES:
-            raise SceneError(f"<demonstration scene>: unknown {role} {category!r} (known: {', '.join(CATEGORIES)})")
-    other = next(c for c in DEMONSTRATION_OTHERS if c not in (object_category, target_category))
+            raise SceneError(f"<demonstration scene>: unknown category {category!r} (known: {', '.join(CATEGORIES)})")
+    if len(set(named)) != len(named):
+        raise SceneError(f"<demonstration scene>: {', '.join(named)} names a category twice; a demonstration "
+                         "needs one of each (give a --scene)")
+    other = next(c for c in DEMONSTRATION_OTHERS if c not in named)
     x, y, yaw = DEMONSTRATION_OBJECT_AT
-    return Scene.from_dict(
-        {
-            "objects": [
-                {"category": object_category, "position": [x, y], "yaw": yaw},
-                {"category": target_category, "position": list(DEMONSTRATION_TARGET_AT)},
-                {"category": other, "position": list(DEMONSTRATION_OTHER_AT)},
-            ],
-            "user": {"position": list(DEFAULT_USER_POSITION_M)},
-        },
-        "<demonstration scene>",
-        check_reach=False,
-    )
+    objects: list[dict[str, Any]] = [
+        {"category": object_category, "position": [x, y], "yaw": yaw},
+        {"category": target_category, "position": list(DEMONSTRATION_TARGET_AT)},
+    ]
+    if second_step is not None:
+        objects += [{"category": second_step[0], "position": list(DEMONSTRATION_OTHER_AT)},
+                    {"category": second_step[1], "position": list(DEMONSTRATION_SECOND_TARGET_AT)},
+                    {"category": other, "position": list(DEMONSTRATION_SECOND_OTHER_AT)}]
+    else:
+        objects.append({"category": other, "position": list(DEMONSTRATION_OTHER_AT)})
+    return Scene.from_dict({"objects": objects, "user": {"position": list(DEFAULT_USER_POSITION_M)}},
+                           "<demonstration scene>", check_reach=False)

@@ -42,10 +42,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="folder to write: a new or empty one (written whole at the end, or not at all)")
     parser.add_argument("--force", action="store_true", help="replace a DEMOS_DIR that holds something, whole")
     parser.add_argument("--seed", type=options.seed, default=0, help="random seed of the placements (default: 0)")
-    parser.add_argument("--object", default="banana", help="category to pick (default: banana)")
-    parser.add_argument("--target", default="bowl", help="category to drop it in (default: bowl)")
-    parser.add_argument("--action", choices=("drop", "place"), default="drop",
-                        help="what the scripted demonstrator does over the target (with --gui: your keys d and l)")
+    parser.add_argument("--object", help="category to pick (default: banana)")
+    parser.add_argument("--target", help="category to drop it in (default: bowl)")
+    parser.add_argument("--action", choices=("drop", "place"),
+                        help="what the scripted demonstrator does over the target, drop (default) or place "
+                             "(with --gui: your keys d and l)")
+    parser.add_argument("--step", action="append", metavar="OBJECT:TARGET[:drop|place]",
+                        help="one step of a task of several, done in this order in every demonstration (repeat it: "
+                             "--step banana:bowl --step apple:cup); instead of --object, --target and --action")
     parser.add_argument("--robot-model", choices=("yumi", "primitive"),
                         help="robot model (same kinematics; default: primitive, fast; yumi with --gui)")
     parser.add_argument("--gui", action="store_true",
@@ -55,24 +59,27 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sim.demonstrator import DemonstrationTask, record_demonstrations
+    from sim.demonstrator import record_demonstrations
     from sim.scene import demonstration_scene, load_scene
 
     check_output_dir(args.output, "demonstrations", force=args.force)
-    if args.object.replace("_", " ").strip().lower() == args.target.replace("_", " ").strip().lower():
-        raise BadInputError(f"--object and --target are both {args.object!r}; the object goes into something else")
     args.robot_model = args.robot_model or ("yumi" if args.gui else "primitive")
     try:
-        task = DemonstrationTask(object_category=args.object.replace("_", " "),
-                                 target_category=args.target.replace("_", " "), action=args.action)
-        scene = (load_scene(args.scene) if args.scene
-                 else demonstration_scene(task.object_category, task.target_category))
+        steps = task_steps(args)
+        first = steps[0]
+        if args.scene:
+            scene = load_scene(args.scene)
+        elif len(steps) > 2:
+            raise BadInputError(f"{len(steps)} steps: the built-in scene holds two at most; give a --scene")
+        else:
+            second = (steps[1].object_category, steps[1].target_category) if len(steps) == 2 else None
+            scene = demonstration_scene(first.object_category, first.target_category, second)
         with staged_folder(args.output) as staging:
             if args.gui:
-                demo_set = _lead_through(scene, task, args, staging)
+                demo_set = _lead_through(scene, steps, args, staging)
             else:
                 demo_set = record_demonstrations(scene, args.n, staging, seed=args.seed,
-                                                 robot_model=args.robot_model, task=task)
+                                                 robot_model=args.robot_model, task=steps)
             if not demo_set.demonstrations:
                 raise TaskFailedError(f"no demonstration was recorded; nothing written to {args.output}")
     except SkillError as exc:
@@ -83,6 +90,34 @@ def run(args: argparse.Namespace) -> int:
     count = f"{recorded} of the {args.n} demonstrations asked for" if recorded < args.n else f"{recorded} demonstrations"
     print(f"recorded {count} in {args.output} (frames: {', '.join(demo_set.frames)})")
     return 0
+
+
+def _category(text: str) -> str:
+    return text.replace("_", " ").strip().lower()
+
+
+def task_steps(args: argparse.Namespace) -> tuple[DemonstrationTask, ...]:
+    """The steps to demonstrate: each ``--step OBJECT:TARGET[:ACTION]``, or the one of --object/--target/--action."""
+    from sim.demonstrator import DemonstrationTask
+
+    if not args.step:
+        pairs = [(_category(args.object or "banana"), _category(args.target or "bowl"), args.action or "drop")]
+    else:
+        if args.object is not None or args.target is not None or args.action is not None:
+            raise BadInputError("--step replaces --object, --target and --action: give one or the other")
+        pairs = []
+        for text in args.step:
+            parts = text.split(":")
+            if len(parts) not in (2, 3) or not all(p.strip() for p in parts):
+                raise BadInputError(f"--step {text!r}: expected OBJECT:TARGET or OBJECT:TARGET:drop|place")
+            action = parts[2].strip() if len(parts) == 3 else "drop"
+            if action not in ("drop", "place"):
+                raise BadInputError(f"--step {text!r}: the action is drop or place, not {action!r}")
+            pairs.append((_category(parts[0]), _category(parts[1]), action))
+    for obj, target, _ in pairs:
+        if obj == target:
+            raise BadInputError(f"{obj!r} would go into itself; the object goes into something else")
+    return tuple(DemonstrationTask(object_category=o, target_category=t, action=a) for o, t, a in pairs)
 
 
 @contextlib.contextmanager
@@ -114,7 +149,8 @@ def staged_folder(final: str | os.PathLike[str]) -> Iterator[Path]:
         shutil.rmtree(staging, ignore_errors=True)
 
 
-def _lead_through(scene: Scene, task: DemonstrationTask, args: argparse.Namespace, out_dir: Path) -> DemonstrationSet:
+def _lead_through(scene: Scene, task: tuple[DemonstrationTask, ...], args: argparse.Namespace,
+                  out_dir: Path) -> DemonstrationSet:
     """The person teaches in PyBullet's window, paced by the wall clock."""
     from core.clock import RealtimeClock
     from sim.gui import require_display

@@ -67,7 +67,7 @@ def test_the_built_in_scene_holds_the_named_object_and_target_and_one_more(obj: 
 
 
 def test_an_unknown_category_for_the_built_in_scene_is_refused_naming_the_known_ones() -> None:
-    with pytest.raises(SceneError, match="unknown target 'teapot' .*known: banana"):
+    with pytest.raises(SceneError, match="unknown category .teapot. .*known: banana"):
         demonstration_scene("banana", "teapot")
 
 
@@ -107,3 +107,54 @@ def test_a_placement_the_arms_cannot_demonstrate_is_drawn_again_and_said_so(
     redrawn = [r for r in caplog.records if "drawing the objects' placement again" in r.getMessage()]
     if action == "place":
         assert redrawn, "seeds 0 to 4 drew placements the place could not reach; if the simulator changed, widen them"
+
+
+# -- tasks of several steps -----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("options", "says"), [
+    (["--step", "banana"], "expected OBJECT:TARGET"),
+    (["--step", "banana:bowl:throw"], "drop or place, not 'throw'"),
+    (["--step", "banana:bowl", "--object", "apple"], "--step replaces --object"),
+    (["--step", "cup:cup"], "would go into itself"),
+    (["--step", "banana:bowl", "--step", "apple:cup", "--step", "carrot:bowl"], "two at most; give a --scene"),
+])
+def test_a_bad_step_is_one_line_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], options: list[str],
+                                       says: str) -> None:
+    assert main(["record-demos", *options, "-o", str(tmp_path / "d")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and says in err, err
+
+
+def test_two_steps_are_demonstrated_one_after_the_other_in_every_demonstration() -> None:
+    steps = (DemonstrationTask("banana", "bowl"), DemonstrationTask("apple", "cup"))
+    demo_set = record_demonstrations(demonstration_scene("banana", "bowl", ("apple", "cup")), 3, None, seed=1,
+                                     task=steps)
+    assert demo_set.frames[:4] == ("banana", "bowl", "apple", "cup")
+    for demo in demo_set.demonstrations:
+        assert [a.type for a in demo.actions] == ["pick", "drop", "pick", "drop"]
+    import bt.learning as learning
+
+    text = learning.learn_tree(demo_set).describe()
+    assert "banana roughly at" in text and "in bowl?" in text and "apple roughly at" in text and "in cup?" in text
+
+
+@pytest.mark.slow
+def test_a_two_step_task_is_recorded_learned_and_run_asking_about_each_step(tmp_path: Path) -> None:
+    """The banana into the bowl, then the apple into the cup, with two of each to choose from: a question
+    for each step, both meant objects in their containers, and the report's steps say so."""
+    import json
+
+    from tests.agent.test_end_to_end import clarify
+
+    demos, tree, report = tmp_path / "demos", tmp_path / "tree.yaml", tmp_path / "report.json"
+    assert clarify("record-demos", "--step", "banana:bowl", "--step", "apple:cup", "-o", str(demos)).returncode == 0
+    assert clarify("learn", str(demos), "-o", str(tree)).returncode == 0
+    result = clarify("run", "--tree", str(tree), "--scene", str(Path(__file__).parents[1] / "data" / "two_steps.yaml"),
+                     "--user", "sim", "--robot-model", "primitive", "--report", str(report))
+    assert result.returncode == 0, result.stdout + result.stderr
+    steps = json.loads(report.read_text())["steps"]
+    assert [(s["object"], s["picked"], s["placed_in"]) for s in steps] == [
+        ("banana", "objects[1] (banana)", "objects[2] (bowl)"), ("apple", "objects[4] (apple)", "objects[5] (cup)")]
+    assert all(s["questions"] for s in steps), "each step was ambiguous and asked about"
+    assert "picked objects[4] (apple), put in objects[5] (cup)" in result.stdout
