@@ -85,14 +85,16 @@ def render_experiment_e_camera(out: Path) -> None:
 
 def write_bench(bench_jsons: list[Path], docs: Path) -> None:
     """The plot and table from one or more bench results; the figures are the first file's."""
-    from agent.commands.bench import markdown_table, plot
+    from agent.commands.bench import TASK_AXIS, markdown_table, plot
 
     from agent.experiments import EXPERIMENT_NAMES
 
     runs = [json.loads(path.read_text()) for path in bench_jsons]
-    # One order whichever runs measured them: by user, relations and noise, then the paper's experiments in order.
+    # One order whichever runs measured them: by task (rows measured before the task axis are banana-bowl's),
+    # user, relations and noise, then the paper's experiments in order.
     rows = sorted((row for run in runs for row in run["rows"]),
-                  key=lambda r: (r["user"] != "sim", r["relations"] != "analytic", r["noise"],
+                  key=lambda r: (TASK_AXIS.index(r.get("task", "banana-bowl")), r["user"] != "sim",
+                                 r["relations"] != "analytic", r["noise"],
                                  EXPERIMENT_NAMES.index(r["experiment"]), r["policy"]))
     data = {"rows": rows}
     plot(data["rows"], str(docs / "bench.png"))

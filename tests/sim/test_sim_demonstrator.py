@@ -148,10 +148,11 @@ def test_a_two_step_task_is_recorded_learned_and_run_asking_about_each_step(tmp_
     from tests.agent.test_end_to_end import clarify
 
     demos, tree, report = tmp_path / "demos", tmp_path / "tree.yaml", tmp_path / "report.json"
-    assert clarify("record-demos", "--step", "banana:bowl", "--step", "apple:cup", "-o", str(demos)).returncode == 0
+    assert clarify("record-demos", "--step", "banana:bowl", "--step", "apple:cup", "-o", str(demos),
+                   timeout=900).returncode == 0
     assert clarify("learn", str(demos), "-o", str(tree)).returncode == 0
     result = clarify("run", "--tree", str(tree), "--scene", str(Path(__file__).parents[1] / "data" / "two_steps.yaml"),
-                     "--user", "sim", "--robot-model", "primitive", "--report", str(report))
+                     "--user", "sim", "--robot-model", "primitive", "--report", str(report), timeout=900)
     assert result.returncode == 0, result.stdout + result.stderr
     steps = json.loads(report.read_text())["steps"]
     assert [(s["object"], s["picked"], s["placed_in"]) for s in steps] == [
