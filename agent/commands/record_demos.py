@@ -101,7 +101,10 @@ def task_steps(args: argparse.Namespace) -> tuple[DemonstrationTask, ...]:
     from sim.demonstrator import DemonstrationTask
 
     if not args.step:
-        pairs = [(_category(args.object or "banana"), _category(args.target or "bowl"), args.action or "drop")]
+        obj, target = _category(args.object or "banana"), _category(args.target or "bowl")
+        if obj == target:
+            raise BadInputError(f"--object and --target are both {obj!r}; the object goes into something else")
+        pairs = [(obj, target, args.action or "drop")]
     else:
         if args.object is not None or args.target is not None or args.action is not None:
             raise BadInputError("--step replaces --object, --target and --action: give one or the other")
@@ -114,9 +117,9 @@ def task_steps(args: argparse.Namespace) -> tuple[DemonstrationTask, ...]:
             if action not in ("drop", "place"):
                 raise BadInputError(f"--step {text!r}: the action is drop or place, not {action!r}")
             pairs.append((_category(parts[0]), _category(parts[1]), action))
-    for obj, target, _ in pairs:
+    for (obj, target, _), text in zip(pairs, args.step or [], strict=False):
         if obj == target:
-            raise BadInputError(f"{obj!r} would go into itself; the object goes into something else")
+            raise BadInputError(f"--step {text!r}: {obj!r} would go into itself; the object goes into something else")
     return tuple(DemonstrationTask(object_category=o, target_category=t, action=a) for o, t, a in pairs)
 
 
