@@ -217,17 +217,44 @@ def default_scene() -> Scene:
     )
 
 
-def demonstration_scene() -> Scene:
-    """A built-in unambiguous scene to demonstrate in: one banana, a bowl, an apple."""
-    return Scene.from_dict(
-        {
-            "objects": [
-                {"category": "banana", "position": [0.40, 0.06], "yaw": 20},
-                {"category": "bowl", "position": [0.47, 0.24]},
-                {"category": "apple", "position": [0.33, -0.10]},
-            ],
-            "user": {"position": [1.2, 0.0]},
-        },
-        "<demonstration scene>",
-        check_reach=False,
-    )
+#: The built-in demonstration scene (base frame, metres and degrees): the object to move, the target, and
+#: one object more, so that learning has a frame to tell the task's frames apart from.
+DEMONSTRATION_OBJECT_AT = (0.40, 0.06, 20.0)
+DEMONSTRATION_TARGET_AT = (0.47, 0.24)
+DEMONSTRATION_OTHER_AT = (0.33, -0.10)
+#: A second step's object and target (the first's "one more" place holds its object), and then the one more.
+DEMONSTRATION_SECOND_TARGET_AT = (0.47, -0.25)
+DEMONSTRATION_SECOND_OTHER_AT = (0.28, 0.24)
+#: The object more: the first of these that no step moves or targets.
+DEMONSTRATION_OTHERS = ("apple", "banana", "orange", "sports ball")
+
+
+def demonstration_scene(object_category: str = "banana", target_category: str = "bowl",
+                        second_step: tuple[str, str] | None = None) -> Scene:
+    """A built-in unambiguous scene to demonstrate in: the object to move, its target, one more object
+    (with ``second_step``, that step's object and target too).
+
+    Why built from the task: ``record-demos --object apple --target cup`` must not need a scene
+    written by hand; the default is one banana, a bowl and an apple.
+    """
+    named = [object_category, target_category, *(second_step or ())]
+    for category in named:
+        if category not in CATEGORIES:
+            raise SceneError(f"<demonstration scene>: unknown category {category!r} (known: {', '.join(CATEGORIES)})")
+    if len(set(named)) != len(named):
+        raise SceneError(f"<demonstration scene>: {', '.join(named)} names a category twice; a demonstration "
+                         "needs one of each (give a --scene)")
+    other = next(c for c in DEMONSTRATION_OTHERS if c not in named)
+    x, y, yaw = DEMONSTRATION_OBJECT_AT
+    objects: list[dict[str, Any]] = [
+        {"category": object_category, "position": [x, y], "yaw": yaw},
+        {"category": target_category, "position": list(DEMONSTRATION_TARGET_AT)},
+    ]
+    if second_step is not None:
+        objects += [{"category": second_step[0], "position": list(DEMONSTRATION_OTHER_AT)},
+                    {"category": second_step[1], "position": list(DEMONSTRATION_SECOND_TARGET_AT)},
+                    {"category": other, "position": list(DEMONSTRATION_SECOND_OTHER_AT)}]
+    else:
+        objects.append({"category": other, "position": list(DEMONSTRATION_OTHER_AT)})
+    return Scene.from_dict({"objects": objects, "user": {"position": list(DEFAULT_USER_POSITION_M)}},
+                           "<demonstration scene>", check_reach=False)

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, TextIO
 from agent.commands import options
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file, check_outputs_apart
+from core.robot import SLIP_PHASES
 from agent.users import USER_KINDS, UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
 
@@ -16,6 +17,10 @@ if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load 
     from agent.report import RunReport
     from agent.simulation import RunSettings
     from sim.scene import Scene
+
+#: The most times one action may start its skill (``--max-attempts``).
+MAX_ATTEMPTS = 20
+
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``demo``."""
@@ -37,6 +42,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
     parser.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--max-attempts", type=options.count(MAX_ATTEMPTS), default=3, metavar="N",
+                        help="times each action (pick, drop, place, open gripper) may run its skill; when its goal "
+                             "still does not hold after that, the run stops and says so, exit 1 (default 3)")
     parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
                         help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
     parser.add_argument("--detector-checkpoint", metavar="DIR",
@@ -45,6 +53,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="simulated detector misses, jitters and mislabels now and then (vision.noise.DetectionNoise.typical)")
     parser.add_argument("--slip-probability", type=options.probability_below(1.0), default=0.0, metavar="P",
                         help="fault injection: a carried object slips out of the gripper with probability P")
+    parser.add_argument("--slip-once-in", choices=SLIP_PHASES, metavar="PHASE",
+                        help="fault injection: the object slips out of the gripper once, in this phase: pick (the "
+                             "lift), carry (on the way to the target) or drop (over it)")
     parser.add_argument("--save-audio", metavar="FILE.wav",
                         help="sim-voice: save the whole spoken conversation (robot and person) as one WAV")
     options.add_dialogue_options(parser)
@@ -107,12 +118,12 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     else:
         pace = Pace.PACED if args.realtime or args.gui else Pace.SIMULATED
     runtime = RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
-                              ambiguity_wait_s=args.ambiguity_wait,
+                              ambiguity_wait_s=args.ambiguity_wait, max_attempts=args.max_attempts,
                               **options.dialogue_settings(args, channel=kind, spoken=spoken))
     run = RunSettings(runtime=runtime, pace=pace, gui=args.gui, window_size=args.window_size, robot_model=args.robot_model,
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
-                      slip_probability=args.slip_probability)
+                      slip_probability=args.slip_probability, slip_once_in=args.slip_once_in)
     check_detector(run)
     if args.user == "voice" and not args.answers:  # before any work: a person needs a microphone and a speaker
         from speech.audio import require_audio_devices
@@ -135,7 +146,9 @@ def print_outcome(report: RunReport, out: TextIO = sys.stdout) -> None:
         print(f"acted on {belief['category']} = {belief['chosen']} at belief {belief['belief']:.4%} "
               f"after {belief['questions']} question(s) ({report.relations} relations)", file=out)
     if report.success:
-        print(f"success: picked {report.picked}, put in {report.placed_in}; {len(report.questions)} question(s), "
+        moved = ("; ".join(f"picked {step.picked}, put in {step.placed_in}" for step in report.steps)
+                 if len(report.steps) > 1 else f"picked {report.picked}, put in {report.placed_in}")
+        print(f"success: {moved}; {len(report.questions)} question(s), "
               f"{report.ticks} ticks, {report.sim_time_s:.1f} s simulated, {report.wall_s:.1f} s wall", file=out)
     else:
         print(f"task failed: {report.error} ({report.ticks} ticks, {report.sim_time_s:.1f} s simulated)", file=out)
