@@ -79,6 +79,7 @@ esac
 [ "$cmd" = test ] && apt_packages+=("${test_apt_packages[@]}")
 install_apt
 install_venv
+say "set up in ${SECONDS} s"
 export HF_HUB_OFFLINE=1 TRANSFORMERS_OFFLINE=1
 
 if [ "$cmd" = demo ]; then
@@ -86,6 +87,7 @@ if [ "$cmd" = demo ]; then
 fi
 # The architecture's import rules and the lint (pyproject.toml), then every test but the window ones in one
 # pytest-xdist session (the longest first, tests/conftest.py), then the window ones alone.
+checks_from=$SECONDS
 say "checking that the lock files agree with pyproject.toml (scripts/check_lock.py)"
 "$venv/bin/python" scripts/check_lock.py
 say "checking the import contracts (lint-imports)"
@@ -97,10 +99,13 @@ say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 # One worker more than cores: many end-to-end tests wait on the wall clock (a person speaking through ALSA,
 # ROS discovery and link timeouts), and the spare worker fills that time (2 cores: 536 s against 559 s).
 jobs="${CLARIFY_BT_TEST_JOBS:-$(( $(nproc) + 1 ))}"
+say "the checks took $(( SECONDS - checks_from )) s"
 say "the tests, fast and slow, on $jobs workers (plain pytest runs the fast ones only: -m 'not slow')"
 "$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not window" -q "$@"
 # PyBullet's window tests played by xdotool (marker "window": those using the xvfb fixture) run alone, so the
 # window keeps its frame rate: beside other workers the lead-through's key taps were missed. The window tests
 # on simulated time (a scripted lead-through, the watched demo: slower beside others, the same run) go above.
 say "the tests in PyBullet's window, alone"
-"$venv/bin/python" -m pytest -m window -q "$@" || { rc=$?; [ $rc -eq 5 ] && exit 0; exit $rc; }
+"$venv/bin/python" -m pytest -m window -q "$@" || { rc=$?; [ $rc -eq 5 ] || exit $rc; }
+# The figure the README states: checks and tests, without the setup above.
+say "the test command took $(( SECONDS - checks_from )) s after the setup (${SECONDS} s in all)"
