@@ -31,8 +31,8 @@ from core.errors import BadInputError
 from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
-from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
-from sim.world import SimWorld
+from sim.scene import Scene
+from sim.world import TABLE_CENTRE_M, SimWorld
 from vision.detectors import Detector, SegmentationDetector
 from vision.noise import DetectionNoise
 from vision.registry import FrameError, FrameRegistry
@@ -195,7 +195,7 @@ class SimulatedRun:
                     clock=self.clock,
                     channel=channel,
                     user_position_m=self.scene.user_position_m,
-                    table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
+                    table_centre_m=TABLE_CENTRE_M,
                     background=background,
                 )
                 outcome = await run_tree(self.tree_spec, sim_world, self.settings.runtime,

@@ -137,7 +137,8 @@ def handle_agent(args: argparse.Namespace) -> int:
         scene_object_label,
     )
     from bt.tree_spec import load_tree
-    from sim.scene import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
+    from sim.scene import DEFAULT_USER_POSITION_M
+    from sim.world import TABLE_CENTRE_M
 
     tree = load_tree(args.tree)
     scene = _load_scene(args.scene) if args.scene else None
@@ -154,7 +155,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     settings = AgentNodeSettings(
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout),
         user_position_m=tuple(user_position),
-        table_centre_m=(sum(TABLE_X_RANGE_M) / 2, sum(TABLE_Y_RANGE_M) / 2),
+        table_centre_m=TABLE_CENTRE_M,
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout,
         expect_segmentation=args.detector == "sim")
     from agent.simulation import RunSettings, make_detector

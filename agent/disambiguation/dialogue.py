@@ -43,8 +43,7 @@ from core.clock import Clock
 from agent.disambiguation.intents import Understanding, understand
 from agent.disambiguation.policies import LIVE_BELIEF, DialogueState, Policy, make_policy, order_by_informativeness
 from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
-from agent.disambiguation.relations import (RelationError, SceneObject, Viewpoint, depth_order, lateral_order,
-                                            view_boxes)
+from agent.disambiguation.relations import RelationError, SceneObject, depth_order, lateral_order, view_boxes
 from core.errors import TaskFailedError
 
 __all__ = ["DEFAULT_RISK", "Commit", "DialogueManager", "DisambiguationFailedError", "QuestionRecord", "Resolution",
@@ -457,7 +456,7 @@ class DialogueManager:
         live = [c for c in state.candidates if state.belief[c.name] > LIVE_BELIEF]
         if len(live) < 2:
             return live[0].name if live else None
-        view = Viewpoint.facing(state.user_position_m)
+        view = self.generator.viewpoint(state.user_position_m, [*state.candidates, *state.others])
         if choice.landmark:
             marks = [o for o in usable_landmarks(state.category, state.others) if o.category == choice.landmark]
             if marks:

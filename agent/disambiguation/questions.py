@@ -7,7 +7,15 @@ For each candidate the generator ranks the descriptions that are unique among it
 1. pair relations with a landmark of another, unambiguous category (``left_of bowl``), ranked by
    informativeness × how surely no other candidate has the same relation to that landmark;
 2. the paper's backup by table position ("on your left side of the table", "closer to you");
-3. an ordinal ("the second banana from your left"), which always exists.
+3. an ordinal ("the second banana from your left").
+
+A description is offered only when it is **robust**: it holds for its candidate and fails for
+every other one even with each object :data:`~agent.disambiguation.relations.POSITION_ERROR_M`
+off (the person's view is independent of where exactly they look, see
+:mod:`agent.disambiguation.relations`). A person asked about a borderline relation answers at
+random or not at all; a robust one they answer as the robot means it. Only a candidate left with
+no robust description gets its ordinal anyway, scored last, so that every candidate can be asked
+about; the policies ask about the others first, and elimination usually spares it.
 
 It also words group questions for the ``split`` policy ("Is it one of the two bananas on your
 left?"). Everything here is pure computation on numpy arrays: well under a millisecond for a few
@@ -24,7 +32,10 @@ import numpy as np
 
 from agent.disambiguation.channel import Question
 from agent.disambiguation.relations import (
+    MARGIN_M,
     PAIR_RELATIONS,
+    POSITION_ERROR_M,
+    SPAN_M,
     TABLE_RELATIONS,
     AnalyticInformativeness,
     AnalyticPresence,
@@ -35,6 +46,8 @@ from agent.disambiguation.relations import (
     Viewpoint,
     depth_order,
     lateral_order,
+    position_shifts,
+    shifted,
     table_relations,
     view_boxes,
 )
@@ -61,6 +74,11 @@ _TABLE_PHRASES: dict[Relation, tuple[str, str]] = {
 _IS_THE: frozenset[Relation] = frozenset((*PAIR_RELATIONS, Relation.TABLE_LEFT, Relation.TABLE_RIGHT))
 #: Table-position descriptions rank below every clear pair relation (the paper's backup).
 _TABLE_WEIGHT = 0.3
+#: How far apart two candidates must be along the axis that orders them (metres), so that each
+#: may be :data:`POSITION_ERROR_M` off and the order still holds.
+ROBUST_GAP_M = MARGIN_M + 2 * POSITION_ERROR_M
+#: An ordinal that is not robust is a last resort: it ranks below every robust description.
+_FALLBACK_WEIGHT = 1e-4
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
 _NUMBERS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 
@@ -91,6 +109,9 @@ class Description:
     landmark: str  # landmark category ("bowl"), empty for table positions and ordinals
     phrase: str  # e.g. "to the left of the bowl"
     score: float  # informativeness × uniqueness, 0..1; higher is asked first
+    #: True when it holds for the candidate and fails for the others with every position off by the
+    #: error margin; False only for the last-resort ordinal of a candidate with nothing robust
+    robust: bool = True
 
     def question_text(self, category: str) -> str:
         if self.relation in _IS_THE:
@@ -137,6 +158,12 @@ class QuestionGenerator:
 
     # -- descriptions ------------------------------------------------------------------------
 
+    @staticmethod
+    def viewpoint(user_position_m: Sequence[float], objects: Sequence[SceneObject]) -> Viewpoint:
+        """The person's view of ``objects``: from where they stand, looking at the objects' centroid."""
+        xy = np.array([np.asarray(o.position_m, dtype=float).reshape(-1)[:2] for o in objects])
+        return Viewpoint.facing(user_position_m, xy.mean(axis=0))
+
     def describe(
         self,
         candidates: Sequence[SceneObject],
@@ -144,11 +171,10 @@ class QuestionGenerator:
         user_position_m: Sequence[float],
     ) -> dict[str, list[Description]]:
         """Unique descriptions per candidate name, best first (never empty for distinct positions)."""
-        view = Viewpoint.facing(user_position_m)
         category = candidates[0].category if candidates else ""
         landmarks = usable_landmarks(category, others)
         everything = list(candidates) + list(landmarks)
-        boxes = view_boxes(everything, view, self.table_center_m)
+        boxes = view_boxes(everything, self.viewpoint(user_position_m, everything), self.table_center_m)
         return self.describe_boxes(
             [c.name for c in candidates], boxes[: len(candidates)],
             [o.category for o in landmarks], boxes[len(candidates):],
@@ -179,8 +205,12 @@ class QuestionGenerator:
         if m:
             a = np.repeat(cand_boxes, m, axis=0)  # pair (i, j) at row i*m + j
             b = np.tile(lm_boxes, (n, 1))
-            presence = np.asarray(self.presence_model.presence(a, b), dtype=float).reshape(n, m, len(PAIR_RELATIONS))
-            holds = presence > 0.5
+            shifts = position_shifts()
+            moved = np.vstack([shifted(a, sh) for sh in shifts])
+            presence = np.asarray(self.presence_model.presence(moved, np.tile(b, (len(shifts), 1))), dtype=float)
+            presence = presence.reshape(len(shifts), n, m, len(PAIR_RELATIONS))
+            surely = presence.min(axis=0) > 0.5  # holds however the positions are off
+            possibly = presence.max(axis=0)  # > 0.5: may hold for some error of the positions
             rel_idx = np.tile(np.arange(len(PAIR_RELATIONS)), n * m)
             info = np.asarray(
                 self.informativeness_model.informativeness(
@@ -190,8 +220,8 @@ class QuestionGenerator:
             ).reshape(n, m, len(PAIR_RELATIONS))
             for i, cand in enumerate(candidate_names):
                 rivals = np.delete(np.arange(n), i)
-                unique = holds[i] & ~holds[rivals].any(axis=0)
-                margin = np.prod(1.0 - presence[rivals], axis=0) if rivals.size else np.ones((m, len(PAIR_RELATIONS)))
+                unique = surely[i] & ~(possibly[rivals] > 0.5).any(axis=0)
+                margin = np.prod(1.0 - possibly[rivals], axis=0) if rivals.size else np.ones((m, len(PAIR_RELATIONS)))
                 for j, r in zip(*np.nonzero(unique)):
                     lm = _spoken(landmark_categories[j])
                     out[cand].append(
@@ -199,23 +229,32 @@ class QuestionGenerator:
                                     _PAIR_PHRASES[PAIR_RELATIONS[r]].format(lm=lm),
                                     float(info[i, j, r] * margin[j, r]))
                     )
-        table = table_relations(cand_boxes)
+        surely_table = table_relations(cand_boxes, MARGIN_M + 2 * POSITION_ERROR_M)
+        possibly_table = table_relations(cand_boxes, MARGIN_M - 2 * POSITION_ERROR_M)
         many = 1 if n > 2 else 0
         for i, cand in enumerate(candidate_names):
             rivals = np.delete(np.arange(n), i)
             for k, rel in enumerate(TABLE_RELATIONS):
-                if table[i, k] <= 0.5 or (rivals.size and np.any(table[rivals, k] > 0.5)):
+                if surely_table[i, k] <= 0.5 or (rivals.size and np.any(possibly_table[rivals, k] > 0.5)):
                     continue
-                margin = float(np.prod(1.0 - table[rivals, k])) if rivals.size else 1.0
+                margin = float(np.prod(1.0 - possibly_table[rivals, k])) if rivals.size else 1.0
                 out[cand].append(
-                    Description(cand, rel, "", _TABLE_PHRASES[rel][many], _TABLE_WEIGHT * float(table[i, k]) * margin)
+                    Description(cand, rel, "", _TABLE_PHRASES[rel][many],
+                                _TABLE_WEIGHT * float(surely_table[i, k]) * margin)
                 )
         order = lateral_order(cand_boxes)
+        x = (cand_boxes[order, 0] + cand_boxes[order, 2]) / 2 * SPAN_M
+        gaps = np.diff(x)
         for rank, i in enumerate(order):
             ordinal = _ORDINALS[rank] if rank < len(_ORDINALS) else f"number {rank + 1}"
-            out[candidate_names[i]].append(
-                Description(candidate_names[i], Relation.ORDINAL, "", f"{ordinal} from your left", 0.01 / (rank + 1))
-            )
+            near = [gaps[k] for k in (rank - 1, rank) if 0 <= k < len(gaps)]
+            robust = min(near, default=np.inf) >= ROBUST_GAP_M
+            if robust or not out[candidate_names[i]]:
+                weight = 0.01 if robust else _FALLBACK_WEIGHT
+                out[candidate_names[i]].append(
+                    Description(candidate_names[i], Relation.ORDINAL, "", f"{ordinal} from your left",
+                                weight / (rank + 1), robust)
+                )
         for name in out:
             out[name].sort(key=lambda d: -d.score)
         return out
@@ -262,23 +301,27 @@ class QuestionGenerator:
         ``context`` prefixes the text when ``live`` is not every candidate ("Of those three, …").
         Single-member groups use the best unique description within ``live``.
         """
-        view = Viewpoint.facing(user_position_m)
+        seen_objects = list(all_candidates) + usable_landmarks(all_candidates[0].category, others)
+        view = self.viewpoint(user_position_m, seen_objects)
         center = self.table_center_m
         if center is None:
-            pts = [np.asarray(o.position_m, dtype=float)[:2] for o in list(all_candidates) + usable_landmarks(all_candidates[0].category, others)]
-            center = tuple(np.mean(pts, axis=0))
+            center = tuple(np.mean([np.asarray(o.position_m, dtype=float)[:2] for o in seen_objects], axis=0))
         boxes = view_boxes(live, view, center)
+        x = (boxes[:, 0] + boxes[:, 2]) / 2 * SPAN_M
+        y = (boxes[:, 1] + boxes[:, 3]) / 2 * SPAN_M
         n = len(live)
         cat = _spoken(live[0].category)
         cats = plural(cat)
         out: list[Group] = []
         seen: set[tuple[str, ...]] = set()
         lat, dep = lateral_order(boxes), depth_order(boxes)
-        for order, (side_a, side_b), rel in (
-            (lat, ("on your left", "on your right"), Relation.GROUP_LATERAL),
-            (dep, ("closest to you", "farthest from you"), Relation.GROUP_DEPTH),
+        for order, along, (side_a, side_b), rel in (
+            (lat, x, ("on your left", "on your right"), Relation.GROUP_LATERAL),
+            (dep, -y, ("closest to you", "farthest from you"), Relation.GROUP_DEPTH),
         ):
             for k in range(1, n):
+                if abs(float(along[order[k]] - along[order[k - 1]])) < ROBUST_GAP_M:
+                    continue  # a cut between two candidates too close to tell apart on that axis
                 for members, side in ((order[:k], side_a), (order[k:], side_b)):
                     key = tuple(sorted(live[i].name for i in members))
                     if key in seen or len(members) == 1:

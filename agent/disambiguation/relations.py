@@ -1,8 +1,14 @@
 """Spatial relations from the person's viewpoint, and the analytic relation models.
 
-Why the person's viewpoint: "the banana to the left of the bowl" is what the *person* sees. The
-person stands at the scene's ``user`` position facing the robot (the base-frame origin); with the
-person at (1.2, 0) their left is the robot's -y side.
+Why the person's viewpoint: "the banana to the left of the bowl" is what the *person* sees, from
+where they stand, looking at the workspace (the table's centre, or the objects), not at the robot
+(docs/design.md, "The person"). Their view is measured from their eyes: "more to the left" is a
+difference of **bearings** from the person, "nearer" a difference of **distances** from them
+(:meth:`Viewpoint.to_view`). Turning the head changes no bearing difference, so a relation so
+computed does not depend on where exactly the person looks: the gaze may be :data:`GAZE_ERROR_DEG`
+off and every relation stays what it was. Positions may be off too (the detector's estimate, the
+person's own eye): :data:`POSITION_ERROR_M` per object, which the question generator adds to every
+margin (:func:`position_shifts`).
 
 Everything is computed on **view boxes**: axis-aligned boxes ``(x_min, y_min, x_max, y_max)`` in a
 normalised image as the person would see the table from above-behind: ``x`` grows to the person's
@@ -47,6 +53,12 @@ MARGIN_M = 0.02
 SOFTNESS_M = 0.008
 #: "close to" holds when the centres are nearer than this (metres).
 CLOSE_M = 0.15
+#: How far the person's gaze may be from the workspace centre the robot assumes (degrees); the
+#: bearing geometry of :meth:`Viewpoint.to_view` is independent of it (tests/agent/disambiguation).
+GAZE_ERROR_DEG = 30.0
+#: How far each object's position may be off, as the robot knows it or the person judges it
+#: (metres): a relation between two objects must survive twice this.
+POSITION_ERROR_M = 0.03
 
 
 
@@ -113,14 +125,19 @@ class SceneObject:
 
 @dataclass(frozen=True)
 class Viewpoint:
-    """Where the person stands and looks; maps base-frame xy to (right_m, toward_m) of the person."""
+    """Where the person stands and what they look at; maps base-frame xy to (right_m, toward_m) of the person.
+
+    ``facing_xy`` is the unit vector from the person to the workspace centre, ``range_m`` its
+    distance: bearings are turned into metres at that range.
+    """
 
     user_xy_m: tuple[float, float]
     facing_xy: tuple[float, float]  # unit vector of the person's gaze in the base frame
+    range_m: float = 1.0
 
     @classmethod
-    def facing(cls, user_position_m: Sequence[float], looking_at_m: Sequence[float] = (0.0, 0.0)) -> Viewpoint:
-        """The person at ``user_position_m`` looking at ``looking_at_m`` (the robot, by default)."""
+    def facing(cls, user_position_m: Sequence[float], looking_at_m: Sequence[float]) -> Viewpoint:
+        """The person at ``user_position_m`` looking at ``looking_at_m`` (the workspace: table centre or objects)."""
         try:
             user = np.asarray(user_position_m, dtype=float).reshape(-1)[:2]
             target = np.asarray(looking_at_m, dtype=float).reshape(-1)[:2]
@@ -128,20 +145,53 @@ class Viewpoint:
             raise RelationError(f"user position must be numbers [x, y], got {user_position_m!r}") from exc
         if user.shape != (2,) or not np.all(np.isfinite(user)):
             raise RelationError(f"user position must be [x, y] in metres, got {user_position_m!r}")
+        if target.shape != (2,) or not np.all(np.isfinite(target)):
+            raise RelationError(f"the point looked at must be [x, y] in metres, got {looking_at_m!r}")
         gaze = target - user
         norm = float(np.hypot(*gaze))
         if norm < 1e-6:
             raise RelationError(f"the person at {user.tolist()} stands where they look: no left or right")
-        return cls((float(user[0]), float(user[1])), (float(gaze[0] / norm), float(gaze[1] / norm)))
+        return cls((float(user[0]), float(user[1])), (float(gaze[0] / norm), float(gaze[1] / norm)), norm)
 
     def to_view(self, xy_m: np.ndarray) -> np.ndarray:
-        """Base-frame xy (n, 2) → (n, 2) of (to the person's right, toward the person) in metres."""
+        """Base-frame xy (n, 2) → (n, 2) of (to the person's right, toward the person) in metres.
+
+        Right: the bearing from the person's eyes, clockwise from the gaze, times ``range_m``;
+        toward: how much nearer to the person than the point looked at. Rotating the gaze shifts
+        every object's ``right`` alike, so no relation between objects changes.
+        """
         xy = np.asarray(xy_m, dtype=float).reshape(-1, 2)
         rel = xy - np.asarray(self.user_xy_m)
         fx, fy = self.facing_xy
-        right = rel[:, 0] * fy - rel[:, 1] * fx  # gaze rotated by -90°: the person's right
         ahead = rel[:, 0] * fx + rel[:, 1] * fy
-        return np.stack([right, -ahead], axis=1)
+        leftward = rel[:, 1] * fx - rel[:, 0] * fy
+        bearing_right = -np.arctan2(leftward, ahead)
+        return np.stack([bearing_right * self.range_m, self.range_m - np.hypot(rel[:, 0], rel[:, 1])], axis=1)
+
+    def turned(self, by_deg: float) -> Viewpoint:
+        """The same person looking ``by_deg`` further to their left (for the gaze-error check)."""
+        a = np.radians(by_deg)
+        fx, fy = self.facing_xy
+        return Viewpoint(self.user_xy_m, (float(fx * np.cos(a) - fy * np.sin(a)), float(fx * np.sin(a) + fy * np.cos(a))),
+                         self.range_m)
+
+
+def position_shifts(error_m: float = POSITION_ERROR_M) -> np.ndarray:
+    """Relative shifts (9, 2) of one object against another, view metres: none, and ``2 * error_m`` in 8 directions.
+
+    Each of two objects may be ``error_m`` off, so their offset may be off by twice that; a
+    relation is robust when it holds (or fails) under every shift.
+    """
+    angles = np.radians(np.arange(8) * 45.0)
+    ring = 2.0 * error_m * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    return np.vstack([np.zeros((1, 2)), ring])
+
+
+def shifted(boxes: np.ndarray, shift_m: np.ndarray) -> np.ndarray:
+    """``boxes`` (n, 4) moved by ``shift_m`` (2,) view metres."""
+    d = np.asarray(shift_m, dtype=float) / SPAN_M
+    moved: np.ndarray = np.asarray(boxes, dtype=float) + np.array([d[0], d[1], d[0], d[1]])
+    return moved
 
 
 def view_boxes(
@@ -261,18 +311,19 @@ class AnalyticInformativeness:
         return analytic_informativeness(boxes_a, boxes_b, relation_idx)
 
 
-def table_relations(candidate_boxes: np.ndarray) -> np.ndarray:
+def table_relations(candidate_boxes: np.ndarray, margin_m: float = MARGIN_M) -> np.ndarray:
     """Soft truth (n, 6) of :data:`TABLE_RELATIONS` for each candidate among the others of its category.
 
     ``table_left``/``right``: on that half of the table (the table centre is x = 0.5).
     ``table_near``/``far``: nearer to / farther from the person than every other candidate.
     ``table_leftmost``/``rightmost``: further to that side than every other candidate.
+    Each by at least ``margin_m`` (negative: by less than that the other way, for "surely not").
     """
     b = _check_boxes(candidate_boxes, "candidate_boxes")
     n = b.shape[0]
     cx = (b[:, 0] + b[:, 2]) / 2 * SPAN_M
     cy = (b[:, 1] + b[:, 3]) / 2 * SPAN_M
-    s, m = SOFTNESS_M, MARGIN_M
+    s, m = SOFTNESS_M, margin_m
     half = 0.5 * SPAN_M
     out = np.zeros((n, len(TABLE_RELATIONS)))
     out[:, 0] = _sigmoid((half - cx - m) / s)
