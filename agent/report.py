@@ -30,6 +30,9 @@ class QuestionEntry:
     heard: str
     intent: str
     heard_by: str = ""  #: e.g. "microphone: vosk vosk-model-small-en-us-0.15, free pass"
+    #: the candidates the question described (for which "yes" is the true answer): a reader can
+    #: check the question against the scene, and against what the person meant
+    about: list[str] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -94,6 +97,7 @@ class QuestionRecord(ReportModel):
     heard: str
     intent: str
     heard_by: str = ""
+    about: list[str] = []
 
 
 class ObjectRecord(ReportModel):

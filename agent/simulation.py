@@ -283,7 +283,8 @@ def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None =
     return RunReport(
         success=outcome.success,
         error=outcome.error,
-        questions=[QuestionEntry(r.text, list(r.candidates), r.heard, r.intent, r.heard_by) for r in outcome.questions],
+        questions=[QuestionEntry(r.text, list(r.candidates), r.heard, r.intent, r.heard_by, list(r.about))
+                   for r in outcome.questions],
         resolved=outcome.resolved,
         picked=picked,
         placed_in=placed_in,

@@ -79,6 +79,13 @@ def test_two_bananas_one_question_and_the_meant_banana_in_the_bowl(learned_tree)
     assert in_bowl(table, meant, bowl)
     assert np.allclose(table.objects[other].position[:2], scene["objects"][other]["position"])
     assert outcome.resolved == {"banana": "banana_1"}
+    # the report says which candidate the question described: the one on the person's left
+    from agent.report import ReportFile
+    from agent.simulation import report_from_outcome
+
+    body = json.loads(report_from_outcome(outcome, wall_s=0.0).to_json())
+    assert [q["about"] for q in body["questions"]] == [["banana_1"]]
+    assert ReportFile.model_validate(body).questions[0].about == ["banana_1"]
 
 
 def test_experiment_e_asks_about_the_bowl_first_then_the_banana(learned_tree) -> None:

@@ -86,12 +86,14 @@ def test_paper_policy_stops_at_the_first_yes_and_infers_the_last() -> None:
     first = DialogueManager(truthful_user("banana_1"), SimClock())
     assert run(lambda c: first.disambiguate("banana", CANDS, OTHERS, USER), first.clock) == "banana_1"
     assert [r.intent for r in first.records] == ["yes"]
-    assert first.records[0].text == "Is the banana to the left of the apple?"
+    # banana_1 is 12 cm left of the apple but 5 cm nearer: with each 3 cm off it might be "in front
+    # of" it, so the robot describes it by a side it surely is on
+    assert first.records[0].text == "Is it the banana more to your left?"
 
     last = DialogueManager(truthful_user("banana_2"), SimClock())
     assert run(lambda c: last.disambiguate("banana", CANDS, OTHERS, USER), last.clock) == "banana_2"
     assert [(r.text, r.candidates, r.heard, r.intent) for r in last.records] == [
-        ("Is the banana to the left of the apple?", ("banana_1", "banana_2"), "no", "no")
+        ("Is it the banana more to your left?", ("banana_1", "banana_2"), "no", "no")
     ]
 
 
@@ -105,7 +107,9 @@ def test_split_policy_needs_about_log2_n_questions_with_a_truthful_user() -> Non
             dm = DialogueManager(truthful_user(intended), SimClock(), policy="split")
             assert run(lambda c, dm=dm, cands=cands, others=others: dm.disambiguate("banana", cands, others, USER), dm.clock) == intended
             counts.append(len(dm.records))
-        assert np.mean(counts) <= math.ceil(math.log2(n))
+        # a cut between two candidates too close to tell apart is not asked: now and then one more
+        assert np.mean([c <= math.ceil(math.log2(n)) for c in counts]) >= 0.9, counts
+        assert max(counts) <= math.ceil(math.log2(n)) + 1, counts
 
 
 def test_unclear_answers_are_asked_again_then_the_round_fails_safely() -> None:
@@ -212,8 +216,8 @@ def test_single_candidate_and_bad_inputs() -> None:
     assert run(lambda c: dm.disambiguate("banana", CANDS[:1], OTHERS, USER), dm.clock) == "banana_1"
     with pytest.raises(DisambiguationFailedError, match="no banana"):
         run(lambda c: dm.disambiguate("banana", [], OTHERS, USER), dm.clock)
-    with pytest.raises(DisambiguationFailedError, match="stands where"):
-        run(lambda c: dm.disambiguate("banana", CANDS, OTHERS, (0.0, 0.0)), dm.clock)
+    with pytest.raises(DisambiguationFailedError, match="user position"):
+        run(lambda c: dm.disambiguate("banana", CANDS, OTHERS, (float("nan"), 0.0)), dm.clock)
     with pytest.raises(ValueError, match="unknown policy"):
         DialogueManager(ScriptedUser([]), SimClock(), policy="random")
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from agent.disambiguation.questions import QuestionGenerator, plural, usable_landmarks
-from agent.disambiguation.relations import PAIR_RELATIONS, SceneObject, Viewpoint, analytic_presence, view_boxes
+from agent.disambiguation.relations import PAIR_RELATIONS, SceneObject, analytic_presence, view_boxes
 
 USER = (1.2, 0.0)
 
@@ -27,13 +27,12 @@ def test_paper_scene_asks_with_a_landmark_of_another_category() -> None:
 def test_best_pair_description_holds_for_the_candidate_and_no_other() -> None:
     rng = np.random.default_rng(3)
     gen = QuestionGenerator()
-    v = Viewpoint.facing(USER)
     for _ in range(40):
         n = int(rng.integers(2, 6))
         cands = [obj(f"banana_{i + 1}", *rng.uniform([0.25, -0.35], [0.65, 0.35])) for i in range(n)]
         others = [obj(c, *rng.uniform([0.25, -0.35], [0.65, 0.35])) for c in ("bowl", "cup", "apple")]
         everything = cands + others
-        boxes = view_boxes(everything, v)
+        boxes = view_boxes(everything, gen.viewpoint(USER, everything))
         for i, (name, descs) in enumerate(gen.describe(cands, others, USER).items()):
             assert descs, f"{name} has no description"
             d = descs[0]

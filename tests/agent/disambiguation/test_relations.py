@@ -21,8 +21,12 @@ def obj(name: str, x: float, y: float) -> SceneObject:
     return SceneObject(name, name.split("_")[0], np.array([x, y, 0.0]))
 
 
+#: Where the person looks: the middle of the objects on the table.
+WORKSPACE = (0.45, 0.0)
+
+
 def holds(a: SceneObject, b: SceneObject, user=(1.2, 0.0)) -> set[str]:
-    boxes = view_boxes([a, b], Viewpoint.facing(user))
+    boxes = view_boxes([a, b], Viewpoint.facing(user, WORKSPACE))
     p = analytic_presence(boxes[:1], boxes[1:])[0]
     return {r for r, v in zip(PAIR_RELATIONS, p) if v > 0.5}
 
@@ -76,7 +80,7 @@ def test_informativeness_prefers_clear_nearby_relations() -> None:
 
 
 def test_table_backup_left_side_and_closer_to_you() -> None:
-    v = Viewpoint.facing((1.2, 0.0))
+    v = Viewpoint.facing((1.2, 0.0), WORKSPACE)
     cands = [obj("banana_1", 0.40, -0.15), obj("banana_2", 0.55, 0.15)]
     t = table_relations(view_boxes(cands, v, table_center_m=(0.45, 0.0)))
     assert t[0, 0] > 0.5 and t[1, 1] > 0.5  # banana_1 on the person's left half, banana_2 right
@@ -85,9 +89,9 @@ def test_table_backup_left_side_and_closer_to_you() -> None:
 
 def test_bad_inputs_raise_relation_errors() -> None:
     with pytest.raises(RelationError, match="stands where they look"):
-        Viewpoint.facing((0.0, 0.0))
+        Viewpoint.facing(WORKSPACE, WORKSPACE)
     with pytest.raises(RelationError, match="user position"):
-        Viewpoint.facing(("a", "b"))
+        Viewpoint.facing(("a", "b"), WORKSPACE)
     with pytest.raises(RelationError, match="boxes"):
         analytic_presence(np.zeros((2, 3)), np.zeros((2, 3)))
     with pytest.raises(RelationError, match="x_max < x_min"):

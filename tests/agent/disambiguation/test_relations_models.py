@@ -10,7 +10,7 @@ import pytest
 from agent.disambiguation.models import INFORMATIVENESS_WEIGHTS, PRESENCE_WEIGHTS, load_informativeness, load_presence
 from agent.disambiguation.models.training import TrainingOptions, agreement, generated_pairs
 from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
-from agent.disambiguation.relations import PAIR_RELATIONS, RelationError, SceneObject, Viewpoint, analytic_presence, view_boxes
+from agent.disambiguation.relations import PAIR_RELATIONS, RelationError, SceneObject, analytic_presence, view_boxes
 
 USER = (1.2, 0.0)
 
@@ -56,7 +56,7 @@ def test_network_questions_are_true_and_unique_by_analytic_labels_in_95_percent_
         n = int(rng.integers(2, 7))
         cands, others = scene(rng, n)
         marks = usable_landmarks("banana", others)
-        boxes = view_boxes(cands + marks, Viewpoint.facing(USER))
+        boxes = view_boxes(cands + marks, gen.viewpoint(USER, cands + marks))
         ok = True
         for i, descs in enumerate(gen.describe(cands, others, USER).values()):
             d = descs[0]
