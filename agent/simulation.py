@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import Enum
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -31,12 +31,15 @@ from core.errors import BadInputError
 from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
-from sim.scene import Scene
+from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
 from sim.world import TABLE_CENTRE_M, SimWorld
 from vision.detectors import Detector, SegmentationDetector
 from vision.noise import DetectionNoise
 from vision.registry import FrameError, FrameRegistry
 from vision.tracking import absent_frames_for
+
+if TYPE_CHECKING:
+    from agent.users.person import TableTruth
 
 #: The detectors a run can use: the simulator's segmentation, or DETR from a local checkpoint.
 DETECTOR_KINDS = ("sim", "detr")
@@ -84,8 +87,12 @@ class RunSettings:
         return replace(self, runtime=replace(self.runtime, **changes))
 
 
-#: Builds the person's channel once the world exists; gets ``is_intended(instance_name) -> bool``.
-ChannelFactory = Callable[[Callable[[str], bool], Clock], UserChannel]
+class ChannelFactory(Protocol):
+    """Builds the person's channel once the world exists: ``is_intended(instance_name) -> bool``, the
+    clock, and (from a simulator) the table as it is, for a person with eyes of their own."""
+
+    def __call__(self, is_intended: Callable[[str], bool], clock: Clock,
+                 table: TableTruth | None = None) -> UserChannel: ...
 
 
 def check_detector(settings: RunSettings) -> None:
@@ -181,7 +188,7 @@ class SimulatedRun:
         self.world = world = await self._open_world()
         try:
             start = self._object_positions(world)
-            channel = self.channel_factory(self.is_intended, self.clock)
+            channel = self.channel_factory(self.is_intended, self.clock, GroundTruthTable(self))
             if any(e.at_s is None for e in self.events):
                 channel = ScriptedPerson(channel, self.events, self._take_away, self.clock)
             background = [lambda stop: run_physics(world, self.clock, stop)]
@@ -223,6 +230,37 @@ class SimulatedRun:
             objects=[ObjectEntry(o.category, [round(float(v), 4) for v in start[i]],
                                  [round(float(v), 4) for v in end[i]]) for i, o in enumerate(self.scene.objects)],
         )
+
+
+class GroundTruthTable:
+    """The table as the simulated person sees it: the scene's objects where the simulator has them."""
+
+    def __init__(self, run: SimulatedRun) -> None:
+        self.run = run
+        self.user_xy_m = (float(run.scene.user_position_m[0]), float(run.scene.user_position_m[1]))
+        self.table_centre_xy_m = (float(TABLE_CENTRE_M[0]), float(TABLE_CENTRE_M[1]))
+
+    def _on_table(self) -> dict[int, np.ndarray]:
+        assert self.run.world is not None
+        return {i: p for i, p in self.run._object_positions(self.run.world).items()
+                if TABLE_X_RANGE_M[0] <= p[0] <= TABLE_X_RANGE_M[1] and TABLE_Y_RANGE_M[0] <= p[1] <= TABLE_Y_RANGE_M[1]}
+
+    def locate(self, name: str) -> tuple[float, float] | None:
+        try:
+            obj = self.run.registry.last_known(name)
+        except FrameError:
+            return None
+        positions = self._on_table()
+        index = scene_index_at(self.run.scene, obj.position, positions, obj.category)
+        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > self.run.SAME_OBJECT_RADIUS_M:
+            return None
+        return float(positions[index][0]), float(positions[index][1])
+
+    def landmarks(self) -> dict[str, tuple[float, float]]:
+        by_category: dict[str, list[np.ndarray]] = {}
+        for i, p in self._on_table().items():
+            by_category.setdefault(self.run.scene.objects[i].category, []).append(p)
+        return {c: (float(ps[0][0]), float(ps[0][1])) for c, ps in by_category.items() if len(ps) == 1}
 
 
 def scene_index_at(scene: Scene, position: np.ndarray, poses: dict[int, np.ndarray],

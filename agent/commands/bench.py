@@ -47,7 +47,9 @@ from core.errors import BadInputError
 from core.inputs import check_output_file
 
 EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
-USER_AXIS = ("sim", "sim-voice")
+USER_AXIS = ("sim", "person", "sim-voice")
+#: Without --user: the person needs an answer corpus (data/answers/corpus), so it is asked for by name.
+DEFAULT_USERS = ("sim", "sim-voice")
 POLICY_AXIS = ("paper", "split")
 RELATIONS_AXIS = ("analytic", "learned")
 NOISE_AXIS = (0.0, 0.1)
@@ -163,7 +165,7 @@ def run_one(job: dict[str, Any]) -> dict[str, Any]:
     runtime = RuntimeSettings(policy=job["policy"], relations=job["relations"],
                               answer_error_rate=max(noise, 0.1) if noise > 0 else 0.0, ambiguity_wait_s=120.0)
     settings = RunSettings(runtime=runtime, robot_model=job["robot_model"], seed=job["seed"])
-    user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"])
+    user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"], answer_corpus=job.get("answer_corpus"))
     sim = SimulatedRun(tree, scene, settings, channel_factory(user))
     error = None
     try:
@@ -214,10 +216,14 @@ def handle(args: argparse.Namespace) -> int:
         if path is not None:
             check_output_file(path, what)
     experiments = _axis(args.experiment, EXPERIMENT_AXIS, "experiment")
-    users = _axis(args.user, USER_AXIS, "user")
+    users = _axis(args.user, USER_AXIS, "user") if args.user is not None else DEFAULT_USERS
     policies = _axis(args.policy, POLICY_AXIS, "policy")
     relations = _axis(args.relations, RELATIONS_AXIS, "relations")
     noises = _axis(args.noise, NOISE_AXIS, "noise", float)
+    if "person" in users:  # a missing or broken corpus is bad input now, not a crash in every round
+        from agent.users.answer_corpus import DEFAULT_CORPUS_DIR, load_corpus
+
+        load_corpus(args.answer_corpus or DEFAULT_CORPUS_DIR)
 
     started = time.perf_counter()
     demos = record_demonstrations(demonstration_scene(), n=3, out_dir=None, seed=args.seed, robot_model=args.robot_model)
@@ -230,7 +236,7 @@ def handle(args: argparse.Namespace) -> int:
         for user, policy, rel, noise in itertools.product(users, policies, relations, noises):
             jobs.append({"experiment": experiment, "user": user, "policy": policy, "relations": rel, "noise": noise,
                          "round": k, "scene": scene, "tree": trees[experiment != "a"], "seed": args.seed + k,
-                         "robot_model": args.robot_model})
+                         "robot_model": args.robot_model, "answer_corpus": args.answer_corpus})
     if args.demo_run:
         from agent.experiments import EXPERIMENTS
 
@@ -352,7 +358,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                             formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rounds", type=options.count(1000), default=2, help="random scenes per experiment (default 2)")
     parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
-    parser.add_argument("--user", metavar="LIST", help="comma-separated, of sim, sim-voice (default both)")
+    parser.add_argument("--user", metavar="LIST",
+                        help=f"comma-separated, of {', '.join(USER_AXIS)} (default {', '.join(DEFAULT_USERS)})")
+    parser.add_argument("--answer-corpus", metavar="DIR",
+                        help="the person's answer corpus, a folder of *.yaml (default data/answers/corpus)")
     parser.add_argument("--policy", metavar="LIST", help="comma-separated, of paper, split (default both)")
     parser.add_argument("--relations", metavar="LIST", help="comma-separated, of analytic, learned (default both)")
     parser.add_argument("--noise", metavar="LIST", help="answer noise levels, comma-separated (default 0,0.1)")

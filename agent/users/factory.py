@@ -2,6 +2,9 @@
 
 ``sim``        a simulated person who answers truthfully (or noisily) from the scene's ``intended``
                marks, in text;
+``person``     a simulated person with their own view of the table and people's words
+               (:mod:`agent.users.person`): they judge each question themselves, hesitate near a
+               relation's boundary, and answer from the answer corpus;
 ``sim-voice``  the same person, but every answer goes through TTS → WAV → the recogniser;
 ``text``       the keyboard (the headless fallback);
 ``voice``      microphone and speaker;
@@ -22,9 +25,10 @@ from core.clock import Clock
 from core.errors import BadInputError
 
 if TYPE_CHECKING:  # speech loads only for the channels that speak
+    from agent.users.person import TableTruth
     from agent.users.voice import SpeechSettings
 
-USER_KINDS = ("sim", "sim-voice", "text", "voice")
+USER_KINDS = ("sim", "person", "sim-voice", "text", "voice")
 #: The channels that go through speech or text (``answers`` replays ``--answers FILE``).
 CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
@@ -41,17 +45,33 @@ class UserSettings:
     rate_wpm: int | None = None
     listen_timeout_s: float = 8.0
     save_audio: str | None = None  #: sim-voice: the whole conversation as one WAV
+    #: person: the folder of the answer corpus (``*.yaml``); None: the repository's data/answers/corpus
+    answer_corpus: str | None = None
 
 
-def channel_factory(settings: UserSettings) -> Callable[[Callable[[str], bool], Clock], UserChannel]:
+def channel_factory(settings: UserSettings) -> Callable[..., UserChannel]:
     """A factory the runtime calls once the world exists (the sim user needs its oracle)."""
     if settings.kind not in USER_KINDS:
         raise BadInputError(f"unknown --user {settings.kind!r} (choose from {', '.join(USER_KINDS)})")
     if not 0.0 <= settings.noise_p <= 1.0:
         raise BadInputError(f"--user-noise must be a probability in [0, 1], got {settings.noise_p}")
 
-    def make(is_intended: Callable[[str], bool], clock: Clock) -> UserChannel:
+    if settings.kind == "person":  # the corpus is read now: a missing one is bad input, before any run
+        from agent.users.answer_corpus import DEFAULT_CORPUS_DIR, load_corpus
+
+        corpus = load_corpus(settings.answer_corpus or DEFAULT_CORPUS_DIR)
+
+    def make(is_intended: Callable[[str], bool], clock: Clock, table: TableTruth | None = None) -> UserChannel:
         from agent.users.simulated import SimulatedUser
+
+        if settings.kind == "person":
+            from agent.users.answer_corpus import AnswerPhrasing
+            from agent.users.person import SimulatedPerson
+
+            if table is None:
+                raise BadInputError("--user person needs a simulated table to look at (run or bench, not ros)")
+            rng = np.random.default_rng(settings.seed)
+            return SimulatedPerson(is_intended, table, AnswerPhrasing(corpus, rng), rng, noise_p=settings.noise_p)
 
         def sim_user() -> UserChannel:
             return SimulatedUser(is_intended, clock=clock, noise_p=settings.noise_p,

@@ -168,7 +168,7 @@ class PersonView:
             return Verdict(False, -s)
         return Verdict(None, 0.0)
 
-    def _in_order(self, side: str, objects: Mapping[str, Sequence[float]]) -> list[str]:
+    def in_order(self, side: str, objects: Mapping[str, Sequence[float]]) -> list[str]:
         """Names of ``objects`` from the one furthest to ``side`` on (by bearing, or by distance)."""
         def key(name: str) -> float:
             bearing, distance = self._polar(objects[name])
@@ -181,7 +181,7 @@ class PersonView:
         Sure when ``target`` is at least :data:`CLEAR_M` beyond (or short of) every object on the
         other side of the cut.
         """
-        names = self._in_order(side, objects)
+        names = self.in_order(side, objects)
         inside = names.index(target) < count
         others = names[count:] if inside else names[:count]
         gaps = [self._beyond(side, objects[target], objects[o]) * (1 if inside else -1) for o in others]
@@ -192,7 +192,7 @@ class PersonView:
 
     def ordinal(self, rank: int, target: str, objects: Mapping[str, Sequence[float]]) -> Verdict:
         """Is ``target`` the ``rank``-th of ``objects`` from the person's left?"""
-        names = self._in_order("left", objects)
+        names = self.in_order("left", objects)
         position = names.index(target)
         neighbours = [names[i] for i in (position - 1, position + 1) if 0 <= i < len(names)]
         gap = min((abs(self._beyond("left", objects[target], objects[n])) for n in neighbours), default=math.inf)
