@@ -24,7 +24,8 @@ MAX_TRIES = 10
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared by ``run`` and ``demo``."""
     parser.add_argument("--user", choices=USER_KINDS, default="sim",
-                        help="who answers: simulated (text), simulated through TTS+STT, keyboard, microphone")
+                        help="who answers: simulated (text), a simulated person with their own view and words "
+                             "(person), simulated through TTS+STT, keyboard, microphone")
     parser.add_argument("--answers", metavar="FILE", help="replay answers: one per line, text or a WAV path")
     parser.add_argument("--policy", choices=("paper", "split"), default="paper",
                         help="paper: one candidate per question; split: questions about groups")
@@ -159,7 +160,7 @@ def check_intended_marks(scene: Scene) -> None:
 def execute(tree: NodeSpec, scene: Scene, args: argparse.Namespace) -> int:
     """Run, print the dialogue and the outcome, save the report; the exit status of a run."""
     check_tree_fits_scene(tree, scene)
-    if args.user in ("sim", "sim-voice") and not args.answers:
+    if args.user in ("sim", "person", "sim-voice") and not args.answers:
         check_intended_marks(scene)
     from agent.simulation import run_task
 
