@@ -32,6 +32,7 @@ import numpy as np
 
 from agent.disambiguation.channel import Question
 from agent.disambiguation.relations import (
+    GAZE_ERROR_DEG,
     MARGIN_M,
     PAIR_RELATIONS,
     POSITION_ERROR_M,
@@ -49,6 +50,7 @@ from agent.disambiguation.relations import (
     position_shifts,
     shifted,
     table_relations,
+    turned_about,
     view_boxes,
 )
 
@@ -77,6 +79,8 @@ _TABLE_WEIGHT = 0.3
 #: How far apart two candidates must be along the axis that orders them (metres), so that each
 #: may be :data:`POSITION_ERROR_M` off and the order still holds.
 ROBUST_GAP_M = MARGIN_M + 2 * POSITION_ERROR_M
+#: The turns of a rival's offset (degrees) under which it must still fail a pair relation.
+_TURNS_DEG = (-GAZE_ERROR_DEG, -GAZE_ERROR_DEG / 2, 0.0, GAZE_ERROR_DEG / 2, GAZE_ERROR_DEG)
 #: An ordinal that is not robust is a last resort: it ranks below every robust description.
 _FALLBACK_WEIGHT = 1e-4
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
@@ -210,7 +214,12 @@ class QuestionGenerator:
             presence = np.asarray(self.presence_model.presence(moved, np.tile(b, (len(shifts), 1))), dtype=float)
             presence = presence.reshape(len(shifts), n, m, len(PAIR_RELATIONS))
             surely = presence.min(axis=0) > 0.5  # holds however the positions are off
-            possibly = presence.max(axis=0)  # > 0.5: may hold for some error of the positions
+            # A rival must be clearly outside the relation: people stretch a direction further than
+            # its 45° sector, so it must fail with its offset turned up to GAZE_ERROR_DEG either way too.
+            turned = np.vstack([shifted(turned_about(a, b, deg), sh) for deg in _TURNS_DEG for sh in shifts])
+            stretched = np.asarray(self.presence_model.presence(turned, np.tile(b, (len(_TURNS_DEG) * len(shifts), 1))),
+                                   dtype=float).reshape(len(_TURNS_DEG) * len(shifts), n, m, len(PAIR_RELATIONS))
+            possibly = stretched.max(axis=0)  # > 0.5: may hold for some error of the positions or the direction
             rel_idx = np.tile(np.arange(len(PAIR_RELATIONS)), n * m)
             info = np.asarray(
                 self.informativeness_model.informativeness(

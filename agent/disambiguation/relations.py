@@ -54,7 +54,9 @@ SOFTNESS_M = 0.008
 #: "close to" holds when the centres are nearer than this (metres).
 CLOSE_M = 0.15
 #: How far the person's gaze may be from the workspace centre the robot assumes (degrees); the
-#: bearing geometry of :meth:`Viewpoint.to_view` is independent of it (tests/agent/disambiguation).
+#: bearing geometry of :meth:`Viewpoint.to_view` is independent of it (tests/agent/disambiguation),
+#: but a person may take their gaze for "ahead": a candidate the question is not about must be
+#: outside a relation even with its offset turned this much (:mod:`agent.disambiguation.questions`).
 GAZE_ERROR_DEG = 30.0
 #: How far each object's position may be off, as the robot knows it or the person judges it
 #: (metres): a relation between two objects must survive twice this.
@@ -185,6 +187,19 @@ def position_shifts(error_m: float = POSITION_ERROR_M) -> np.ndarray:
     angles = np.radians(np.arange(8) * 45.0)
     ring = 2.0 * error_m * np.stack([np.cos(angles), np.sin(angles)], axis=1)
     return np.vstack([np.zeros((1, 2)), ring])
+
+
+def turned_about(boxes_a: np.ndarray, boxes_b: np.ndarray, by_deg: float) -> np.ndarray:
+    """``boxes_a`` (n, 4) with their centres turned ``by_deg`` about the centres of ``boxes_b`` (n, 4)."""
+    a, b = np.asarray(boxes_a, dtype=float), np.asarray(boxes_b, dtype=float)
+    ca = np.stack([(a[:, 0] + a[:, 2]) / 2, (a[:, 1] + a[:, 3]) / 2], axis=1)
+    cb = np.stack([(b[:, 0] + b[:, 2]) / 2, (b[:, 1] + b[:, 3]) / 2], axis=1)
+    t = np.radians(by_deg)
+    d = ca - cb
+    new = cb + np.stack([d[:, 0] * np.cos(t) - d[:, 1] * np.sin(t), d[:, 0] * np.sin(t) + d[:, 1] * np.cos(t)], axis=1)
+    move = new - ca
+    out: np.ndarray = a + np.hstack([move, move])
+    return out
 
 
 def shifted(boxes: np.ndarray, shift_m: np.ndarray) -> np.ndarray:

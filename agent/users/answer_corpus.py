@@ -85,7 +85,8 @@ def _item(raw: object, source: str) -> CorpusAnswer | None:
 
 
 def load_corpus(folder: str | Path = DEFAULT_CORPUS_DIR) -> list[CorpusAnswer]:
-    """The usable answers of every ``*.yaml`` in ``folder``; :class:`CorpusError` when there are none."""
+    """The usable answers of every ``*.yaml`` in ``folder`` that holds an ``items`` list; :class:`CorpusError`
+    when there are none."""
     files = sorted(Path(folder).glob("*.yaml"))
     if not files:
         raise CorpusError(f"no answer corpus in {folder} (*.yaml files of people's answers)")
@@ -97,8 +98,10 @@ def load_corpus(folder: str | Path = DEFAULT_CORPUS_DIR) -> list[CorpusAnswer]:
             raise CorpusError(f"{path}: cannot read the answer corpus: {exc}") from exc
         items = doc.get("items") if isinstance(doc, dict) else None
         if not isinstance(items, list):
-            raise CorpusError(f"{path}: expected a mapping with an items list")
+            continue  # not a file of answers (the corpus's notes on items left out of scoring)
         out += [a for a in (_item(raw, str(path)) for raw in items) if a is not None]
+    if not out:
+        raise CorpusError(f"no usable answers in the corpus files of {folder} (mappings with an items list)")
     return out
 
 

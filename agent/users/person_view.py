@@ -92,6 +92,7 @@ _GROUP = re.compile(r"one of the (?P<count>" + "|".join(_COUNTS) + r") [a-z ]+? 
 def read_question(text: str) -> Meaning | None:
     """The meaning of a question's words; None when the person cannot make sense of them."""
     t = re.sub(r",\s*right\?$", "?", text.lower())  # "So it is the banana left of the bowl, right?"
+    t = re.sub(r"\.\s*is that right\?$", "?", t)  # "I will use the banana left of the bowl. Is that right?"
     t = " ".join(t.replace(",", " ").split())
     group = _GROUP.search(t)
     if group:

@@ -77,6 +77,7 @@ def sweep(scenes: int = SCENES, seed: int = 0, positions: list[tuple[float, floa
             asked: list[tuple[str, tuple[str, ...]]] = []
             for name, descriptions in gen.describe(candidates, others, user).items():
                 asked += [(d.question_text("banana"), (name,)) for d in descriptions]
+                asked += [(t, (name,)) for t in descriptions[0].confirmation_texts("banana")]
                 out.last_resort += sum(not d.robust for d in descriptions)
             asked += [(g.text, g.members) for g in gen.groups(candidates, candidates, others, user)]
             for text, about in asked:

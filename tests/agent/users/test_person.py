@@ -50,6 +50,8 @@ def test_the_corpus_keeps_answers_whose_words_fit_any_table_and_drops_the_rest()
     assert {a.text for a in corpus if a.positional} == {"not the left banana", "no, I want the left one"}
     with pytest.raises(CorpusError, match="no answer corpus"):
         load_corpus(CORPUS / "nowhere")
+    with pytest.raises(CorpusError, match="no usable answers"):
+        load_corpus(CORPUS.parent)  # the scenes there are YAML, but no answers
 
 
 def test_a_negated_side_is_said_only_where_it_is_true() -> None:
@@ -101,3 +103,12 @@ def test_the_person_kind_needs_a_corpus_and_a_table() -> None:
         make(lambda name: False, SimClock())
     with pytest.raises(BadInputError, match="no answer corpus"):
         channel_factory(UserSettings(kind="person", answer_corpus=str(CORPUS / "nowhere")))
+
+
+def test_the_person_reads_the_robot_s_confirmations_too() -> None:
+    from agent.users.person_view import Meaning, read_question
+
+    left = Meaning("direction", side="left", landmark="bowl")
+    assert read_question("So it is the banana to the left of the bowl, right?") == left
+    assert read_question("I will use the banana to the left of the bowl. Is that right?") == left
+    assert read_question("Let me check once more: the banana second from your left?") == Meaning("ordinal", rank=2)
