@@ -155,15 +155,18 @@ def run_one(job: dict[str, Any]) -> dict[str, Any]:
 
     from agent.runtime import RuntimeSettings
     from agent.simulation import RunSettings, SimulatedRun
-    from agent.users import UserSettings, channel_factory
+    from agent.users import UserSettings, assumed_error_rate, channel_factory
     from sim.scene import Scene
 
     body = job["scene"]
     scene = Scene.from_dict({k: v for k, v in body.items() if k != "meant"}, f"<bench {job['experiment']}>")
     tree = job["tree"]
     noise = job["noise"]
+    # the error rate the dialogue assumes for this user: none for the plain simulated user at noise 0,
+    # a person's typed rate for the simulated person (their words go through the understanding)
     runtime = RuntimeSettings(policy=job["policy"], relations=job["relations"],
-                              answer_error_rate=max(noise, 0.1) if noise > 0 else 0.0, ambiguity_wait_s=120.0)
+                              answer_error_rate=assumed_error_rate(job["user"], noise if noise > 0 else None),
+                              ambiguity_wait_s=120.0)
     settings = RunSettings(runtime=runtime, robot_model=job["robot_model"], seed=job["seed"])
     user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"], answer_corpus=job.get("answer_corpus"))
     sim = SimulatedRun(tree, scene, settings, channel_factory(user))

@@ -32,6 +32,35 @@ USER_KINDS = ("sim", "person", "sim-voice", "text", "voice")
 #: The channels that go through speech or text (``answers`` replays ``--answers FILE``).
 CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 
+#: How often the dialogue assumes a typed answer (``text``, a text line of ``--answers``) is wrong:
+#: on answers nobody had tuned the rules on, the understanding acted against the person's word on
+#: 4 of 280 (author c of the answer corpus, 1.4 %; author b, scored before any tuning on it, 9 of
+#: 280, 3.2 %; docs/answer_corpus.md). Those are fixed, new phrasings will find new gaps; 3 % also
+#: leaves room for slips of the keyboard, which nothing here measures.
+TYPED_ERROR_RATE = 0.03
+#: For a spoken answer (``voice``, ``ros``, a WAV line of ``--answers``), the typed rate plus the
+#: recogniser's held-out figures (README, Speech models): real people's non-answers taken as an
+#: answer 2/216 (0.9 %) and answers heard as another answer 0/138 (under 2.2 % at 95 %).
+SPOKEN_ERROR_RATE = 0.06
+#: The least error rate assumed for a noisy simulated person: below it the dialogue would trust a
+#: flipped answer more than the bench's rounds can check.
+SIMULATED_NOISE_FLOOR = 0.1
+
+
+def assumed_error_rate(kind: str, user_noise: float | None = None, *, spoken: bool = False) -> float:
+    """The answer error rate the dialogue assumes for the channel ``kind``.
+
+    A simulated person (``sim``, ``sim-voice``) is trusted unless ``--user-noise P`` makes it flip
+    answers, and then assumed wrong with probability ``max(P, 0.1)``. A person's channel (``text``,
+    ``voice``, ``ros``, ``answers``; ``spoken`` when a replayed file holds WAVs) is never trusted
+    fully: :data:`TYPED_ERROR_RATE` or :data:`SPOKEN_ERROR_RATE`, or ``P`` when given.
+    """
+    if kind in ("sim", "sim-voice"):
+        return max(user_noise, SIMULATED_NOISE_FLOOR) if user_noise else 0.0
+    if user_noise is not None:
+        return user_noise
+    return SPOKEN_ERROR_RATE if spoken or kind in ("voice", "ros") else TYPED_ERROR_RATE
+
 
 @dataclass(frozen=True)
 class UserSettings:
