@@ -59,7 +59,9 @@ TASKS: dict[str, tuple[str, str, str]] = {
     "carrot-bowl": ("carrot", "bowl", "place"),
 }
 TASK_AXIS = tuple(TASKS)
-USER_AXIS = ("sim", "sim-voice")
+USER_AXIS = ("sim", "person", "sim-voice")
+#: Without --user: the person needs an answer corpus (data/answers/corpus), so it is asked for by name.
+DEFAULT_USERS = ("sim", "sim-voice")
 POLICY_AXIS = ("paper", "split")
 RELATIONS_AXIS = ("analytic", "learned")
 NOISE_AXIS = (0.0, 0.1)
@@ -173,17 +175,20 @@ def run_one(job: dict[str, Any]) -> dict[str, Any]:
 
     from agent.runtime import RuntimeSettings
     from agent.simulation import RunSettings, SimulatedRun
-    from agent.users import UserSettings, channel_factory
+    from agent.users import UserSettings, assumed_error_rate, channel_factory
     from sim.scene import Scene
 
     body = job["scene"]
     scene = Scene.from_dict({k: v for k, v in body.items() if k != "meant"}, f"<bench {job['task']} {job['experiment']}>")
     tree = job["tree"]
     noise = job["noise"]
+    # the error rate the dialogue assumes for this user: none for the plain simulated user at noise 0,
+    # a person's typed rate for the simulated person (their words go through the understanding)
     runtime = RuntimeSettings(policy=job["policy"], relations=job["relations"],
-                              answer_error_rate=max(noise, 0.1) if noise > 0 else 0.0, ambiguity_wait_s=120.0)
+                              answer_error_rate=assumed_error_rate(job["user"], noise if noise > 0 else None),
+                              ambiguity_wait_s=120.0)
     settings = RunSettings(runtime=runtime, robot_model=job["robot_model"], seed=job["seed"])
-    user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"])
+    user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"], answer_corpus=job.get("answer_corpus"))
     sim = SimulatedRun(tree, scene, settings, channel_factory(user))
     error = None
     try:
@@ -232,10 +237,14 @@ def handle(args: argparse.Namespace) -> int:
     check_outputs_apart([("--json", args.json), ("--plot", args.plot)])
     tasks = _axis(args.task, TASK_AXIS, "task")
     experiments = _axis(args.experiment, EXPERIMENT_AXIS, "experiment")
-    users = _axis(args.user, USER_AXIS, "user")
+    users = _axis(args.user, USER_AXIS, "user") if args.user is not None else DEFAULT_USERS
     policies = _axis(args.policy, POLICY_AXIS, "policy")
     relations = _axis(args.relations, RELATIONS_AXIS, "relations")
     noises = _axis(args.noise, NOISE_AXIS, "noise", float)
+    if "person" in users:  # a missing or broken corpus is bad input now, not a crash in every round
+        from agent.users.answer_corpus import DEFAULT_CORPUS_DIR, load_corpus
+
+        load_corpus(args.answer_corpus or DEFAULT_CORPUS_DIR)
 
     started = time.perf_counter()
     trees = {task: learned_trees(task, args.seed, args.robot_model) for task in tasks}
@@ -247,7 +256,7 @@ def handle(args: argparse.Namespace) -> int:
         for user, policy, rel, noise in itertools.product(users, policies, relations, noises):
             jobs.append({"task": task, "experiment": experiment, "user": user, "policy": policy, "relations": rel,
                          "noise": noise, "round": k, "scene": scene, "tree": trees[task][experiment != "a"],
-                         "seed": args.seed + k, "robot_model": args.robot_model})
+                         "seed": args.seed + k, "robot_model": args.robot_model, "answer_corpus": args.answer_corpus})
     if args.demo_run and "banana-bowl" in trees:
         from agent.experiments import EXPERIMENTS
 
@@ -391,7 +400,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     parser.add_argument("--task", metavar="LIST",
                         help=f"comma-separated, of {', '.join(TASK_AXIS)} (object-container; default all)")
     parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
-    parser.add_argument("--user", metavar="LIST", help="comma-separated, of sim, sim-voice (default both)")
+    parser.add_argument("--user", metavar="LIST",
+                        help=f"comma-separated, of {', '.join(USER_AXIS)} (default {', '.join(DEFAULT_USERS)})")
+    parser.add_argument("--answer-corpus", metavar="DIR",
+                        help="the person's answer corpus, a folder of *.yaml (default data/answers/corpus)")
     parser.add_argument("--policy", metavar="LIST", help="comma-separated, of paper, split (default both)")
     parser.add_argument("--relations", metavar="LIST", help="comma-separated, of analytic, learned (default both)")
     parser.add_argument("--noise", metavar="LIST", help="answer noise levels, comma-separated (default 0,0.1)")

@@ -25,8 +25,8 @@ import numpy as np
 
 from agent.disambiguation.channel import Question
 from agent.disambiguation.intents import Choice, Understanding
-from agent.disambiguation.questions import usable_landmarks
-from agent.disambiguation.relations import SceneObject, Viewpoint
+from agent.disambiguation.questions import QuestionGenerator, usable_landmarks
+from agent.disambiguation.relations import SceneObject
 
 __all__ = ["PICK_MARGIN_M", "Evidence", "Outcome", "weigh"]
 
@@ -118,7 +118,9 @@ def _resolve(pick: Choice, live: Sequence[SceneObject], question: Question, user
 def _resolve_one(pick: Choice, live: Sequence[SceneObject], question: Question, user_position_m: Sequence[float],
                  others: Sequence[SceneObject]) -> str | frozenset[str] | None:
     xy = np.array([np.asarray(c.position_m, dtype=float).reshape(-1)[:2] for c in live])
-    view = Viewpoint.facing(user_position_m).to_view(xy)  # (to the person's right, toward the person), metres
+    # the person's view, as the questions were worded in it (looking at the objects, not the robot)
+    person = QuestionGenerator.viewpoint(user_position_m, [*live, *usable_landmarks(question.category, others)])
+    view = person.to_view(xy)  # (to the person's right, toward the person), metres
     if pick.landmark:
         marks = [o for o in usable_landmarks(question.category, others) if o.category == pick.landmark]
         if not marks:
@@ -126,7 +128,7 @@ def _resolve_one(pick: Choice, live: Sequence[SceneObject], question: Question, 
         lm_xy = np.asarray(marks[0].position_m, dtype=float).reshape(-1)[:2]
         if not pick.relation:
             return _clear_extreme(live, -np.hypot(*(xy - lm_xy).T))
-        lm = Viewpoint.facing(user_position_m).to_view(lm_xy[None, :])[0]
+        lm = person.to_view(lm_xy[None, :])[0]
         side = {"left_of": lm[0] - view[:, 0], "right_of": view[:, 0] - lm[0],
                 "in_front_of": view[:, 1] - lm[1], "behind": lm[1] - view[:, 1]}.get(pick.relation)
         if side is None or np.any(np.abs(side) < PICK_MARGIN_M):
