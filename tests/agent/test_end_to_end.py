@@ -117,10 +117,13 @@ def test_keyboard_answers_are_the_headless_fallback(real_tree, tmp_path):
     report = tmp_path / "report.json"
     result = clarify("run", "--tree", str(real_tree), "--scene", str(DATA / "two_bananas_left.yaml"),
                      "--user", "text", "--robot-model", "primitive", "--tick-hz", "2", "--report", str(report),
-                     stdin="no\nyes\nyes\n")  # a person types in wall-clock time: ticks 5 times as often as the paper
+                     # a person types in wall-clock time: ticks 5 times as often as the paper. The person
+                     # means the banana on their left, whatever the question, then confirms.
+                     stdin="the one on the left\nyes\nyes\n")
     assert result.returncode == 0, result.stdout + result.stderr
     body = json.loads(report.read_text())
-    assert body["questions"][0]["heard"] == "no" and body["questions"][0]["intent"] == "no"
+    assert body["questions"][0]["heard"] == "the one on the left" and body["questions"][0]["intent"] == "left"
+    assert "Is that right?" in body["questions"][1]["text"]  # one answer never decides: a confirmation
     assert body["picked"] == "objects[0] (banana)"
     assert "Is the banana" in result.stdout
 

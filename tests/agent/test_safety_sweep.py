@@ -73,7 +73,7 @@ def _placement(rng: np.random.Generator, at_edge: bool) -> dict[str, Any]:
         objects[int(rng.integers(len(objects)))]["position"] = _edge_position(rng)
     meant = int(rng.integers(2))
     objects[meant]["intended"] = True
-    return {"objects": objects, "meant": {"banana": meant, "bowl": 2}}
+    return {"objects": objects, "meant": {"object": meant, "container": 2}}
 
 
 def _scene(body: dict[str, Any], side: str = "front") -> Scene:

@@ -36,12 +36,13 @@ def _run_with(tree, tmp_path, *args: str, env_model: bool = True) -> tuple[int, 
 
 
 @pytest.mark.parametrize("engine, answers, picked", [
-    ("vosk", ["yes__en-gb-175.wav", "yeah__en-us-f3-190.wav", "yes__gmw-en-us-160.wav"], 1),
-    ("pocketsphinx", ["no__gmw-en-us-160.wav", "yes__gmw-en-us-160.wav", "yes__en-gb-175.wav"], 0),
+    ("vosk", ["yes__en-gb-175.wav", "yeah__en-us-f3-190.wav", "yes__gmw-en-us-160.wav", "correct__en-us-f5-130.wav"], 0),
+    ("pocketsphinx", ["no__gmw-en-us-160.wav", "yes__gmw-en-us-160.wav", "yes__en-gb-175.wav"], 1),
 ])
 def test_replayed_spoken_answers_decide_which_banana_is_picked(tree, tmp_path, engine, answers, picked):
-    """The first question is about banana_2 (objects[1]); a spoken answer is not fully trusted, so the
-    robot confirms about the candidate it now believes in: yes, yes… must pick banana_2; no, yes… banana_1.
+    """The first question is about banana_1 (objects[0], left of the apple as the person sees it); a spoken
+    answer is not fully trusted, so the robot confirms about the candidate it now believes in: yes, yes…
+    must pick banana_1; no, yes… banana_2.
 
     Each engine runs one of the two answer sequences: how each engine hears every one of these WAVs is
     tested in tests/speech (test_speech_recognition.py, every recording); this test is the run around it."""
@@ -50,7 +51,8 @@ def test_replayed_spoken_answers_decide_which_banana_is_picked(tree, tmp_path, e
     status, report, output = _run_with(tree, tmp_path, "--answers", str(path), "--engine", engine)
     assert status == 0, output
     intents = [q["intent"] for q in report["questions"]]
-    assert intents[0] == ("yes" if picked == 1 else "no") and set(intents[1:]) <= {"yes"}, report["questions"]
+    assert report["questions"][0]["about"] == ["banana_1"], report["questions"][0]
+    assert intents[0] == ("yes" if picked == 0 else "no") and set(intents[1:]) <= {"yes"}, report["questions"]
     assert report["picked"] == f"objects[{picked}] (banana)"
 
 

@@ -65,7 +65,8 @@ def test_a_hostile_node_moves_nothing_and_the_meant_banana_goes_in_the_bowl(tree
     assert truth and truth[0] in ("yes", "no"), truth
     lie = "no" if truth[0] == "yes" else "yes"
     answers = tmp_path / "answers.txt"
-    answers.write_text("\n".join(truth) + "\n")
+    # the person's answers, then a yes to each confirmation (a person's channel is not fully trusted)
+    answers.write_text("\n".join([*truth, "yes", "yes"]) + "\n")
     report, stats, sim_report = tmp_path / "agent.json", tmp_path / "stats.json", tmp_path / "sim.json"
     with sim_node(scene, ros_env, sim_report) as sim:
         hostile = _hostile(ros_env, lie, [*objects[decoy]["position"], 0.02], ros_key_file, tmp_path / "hostile.log")
@@ -92,7 +93,8 @@ def test_a_hostile_node_moves_nothing_and_the_meant_banana_goes_in_the_bowl(tree
                  "malformed", "oversized", "insider"):
         assert sent.get(case, 0) > 0, (case, sent)  # every case was tried
     run = json.loads(report.read_text())
-    assert [q["heard"] for q in run["questions"]] == truth  # the person's answers, never the intruder's
+    heard = [q["heard"] for q in run["questions"]]
+    assert heard[:len(truth)] == truth and set(heard[len(truth):]) <= {"yes"}, heard  # never the intruder's
     assert run["picked"] == f"objects[{meant}] (banana)" and run["placed_in"] == "objects[2] (bowl)", run
     ground = json.loads(sim_report.read_text())["objects"]
     assert np.linalg.norm(np.subtract(ground[meant]["end"][:2], ground[2]["end"][:2])) < BOWL_RADIUS_M

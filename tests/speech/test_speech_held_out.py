@@ -56,13 +56,13 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: Whisper (``bench/tune_second_opinion.py --cross-validate``) 199/209 and 2/256. Untuned free
 #: decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 131
-#: vosk 2/216 (0.9%) non-answers as yes/no: the 0.5% goal (at most 1 of 216) is NOT reached. Alone it
-#: took 3: two "down"s of one speaker as "no" by the grammar, sure, and a "learn" as "no" by the free
-#: pass. The veto drops one of the "down"s; the other's readings by Whisper ("Don.", -3.3) lead its
-#: forced " No." (-4.8) by only 1.5 nats, under the 5 the veto needs. The "learn" sits on
+#: vosk 3/216 (1.4%) non-answers as yes/no: the 0.5% goal (at most 1 of 216) is NOT reached. Alone it
+#: takes 3 too: two "down"s of one speaker as "no" by the grammar, sure, and a "learn" as "no" by the
+#: free pass. With the locked packages (requirements/test.txt) Whisper's veto drops neither "down":
+#: its readings ("Don.") lead its forced " No." by less than the 5 nats the veto needs. The "learn" sits on
 #: the free pass's threshold (0.5): before vosk's dither was seeded (speech.recognizers.vosk_model)
 #: it was taken in some runs and not in others; now it is taken in every run.
-VOSK_PEOPLE_AS_YES_NO = 2
+VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 113/138 (81.9%) with Whisper's second opinion (its rule chosen on pocketsphinx's
 #: tuning-part results by ``bench/tune_second_opinion.py --engine pocketsphinx``; looked at once,
 #: after). pocketsphinx alone 86/138; its untuned free decoding 78/138 (bench_speech.py).
