@@ -529,14 +529,6 @@ def _read_clause(text: str, question: Question | None, *, more_sides: bool) -> _
     return clause
 
 
-def _asks_about_a_side(question: Question | None) -> bool:
-    """True when the question itself says left or right (its closing "..., right?" aside)."""
-    if question is None:
-        return False
-    asked = re.sub(r"(?: is that)? right$", "", normalise(question.text))
-    return re.search(r"\b(?:left|right)\b", asked) is not None
-
-
 def understand(text: str, question: Question | None = None) -> Understanding:
     """Map a recognised answer to an :class:`Understanding`; ``question`` is what was asked, if any.
 
@@ -548,9 +540,6 @@ def understand(text: str, question: Question | None = None) -> Understanding:
         return Understanding("none", text=norm)
     if norm == "right" and question is None:
         return Understanding("right", choice=Choice(side="right"), text=norm, picks=(Choice(side="right"),))
-    if norm == "right" and _asks_about_a_side(question):
-        # "Is the banana to the left of the bowl?" "Right.": agreement, or the right one? Ask again.
-        return Understanding("unknown", text=norm)
     said = _clauses(text)
     clauses_text = _after_last_correction(said)
     side_re = r"\b(left|leftmost|rightmost)\b|\b(the|on|far|my) right\b|\bright (one|side)\b"

@@ -25,7 +25,7 @@ from core.clock import Clock
 
 log = logging.getLogger(__name__)
 
-YES_PHRASES: tuple[str, ...] = ("yes", "yeah", "yep", "correct", "that's right", "yes, that one", "yes, exactly")
+YES_PHRASES: tuple[str, ...] = ("yes", "yeah", "yep", "correct", "that's right", "yes, that one", "right")
 NO_PHRASES: tuple[str, ...] = ("no", "nope", "no, it isn't", "wrong", "not that one", "no, the other one")
 UNKNOWN_PHRASES: tuple[str, ...] = ("I don't know", "I'm not sure")
 

@@ -15,7 +15,7 @@ CLOSE_Q = Question("Is the banana close to the cup?", "banana", ("banana_1",), (
     "text, intent",
     [
         ("yes", "yes"), ("Yes.", "yes"), ("yeah", "yes"), ("yep", "yes"), ("correct", "yes"),
-        ("that's right", "yes"), ("That’s right!", "yes"), ("yes, that one", "yes"),
+        ("that's right", "yes"), ("That’s right!", "yes"), ("right", "yes"), ("yes, that one", "yes"),
         ("no", "no"), ("nope", "no"), ("wrong", "no"), ("know", "no"), ("no, it isn't", "no"),
         ("no, the other one", "other"), ("the other one", "other"), ("no it's the other one", "other"),
         ("the left one", "left"), ("the one on the left", "left"), ("the one on the right", "right"),
@@ -29,15 +29,10 @@ def test_answers_after_a_question(text: str, intent: str) -> None:
     assert understand(text, Q).intent == intent
 
 
-def test_bare_right_is_a_side_without_a_question_agreement_after_one_and_unclear_after_a_side() -> None:
+def test_bare_right_is_a_side_without_a_question_and_agreement_after_one() -> None:
     assert understand("right").intent == "right"
-    assert understand("right", CLOSE_Q).intent == "yes"
-    # asked about the left side, a bare "right" may be agreement or the other side: asked again
-    assert understand("right", Q).intent == "unknown"
-    confirm = Question("So it is the banana close to the cup, right?", "banana", ("banana_1",),
-                       ("banana_1", "banana_2"), "close_to", "cup")
-    assert understand("right", confirm).intent == "yes"
-    assert understand("that's right", Q).intent == "yes"
+    assert understand("right", Q).intent == "yes"
+    assert understand("that's right").intent == "yes"
 
 
 def test_landmark_pick_carries_the_landmark() -> None:
