@@ -44,7 +44,7 @@ install_venv() {
   if [ -f "$stamp" ] && "$venv/bin/python" -c "import agent, bt, core, ros, sim, speech, vision" 2>/dev/null; then
     local have; have="$(cat "$stamp")"
     [ "$have" = "$want" ] && return 0
-    # A venv synced to test.txt already holds demo.txt's pins.
+    # A venv made for test.txt already holds demo.txt's pins.
     [ "$cmd" = demo ] && [ "${have%% *}" = test ] \
       && [ "${have#* }" = "$(cat requirements/uv.txt requirements/test.txt pyproject.toml | sha256sum | cut -c1-16)" ] && return 0
   fi
@@ -62,8 +62,10 @@ install_venv() {
     find_links+=(--find-links "$dir")
   done
   local uv=("$venv/bin/uv" pip)
-  local to=(--python "$venv/bin/python" --require-hashes "${find_links[@]}")
-  if [ "$cmd" = test ]; then "${uv[@]}" sync -q "${to[@]}" "$lock"; else "${uv[@]}" install -q "${to[@]}" -r "$lock"; fi
+  # install, not sync: the ROS 2 wheels carry an egg-info for each Python package inside them
+  # (sensor_msgs-5.3.6-py3.11.egg-info), which sync takes for a package the lock does not name and
+  # uninstalls, deleting the package's files; a venv synced twice could no longer import rclpy.
+  "${uv[@]}" install -q --python "$venv/bin/python" --require-hashes "${find_links[@]}" -r "$lock"
   "${uv[@]}" install -q --python "$venv/bin/python" --no-deps --no-build-isolation -e .
   echo "$want" > "$stamp"
 }
