@@ -1,4 +1,6 @@
-"""The paper's experiments, as ``clarify-bt demo --experiment`` runs them (DESIGN.md, contract).
+"""The paper's experiments, as ``clarify-bt demo --experiment`` runs them.
+
+The contract (docs/design.md, 'The paper's experiments'):
 
 a          the learned tree *without* the disambiguation subtree, two bananas: it never picks one,
            says which category is ambiguous and which instances it sees, and waits; the person

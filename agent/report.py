@@ -1,4 +1,4 @@
-"""The run report (DESIGN.md, contract): what happened, in a JSON anyone can check.
+"""The run report (contract: docs/design.md, 'File formats'): what happened, in a JSON anyone can check.
 
 ``objects`` lists every scene object in the scene file's order with its start and end position
 (metres, base frame), so a reader can verify which object ended where without trusting the rest.
@@ -129,7 +129,7 @@ class StepRecord(ReportModel):
 
 
 class ReportFile(ReportModel):
-    """The report's schema (DESIGN.md, contract): what ``run --report`` writes and readers may rely on."""
+    """The report's schema: what ``run --report`` writes and readers may rely on (docs/design.md, 'File formats')."""
 
     success: Annotated[bool, BeforeValidator(flag)]
     error: str | None

@@ -368,7 +368,7 @@ def scene_object_label(scene: Scene, index: int | None) -> str | None:
 
 def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None = None, placed_in: str | None = None,
                         objects: list[ObjectEntry] | None = None, steps: list[StepEntry] | None = None) -> RunReport:
-    """The run report (DESIGN.md) of an outcome; what only ground truth knows is passed in."""
+    """The run report (docs/design.md, 'File formats') of an outcome; what only ground truth knows is passed in."""
     return RunReport(
         success=outcome.success,
         error=outcome.error,

@@ -186,7 +186,7 @@ def load_tree(path: str | os.PathLike[str]) -> NodeSpec:
 
 
 def ascii_tree(root: NodeSpec) -> str:
-    """The tree as indented text with box-drawing branches, as DESIGN.md draws it."""
+    """The tree as indented text with box-drawing branches, as the README draws it."""
     lines = [root.label()]
 
     def visit(node: NodeSpec, prefix: str) -> None:

@@ -17,7 +17,7 @@ in our own code: exit 3, "internal error", like any other unexpected exception.
 
 from __future__ import annotations
 
-#: Exit statuses (contract: README and DESIGN.md).
+#: Exit statuses (contract: docs/design.md, 'Exit statuses').
 EXIT_SUCCESS = 0
 EXIT_TASK_FAILED = 1
 EXIT_BAD_INPUT = 2

@@ -1,6 +1,6 @@
 """Checks and messages the file formats share: value checks, one-line errors, JSON Schema tidy-up.
 
-Why stdlib only: core stands on stdlib, numpy and PyYAML (DESIGN.md), so every package may import
+Why stdlib only: core stands on stdlib, numpy and PyYAML (docs/design.md, 'Architecture'), so every package may import
 it without pulling in a validation library. The formats whose schemas are pydantic 2 models
 (``sim/scene_schema.py``, ``bt/tree_schema.py``, ``agent/report.py``: pydantic because its models
 export JSON Schema, ``docs/*.schema.json``, and its errors carry the path inside the document)

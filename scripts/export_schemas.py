@@ -31,7 +31,7 @@ def schemas() -> dict[str, str]:
         "tree.schema.json": schema_of(TreeFile, "clarify-bt tree",
                                       "A learned Behavior Tree as 'clarify-bt learn' saves it."),
         "report.schema.json": schema_of(ReportFile, "clarify-bt run report",
-                                        "What 'clarify-bt run --report' writes (DESIGN.md, Files)."),
+                                        "What 'clarify-bt run --report' writes (docs/design.md, 'File formats')."),
     }
     return {name: json.dumps(body, indent=2, sort_keys=True) + "\n" for name, body in docs.items()}
 

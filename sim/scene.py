@@ -1,6 +1,6 @@
 """Scenes: which objects stand where on the table, and where the person stands.
 
-The scene file (DESIGN.md, contract) is YAML in metres and degrees in the robot base frame, z from
+The scene file (contract: docs/design.md, 'File formats') is YAML in metres and degrees in the robot base frame, z from
 the table::
 
     objects:

@@ -102,7 +102,7 @@ class EventSpec(SceneModel):
 
 
 class SceneFile(SceneModel):
-    """A scene: objects on the table, where the person stands, what the person does (DESIGN.md)."""
+    """A scene: objects on the table, where the person stands, what the person does (docs/design.md, 'File formats')."""
 
     objects: list[ObjectSpec] = Field(min_length=1, max_length=MAX_OBJECTS)
     user: UserSpec | None = None

@@ -125,7 +125,7 @@ class ExecutionContext:
         log.info("%s %s", kind, detail)
 
     def report_ambiguity(self, category: str) -> None:
-        """What a condition does when its frame is ambiguous (DESIGN.md).
+        """What a condition does when its frame is ambiguous (docs/design.md, 'Frames and ambiguity').
 
         The first ambiguity found wins until it is resolved: the drop frame's condition is
         evaluated first, so the bowl is asked about before the banana (paper, experiment e).

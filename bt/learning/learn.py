@@ -151,7 +151,7 @@ def learn_tree(demo_set: DemonstrationSet, *, disambiguation: bool = True,
 
 
 def attach_disambiguation(learned: NodeSpec) -> NodeSpec:
-    """``Sequence[Fallback[Scene Clear?, Disambiguate], learned]`` (DESIGN.md, the learned tree)."""
+    """``Sequence[Fallback[Scene Clear?, Disambiguate], learned]`` (docs/design.md, 'The learned tree')."""
     guard = NodeSpec(NodeKind.FALLBACK, {}, (NodeSpec(NodeKind.SCENE_CLEAR), NodeSpec(NodeKind.DISAMBIGUATE)))
     return NodeSpec(NodeKind.SEQUENCE, {}, (guard, learned))
 

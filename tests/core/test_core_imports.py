@@ -1,4 +1,4 @@
-"""core/ imports only the standard library, numpy and PyYAML (DESIGN.md): a whitelist over its AST.
+"""core/ imports only the standard library, numpy and PyYAML (docs/design.md, 'Architecture'): a whitelist over its AST.
 
 Why a whitelist beside import-linter's forbidden contract (pyproject.toml): the contract names the
 libraries we know of; this fails for any other, the day it is added. Every import statement counts,

@@ -18,7 +18,7 @@ def test_json_says_what_was_heard_and_who_decided(engine: str) -> None:
     result = clarify("transcribe", "--engine", engine, "--vosk-model", str(VOSK_MODEL), "--json", *map(str, CLIPS))
     assert result.returncode == 0, result.stderr
     answer, silence = [json.loads(line) for line in result.stdout.splitlines()]
-    assert {"file", "text", "intent", "confidence"} <= answer.keys()  # DESIGN.md's contract
+    assert {"file", "text", "intent", "confidence"} <= answer.keys()  # the contract: docs/design.md, 'File formats'
     assert (answer["text"], answer["intent"], answer["engine"]) == ("no", "no", engine)
     assert answer["model"] and answer["decided_by"] == "grammar" and 0 < answer["confidence"] <= 1
     assert any(a["text"] == "no" and a["pass"] == "grammar" for a in answer["alternatives"])
