@@ -1,9 +1,9 @@
 """Simulator speed: wall time per pick-and-drop, physics steps per second, camera frame time.
 
 Run: ``.venv/bin/python bench/bench_sim.py [--rounds N]``; prints a table per robot model and look.
-``--sweeps`` instead runs the success-rate statistics the slow tests used to run on every CI run (they now run a
-designed set of placements, tests/sim/placements.py): 50 random pick-and-drops per arm's side and 50 random
-carries across the table per robot model (the seeds the tests had), and prints each success rate (goal: >= 98 %).
+``--sweeps`` instead runs the success-rate statistics, too long for every CI run (the slow tests run a designed
+set of placements instead, tests/sim/placements.py): 50 random pick-and-drops per arm's side and 50 random
+carries across the table per robot model, and prints each success rate (goal: >= 98 %).
 
 Rows: ``primitive`` (boxes; the IK client's model), ``yumi/full`` (the fine visual meshes) and
 ``yumi/coarse`` (the description's coarse collision meshes as the look too: what the runtime uses).
@@ -101,7 +101,7 @@ def _sweep(world: SimWorld, scenes: list[Scene], across: bool) -> tuple[int, lis
 
 
 def sweeps(draws: int) -> None:
-    """The success rates over ``draws`` random placements per sweep, with the seeds the tests had."""
+    """The success rates over ``draws`` random placements per sweep, with fixed seeds."""
     for arm, side, seed in (("right", -1.0, 7), ("left", 1.0, 8)):
         rng = np.random.default_rng(seed)
         base = random_single_banana(rng, side)

@@ -1,8 +1,8 @@
 """The tree file's schema (pydantic): every node kind with exactly its parameters, checked on load.
 
-Why: a tree file is edited by people and exported to other tools; a pick position given as a
-string, an all-zero orientation or a negative tolerance used to surface as a crash after the
-simulator had started, and an unknown parameter was silently ignored. Each node kind is one model
+Why: a tree file is edited by people and exported to other tools; unchecked, a pick position
+given as a string, an all-zero orientation or a negative tolerance would surface as a crash after
+the simulator had started, and an unknown parameter would be silently ignored. Each node kind is one model
 (``type`` picks it: a discriminated union), with finite numbers in physical ranges; the models
 export as ``docs/tree.schema.json`` for editors.
 

@@ -1,7 +1,7 @@
 """Reading what the user gave, safely: regular files only, a size cap, output paths checked first.
 
-Why one place: a FIFO given as a scene used to hang the command, ``/dev/zero`` filled the memory,
-and ``--report DIR`` failed only after a whole run. Every parser reads through
+Why one place: unchecked, a FIFO given as a scene hangs the command, ``/dev/zero`` fills the memory,
+and ``--report DIR`` fails only after a whole run. Every parser reads through
 :func:`read_input_bytes` / :func:`read_input_text`, and every command checks its output paths with
 :func:`check_output_file` / :func:`check_output_dir`, and that none replaces an input or another output
 with :func:`check_outputs_apart`, before it starts any work.
@@ -226,8 +226,8 @@ def check_outputs_apart(outputs: Iterable[NamedPath], inputs: Iterable[NamedPath
                         error: type[BadInputError] = BadInputError) -> None:
     """Refuse, before any work, an output that would replace an input or another output.
 
-    Why: ``run --report tree.yaml`` used to overwrite the tree it had just run, and ``--render``
-    onto the ``--report`` path kept only one of them. An output file may not be an input file, lie
+    Why: unchecked, ``run --report tree.yaml`` overwrites the tree it has just run, and ``--render``
+    onto the ``--report`` path keeps only one of them. An output file may not be an input file, lie
     in an input folder (``learn -o DEMOS/info.yaml``), or be another output; an output folder
     (replaced whole) may not hold an input. Paths are compared resolved, and as files (samefile).
     """

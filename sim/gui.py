@@ -29,8 +29,8 @@ DEFAULT_WINDOW_SIZE = (1024, 768)
 class GuiSimWorld(SimWorld):
     """The simulated world in PyBullet's window (only one per process)."""
 
-    #: The window's size in pixels: software OpenGL (a VM, Xvfb) draws a small one much faster
-    #: (640x480 without the side panels: a watched demo in 57 s instead of 139 s on a busy 2-core machine).
+    #: The window's size in pixels: software OpenGL (a VM, Xvfb) draws a small one, without the side
+    #: panels, more than twice as fast (docs/measurements.md).
     window_size: tuple[int, int] = DEFAULT_WINDOW_SIZE
 
     @classmethod

@@ -12,8 +12,8 @@ main axis) lies across the fingers.
 The ``primitive`` variant replaces every mesh by the box that bounds it: the same kinematics,
 loaded in milliseconds; the kinematic (IK) client always uses it. The fingers keep their own
 collision meshes (small convex hulls): their boxes are twice their volume, and an open finger's box
-landed on a neighbour's tip that the yumi model's finger clears (bench c rounds 2 and 9 of issue 13),
-so the clearance checks of the kinematic client refused grasps the physics would have taken.
+lands on a neighbour's tip that the yumi model's finger clears, so the clearance checks of the
+kinematic client would refuse grasps the physics takes.
 
 Joint and link indices are resolved by name once at load (:class:`ArmParts`); nothing else in
 sim/ uses a numeric index it did not get from here.

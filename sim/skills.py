@@ -137,8 +137,9 @@ class Skills:
                 break
         rolled: list[GraspCandidate] = []
         if not candidates:
-            # Every grasp pointing down is blocked: the same grasps with the gripper rolled about the
-            # object's long axis, one finger riding over what blocks it (bench c rounds 2 and 9).
+            # Every grasp pointing down is blocked (a neighbour's tip under an open finger at every
+            # slide): the same grasps with the gripper rolled about the object's long axis, one finger
+            # riding over what blocks it.
             rolled = await world.kinematics.call(self.planner.rolled_candidates, target, grasps)
             for grasp in rolled:
                 for arm in _arms_for(float(target[1])):
@@ -151,8 +152,8 @@ class Skills:
                     break
         if not candidates:
             # No grasp clears the object itself (lying on its side after a slip, say): its middle as it
-            # lies, the fingers allowed to land on it, never on a neighbour. Before the clearance rule
-            # this was every pick, and the slipped banana of tests/agent/test_end_to_end.py was picked so.
+            # lies, the fingers allowed to land on it, never on a neighbour (the slipped banana of
+            # tests/agent/test_end_to_end.py is picked so).
             for arm in _arms_for(float(target[1])):
                 found = await self._plan_candidate(arm, grasps[0], touching, True, release_hint, scores, [])
                 if found is not None:

@@ -41,8 +41,8 @@ DEFAULT_ROBOT_VISUAL = "coarse"
 #: How far past the opening they closed to the fingers are driven while they hold an object, metres.
 GRIP_SQUEEZE_M = 0.001
 #: The fingers' top speed, metres per second (a full stroke in the skills' 0.5 s gripper time). Without
-#: it they slammed shut: the first to touch a banana pushed it 9 mm aside and the other went into it
-#: (closed on nothing, the banana tipped onto its side and no longer detected: bench b round 14).
+#: it they slam shut: the first to touch a banana pushes it 9 mm aside and the other goes into it, so
+#: they close on nothing and the banana tips onto its side, where it is no longer detected.
 FINGER_SPEED_M_S = 0.05
 
 
@@ -174,7 +174,7 @@ class SimWorld:
             self.bodies[obj.id] = build(pb, cid, spec, obj.x_m, obj.y_m, obj.yaw_rad)
             self.specs[obj.id] = spec
             # Objects at rest may sleep while no arm moves (see hold_arm): resting contacts with the
-            # table were most of a physics step (0.45 -> 0.13 ms in a four-object scene).
+            # table are most of a physics step (docs/measurements.md).
             pb.changeDynamics(self.bodies[obj.id], -1, activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
                               physicsClientId=cid)
         self._settle(0.3)

@@ -2,7 +2,7 @@
 
 Each case is run through the real command line, :func:`agent.cli.main`, in this process (fast:
 every case fails before the simulator starts), or as a subprocess with a timeout where the input
-used to hang the command (FIFOs). The line on stderr must be exactly one, must not be a traceback
+could hang the command (FIFOs). The line on stderr must be exactly one, must not be a traceback
 or an "internal error", and must match the case's message.
 """
 
@@ -29,7 +29,7 @@ REPO = ROOT.parent
 
 
 def _mixed_demonstrations(folder: Path) -> Path:
-    """Five demonstrations, then an info.yaml of a later recording of three (the issue's mixed folder)."""
+    """Five demonstrations, then an info.yaml of a later recording of three (a mixed folder)."""
     from bt.learning.synthetic import BANANA_IN_BOWL, generate
 
     write_demonstrations(generate(np.random.default_rng(0), BANANA_IN_BOWL, 5), folder)

@@ -25,8 +25,8 @@ The rules, and why (a detector blinks, jitters and now and then mislabels):
 * during manipulation nothing is merged (:meth:`Tracker.pause`); on resume the one object that
   may have moved takes the leftover detection of its category nearest to where it was put
   (``moved_to``, within ``moved_radius_m``) until seen ``confirm_frames`` times there. Not seen
-  there, it becomes absent like any other object: its old pose never stands for it (the phantom
-  banana of issue 13, asked about after it had been dropped elsewhere).
+  there, it becomes absent like any other object: its old pose never stands for it (else a phantom
+  banana is asked about after it has been dropped elsewhere).
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Every numeric option's range, in one place, checked while the command line is parsed.
 
-Why here: ``--tick-hz nan`` used to hang the tick loop, ``--seed -1`` crashed numpy after the
-simulator had started, ``learn --eps nan`` clustered nothing. Each option now names its type
+Why here: unchecked, ``--tick-hz nan`` would hang the tick loop, ``--seed -1`` crash numpy after
+the simulator had started, ``learn --eps nan`` cluster nothing. Each option names its type
 below (``type=options.tick_hz``), so argparse refuses a bad value before any work starts, with
 one line (:class:`OneLineParser`) and exit status 2.
 

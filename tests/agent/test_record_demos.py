@@ -1,7 +1,7 @@
 """``record-demos -o D`` writes a whole new set or nothing; ``learn`` refuses a mixed folder.
 
-The issue: ``record-demos -n 5 -o D`` then ``-n 3 -o D`` said "recorded 3" while D held five, and
-``learn D`` used all of them; a kill during recording left old and new demonstrations mixed.
+Why: otherwise ``record-demos -n 5 -o D`` then ``-n 3 -o D`` says "recorded 3" while D holds five, and
+``learn D`` uses all of them; a kill during recording leaves old and new demonstrations mixed.
 """
 
 from __future__ import annotations

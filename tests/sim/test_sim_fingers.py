@@ -1,6 +1,5 @@
 """The fingers on the simulated YuMi: they close at a bounded speed, and while they hold an object
-they stay at the width they closed to, so what they let go of over a bowl falls into it (bench
-misses of issue 13: b round 14, c round 7, d round 1)."""
+they stay at the width they closed to, so what they let go of over a bowl falls into it."""
 
 from __future__ import annotations
 
@@ -21,8 +20,8 @@ def _world(body: dict, robot_model: str = "primitive", seed: int = 0) -> SimWorl
 
 
 def test_the_fingers_close_at_a_bounded_speed() -> None:
-    """Unlimited, the fingers slammed shut: the first to touch a banana pushed it 9 mm aside and the other
-    went into it (bench b round 14: closed on nothing, the banana tipped over and was no longer seen)."""
+    """Unlimited, the fingers slam shut: the first to touch a banana pushes it 9 mm aside and the other
+    goes into it (they close on nothing, and the banana tips over where it is no longer seen)."""
     world = _world({"objects": [{"category": "bowl", "position": [0.45, 0.20]}]})
     travelled: list[float] = []
     try:
@@ -41,8 +40,8 @@ def test_the_fingers_close_at_a_bounded_speed() -> None:
 
 @pytest.mark.slow
 def test_a_dropped_banana_falls_into_the_bowl_not_out_of_it() -> None:
-    """Held by fingers still driven toward closed, the banana was tunnelled into over the transport and
-    flung 24 cm out of the bowl when they opened (bench c round 7)."""
+    """Held by fingers still driven toward closed, the banana would be tunnelled into over the transport
+    and flung out of the bowl when they open (a bench scene of experiment c)."""
     world = _world({"objects": [{"category": "banana", "position": [0.45684546659846353, -0.05805201377632174],
                                  "yaw": 78.86217686015772},
                                 {"category": "bowl", "position": [0.4068797338212372, 0.26444085289360647]}]},

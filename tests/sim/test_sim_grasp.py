@@ -1,5 +1,5 @@
 """Choosing a grasp: the open fingers come down around the banana (not on it), and the grasp slides
-along it when a neighbour blocks its middle (bench misses of issue 13: c rounds 2 and 9)."""
+along it when a neighbour blocks its middle."""
 
 from __future__ import annotations
 
@@ -21,8 +21,8 @@ from tests.sim.harness import grasp_of, release_over, run_skills
 
 #: The second banana's tip lies by the first one's middle: an open finger of the grasp across the
 #: middle would land on it (either arm, either half turn), 1 cm along the first banana it is clear.
-#: (At x 0.43 the tip blocked only the fingers' bounding boxes, before the kinematic client had the
-#: fingers' own shape.)
+#: (At x 0.43 the tip would block only the fingers' bounding boxes, not the fingers' own shape, which
+#: the kinematic client uses.)
 BLOCKED_MIDDLE = {"objects": [
     {"category": "banana", "position": [0.42, -0.05], "yaw": 0.0},
     {"category": "banana", "position": [0.424, -0.168], "yaw": 90.0},
@@ -123,10 +123,10 @@ def test_a_banana_blocked_at_the_middle_is_picked_further_along_and_dropped_in_t
         world.close()
 
 
-#: Bench scenes (seed 0) the pick refused before the grasp slid further than 1.5 cm: a neighbour's
-#: tip by the meant banana's middle (obj "meant"), clear of it, with the fingers' bounding boxes,
-#: only 2 cm or more along it; with the fingers' own shape, 12.5 mm along it.
-#: e round 2 (banana obj2 under the tip of obj3) and e round 5 (obj4, by the tip of obj2).
+#: Bench scenes (experiment e, seed 0, keyed by their index in the run) with a neighbour's tip by the
+#: meant banana's middle (obj "meant"): with the fingers' own shape the grasp clears it 12.5 mm along
+#: the banana (with their bounding boxes it would take 2 cm or more). e2: banana obj2 under the tip of
+#: obj3; e5: obj4, by the tip of obj2.
 BENCH_BLOCKED = {
     "e2": ({"objects": [
         {"category": "bowl", "position": [0.4278, -0.0691]},
@@ -203,8 +203,8 @@ def test_a_bench_banana_grasped_2_cm_along_lands_in_the_bowl_and_the_neighbours_
 
 
 def test_the_bench_c_round_2_banana_the_scene_check_accepts_is_reached_by_the_left_arm_when_nothing_blocks_it() -> None:
-    """Bench c round 2 was refused with "the right arm cannot reach (0.368, 0.144, 0.076)": that arm's
-    miss, on the left arm's side of the table. The scene check (either arm reaches the grasp) and the
+    """In bench scene c/2 (seed 0) the right arm cannot reach the meant banana (0.368, 0.144, 0.076),
+    on the left arm's side of the table. The scene check (either arm reaches the grasp) and the
     pick agree: alone on the table, the left arm plans the descent; in the bench scene only obj6's tip
     blocks it."""
     banana = {"category": "banana", "position": [0.3666, 0.1454], "yaw": -20.43}
@@ -233,9 +233,9 @@ def test_the_bench_c_round_2_banana_the_scene_check_accepts_is_reached_by_the_le
             assert refusal in result, result
 
 
-#: The two bench scenes (experiment c, seed 0, YuMi) that every grasp pointing down refused: a
-#: neighbour's tip under an open finger at every slide and yaw. Round 2: the meant banana obj2 by the
-#: tip of obj6; round 9: obj2 by the tip of obj1. The bowl is obj0 in both.
+#: Two bench scenes (experiment c, seed 0, YuMi; keyed by their index in the run) where every grasp
+#: pointing down is refused: a neighbour's tip under an open finger at every slide and yaw. In 2 the
+#: meant banana obj2 lies by the tip of obj6; in 9 obj2 by the tip of obj1. The bowl is obj0 in both.
 BENCH_ROLLED = {
     2: {"objects": [
         {"category": "bowl", "position": [0.5163, 0.2606]},

@@ -64,7 +64,7 @@ def test_gui_lead_through_records_three_demonstrations(tmp_path: Path, xvfb: str
 
 def test_lead_through_records_three_demonstrations_without_a_window(tmp_path: Path) -> None:
     """The same session headless: every demonstration after a re-placement records its pick and drop
-    (the arm once swung to another IK branch at a joint limit and knocked the banana away)."""
+    (an arm that swings to another IK branch at a joint limit would knock the banana away)."""
     out, source = _run(tmp_path, gui=False)
     assert any(line.startswith("demonstrations 2/3, actions 2, gripper open") for line in source.shown)
     _check_learned(out)

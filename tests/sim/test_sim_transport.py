@@ -24,7 +24,7 @@ def world_factory():
 
 
 def test_experiment_b_drop_lands_in_the_bowl_and_leaves_it_in_place(world_factory) -> None:
-    """The scene where the banana used to be flung out: across the table into the bowl, gently."""
+    """Experiment b's drop, across the table: the banana lands in the bowl, which stays where it was."""
     scene = Scene.from_dict({"objects": [
         {"category": "banana", "position": [0.40, -0.18], "yaw": 30},
         {"category": "bowl", "position": [0.52, 0.25]},

@@ -46,7 +46,7 @@ class TrainingOptions:
     batch: int = 512
     learning_rate: float = 3e-3
     seed: int = 0
-    threads: int = 1  # tiny networks: more threads only contend (4 min instead of 40 s on 2 busy cores)
+    threads: int = 1  # tiny networks: more threads only contend, and slow it several times (docs/measurements.md)
 
 
 @dataclass(frozen=True)

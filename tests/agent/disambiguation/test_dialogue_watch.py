@@ -3,7 +3,7 @@
 The dialogue is given ``watch`` (what the candidates are now, as a frame registry's tracks) and
 ``commit`` (act on the choice). Its belief is about track identities; it never resolves — on a
 "yes" or by elimination — while a candidate is unseen, and when the candidates change for real
-(a new one, one gone for good, a rename) it asks again from the current ones (issue 13).
+(a new one, one gone for good, a rename) it asks again from the current ones.
 """
 
 from __future__ import annotations

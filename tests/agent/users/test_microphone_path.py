@@ -66,9 +66,9 @@ def ear() -> LoadedVoskModel:
     return load_without_dither(require(VOSK_MODEL))
 
 
-#: Two bananas on the person's left (objects[0]) and right (objects[1]) and a bowl: the scene of the
-#: paper's ambiguous-pick experiment as the issue named it (then experiment b; experiment c asks
-#: "behind the bowl?", which this scripted person, who only tells left from right, cannot answer).
+#: Two bananas on the person's left (objects[0]) and right (objects[1]) and a bowl: an ambiguous pick
+#: whose questions are about left and right (experiment c's scene asks "behind the bowl?", which this
+#: scripted person, who only tells left from right, cannot answer).
 SCENE = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
                      {"category": "banana", "position": [0.45, 0.05], "yaw": -20},
                      {"category": "bowl", "position": [0.52, 0.25]}],
