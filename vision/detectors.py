@@ -26,6 +26,24 @@ log = logging.getLogger(__name__)
 
 
 class Detector(Protocol):
+    """Camera frames in, the objects seen in them out: the perception the robot acts on.
+
+    Why an interface: the runtime and the frame registry must not know how objects are found (the
+    simulator's segmentation, a learned network, either with noise), so a real camera's detector
+    takes the simulated one's place without a change elsewhere. An implementation must:
+
+    * return one :class:`~vision.tracking.Detection` per object it sees: its COCO category, its
+      grasp frame in the robot base frame (metres; from the object's own points in ``frame``, by
+      :mod:`vision.grasp`), a score 0..1, and its mask and box when it has them;
+    * leave out what it cannot ground (no grasp frame fits, too few pixels) rather than guess a
+      pose: the robot acts only on what it sees;
+    * be pure computation on the frame, safe to run in a worker thread (the runtime calls it through
+      ``asyncio.to_thread``), with any randomness from a seeded generator it was given.
+
+    Identity across frames, names and ambiguity are not its business: :mod:`vision.tracking` and
+    :mod:`vision.naming` keep them, so a detector that blinks or mislabels now and then is expected.
+    """
+
     def detect(self, frame: CameraFrame) -> list[Detection]:
         """Objects seen in ``frame``; pure computation (call it from a worker thread)."""
         ...

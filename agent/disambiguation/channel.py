@@ -47,6 +47,28 @@ class ChannelClosedError(ClarifyError, RuntimeError):
 
 
 class UserChannel(Protocol):
+    """The person, as the dialogue reaches them: one question out, what was heard back.
+
+    Why an interface: the dialogue manager must not know who answers (a simulated user, the
+    keyboard, a microphone, recordings, a ROS 2 topic), so its rules and the bench's measurements
+    hold for every one of them. An implementation must:
+
+    * in :meth:`ask`, put the question to the person (say it, print it, publish it) and wait at
+      most ``listen_timeout_s`` of its clock's time for an answer; silence or a late answer is
+      ``Heard("")``, never an exception;
+    * return what was *heard*, not what it means (``text``, with ``confidence`` 0..1 and who
+      decided): understanding is :mod:`agent.disambiguation.intents`' alone, so every channel's
+      answers are read by the same rules;
+    * raise :class:`ChannelClosedError` when the person's side is gone for good (the answers file or
+      the keyboard input ended), so the round fails with that reason instead of waiting;
+    * never block the event loop (devices, TTS and STT engines work in threads) and stop cleanly
+      when the task awaiting it is cancelled (the scene became unambiguous, the run ended);
+    * in :meth:`close`, called once when the run ends, release its devices and engines.
+
+    The answer error rate the dialogue assumes for a channel is not the channel's to say: it is
+    chosen per kind of person (:func:`agent.users.factory.assumed_error_rate`).
+    """
+
     async def say(self, text: str) -> None:
         """Tell the person something that needs no answer (the outcome, a reason)."""
 

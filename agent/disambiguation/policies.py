@@ -56,6 +56,24 @@ class DialogueState:
 
 
 class Policy(Protocol):
+    """Which question to ask next (``--policy``): the one choice the dialogue leaves open.
+
+    Why an interface: the paper asks about one candidate at a time; asking about groups needs fewer
+    questions (about log2 N). Both run in the same dialogue, with the same belief, risk bound and
+    answer understanding, so the bench compares only the choice of question. An implementation:
+
+    * reads the round's state (candidates, their beliefs and descriptions, the question texts
+      asked) and returns a :class:`~agent.disambiguation.channel.Question` whose ``about`` names
+      the candidates for which "yes" is the true answer, worded by ``generator`` (robust
+      descriptions only, so the person can answer it as the robot means it);
+    * never repeats a text in ``state.asked``, and returns None when nothing is left to ask (the
+      dialogue then clears ``asked`` and asks again, since a repeated noisy answer still tells
+      something, and fails rather than guess when there is still nothing);
+    * is pure and deterministic: no I/O, no clock, no randomness, and it changes no state (the
+      dialogue updates the belief and records what was asked);
+    * has a ``name``, the key it is chosen by in :data:`POLICIES`.
+    """
+
     name: str
 
     def next_question(self, state: DialogueState, generator: QuestionGenerator) -> Question | None:
