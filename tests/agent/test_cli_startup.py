@@ -2,7 +2,7 @@
 of the heavy libraries; each command imports what it needs when it runs.
 
 Why: every ``clarify-bt`` subprocess of the suite and of the bench pays the parser's imports, and
-sklearn+scipy alone cost about 2 s of CPU at module import.
+sklearn+scipy alone cost seconds of CPU at module import (docs/measurements.md).
 """
 
 from __future__ import annotations
