@@ -38,10 +38,11 @@ def _key(args: argparse.Namespace) -> bytes:
     return load_key(args.key)
 
 
-def _load_scene(path: str) -> Any:
+def _load_scene(path: str, view: Any = None) -> Any:
+    """The scene, checked as ``view`` (the sim node's robot model and camera) sees it; YuMi's by default."""
     from sim.scene import load_scene
 
-    return load_scene(path)
+    return load_scene(path, view=view)
 
 
 # -- sim ------------------------------------------------------------------------------------------
@@ -58,7 +59,6 @@ def handle_sim(args: argparse.Namespace) -> int:
         check_output_file(args.report, "report")
     key = _key(args)
 
-    scene = _load_scene(args.scene)
     if args.camera_frames is not None and args.camera_frames < 0:
         raise BadInputError(f"--camera-frames must be at least 0, got {args.camera_frames}")
     if args.camera_hz <= 0:
@@ -66,6 +66,9 @@ def handle_sim(args: argparse.Namespace) -> int:
     settings = SimNodeSettings(realtime=args.realtime, robot_model=args.robot_model, seed=args.seed,
                                slip_probability=args.slip_probability, camera_frames=args.camera_frames,
                                camera_hz=args.camera_hz)
+    from sim.visibility import ViewSettings
+
+    scene = _load_scene(args.scene, ViewSettings(robot_model=settings.robot_model, camera_size=settings.camera_size))
 
     async def serve() -> Any:
         import time
