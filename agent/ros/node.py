@@ -74,6 +74,8 @@ class AgentNodeSettings:
     #: the run's clock: the longest wait for a new camera frame, and the oldest frame a question may be about
     camera_wait_s: float = 2.0
     camera_max_age_s: float = 2.0
+    #: the run's clock: a camera silent this long ends the run, asked about or not
+    camera_silent_s: float = 10.0
     expect_segmentation: bool = True
     node_name: str = "clarify_agent"
 
@@ -168,6 +170,19 @@ def _retrieve(task: asyncio.Task[Any]) -> None:
         task.exception()
 
 
+async def _camera_silence(camera: RosCamera, wall: Clock, limit_s: float, poll_s: float = 0.25) -> str:
+    """Returns, with the reason, once the camera has sent nothing for ``limit_s`` of the run's clock.
+
+    Why: a silent camera is otherwise only "no new observation"; a tree that asks nothing more (or
+    waits for a scene to be confirmed) would wait for frames until the run's time ran out.
+    """
+    while camera.frame_age_s() <= limit_s:
+        await wall.sleep(poll_s)
+    age = camera.frame_age_s()
+    silent = "has sent no frame" if age == float("inf") else f"has sent nothing for {age:.1f} s (more than {limit_s:.1f} s)"
+    return f"the camera {silent}: stopped, no question or motion about a scene the robot cannot see"
+
+
 async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: ChannelMaker, key: bytes,
                     detector: Detector | None = None, interrupt: asyncio.Event | None = None) -> AgentRun:
     """Connect to the robot node, run the tree to its end, and say what happened.
@@ -238,12 +253,13 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
                       table_centre_m=settings.table_centre_m)
         watchdog = loop.create_task(robot.watch(stop), name="robot-watchdog")
         lost = loop.create_task(robot.lost.wait(), name="robot-lost")
+        blind = loop.create_task(_camera_silence(camera, wall, settings.camera_silent_s), name="camera-silence")
         running = loop.create_task(run_tree(tree, world, settings.runtime, registry=registry, transcript=transcript,
                                             on_tick=_Display(bridge, registry, clock)), name="run")
         interrupted = loop.create_task(interrupt.wait(), name="interrupt")
-        for task in (watchdog, lost, running, interrupted):
+        for task in (watchdog, lost, blind, running, interrupted):
             task.add_done_callback(_retrieve)
-        await asyncio.wait({running, lost, interrupted}, return_when=asyncio.FIRST_COMPLETED)
+        await asyncio.wait({running, lost, blind, interrupted}, return_when=asyncio.FIRST_COMPLETED)
         outcome: RunOutcome | None = None
         error: str | None
         goals_at_loss = len(robot.goals_sent)
@@ -253,11 +269,11 @@ async def run_agent(tree: NodeSpec, settings: AgentNodeSettings, make_channel: C
         else:
             running.cancel()  # cancels the tick task, which interrupts the tree (and cancels its skill)
             await asyncio.wait({running}, timeout=5.0)
-            error = robot.lost_reason
+            error = blind.result() if blind.done() and not robot.lost.is_set() else robot.lost_reason
         stop.set()
-        for task in (lost, interrupted):
+        for task in (lost, blind, interrupted):
             task.cancel()
-        await asyncio.gather(watchdog, lost, interrupted, return_exceptions=True)
+        await asyncio.gather(watchdog, lost, blind, interrupted, return_exceptions=True)
         stopped = interrupt.is_set() and outcome is None
         if stopped:
             await asyncio.sleep(0.2)  # the cancel goes out before the node closes

@@ -226,6 +226,8 @@ def test_a_camera_that_stops_publishing_gets_no_question_about_a_stale_scene(tre
     # Stale frames stop the run; when the six frames ended before the scene was confirmed, the tree
     # stops on a scene with nothing in it instead. Either way: nothing asked about, nothing moved.
     assert "camera has sent nothing" in run["error"] or "(known: none)" in run["error"], run["error"]
+    # A silent camera ends the run within its bound (AgentNodeSettings.camera_silent_s), not at the run's time limit.
+    assert run["sim_time_s"] < 60, run
     # At most the question asked while the frames were fresh; none about the banana afterwards.
     assert all("banana" not in q["text"] for q in run["questions"]), run["questions"]
     assert json.loads(stats.read_text())["goals_sent"] == 0
