@@ -36,7 +36,7 @@ from agent.disambiguation.dialogue import (
 )
 from agent.disambiguation.questions import QuestionGenerator
 from agent.disambiguation.relations import SceneObject
-from bt.behaviours.context import EventKind, ExecutionContext, ExecutionEvent
+from bt.behaviours.context import EventKind, ExecutionEvent, RunContext, RunServices
 from bt.behaviours.disambiguate import Disambiguate
 from bt.builder import build_tree
 from bt.tree_spec import NodeSpec
@@ -133,7 +133,11 @@ def make_question_generator(relations: str, table_centre_m: tuple[float, float])
 
 @dataclass
 class RunFigures:
-    """Latencies measured in wall time during a run (the bench's figures), milliseconds."""
+    """Latencies measured in wall time during a run (the bench's figures), milliseconds.
+
+    The runtime measures them around the tree (no behaviour sees them): the tick loop notes when a
+    tick found an ambiguity, the person's channel when the first question reaches it.
+    """
 
     #: ambiguity detected (the tick whose condition found it) -> the first question handed to the channel
     question_ready_ms: list[float] = field(default_factory=list)
@@ -141,6 +145,18 @@ class RunFigures:
     tick_ms: list[float] = field(default_factory=list)
     #: how late a 20 ms wall-clock timer fires while the run goes on (event-loop lag)
     loop_lag_ms: list[float] = field(default_factory=list)
+    #: perf_counter() of the tick that found the ambiguity now being asked about, None when none waits
+    _ambiguity_found_wall_s: float | None = field(default=None, repr=False)
+
+    def ambiguity_found(self, wall_s: float) -> None:
+        """A tick that began at ``wall_s`` (perf_counter) found an ambiguity."""
+        self._ambiguity_found_wall_s = wall_s
+
+    def question_handed(self, wall_s: float) -> None:
+        """A question reached the person's channel at ``wall_s``; the first after an ambiguity counts."""
+        if self._ambiguity_found_wall_s is not None:
+            self.question_ready_ms.append(1e3 * (wall_s - self._ambiguity_found_wall_s))
+            self._ambiguity_found_wall_s = None
 
 
 @dataclass
@@ -221,7 +237,7 @@ class _Ambiguity:
     ticking (taking all but one away lets it go on), and ends after ``ambiguity_wait_s``.
     """
 
-    def __init__(self, ctx: ExecutionContext, clock: Clock, wait_s: float, transcript: Transcript | None) -> None:
+    def __init__(self, ctx: RunContext, clock: Clock, wait_s: float, transcript: Transcript | None) -> None:
         self.ctx = ctx
         self.clock = clock
         self.wait_s = wait_s
@@ -232,13 +248,13 @@ class _Ambiguity:
 
     def after_tick(self, status: Status) -> str | None:
         """Called after every tick; the reason to stop, or None."""
-        bb = self.ctx.blackboard
+        bb = self.ctx.state.blackboard
         if not bb.scene_clear:
             category = str(bb.target)
             bb.scene_clear, bb.target = True, None  # nobody else clears it: look afresh next tick
             if self.since is None or category != self.category:
                 self.since, self.category = self.clock.now(), category
-                self.candidates = [n for n, _ in self.ctx.registry.candidates(category)]
+                self.candidates = [n for n, _ in self.ctx.services.registry.candidates(category)]
                 self.ctx.record(EventKind.AMBIGUOUS_WAITING, category=category, candidates=self.candidates)
                 line = (f"{category} is ambiguous: I see {', '.join(self.candidates)}. With no way to ask, I wait "
                         f"(at most {self.wait_s:.0f} s) until all but one are taken away.")
@@ -257,7 +273,7 @@ class _Ambiguity:
         return None
 
 
-async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: RuntimeSettings,
+async def tick_loop(tree: Any, ctx: RunContext, clock: Clock, settings: RuntimeSettings,
                     node_index: dict[str, Any], transcript: Transcript | None = None,
                     figures: RunFigures | None = None, on_tick: TickObserver | None = None) -> TickOutcome:
     """Tick ``tree`` at ``settings.tick_hz`` until it succeeds, is aborted or runs out of time.
@@ -277,8 +293,8 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
     again = False
     try:
         while True:
-            ctx.begin_tick()
-            was_clear = bool(ctx.blackboard.scene_clear)
+            ctx.state.begin_tick()
+            was_clear = bool(ctx.state.blackboard.scene_clear)
             started = time.perf_counter()
             tree.tick()
             figures.tick_ms.append(1e3 * (time.perf_counter() - started))
@@ -289,12 +305,12 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
             log.debug("tick %d at %.1f s: %s", out.ticks, clock.now(), status)
             if status == Status.SUCCESS:
                 return out
-            if ctx.abort_reason is not None:
-                out.error = ctx.abort_reason
+            if ctx.state.abort_reason is not None:
+                out.error = ctx.state.abort_reason
                 return out
-            ambiguous = not ctx.blackboard.scene_clear
+            ambiguous = not ctx.state.blackboard.scene_clear
             if was_clear and ambiguous:
-                ctx.ambiguity_seen_wall_s = started
+                figures.ambiguity_found(started)
             if waiting is not None:
                 reason = waiting.after_tick(status)
                 if reason is not None:
@@ -307,7 +323,7 @@ async def tick_loop(tree: Any, ctx: ExecutionContext, clock: Clock, settings: Ru
             if status == Status.FAILURE and not ambiguous:
                 failed_ticks += 1
                 if failed_ticks >= settings.max_failed_ticks:
-                    out.error = ctx.last_failure or "the tree kept failing"
+                    out.error = ctx.state.last_failure or "the tree kept failing"
                     return out
             if clock.now() >= settings.max_sim_time_s:
                 out.error = f"not finished after {settings.max_sim_time_s:.0f} s"
@@ -346,15 +362,7 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
     registry = registry if registry is not None else FrameRegistry()
     transcript = transcript if transcript is not None else Transcript()
     figures = RunFigures()
-    ctx_box: list[ExecutionContext] = []
-
-    def question_ready() -> None:
-        seen = ctx_box[0].ambiguity_seen_wall_s if ctx_box else None
-        if seen is not None:
-            figures.question_ready_ms.append(1e3 * (time.perf_counter() - seen))
-            ctx_box[0].ambiguity_seen_wall_s = None
-
-    dialogue = DialogueManager(_TimedChannel(world.channel, question_ready), clock, policy=settings.policy,
+    dialogue = DialogueManager(_TimedChannel(world.channel, lambda: figures.question_handed(time.perf_counter())), clock, policy=settings.policy,
                                generator=make_question_generator(settings.relations, world.table_centre_m),
                                answer_error_rate=settings.answer_error_rate, risk=settings.risk,
                                listen_timeout_s=settings.listen_timeout_s,
@@ -373,8 +381,7 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
         return await dialogue.disambiguate(category, candidates, others, world.user_position_m,
                                            watch=lambda: _scene_objects(registry, category), commit=commit)
 
-    ctx = ExecutionContext(world.robot, registry, clock, disambiguate, max_attempts=settings.max_attempts)
-    ctx_box.append(ctx)
+    ctx = RunContext(RunServices(world.robot, registry, clock, disambiguate, max_attempts=settings.max_attempts))
     tree, node_index = build_tree(tree_spec, ctx)
     tree.setup()
     stop = asyncio.Event()
@@ -400,7 +407,7 @@ async def run_tree(tree_spec: NodeSpec, world: World, settings: RuntimeSettings,
                 task.cancel()
         await lag_probe
     return RunOutcome(error=outcome.error, ticks=outcome.ticks, sim_time_s=clock.now(),
-                      questions=list(dialogue.records), events=list(ctx.events),
+                      questions=list(dialogue.records), events=list(ctx.state.events),
                       transcript=list(transcript.lines), statuses=outcome.statuses,
                       resolutions=list(dialogue.resolutions), relations=settings.relations, figures=figures)
 

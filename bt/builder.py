@@ -10,7 +10,7 @@ import py_trees
 
 from bt.behaviours.actions import Drop, OpenGripper, Pick, Place
 from bt.behaviours.conditions import GripperOpen, InGripper, ObjectRoughlyAt, SceneClear
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import RunContext
 from bt.behaviours.disambiguate import Disambiguate
 from bt.node_kinds import RELEASES, NodeKind
 from bt.tree_spec import NodeSpec
@@ -24,7 +24,7 @@ def _release_after(root: NodeSpec | None, pick: NodeSpec) -> tuple[str, list[flo
     return None
 
 
-def build_behaviour(spec: NodeSpec, context: ExecutionContext, path: str = "0",
+def build_behaviour(spec: NodeSpec, context: RunContext, path: str = "0",
                     index: dict[str, py_trees.behaviour.Behaviour] | None = None,
                     root: NodeSpec | None = None) -> py_trees.behaviour.Behaviour:
     root = root or spec
@@ -60,7 +60,7 @@ def build_behaviour(spec: NodeSpec, context: ExecutionContext, path: str = "0",
     return node
 
 
-def build_tree(spec: NodeSpec, context: ExecutionContext) -> tuple[py_trees.trees.BehaviourTree,
+def build_tree(spec: NodeSpec, context: RunContext) -> tuple[py_trees.trees.BehaviourTree,
                                                                    dict[str, py_trees.behaviour.Behaviour]]:
     index: dict[str, py_trees.behaviour.Behaviour] = {}
     root = build_behaviour(spec, context, "0", index)

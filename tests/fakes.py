@@ -14,10 +14,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from agent.disambiguation.dialogue import DisambiguationFailedError
 from core.clock import Clock
 from core.pose import Pose, quat_from_yaw
 from core.robot import GraspMissedError, SkillError, UnreachableError
-from vision.registry import Detection, FrameRegistry
+from vision.registry import Detection, FrameError, FrameRegistry
 
 #: Grasp frames sit this high above the table (banana top surface; a bowl's inner bottom is lower).
 TABLE_HEIGHTS_M = {"banana": 0.018, "bowl": 0.006, "apple": 0.07, "cup": 0.09}
@@ -248,9 +249,14 @@ class ManualRobot:
 
 
 class ManualDialogue:
-    """A disambiguator (bt.behaviours.context.Disambiguator) that answers when the test says so."""
+    """A disambiguator (bt.behaviours.context.Disambiguator) that answers when the test says so.
 
-    def __init__(self) -> None:
+    Like the runtime's, it resolves the chosen instance in ``registry`` as it answers; a choice
+    that cannot be resolved fails the round as the dialogue's own commit does.
+    """
+
+    def __init__(self, registry: FrameRegistry) -> None:
+        self.registry = registry
         self.asked: list[str] = []  # the categories asked about, in order
         self.cancelled: list[str] = []
         self._answer: asyncio.Future[str] | None = None
@@ -259,10 +265,18 @@ class ManualDialogue:
         self.asked.append(category)
         self._answer = asyncio.get_running_loop().create_future()
         try:
-            return await self._answer
+            chosen = await self._answer
         except asyncio.CancelledError:
             self.cancelled.append(category)
             raise
+        self.resolve(category, chosen)
+        return chosen
+
+    def resolve(self, category: str, chosen: str) -> None:
+        try:
+            self.registry.resolve(category, self.registry.lookup(chosen).instance_id)
+        except FrameError as exc:
+            raise DisambiguationFailedError(f"the chosen {category} cannot be used: {exc}") from exc
 
     def answer(self, instance_name: str) -> None:
         assert self._answer is not None and not self._answer.done(), "no question is open"

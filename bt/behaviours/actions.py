@@ -16,7 +16,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt.behaviours.conditions import ObjectRoughlyAt
-from bt.behaviours.context import EventKind, ExecutionContext
+from bt.behaviours.context import EventKind, RunContext
 from core.robot import ObjectSlippedError, SkillError
 from core.pose import Pose, rotate
 from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError
@@ -31,7 +31,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
     #: Wait for one perception update after the skill, so the next tick sees where things went.
     awaits_perception = False
 
-    def __init__(self, name: str, context: ExecutionContext) -> None:
+    def __init__(self, name: str, context: RunContext) -> None:
         super().__init__(name)
         self.context = context
         self._task: asyncio.Task[Any] | None = None
@@ -55,7 +55,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
 
     def _try_start(self) -> None:
         self._pending = False
-        if self.context.pending_frames:
+        if self.context.state.pending_frames:
             self._pending = True  # a condition found a frame not settled yet: do not act on a guess
             return
         if self._out_of_attempts():
@@ -66,7 +66,7 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             self._pending = True  # never act on a frame that may turn out ambiguous: wait
             return
         except AmbiguousFrameError as exc:
-            self.context.report_ambiguity(exc.category)
+            self.context.state.report_ambiguity(exc.category)
             self._failed = str(exc)
             return
         except FrameError as exc:
@@ -74,9 +74,9 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             return
         if coro is None:
             return
-        self.context.attempts[self.id] = self.context.attempts.get(self.id, 0) + 1
+        self.context.state.attempts[self.id] = self.context.state.attempts.get(self.id, 0) + 1
         if self.pauses_perception:
-            self.context.registry.pause()
+            self.context.services.registry.pause()
         self.context.skill_started()
         self._task = self.context.spawn(coro, name=f"skill:{self.name}")
 
@@ -88,14 +88,14 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         little further. A tree is reactive, so a skill that ran and succeeded is asked for again only
         when its goal still does not hold: the bound says so and ends the run (exit 1).
         """
-        tried = self.context.attempts.get(self.id, 0)
-        if tried < self.context.max_attempts:
+        tried = self.context.state.attempts.get(self.id, 0)
+        if tried < self.context.services.max_attempts:
             return False
         goal = _goal_of(self)
         still = f"; {goal!r} still does not hold" if goal else ""
-        self._failed = (f"tried {tried} times (the most allowed, --max-attempts {self.context.max_attempts}){still}: "
+        self._failed = (f"tried {tried} times (the most allowed, --max-attempts {self.context.services.max_attempts}){still}: "
                         "stopping rather than trying again")
-        self.context.abort_reason = f"{self.name}: {self._failed}"
+        self.context.state.abort_reason = f"{self.name}: {self._failed}"
         return True
 
     def update(self) -> Status:
@@ -106,11 +106,11 @@ class AsyncAction(py_trees.behaviour.Behaviour):
                 return Status.RUNNING
         if self._failed is not None:
             self.feedback_message = self._failed
-            self.context.last_failure = f"{self.name}: {self._failed}"
+            self.context.state.last_failure = f"{self.name}: {self._failed}"
             return Status.FAILURE
         if self._await_perception_from is not None:
             # The skill is done; wait for one perception update on the scene as it is now.
-            if self.context.registry.update_count > self._await_perception_from:
+            if self.context.services.registry.update_count > self._await_perception_from:
                 self._await_perception_from = None
                 return Status.SUCCESS
             return Status.RUNNING
@@ -122,28 +122,28 @@ class AsyncAction(py_trees.behaviour.Behaviour):
         self.context.skill_ended()
         error = task.exception() if not task.cancelled() else asyncio.CancelledError()
         if self.pauses_perception:
-            held = self.context.robot.is_holding()  # in the gripper: on the table's list whatever the camera sees
+            held = self.context.services.robot.is_holding()  # in the gripper: on the table's list whatever the camera sees
             for place in self._places_after(error):
-                self.context.registry.resume(moved_instance=self._moved_instance, moved_to=place, held=held)
+                self.context.services.registry.resume(moved_instance=self._moved_instance, moved_to=place, held=held)
         if error is not None:
             reason = str(error) if isinstance(error, SkillError) else f"{error.__class__.__name__}: {error}"
             self.feedback_message = reason
-            self.context.last_failure = f"{self.name}: {reason}"
+            self.context.state.last_failure = f"{self.name}: {reason}"
             self.context.record(EventKind.SKILL_FAILED, action=self.name, reason=reason)
             if not isinstance(error, SkillError | asyncio.CancelledError):
                 log.error("skill %s crashed", self.name, exc_info=error)
             return Status.FAILURE
         self.on_success()
         if self.awaits_perception:
-            self._await_perception_from = self.context.registry.update_count
+            self._await_perception_from = self.context.services.registry.update_count
             return Status.RUNNING
         return Status.SUCCESS
 
     def _places_after(self, error: BaseException | None) -> list[np.ndarray | None]:
         """Where the moved object may be once the skill ended: where it was taken, or — when it
         slipped on the way — anywhere under the path it was carried along (every 10 cm)."""
-        if isinstance(error, ObjectSlippedError) and self._moved_to is not None and self.context.held_from is not None:
-            start, end = self.context.held_from[:2], np.asarray(self._moved_to, dtype=float)[:2]
+        if isinstance(error, ObjectSlippedError) and self._moved_to is not None and self.context.state.held_from_m is not None:
+            start, end = self.context.state.held_from_m[:2], np.asarray(self._moved_to, dtype=float)[:2]
             steps = max(1, int(np.ceil(np.linalg.norm(end - start) / 0.10)))
             return [start + (end - start) * k / steps for k in range(steps + 1)]
         return [self._moved_to]
@@ -160,8 +160,8 @@ class AsyncAction(py_trees.behaviour.Behaviour):
             task.cancel()
             task.add_done_callback(_retrieve)  # it may still end with an error of its own, unread
         if self.pauses_perception:
-            self.context.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to,
-                                         held=self.context.robot.is_holding())
+            self.context.services.registry.resume(moved_instance=self._moved_instance, moved_to=self._moved_to,
+                                         held=self.context.services.robot.is_holding())
 
 
 def _retrieve(task: asyncio.Task[Any]) -> None:
@@ -188,7 +188,7 @@ def _pose(position: list[float], orientation: list[float]) -> Pose:
 
 class OpenGripper(AsyncAction):
     def start(self) -> Coroutine[Any, Any, Any]:
-        return self.context.robot.open_gripper()
+        return self.context.services.robot.open_gripper()
 
 
 def centred_across_fingers(grasp_in_object: Pose) -> Pose:
@@ -209,7 +209,7 @@ class Pick(AsyncAction):
 
     pauses_perception = True
 
-    def __init__(self, name: str, context: ExecutionContext, obj: str, position: list[float],
+    def __init__(self, name: str, context: RunContext, obj: str, position: list[float],
                  orientation: list[float], release: tuple[str, list[float], list[float]] | None = None) -> None:
         super().__init__(name, context)
         self.obj = obj
@@ -224,23 +224,23 @@ class Pick(AsyncAction):
             return None
         frame, position, orientation = self.release
         try:
-            reference = self.context.registry.lookup(frame)
+            reference = self.context.services.registry.lookup(frame)
         except FrameError:
             return None  # not known yet (e.g. still ambiguous): the robot chooses without it
         return reference.pose_in_base.compose(_pose(position, orientation))
 
     def start(self) -> Coroutine[Any, Any, Any]:
-        target = self.context.registry.locate(self.obj)
+        target = self.context.services.registry.locate(self.obj)
         self._instance = self._moved_instance = target.instance_id
         grasp = target.pose_in_base.compose(self.grasp_in_object)
         self._moved_to = grasp.position
         self.context.record(EventKind.PICK_STARTED, object=self.obj, instance=target.instance_id,
                             grasp_in_base=grasp.as_lists()[0])
-        return self.context.robot.pick(grasp, release_hint=self._release_hint())
+        return self.context.services.robot.pick(grasp, release_hint=self._release_hint())
 
     def on_success(self) -> None:
-        self.context.blackboard.held = self._instance
-        self.context.held_from = self._moved_to
+        self.context.state.blackboard.held = self._instance
+        self.context.state.held_from_m = self._moved_to
         self.context.record(EventKind.PICKED, object=self.obj, instance=self._instance)
 
 
@@ -253,7 +253,7 @@ class _Release(AsyncAction):
     started_event: EventKind
     done_event: EventKind
 
-    def __init__(self, name: str, context: ExecutionContext, obj: str, frame: str, position: list[float],
+    def __init__(self, name: str, context: RunContext, obj: str, frame: str, position: list[float],
                  orientation: list[float]) -> None:
         super().__init__(name, context)
         self.obj = obj
@@ -265,11 +265,11 @@ class _Release(AsyncAction):
         raise NotImplementedError
 
     def start(self) -> Coroutine[Any, Any, Any] | None:
-        held = self.context.blackboard.held
+        held = self.context.state.blackboard.held
         if held is None or not self.context.is_holding():
             self._failed = f"nothing in the gripper to {self.verb}"
             return None
-        reference = self.context.registry.locate(self.frame)
+        reference = self.context.services.registry.locate(self.frame)
         self._reference = reference.instance_id
         self._moved_instance = held
         pose = reference.pose_in_base.compose(self.release_in_frame)
@@ -280,8 +280,8 @@ class _Release(AsyncAction):
 
     def on_success(self) -> None:
         self.context.record(self.done_event, object=self.obj, frame=self.frame, instance=self._reference,
-                            held=self.context.blackboard.held)
-        self.context.blackboard.held = None
+                            held=self.context.state.blackboard.held)
+        self.context.state.blackboard.held = None
 
 
 class Drop(_Release):
@@ -290,7 +290,7 @@ class Drop(_Release):
     done_event = EventKind.DROPPED
 
     def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
-        return self.context.robot.drop(pose)
+        return self.context.services.robot.drop(pose)
 
 
 class Place(_Release):
@@ -299,4 +299,4 @@ class Place(_Release):
     done_event = EventKind.PLACED
 
     def skill(self, pose: Pose) -> Coroutine[Any, Any, Any]:
-        return self.context.robot.place(pose)
+        return self.context.services.robot.place(pose)

@@ -8,14 +8,14 @@ import numpy as np
 import py_trees
 from py_trees.common import Status
 
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import RunContext
 from vision.registry import AmbiguousFrameError, FrameError, PendingFrameError, TrackedObject
 
 log = logging.getLogger(__name__)
 
 
 class Condition(py_trees.behaviour.Behaviour):
-    def __init__(self, name: str, context: ExecutionContext) -> None:
+    def __init__(self, name: str, context: RunContext) -> None:
         super().__init__(name)
         self.context = context
 
@@ -25,14 +25,14 @@ class Condition(py_trees.behaviour.Behaviour):
         An ambiguous frame is written to the blackboard; a frame not settled yet is noted so that
         actions wait this tick instead of acting on a guess; both are re-raised.
         """
-        registry = self.context.registry
+        registry = self.context.services.registry
         try:
             return registry.locate(frame) if located else registry.lookup(frame)
         except AmbiguousFrameError as exc:
-            self.context.report_ambiguity(exc.category)
+            self.context.state.report_ambiguity(exc.category)
             raise
         except PendingFrameError:
-            self.context.pending_frames.add(frame)
+            self.context.state.pending_frames.add(frame)
             raise
 
 
@@ -40,7 +40,7 @@ class SceneClear(Condition):
     """True until a condition found an ambiguous frame (reads ``scene_clear``)."""
 
     def update(self) -> Status:
-        return Status.SUCCESS if self.context.blackboard.scene_clear else Status.FAILURE
+        return Status.SUCCESS if self.context.state.blackboard.scene_clear else Status.FAILURE
 
 
 class GripperOpen(Condition):
@@ -51,7 +51,7 @@ class GripperOpen(Condition):
 class InGripper(Condition):
     """``in gripper X?``; ``X = none`` checks the gripper holds nothing."""
 
-    def __init__(self, name: str, context: ExecutionContext, obj: str) -> None:
+    def __init__(self, name: str, context: RunContext, obj: str) -> None:
         super().__init__(name, context)
         self.obj = obj
 
@@ -65,7 +65,7 @@ class InGripper(Condition):
             wanted = self.lookup(self.obj)
         except FrameError:
             return Status.FAILURE
-        return Status.SUCCESS if self.context.blackboard.held == wanted.instance_id else Status.FAILURE
+        return Status.SUCCESS if self.context.state.blackboard.held == wanted.instance_id else Status.FAILURE
 
 
 class ObjectRoughlyAt(Condition):
@@ -78,7 +78,7 @@ class ObjectRoughlyAt(Condition):
     def __init__(
         self,
         name: str,
-        context: ExecutionContext,
+        context: RunContext,
         obj: str,
         frame: str,
         position: list[float],
@@ -99,7 +99,7 @@ class ObjectRoughlyAt(Condition):
         except FrameError as exc:
             self.feedback_message = str(exc)
             return Status.FAILURE
-        if self.context.blackboard.held == target.instance_id and self.context.is_holding():
+        if self.context.state.blackboard.held == target.instance_id and self.context.is_holding():
             return Status.FAILURE  # still in the gripper: not placed yet
         offset = reference.pose_in_base.inverse().transform_point(target.position) - self.position
         if self.shape == "cylinder":

@@ -1,7 +1,17 @@
-"""What the behaviours of one run share: robot, frames, clock, blackboard, and how to start work.
+"""What the behaviours of one run share, split by lifetime.
 
-Why one object: behaviours are built from a spec with no robot around; the runtime binds them to a
-context, so tests can give each run a fresh one (no class-level state across runs).
+* :class:`RunServices`: what the run is given once and never changes (robot, frame registry,
+  clock, disambiguator, the attempt bound);
+* :class:`RunState`: what the behaviours write as the run goes (the blackboard, events, why it
+  must stop, what last failed, frames not settled in this tick, what the gripper holds);
+* :class:`RunContext`: the two together, which every behaviour is bound to.
+
+The figures a run measures (latencies) are the runtime's, in :class:`agent.runtime.RunFigures`:
+no behaviour reads or writes them.
+
+Why bound objects and not class-level state: behaviours are built from a spec with no robot
+around; the runtime binds them to a context, so tests give each run a fresh one and nothing leaks
+from one run into the next.
 """
 
 from __future__ import annotations
@@ -13,10 +23,13 @@ from collections.abc import Callable, Coroutine
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
+from uuid import UUID
 
+import numpy as np
 import py_trees
 
 from core.clock import Clock
+from core.errors import ClarifyError
 from core.robot import Robot
 from vision.registry import FrameRegistry
 
@@ -24,8 +37,15 @@ log = logging.getLogger(__name__)
 
 _run_ids = itertools.count(1)
 
-#: Chooses one instance of a category by asking the person; returns the registry name chosen.
+#: Chooses one instance of a category by asking the person, resolves the chosen track in the
+#: registry (``registry.resolve``) before it returns, and returns the registry name chosen.
+#: Resolving is the disambiguator's so it happens in the same step as its last look at the
+#: candidates: no tick can act on a set that changed between the answer and the resolution.
 Disambiguator = Callable[[str], Coroutine[Any, Any, str]]
+
+
+class UnresolvedChoiceError(ClarifyError):
+    """A disambiguator returned a choice without resolving it in the registry: a bug (exit 3)."""
 
 
 class EventKind(StrEnum):
@@ -61,27 +81,46 @@ class ExecutionEvent:
     detail: dict[str, Any]
 
 
-@dataclass
-class ExecutionContext:
+@dataclass(frozen=True)
+class RunServices:
+    """What a run is given once, before its first tick, and never changes: the world's services.
+
+    Frozen, so no behaviour can swap the robot or the clock under another; tests build one on
+    fakes (``tests/fakes.py``) and the runtime on the world it is given.
+    """
+
     robot: Robot
     registry: FrameRegistry
     clock: Clock
     disambiguator: Disambiguator
-    events: list[ExecutionEvent] = field(default_factory=list)
-    abort_reason: str | None = None  # set when the run must stop (a dialogue failed safely)
-    last_failure: str | None = None  # the latest reason a behaviour failed, for the report
-    blackboard: py_trees.blackboard.Client = field(init=False)
-    running_skills: int = 0
-    #: Frames a condition found not settled in this tick; actions wait rather than act meanwhile.
-    pending_frames: set[str] = field(default_factory=set)
-    #: perf_counter() of the tick that found an ambiguity, for the runtime's latency figure
-    ambiguity_seen_wall_s: float | None = None
-    held_from: Any = None  # where the held object was picked (base frame), to find it if it slips
     #: How many times each action may start its skill in one run (RuntimeSettings.max_attempts).
     max_attempts: int = 3
-    #: Skills started so far, per action node (its id): the bound above is counted here.
-    attempts: dict[Any, int] = field(default_factory=dict)
-    _frozen_state: tuple[bool, bool] | None = None  # (gripper open, holding) as a running skill began
+
+
+@dataclass
+class RunState:
+    """What the behaviours write as one run goes: read by later ticks and by the run's report.
+
+    Everything here starts empty with the run; only :attr:`pending_frames` lasts a single tick
+    (:meth:`begin_tick` clears it).
+    """
+
+    blackboard: py_trees.blackboard.Client = field(init=False)
+    events: list[ExecutionEvent] = field(default_factory=list)
+    #: Why the run must stop (a dialogue failed safely, an action ran out of attempts); None goes on.
+    abort_reason: str | None = None
+    #: The latest reason a behaviour failed, for the report when the tree keeps failing.
+    last_failure: str | None = None
+    #: Frames a condition found not settled in this tick; actions wait rather than act meanwhile.
+    pending_frames: set[str] = field(default_factory=set)
+    #: Where the held object was grasped (base frame, metres), to find it again if it slips.
+    held_from_m: np.ndarray | None = None
+    #: Skills started so far, per action node (its py_trees id): RunServices.max_attempts bounds it.
+    attempts: dict[UUID, int] = field(default_factory=dict)
+    #: Skills running now; while any runs, conditions see the gripper as it was when the first began.
+    running_skills: int = 0
+    #: (gripper open, holding) as the first running skill began, None while no skill runs.
+    gripper_at_skill_start: tuple[bool, bool] | None = None
 
     def __post_init__(self) -> None:
         # A namespace per run keeps py_trees' process-wide storage from leaking between runs.
@@ -92,40 +131,12 @@ class ExecutionContext:
         self.blackboard.target = None
         self.blackboard.held = None  # instance id of the object in the gripper
 
-    def gripper_is_open(self) -> bool:
-        """The gripper as conditions see it: between actions, never half-way through one.
-
-        Why: sequences are reactive, so every tick re-checks ``gripper open?`` above a running
-        pick; when the fingers close at the end of the grasp the tree would otherwise preempt
-        its own pick and open the gripper again.
-        """
-        return self._frozen_state[0] if self._frozen_state is not None else self.robot.gripper_is_open()
-
-    def is_holding(self) -> bool:
-        return self._frozen_state[1] if self._frozen_state is not None else self.robot.is_holding()
-
-    def skill_started(self) -> None:
-        if self.running_skills == 0:
-            self._frozen_state = (self.robot.gripper_is_open(), self.robot.is_holding())
-        self.running_skills += 1
-
-    def skill_ended(self) -> None:
-        self.running_skills = max(0, self.running_skills - 1)
-        if self.running_skills == 0:
-            self._frozen_state = None
-
     def begin_tick(self) -> None:
+        """Forget what only the last tick knew (the frames not settled then)."""
         self.pending_frames.clear()
 
-    def spawn(self, coro: Coroutine[Any, Any, Any], name: str) -> asyncio.Task[Any]:
-        return self.clock.create_task(coro, name=name)
-
-    def record(self, kind: EventKind, **detail: Any) -> None:
-        self.events.append(ExecutionEvent(self.clock.now(), kind, detail))
-        log.info("%s %s", kind, detail)
-
     def report_ambiguity(self, category: str) -> None:
-        """What a condition does when its frame is ambiguous (DESIGN.md).
+        """What a condition does when its frame is ambiguous (docs/design.md).
 
         The first ambiguity found wins until it is resolved: the drop frame's condition is
         evaluated first, so the bowl is asked about before the banana (paper, experiment e).
@@ -133,3 +144,50 @@ class ExecutionContext:
         if self.blackboard.scene_clear:
             self.blackboard.scene_clear = False
             self.blackboard.target = category
+
+
+@dataclass
+class RunContext:
+    """What every behaviour of one run is bound to: the run's services and its state.
+
+    The methods here are the ones that need both: an event stamped with the clock, the gripper as
+    conditions see it while a skill runs, a skill's task started on the clock.
+    """
+
+    services: RunServices
+    state: RunState = field(default_factory=RunState)
+
+    def gripper_is_open(self) -> bool:
+        """The gripper as conditions see it: between actions, never half-way through one.
+
+        Why: sequences are reactive, so every tick re-checks ``gripper open?`` above a running
+        pick; when the fingers close at the end of the grasp the tree would otherwise preempt
+        its own pick and open the gripper again.
+        """
+        frozen = self.state.gripper_at_skill_start
+        return frozen[0] if frozen is not None else self.services.robot.gripper_is_open()
+
+    def is_holding(self) -> bool:
+        """Whether the gripper holds something, seen like :meth:`gripper_is_open`."""
+        frozen = self.state.gripper_at_skill_start
+        return frozen[1] if frozen is not None else self.services.robot.is_holding()
+
+    def skill_started(self) -> None:
+        robot = self.services.robot
+        if self.state.running_skills == 0:
+            self.state.gripper_at_skill_start = (robot.gripper_is_open(), robot.is_holding())
+        self.state.running_skills += 1
+
+    def skill_ended(self) -> None:
+        self.state.running_skills = max(0, self.state.running_skills - 1)
+        if self.state.running_skills == 0:
+            self.state.gripper_at_skill_start = None
+
+    def spawn(self, coro: Coroutine[Any, Any, Any], name: str) -> asyncio.Task[Any]:
+        """Start long work (a skill, the dialogue) as a task of the run's clock."""
+        return self.services.clock.create_task(coro, name=name)
+
+    def record(self, kind: EventKind, **detail: Any) -> None:
+        """Note an event for the report, stamped with the run's clock."""
+        self.state.events.append(ExecutionEvent(self.services.clock.now(), kind, detail))
+        log.info("%s %s", kind, detail)

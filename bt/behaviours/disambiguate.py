@@ -9,25 +9,23 @@ answer, the person's side closed, an unreadable recording) or times out fails th
 reason. Any other exception is a bug: it is raised from the tick, so the command line reports an
 internal error (exit 3) instead of a task failure that blames the person's answers.
 
-Who resolves: the runtime's disambiguator resolves the chosen track in the registry itself, in the
-same step as its last look at the candidates (so no tick can act on a set that changed between the
-answer and the resolution); this behaviour then records it, even if the category is no longer
-ambiguous by then. A disambiguator that only returns a name (a test's) has it resolved here, at
-the tick, and only while the category is still ambiguous.
+Who resolves: the disambiguator (:data:`bt.behaviours.context.Disambiguator`) resolves the
+chosen track in the registry itself, in the same step as its last look at the candidates, so no
+tick can act on a set that changed between the answer and the resolution; this behaviour then
+records it, even if the category is no longer ambiguous by then. There is no other way: a
+disambiguator that returns a choice without resolving it is a bug (:class:`UnresolvedChoiceError`).
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
-from typing import Any
 
 import py_trees
 from py_trees.common import Status
 
-from bt.behaviours.context import EventKind, ExecutionContext
+from bt.behaviours.context import EventKind, RunContext, UnresolvedChoiceError
 from core.errors import EXIT_INTERNAL_ERROR, exit_status_of
-from vision.registry import FrameError
 
 log = logging.getLogger(__name__)
 
@@ -38,36 +36,44 @@ def _expected(error: BaseException) -> bool:
 
 
 class Disambiguate(py_trees.behaviour.Behaviour):
-    def __init__(self, name: str, context: ExecutionContext) -> None:
+    """Ask which instance of the blackboard's ``target`` is meant; SUCCESS once it is resolved.
+
+    RUNNING while the dialogue runs (it is polled, never awaited: a tick stays instantaneous);
+    SUCCESS when the disambiguator resolved its choice, or when the scene stopped being ambiguous
+    on its own (the dialogue is then cancelled, nothing is guessed); FAILURE with the run's
+    ``abort_reason`` set when the dialogue ended without a usable choice.
+    """
+
+    def __init__(self, name: str, context: RunContext) -> None:
         super().__init__(name)
         self.context = context
         self._task: asyncio.Task[str] | None = None
         self._category: str | None = None
 
     def initialise(self) -> None:
-        self._category = self.context.blackboard.target
+        self._category = self.context.state.blackboard.target
         self._task = None
-        if self._category and self.context.registry.is_ambiguous(self._category):
+        if self._category and self.context.services.registry.is_ambiguous(self._category):
             self.context.record(EventKind.DISAMBIGUATION_STARTED, category=self._category,
-                                candidates=[n for n, _ in self.context.registry.candidates(self._category)])
-            self._task = self.context.spawn(self.context.disambiguator(self._category), name="dialogue")
+                                candidates=[n for n, _ in self.context.services.registry.candidates(self._category)])
+            self._task = self.context.spawn(self.context.services.disambiguator(self._category), name="dialogue")
 
     def _clear(self) -> Status:
-        self.context.blackboard.scene_clear = True
-        self.context.blackboard.target = None
+        self.context.state.blackboard.scene_clear = True
+        self.context.state.blackboard.target = None
         return Status.SUCCESS
 
     def update(self) -> Status:
         category = self._category
         task = self._task
-        committed = self.context.registry.resolved().get(category) if category is not None else None
+        committed = self.context.services.registry.resolved().get(category) if category is not None else None
         if category is not None and task is not None and task.done() and not task.cancelled() \
                 and task.exception() is None and committed is not None:
             self._task = None
             return self._resolved(category, task.result(), committed)
         if task is not None and not task.done() and committed is not None:
             return Status.RUNNING  # chosen and resolved; the dialogue is thanking the person
-        if category is None or not self.context.registry.is_ambiguous(category):
+        if category is None or not self.context.services.registry.is_ambiguous(category):
             if task is not None and not task.done():
                 task.cancel()
                 self.context.record(EventKind.DISAMBIGUATION_CANCELLED, category=category,
@@ -84,25 +90,19 @@ class Disambiguate(py_trees.behaviour.Behaviour):
             return Status.RUNNING
         self._task = None
         if task.cancelled():
-            self.context.abort_reason = "the dialogue was cancelled"
+            self.context.state.abort_reason = "the dialogue was cancelled"
             return Status.FAILURE
         error = task.exception()
         if error is not None:
             if not _expected(error):
                 raise error
-            self.context.abort_reason = f"could not tell which {category} is meant: {error}"
+            self.context.state.abort_reason = f"could not tell which {category} is meant: {error}"
             self.context.record(EventKind.DISAMBIGUATION_FAILED, category=category, reason=str(error))
             return Status.FAILURE
-        chosen: Any = task.result()
-        try:
-            obj = self.context.registry.lookup(chosen)
-            self.context.registry.resolve(category, obj.instance_id)
-        except FrameError as exc:
-            self.context.abort_reason = f"the chosen {category} is gone: {exc}"
-            return Status.FAILURE
-        return self._resolved(category, chosen, obj.instance_id)
+        raise UnresolvedChoiceError(f"the disambiguator chose {task.result()!r} for {category!r} "
+                                    "without resolving it in the registry")
 
-    def _resolved(self, category: str, chosen: Any, instance_id: int) -> Status:
+    def _resolved(self, category: str, chosen: str, instance_id: int) -> Status:
         self.context.record(EventKind.RESOLVED, category=category, instance_name=chosen, instance=instance_id)
         return self._clear()
 

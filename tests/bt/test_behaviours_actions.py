@@ -18,7 +18,7 @@ from py_trees.common import Status
 
 from bt.behaviours.actions import Drop, OpenGripper, Pick, Place
 from bt.behaviours.conditions import ObjectRoughlyAt, SceneClear
-from bt.behaviours.context import EventKind, ExecutionContext
+from bt.behaviours.context import EventKind, RunContext
 from bt.builder import build_tree
 from bt.node_kinds import NodeKind
 from bt.tree_spec import NodeSpec
@@ -38,20 +38,20 @@ def seen(*detections: Detection, frames: int = 6) -> FrameRegistry:
     return registry
 
 
-def pick(ctx: ExecutionContext, position: tuple[float, float, float] = (0.0, 0.0, 0.0),
+def pick(ctx: RunContext, position: tuple[float, float, float] = (0.0, 0.0, 0.0),
          release: tuple[str, list[float], list[float]] | None = None) -> Pick:
     return Pick("pick banana", ctx, "banana", list(position), DOWN, release=release)
 
 
-def drop(ctx: ExecutionContext) -> Drop:
+def drop(ctx: RunContext) -> Drop:
     return Drop("drop banana in bowl", ctx, "banana", "bowl", [0.0, 0.0, 0.05], DOWN)
 
 
-def holding(ctx: ExecutionContext, robot: ManualRobot, registry: FrameRegistry) -> int:
+def holding(ctx: RunContext, robot: ManualRobot, registry: FrameRegistry) -> int:
     """The banana is in the gripper, as a finished pick leaves it."""
     banana = registry.lookup("banana").instance_id
-    ctx.blackboard.held = banana
-    ctx.held_from = registry.lookup("banana").position.copy()
+    ctx.state.blackboard.held = banana
+    ctx.state.held_from_m = registry.lookup("banana").position.copy()
     robot.holding, robot.gripper_open = True, False
     return banana
 
@@ -68,8 +68,9 @@ def test_building_and_setting_up_a_tree_starts_no_skill() -> None:
         NodeSpec(NodeKind.DROP, {**leaf, "frame": "bowl"}),
         NodeSpec(NodeKind.PLACE, {**leaf, "frame": "bowl"}),
     ))
-    robot, dialogue = ManualRobot(), ManualDialogue()
-    ctx = context(robot, dialogue=dialogue)
+    robot, registry = ManualRobot(), FrameRegistry()
+    dialogue = ManualDialogue(registry)
+    ctx = context(robot, registry, dialogue)
     tree, index = build_tree(spec, ctx)
     tree.setup()
     assert robot.calls == [] and dialogue.asked == []
@@ -92,7 +93,7 @@ async def test_open_gripper_is_running_while_the_skill_runs_and_succeeds_when_it
     robot.finish()
     await settle()
     assert await tick(action, ctx) == Status.SUCCESS
-    assert robot.gripper_open and ctx.running_skills == 0
+    assert robot.gripper_open and ctx.state.running_skills == 0
 
 
 @async_test
@@ -109,8 +110,8 @@ async def test_pick_grasps_at_the_learned_pose_in_the_object_frame_centred_acros
     assert np.allclose(call.position, [0.40, 0.11, 0.018 - 0.01], atol=1e-9)
     assert call.release_hint is not None
     assert np.allclose(call.release_hint.position, [0.50, -0.20, 0.056], atol=1e-9)
-    assert [e.kind for e in ctx.events] == [EventKind.PICK_STARTED]
-    assert ctx.events[0].detail["instance"] == registry.lookup("banana").instance_id
+    assert [e.kind for e in ctx.state.events] == [EventKind.PICK_STARTED]
+    assert ctx.state.events[0].detail["instance"] == registry.lookup("banana").instance_id
 
 
 @async_test
@@ -127,8 +128,8 @@ async def test_pick_pauses_perception_while_it_runs_and_holds_the_banana_when_it
     await settle()
     assert await tick(action, ctx) == Status.SUCCESS
     assert not registry.paused
-    assert ctx.blackboard.held == banana
-    assert ctx.events[-1].kind == EventKind.PICKED and ctx.events[-1].detail["instance"] == banana
+    assert ctx.state.blackboard.held == banana
+    assert ctx.state.events[-1].kind == EventKind.PICKED and ctx.state.events[-1].detail["instance"] == banana
 
 
 @async_test
@@ -142,10 +143,10 @@ async def test_pick_fails_with_the_skills_reason_and_records_it() -> None:
     await settle()
     assert await tick(action, ctx) == Status.FAILURE
     assert action.feedback_message == "the gripper closed on nothing"
-    assert ctx.last_failure == "pick banana: the gripper closed on nothing"
-    assert ctx.events[-1].kind == EventKind.SKILL_FAILED
-    assert ctx.events[-1].detail == {"action": "pick banana", "reason": "the gripper closed on nothing"}
-    assert ctx.blackboard.held is None and not registry.paused and ctx.running_skills == 0
+    assert ctx.state.last_failure == "pick banana: the gripper closed on nothing"
+    assert ctx.state.events[-1].kind == EventKind.SKILL_FAILED
+    assert ctx.state.events[-1].detail == {"action": "pick banana", "reason": "the gripper closed on nothing"}
+    assert ctx.state.blackboard.held is None and not registry.paused and ctx.state.running_skills == 0
 
 
 @async_test
@@ -159,7 +160,7 @@ async def test_a_crashed_skill_fails_with_the_exception_named_and_is_logged(capl
     await settle()
     with caplog.at_level(logging.ERROR, logger="bt.behaviours.actions"):
         assert await tick(action, ctx) == Status.FAILURE
-    assert ctx.last_failure == "pick banana: ZeroDivisionError: division by zero"
+    assert ctx.state.last_failure == "pick banana: ZeroDivisionError: division by zero"
     assert any("crashed" in r.message for r in caplog.records)
 
 
@@ -192,8 +193,8 @@ async def test_pick_of_an_ambiguous_banana_fails_without_moving_and_names_the_ta
     action = pick(ctx)
     assert await tick(action, ctx) == Status.FAILURE
     assert robot.calls == []
-    assert "ambiguous" in (ctx.last_failure or "")
-    assert ctx.blackboard.scene_clear is False and ctx.blackboard.target == "banana"
+    assert "ambiguous" in (ctx.state.last_failure or "")
+    assert ctx.state.blackboard.scene_clear is False and ctx.state.blackboard.target == "banana"
 
 
 @async_test
@@ -220,7 +221,7 @@ async def test_actions_wait_in_a_tick_where_a_condition_found_a_frame_not_settle
     root = py_trees.composites.Selector("put it there", memory=False, children=[check, pick(ctx)])
     assert registry.settled("banana") and not registry.settled("bowl")
     assert await tick(root, ctx) == Status.RUNNING
-    assert ctx.pending_frames == {"bowl"}
+    assert ctx.state.pending_frames == {"bowl"}
     assert robot.calls == []  # the banana is settled, yet the pick waits for the bowl
     see(registry, [BANANA, BOWL], frames=7)  # no second bowl after all
     assert await tick(root, ctx) == Status.RUNNING
@@ -237,8 +238,8 @@ async def test_pick_of_a_chosen_banana_that_vanished_fails_and_takes_no_other() 
     robot = ManualRobot()
     ctx = context(robot, registry)
     assert await tick(pick(ctx), ctx) == Status.FAILURE
-    assert robot.calls == [] and "no longer seen" in (ctx.last_failure or "")
-    assert ctx.blackboard.scene_clear is True  # not an ambiguity: nothing to ask
+    assert robot.calls == [] and "no longer seen" in (ctx.state.last_failure or "")
+    assert ctx.state.blackboard.scene_clear is True  # not an ambiguity: nothing to ask
 
 
 # -- preemption ---------------------------------------------------------------------------------
@@ -254,7 +255,7 @@ async def test_terminate_cancels_the_running_skill_and_the_robot_sees_the_cancel
     action.stop(Status.INVALID)
     await settle()
     assert robot.cancelled == ["pick"]
-    assert action.status == Status.INVALID and ctx.running_skills == 0
+    assert action.status == Status.INVALID and ctx.state.running_skills == 0
     assert not registry.paused  # perception looks again at once
     # The banana may have been touched: its pose is trusted again only once it is seen.
     with pytest.raises(PendingFrameError):
@@ -272,10 +273,10 @@ async def test_a_reactive_sequence_preempts_its_running_pick_when_an_ambiguity_a
     root = py_trees.composites.Sequence("pick if clear", memory=False, children=[SceneClear("scene clear?", ctx), action])
     assert await tick(root, ctx) == Status.RUNNING
     assert await tick(root, ctx) == Status.RUNNING
-    ctx.report_ambiguity("banana")  # a condition elsewhere found a second banana
+    ctx.state.report_ambiguity("banana")  # a condition elsewhere found a second banana
     assert await tick(root, ctx) == Status.FAILURE
     assert robot.cancelled == ["pick"] and action.status == Status.INVALID
-    assert ctx.blackboard.held is None and not registry.paused
+    assert ctx.state.blackboard.held is None and not registry.paused
 
 
 @async_test
@@ -289,7 +290,7 @@ async def test_terminating_after_the_skill_ended_cancels_nothing() -> None:
     await settle()
     action.stop(Status.INVALID)  # the run ends before the failure was polled
     await settle()
-    assert robot.cancelled == [] and ctx.running_skills == 0 and not registry.paused
+    assert robot.cancelled == [] and ctx.state.running_skills == 0 and not registry.paused
 
 
 # -- drop and place -----------------------------------------------------------------------------
@@ -302,7 +303,7 @@ async def test_drop_fails_when_the_gripper_holds_nothing() -> None:
     ctx = context(robot, registry)
     action = drop(ctx)
     assert await tick(action, ctx) == Status.FAILURE
-    assert robot.calls == [] and ctx.last_failure == "drop banana in bowl: nothing in the gripper to drop"
+    assert robot.calls == [] and ctx.state.last_failure == "drop banana in bowl: nothing in the gripper to drop"
 
 
 @async_test
@@ -320,8 +321,8 @@ async def test_drop_succeeds_only_once_perception_has_seen_where_the_banana_went
     await settle()
     assert await tick(action, ctx) == Status.RUNNING  # dropped, not seen yet
     assert await tick(action, ctx) == Status.RUNNING
-    assert ctx.blackboard.held is None and ctx.events[-1].kind == EventKind.DROPPED
-    assert ctx.events[-1].detail["held"] == banana
+    assert ctx.state.blackboard.held is None and ctx.state.events[-1].kind == EventKind.DROPPED
+    assert ctx.state.events[-1].detail["held"] == banana
     see(registry, [sighting("banana", 0.50, -0.20), BOWL], frames=1)
     assert await tick(action, ctx) == Status.SUCCESS
 
@@ -340,7 +341,7 @@ async def test_place_releases_the_banana_at_the_pose_in_the_reference_frame() ->
     await tick(action, ctx)
     see(registry, [sighting("banana", 0.52, -0.20), BOWL], frames=1)
     assert await tick(action, ctx) == Status.SUCCESS
-    assert [e.kind for e in ctx.events] == [EventKind.PLACE_STARTED, EventKind.PLACED]
+    assert [e.kind for e in ctx.state.events] == [EventKind.PLACE_STARTED, EventKind.PLACED]
 
 
 @async_test
@@ -384,8 +385,7 @@ async def test_an_action_runs_its_skill_at_most_max_attempts_times_then_stops_th
     started, and the run is stopped with the goal that still does not hold."""
     registry = seen(BANANA, BOWL)
     robot = ManualRobot()
-    ctx = context(robot, registry)
-    ctx.max_attempts = 3
+    ctx = context(robot, registry, max_attempts=3)
     goal = ObjectRoughlyAt("banana roughly at (0, 0, 0) ± 0.03 in bowl?", ctx, "banana", "bowl", [0.0, 0.0, 0.0],
                            0.03, "sphere")
     action = pick(ctx)
@@ -398,9 +398,9 @@ async def test_an_action_runs_its_skill_at_most_max_attempts_times_then_stops_th
         await settle()
         assert await tick(fallback, ctx) == Status.SUCCESS  # the skill succeeded
         see(registry, [BANANA, BOWL], frames=2)
-        assert ctx.abort_reason is None
+        assert ctx.state.abort_reason is None
     assert await tick(fallback, ctx) == Status.FAILURE
     assert len(robot.calls) == 3, "no fourth attempt"
-    assert ctx.abort_reason is not None
-    assert "pick banana: tried 3 times" in ctx.abort_reason and "--max-attempts 3" in ctx.abort_reason
-    assert "'banana roughly at (0, 0, 0) ± 0.03 in bowl?' still does not hold" in ctx.abort_reason
+    assert ctx.state.abort_reason is not None
+    assert "pick banana: tried 3 times" in ctx.state.abort_reason and "--max-attempts 3" in ctx.state.abort_reason
+    assert "'banana roughly at (0, 0, 0) ± 0.03 in bowl?' still does not hold" in ctx.state.abort_reason

@@ -15,7 +15,7 @@ from py_trees.common import Status
 
 from bt.behaviours.actions import Pick
 from bt.behaviours.conditions import GripperOpen, InGripper, ObjectRoughlyAt, SceneClear
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import RunContext
 from tests.bt.ticking import async_test, context, settle, tick
 from tests.fakes import ManualRobot, see, sighting
 from vision.registry import Detection, FrameRegistry
@@ -31,7 +31,7 @@ def seen(*detections: Detection, frames: int = 6) -> FrameRegistry:
     return registry
 
 
-def banana_in_bowl(ctx: ExecutionContext, shape: str = "cylinder", tolerance_m: float = 0.10) -> ObjectRoughlyAt:
+def banana_in_bowl(ctx: RunContext, shape: str = "cylinder", tolerance_m: float = 0.10) -> ObjectRoughlyAt:
     return ObjectRoughlyAt("banana in bowl?", ctx, "banana", "bowl", IN_BOWL, tolerance_m, shape)
 
 
@@ -43,7 +43,7 @@ async def test_scene_clear_succeeds_until_a_condition_reports_an_ambiguity() -> 
     ctx = context()
     condition = SceneClear("scene clear?", ctx)
     assert await tick(condition, ctx) == Status.SUCCESS
-    ctx.report_ambiguity("banana")
+    ctx.state.report_ambiguity("banana")
     assert await tick(condition, ctx) == Status.FAILURE
 
 
@@ -53,7 +53,7 @@ async def test_an_ambiguous_banana_fails_the_condition_and_names_the_target_on_t
     condition = banana_in_bowl(ctx)
     assert await tick(condition, ctx) == Status.FAILURE
     assert "ambiguous" in condition.feedback_message
-    assert ctx.blackboard.scene_clear is False and ctx.blackboard.target == "banana"
+    assert ctx.state.blackboard.scene_clear is False and ctx.state.blackboard.target == "banana"
 
 
 @async_test
@@ -61,7 +61,7 @@ async def test_the_reference_frame_is_looked_up_first_so_the_bowl_is_asked_about
     registry = seen(BANANA, sighting("banana", 0.35, -0.25), BOWL, sighting("bowl", 0.30, 0.30))
     ctx = context(registry=registry)
     assert await tick(banana_in_bowl(ctx), ctx) == Status.FAILURE
-    assert ctx.blackboard.target == "bowl"
+    assert ctx.state.blackboard.target == "bowl"
 
 
 @async_test
@@ -71,7 +71,7 @@ async def test_the_first_ambiguity_found_stays_the_target_until_it_is_resolved()
     ctx = context(registry=registry)
     await tick(banana_in_bowl(ctx), ctx)
     await tick(ObjectRoughlyAt("apple in bowl?", ctx, "apple", "bowl", IN_BOWL, 0.1, "cylinder"), ctx)
-    assert ctx.blackboard.target == "banana"
+    assert ctx.state.blackboard.target == "banana"
 
 
 @async_test
@@ -80,10 +80,10 @@ async def test_a_frame_not_settled_fails_the_condition_and_is_noted_for_this_tic
     condition = banana_in_bowl(ctx)
     assert await tick(condition, ctx) == Status.FAILURE
     assert "not settled" in condition.feedback_message
-    assert ctx.pending_frames == {"bowl"}
-    assert ctx.blackboard.scene_clear is True  # nothing to ask: wait
-    ctx.begin_tick()
-    assert ctx.pending_frames == set()
+    assert ctx.state.pending_frames == {"bowl"}
+    assert ctx.state.blackboard.scene_clear is True  # nothing to ask: wait
+    ctx.state.begin_tick()
+    assert ctx.state.pending_frames == set()
 
 
 @async_test
@@ -93,11 +93,11 @@ async def test_a_chosen_banana_that_vanished_fails_the_condition_and_no_other_ba
     registry.resolve("banana", registry.lookup("banana_1").instance_id)
     see(registry, [other, BOWL], frames=8)
     ctx = context(ManualRobot(gripper_open=False, holding=True), registry)
-    ctx.blackboard.held = registry.lookup("banana_2").instance_id
+    ctx.state.blackboard.held = registry.lookup("banana_2").instance_id
     condition = banana_in_bowl(ctx)
     assert await tick(condition, ctx) == Status.FAILURE
     assert "no longer seen" in condition.feedback_message
-    assert ctx.blackboard.scene_clear is True and ctx.pending_frames == set()
+    assert ctx.state.blackboard.scene_clear is True and ctx.state.pending_frames == set()
     assert await tick(InGripper("in gripper banana?", ctx, "banana"), ctx) == Status.FAILURE
 
 
@@ -130,7 +130,7 @@ async def test_a_banana_still_in_the_gripper_is_not_at_its_place_yet() -> None:
     registry = seen(sighting("banana", 0.50, -0.20), BOWL)
     robot = ManualRobot(gripper_open=False, holding=True)
     ctx = context(robot, registry)
-    ctx.blackboard.held = registry.lookup("banana").instance_id
+    ctx.state.blackboard.held = registry.lookup("banana").instance_id
     assert await tick(banana_in_bowl(ctx), ctx) == Status.FAILURE
     robot.holding = False
     assert await tick(banana_in_bowl(ctx), ctx) == Status.SUCCESS
@@ -158,9 +158,9 @@ async def test_in_gripper_banana_checks_the_held_instance_is_the_banana_meant() 
     robot = ManualRobot(gripper_open=False, holding=True)
     ctx = context(robot, registry)
     condition = InGripper("in gripper banana?", ctx, "banana")
-    ctx.blackboard.held = not_chosen
+    ctx.state.blackboard.held = not_chosen
     assert await tick(condition, ctx) == Status.FAILURE
-    ctx.blackboard.held = chosen
+    ctx.state.blackboard.held = chosen
     assert await tick(condition, ctx) == Status.SUCCESS
     robot.holding = False  # it fell out
     assert await tick(condition, ctx) == Status.FAILURE
@@ -213,5 +213,5 @@ async def test_a_reactive_tree_does_not_preempt_its_own_pick_when_the_fingers_cl
     await settle()
     assert await tick(root, ctx) == Status.SUCCESS
     assert await tick(root, ctx) == Status.FAILURE  # next time round the gripper is really closed
-    assert ctx.blackboard.held == registry.lookup("banana").instance_id
+    assert ctx.state.blackboard.held == registry.lookup("banana").instance_id
     assert np.allclose(robot.calls[0].position[:2], [0.40, 0.10])

@@ -16,7 +16,7 @@ from py_trees.common import Status
 
 from agent.disambiguation.dialogue import DisambiguationFailedError
 from bt.behaviours.conditions import ObjectRoughlyAt, SceneClear
-from bt.behaviours.context import EventKind, ExecutionContext
+from bt.behaviours.context import EventKind, RunContext, UnresolvedChoiceError
 from bt.behaviours.disambiguate import Disambiguate
 from core.errors import BadInputError
 from tests.bt.ticking import async_test, context, settle, tick
@@ -32,10 +32,10 @@ def two_bananas() -> FrameRegistry:
     return registry
 
 
-def asked_about_bananas(registry: FrameRegistry) -> tuple[ExecutionContext, ManualDialogue, Disambiguate]:
-    dialogue = ManualDialogue()
+def asked_about_bananas(registry: FrameRegistry) -> tuple[RunContext, ManualDialogue, Disambiguate]:
+    dialogue = ManualDialogue(registry)
     ctx = context(ManualRobot(), registry, dialogue)
-    ctx.report_ambiguity("banana")
+    ctx.state.report_ambiguity("banana")
     return ctx, dialogue, Disambiguate("disambiguate", ctx)
 
 
@@ -46,8 +46,8 @@ async def test_disambiguate_is_running_while_the_dialogue_runs() -> None:
     assert dialogue.asked == ["banana"]
     assert await tick(action, ctx) == Status.RUNNING
     assert dialogue.asked == ["banana"]  # one dialogue, polled
-    assert ctx.events[0].kind == EventKind.DISAMBIGUATION_STARTED
-    assert ctx.events[0].detail == {"category": "banana", "candidates": ["banana_1", "banana_2"]}
+    assert ctx.state.events[0].kind == EventKind.DISAMBIGUATION_STARTED
+    assert ctx.state.events[0].detail == {"category": "banana", "candidates": ["banana_1", "banana_2"]}
 
 
 @async_test
@@ -60,10 +60,10 @@ async def test_the_chosen_banana_takes_the_plain_name_and_the_scene_is_clear_aga
     await settle()
     assert await tick(action, ctx) == Status.SUCCESS
     assert registry.lookup("banana").instance_id == right
-    assert ctx.blackboard.scene_clear is True and ctx.blackboard.target is None
-    assert ctx.events[-1].kind == EventKind.RESOLVED
-    assert ctx.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
-    assert ctx.abort_reason is None
+    assert ctx.state.blackboard.scene_clear is True and ctx.state.blackboard.target is None
+    assert ctx.state.events[-1].kind == EventKind.RESOLVED
+    assert ctx.state.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
+    assert ctx.state.abort_reason is None
 
 
 @async_test
@@ -74,9 +74,9 @@ async def test_a_failed_dialogue_fails_and_aborts_the_run_without_a_guess() -> N
     dialogue.fail(DisambiguationFailedError("no clear answer after 2 tries"))
     await settle()
     assert await tick(action, ctx) == Status.FAILURE
-    assert ctx.abort_reason == "could not tell which banana is meant: no clear answer after 2 tries"
-    assert ctx.events[-1].kind == EventKind.DISAMBIGUATION_FAILED
-    assert registry.is_ambiguous("banana") and ctx.blackboard.scene_clear is False
+    assert ctx.state.abort_reason == "could not tell which banana is meant: no clear answer after 2 tries"
+    assert ctx.state.events[-1].kind == EventKind.DISAMBIGUATION_FAILED
+    assert registry.is_ambiguous("banana") and ctx.state.blackboard.scene_clear is False
 
 
 @async_test
@@ -88,7 +88,7 @@ async def test_a_channel_error_or_a_timeout_fails_the_run_with_its_reason() -> N
         dialogue.fail(error)
         await settle()
         assert await tick(action, ctx) == Status.FAILURE
-        assert ctx.abort_reason == f"could not tell which banana is meant: {reason}"
+        assert ctx.state.abort_reason == f"could not tell which banana is meant: {reason}"
 
 
 @async_test
@@ -97,11 +97,11 @@ async def test_a_bug_in_the_dialogue_is_raised_from_the_tick_not_blamed_on_the_a
     await tick(action, ctx)
     dialogue.fail(KeyError("belief"))
     await settle()
-    ctx.begin_tick()
+    ctx.state.begin_tick()
     with pytest.raises(KeyError, match="belief"):
         action.tick_once()
-    assert ctx.abort_reason is None
-    assert all(e.kind != EventKind.DISAMBIGUATION_FAILED for e in ctx.events)
+    assert ctx.state.abort_reason is None
+    assert all(e.kind != EventKind.DISAMBIGUATION_FAILED for e in ctx.state.events)
 
 
 @async_test
@@ -112,8 +112,31 @@ async def test_an_answer_naming_a_banana_that_is_gone_aborts_the_run() -> None:
     dialogue.answer("banana_7")
     await settle()
     assert await tick(action, ctx) == Status.FAILURE
-    assert (ctx.abort_reason or "").startswith("the chosen banana is gone")
+    assert (ctx.state.abort_reason or "").startswith("could not tell which banana is meant: the chosen banana cannot")
     assert registry.is_ambiguous("banana")
+
+
+class ForgetfulDialogue(ManualDialogue):
+    """A disambiguator that breaks the contract: it returns a choice without resolving it."""
+
+    def resolve(self, category: str, chosen: str) -> None:
+        pass
+
+
+@async_test
+async def test_a_choice_returned_without_being_resolved_is_a_bug_not_a_guess() -> None:
+    registry = two_bananas()
+    dialogue = ForgetfulDialogue(registry)
+    ctx = context(ManualRobot(), registry, dialogue)
+    ctx.state.report_ambiguity("banana")
+    action = Disambiguate("disambiguate", ctx)
+    await tick(action, ctx)
+    dialogue.answer("banana_2")
+    await settle()
+    ctx.state.begin_tick()
+    with pytest.raises(UnresolvedChoiceError, match="without resolving"):
+        action.tick_once()
+    assert registry.resolved() == {} and ctx.state.abort_reason is None
 
 
 @async_test
@@ -123,7 +146,7 @@ async def test_a_dialogue_cancelled_from_outside_aborts_the_run() -> None:
     dialogue.cancel()
     await settle()
     assert await tick(action, ctx) == Status.FAILURE
-    assert ctx.abort_reason == "the dialogue was cancelled"
+    assert ctx.state.abort_reason == "the dialogue was cancelled"
 
 
 @async_test
@@ -135,8 +158,8 @@ async def test_the_dialogue_is_cancelled_when_the_person_takes_a_banana_away() -
     assert await tick(action, ctx) == Status.SUCCESS
     await settle()
     assert dialogue.cancelled == ["banana"]
-    assert ctx.events[-1].kind == EventKind.DISAMBIGUATION_CANCELLED
-    assert ctx.blackboard.scene_clear is True and ctx.abort_reason is None
+    assert ctx.state.events[-1].kind == EventKind.DISAMBIGUATION_CANCELLED
+    assert ctx.state.blackboard.scene_clear is True and ctx.state.abort_reason is None
     assert registry.resolved() == {}  # nobody chose: the remaining banana is the only one
 
 
@@ -144,12 +167,12 @@ async def test_the_dialogue_is_cancelled_when_the_person_takes_a_banana_away() -
 async def test_with_nothing_ambiguous_disambiguate_asks_nothing_and_clears_the_scene() -> None:
     registry = FrameRegistry()
     see(registry, [LEFT, BOWL])
-    dialogue = ManualDialogue()
+    dialogue = ManualDialogue(registry)
     ctx = context(ManualRobot(), registry, dialogue)
-    ctx.report_ambiguity("banana")  # stale: the second banana is no longer there
+    ctx.state.report_ambiguity("banana")  # stale: the second banana is no longer there
     action = Disambiguate("disambiguate", ctx)
     assert await tick(action, ctx) == Status.SUCCESS
-    assert dialogue.asked == [] and ctx.blackboard.scene_clear is True
+    assert dialogue.asked == [] and ctx.state.blackboard.scene_clear is True
 
 
 @async_test
@@ -159,13 +182,13 @@ async def test_terminate_cancels_the_running_dialogue() -> None:
     action.stop(Status.INVALID)
     await settle()
     assert dialogue.cancelled == ["banana"] and action.status == Status.INVALID
-    assert ctx.abort_reason is None  # preempted, not failed
+    assert ctx.state.abort_reason is None  # preempted, not failed
 
 
 @async_test
 async def test_in_the_paper_tree_the_fallback_asks_then_goes_on_with_the_chosen_banana() -> None:
     registry = two_bananas()
-    dialogue = ManualDialogue()
+    dialogue = ManualDialogue(registry)
     ctx = context(ManualRobot(), registry, dialogue)
     left = registry.lookup("banana_1").instance_id
     ask = py_trees.composites.Selector("clear", memory=False,
@@ -173,28 +196,26 @@ async def test_in_the_paper_tree_the_fallback_asks_then_goes_on_with_the_chosen_
     check = ObjectRoughlyAt("banana in bowl?", ctx, "banana", "bowl", [0.0, 0.0, 0.05], 0.1, "cylinder")
     root = py_trees.composites.Sequence("task", memory=False, children=[ask, check])
     assert await tick(root, ctx) == Status.FAILURE  # scene clear, then the banana is ambiguous
-    assert ctx.blackboard.target == "banana" and dialogue.asked == []
+    assert ctx.state.blackboard.target == "banana" and dialogue.asked == []
     assert await tick(root, ctx) == Status.RUNNING  # now the fallback asks
     assert dialogue.asked == ["banana"]
     dialogue.answer("banana_1")
     await settle()
     assert await tick(root, ctx) == Status.FAILURE  # resolved; the banana is not in the bowl yet
-    assert ctx.blackboard.scene_clear is True and ctx.blackboard.target is None
+    assert ctx.state.blackboard.scene_clear is True and ctx.state.blackboard.target is None
     assert registry.lookup("banana").instance_id == left
 
 
-class CommittingDialogue(ManualDialogue):
-    """Like the runtime's disambiguator: resolves the chosen track itself when the person has
-    answered, then takes a while to thank them before its task ends."""
+class ThankingDialogue(ManualDialogue):
+    """Like the runtime's disambiguator: once it resolved the choice it takes a while to thank the
+    person before its task ends."""
 
     def __init__(self, registry: FrameRegistry) -> None:
-        super().__init__()
-        self.registry = registry
+        super().__init__(registry)
         self.thanked: asyncio.Future[None] | None = None
 
     async def __call__(self, category: str) -> str:
         chosen = await super().__call__(category)
-        self.registry.resolve(category, self.registry.lookup(chosen).instance_id)
         self.thanked = asyncio.get_running_loop().create_future()
         await self.thanked
         return chosen
@@ -205,9 +226,9 @@ async def test_a_choice_the_dialogue_resolved_itself_is_recorded_even_if_the_oth
     """No tick acts between the dialogue's last look and the resolution; the behaviour records it,
     waits while the dialogue thanks the person, and never cancels a round that already chose."""
     registry = two_bananas()
-    dialogue = CommittingDialogue(registry)
+    dialogue = ThankingDialogue(registry)
     ctx = context(ManualRobot(), registry, dialogue)
-    ctx.report_ambiguity("banana")
+    ctx.state.report_ambiguity("banana")
     action = Disambiguate("disambiguate", ctx)
     right = registry.lookup("banana_2").instance_id
     await tick(action, ctx)
@@ -220,8 +241,8 @@ async def test_a_choice_the_dialogue_resolved_itself_is_recorded_even_if_the_oth
     dialogue.thanked.set_result(None)
     await settle()
     assert await tick(action, ctx) == Status.SUCCESS
-    assert ctx.events[-1].kind == EventKind.RESOLVED
-    assert ctx.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
+    assert ctx.state.events[-1].kind == EventKind.RESOLVED
+    assert ctx.state.events[-1].detail == {"category": "banana", "instance_name": "banana_2", "instance": right}
     assert registry.lookup("banana").instance_id == right
 
 
@@ -234,4 +255,4 @@ async def test_a_failed_round_about_a_banana_that_is_no_longer_ambiguous_clears_
     await settle()
     see(registry, [LEFT, BOWL], frames=8)
     assert await tick(action, ctx) == Status.SUCCESS
-    assert ctx.abort_reason is None and registry.resolved() == {}
+    assert ctx.state.abort_reason is None and registry.resolved() == {}

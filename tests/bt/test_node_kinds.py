@@ -7,7 +7,7 @@ import py_trees
 import yaml
 
 from bt.builder import build_behaviour
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import RunContext, RunServices
 from bt.export import export_tree, paper_strings
 from bt.node_kinds import NODE_KINDS, NodeKind, Role
 from bt.render import ascii_status_tree
@@ -37,8 +37,9 @@ def test_the_table_covers_every_kind() -> None:
 
 @pytest.mark.parametrize("kind", list(NodeKind))
 def test_a_node_of_each_kind_is_built_into_a_behaviour(kind: NodeKind) -> None:
-    context = ExecutionContext(robot=None, registry=FrameRegistry(), clock=SimClock(),  # type: ignore[arg-type]
-                               disambiguator=None)  # type: ignore[arg-type]
+    services = RunServices(robot=None, registry=FrameRegistry(), clock=SimClock(),  # type: ignore[arg-type]
+                           disambiguator=None)  # type: ignore[arg-type]
+    context = RunContext(services)
     behaviour = build_behaviour(_example(kind), context)
     assert isinstance(behaviour, py_trees.behaviour.Behaviour)
     assert behaviour.name == _example(kind).label()

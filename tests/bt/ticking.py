@@ -15,7 +15,7 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
-from bt.behaviours.context import ExecutionContext
+from bt.behaviours.context import RunContext, RunServices
 from core.clock import SimClock
 from tests.fakes import ManualDialogue, ManualRobot
 from vision.registry import FrameRegistry
@@ -38,14 +38,17 @@ async def settle() -> None:
 
 
 def context(robot: ManualRobot | None = None, registry: FrameRegistry | None = None,
-            dialogue: ManualDialogue | None = None) -> ExecutionContext:
-    """A fresh execution context (its own blackboard namespace) on manual fakes."""
-    return ExecutionContext(robot or ManualRobot(), registry or FrameRegistry(), SimClock(), dialogue or ManualDialogue())
+            dialogue: ManualDialogue | None = None, max_attempts: int = 3) -> RunContext:
+    """A fresh run context (its own blackboard namespace) on manual fakes; the dialogue resolves
+    its choices in ``registry``, as the runtime's does."""
+    registry = registry if registry is not None else FrameRegistry()
+    dialogue = dialogue if dialogue is not None else ManualDialogue(registry)
+    return RunContext(RunServices(robot or ManualRobot(), registry, SimClock(), dialogue, max_attempts=max_attempts))
 
 
-async def tick(behaviour: py_trees.behaviour.Behaviour, ctx: ExecutionContext) -> Status:
+async def tick(behaviour: py_trees.behaviour.Behaviour, ctx: RunContext) -> Status:
     """One tick as the runtime's tick loop does it, then let started work run."""
-    ctx.begin_tick()
+    ctx.state.begin_tick()
     behaviour.tick_once()
     await settle()
     return behaviour.status
