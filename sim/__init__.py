@@ -40,9 +40,10 @@ API (what the runtime uses)::
     from sim.demonstrator import record_demonstrations
     demo_set = record_demonstrations(scene, n=3, out_dir="demos", seed=0)   # -> DemonstrationSet
 
-Motion planning (sim/planner.py, on the kinematics worker): straight IK-tracked approaches,
-joint-space transports kept above the objects, key poses on the arm's home branch, collision checks
-against a mirror of the objects in the kinematic client.
+Motion planning, on the kinematics worker: sim/arm_planner.py on the kinematic model alone
+(straight IK-tracked lines, joint-space transports kept in a corridor, key poses on the arm's home
+branch), sim/skill_planner.py for the skills' routes in the world (grasp choice, collision checks
+against a mirror of the objects in the kinematic client).
 
 Every PyBullet call runs on a worker thread (core/worker.py); the loop never blocks on PyBullet.
 The robot model: the YuMi URDF and meshes of rtb-data (Örebro University, BSD-3; see sim/NOTICE).

@@ -5,7 +5,7 @@ move the same arms and fingers. How a gripper opens (command the fingers open, g
 record it open) and closes on an object (softly, :data:`sim.robot_model.GRASP_FORCE_N`) is written
 once here, so a change in how the YuMi's fingers behave cannot reach one and miss the other.
 
-Streaming: a plan (:class:`Segment` list, from :mod:`sim.planner`) is interpolated into joint
+Streaming: a plan (:class:`Segment` list, from :mod:`sim.skill_planner`) is interpolated into joint
 targets at ``control_hz`` so that neither the tool's speed nor any joint's exceeds its limit, and
 each target is sent to the physics client, sleeping on the injected Clock between steps; the
 physics task steps the world in between. Every PyBullet call runs on the world's workers.

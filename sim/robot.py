@@ -1,6 +1,6 @@
 """SimRobot: the :class:`core.robot.Robot` interface on the simulated YuMi.
 
-A skill (:mod:`sim.skills`) is planned on the kinematics worker (:mod:`sim.planner`), then
+A skill (:mod:`sim.skills`) is planned on the kinematics worker (:mod:`sim.skill_planner`), then
 streamed as joint targets to the physics client at ``control_hz`` (:mod:`sim.motion`), sleeping on
 the injected Clock between control steps; the physics task (:func:`sim.physics.run_physics`) moves
 the arm in between. Under a SimClock a pick-and-drop takes about ten simulated seconds and about a

@@ -1,6 +1,6 @@
 """The simulated YuMi's skills: pick, drop, place, open the gripper, go home.
 
-Each skill plans on the kinematics worker (:class:`sim.planner.SkillPlanner`) and streams the plan
+Each skill plans on the kinematics worker (:class:`sim.skill_planner.SkillPlanner`) and streams the plan
 (:class:`sim.motion.ArmMotion`); :class:`sim.robot.SimRobot` wraps them behind the
 :class:`core.robot.Robot` protocol (and takes an arm home when a skill is cancelled).
 
@@ -46,7 +46,7 @@ from core.robot import GraspMissedError, ObjectSlippedError, SkillError, Unreach
 from sim.kinematics import HOME_Q
 from sim.motion import ArmMotion, MotionSettings, Segment, command_close, command_open, open_grippers
 from sim.objects import footprint_in_table
-from sim.planner import PICK_ROLLS_RAD, PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
+from sim.skill_planner import PICK_ROLLS_RAD, PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
 
@@ -138,7 +138,7 @@ class Skills:
         rolled: list[GraspCandidate] = []
         if not candidates:
             # Every grasp pointing down is blocked: the same grasps with the gripper rolled about the
-            # object's long axis, one finger riding over what blocks it (bench c rounds 2 and 9).
+            # object's long axis, one finger riding over what blocks it.
             rolled = await world.kinematics.call(self.planner.rolled_candidates, target, grasps)
             for grasp in rolled:
                 for arm in _arms_for(float(target[1])):

@@ -13,7 +13,8 @@ from core.clock import SimClock
 from core.robot import UnreachableError
 from sim.motion import MotionSettings
 from sim.objects import footprint_in_table
-from sim.planner import PICK_SLIDES_M, GraspCandidate, SkillPlanner, tilt_of
+from sim.arm_planner import tilt_of
+from sim.skill_planner import PICK_SLIDES_M, GraspCandidate, SkillPlanner
 from sim.robot import SimRobot
 from sim.scene import Scene
 from sim.world import SimWorld

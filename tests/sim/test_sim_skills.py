@@ -10,7 +10,7 @@ import pytest
 
 from core.clock import SimClock
 from core.robot import GraspMissedError, ObjectSlippedError, UnreachableError
-from sim.planner import tilt_of
+from sim.arm_planner import tilt_of
 from sim.robot import PhysicsNotRunningError, SimRobot
 from sim.scene import Scene, default_scene
 from tests.sim.placements import designed_single_banana

@@ -9,7 +9,7 @@ import pytest
 
 from core.robot import UnreachableError
 from sim.kinematics import HOME_Q, KinematicModel
-from sim.planner import JOINT_STEP_RAD, JUMP_PER_STEP_RAD, TOOL_STEP_M, ArmPlanner, Corridor, tilt_of
+from sim.arm_planner import JOINT_STEP_RAD, JUMP_PER_STEP_RAD, TOOL_STEP_M, ArmPlanner, Corridor, tilt_of
 from sim.reach import down_pose
 
 
