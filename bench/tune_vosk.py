@@ -74,15 +74,14 @@ from speech.recognizers.base import (  # noqa: E402
     FILLER_WORDS,
     with_end_of_utterance,
 )
-from speech.recognizers.vosk_engine import (  # noqa: E402
-    MAX_ALTERNATIVES,
-    Grammar,
+from speech.recognizers.vosk_decision import (  # noqa: E402
     VOSK_FILLER_WORDS,
+    Grammar,
     VoskDecision,
-    VoskRecognizer,
     decide,
     needs_free_pass,
 )
+from speech.recognizers.vosk_engine import MAX_ALTERNATIVES, VoskRecognizer  # noqa: E402
 from speech.recognizers.vosk_model import DITHER_SEED  # noqa: E402
 from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
 
@@ -176,7 +175,7 @@ def decode_both(recognizer: VoskRecognizer, grammar: Grammar, clip: corpora.Clip
     """Both passes' segment results for one clip, fed in 0.1 s chunks as a microphone delivers them."""
     import vosk
 
-    model = recognizer._model_blocking()
+    model = recognizer.model_blocking()
     rec = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ), json.dumps(list(grammar.entries)))
     rec.SetMaxAlternatives(MAX_ALTERNATIVES)
     free = vosk.KaldiRecognizer(model, float(SAMPLE_RATE_HZ))
@@ -268,7 +267,7 @@ def grammar_variants(recognizer: VoskRecognizer, rows: list[dict[str, Any]], cac
     pass does not depend on the grammar: it is the rows'). Cached beside ``cache`` per variant."""
     import vosk
 
-    model = recognizer._model_blocking()
+    model = recognizer.model_blocking()
     out: Variants = {}
     for extra in FILLER_AXIS:
         grammar = VoskRecognizer(recognizer.model_path, fillers=(*BASE_FILLERS, *extra)).grammar(

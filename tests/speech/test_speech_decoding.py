@@ -1,6 +1,6 @@
 """How one utterance is decided from vosk's two passes (no model needed: vosk's JSON, as it returns it).
 
-The rule (:func:`speech.recognizers.vosk_engine.decide`): the grammar's answer when it has one and
+The rule (:func:`speech.recognizers.vosk_decision.decide`): the grammar's answer when it has one and
 is sure enough; else an answer the free pass heard, homophones normalised, when its words are sure
 enough; else nothing. Readings of one answer spelled with homophones pool their posterior.
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS, answer_in
-from speech.recognizers.vosk_engine import (
+from speech.recognizers.vosk_decision import (
     UNK,
     Grammar,
     VoskDecision,

@@ -208,7 +208,8 @@ def test_event_loop_keeps_ticking_while_recognising(engine: str) -> None:
 @needs_vosk
 def test_with_the_free_veto_the_free_pass_decodes_in_step_beside_every_answer() -> None:
     from speech.recognizers.base import FREE_PASS, GRAMMAR_PASS
-    from speech.recognizers.vosk_engine import VoskDecision, VoskRecognizer
+    from speech.recognizers.vosk_decision import VoskDecision
+    from speech.recognizers.vosk_engine import VoskRecognizer
 
     audio = read_wav(ROOT / "recordings" / "clean" / "yes__gmw-en-us-160.wav")
 

@@ -15,7 +15,7 @@ from typing import Any
 
 import pytest
 
-from speech.recognizers.vosk_engine import Grammar, VoskDecision
+from speech.recognizers.vosk_decision import Grammar, VoskDecision
 from tests.conftest import REPO
 
 
