@@ -1,32 +1,18 @@
-"""The vosk tuning rule's cost (``bench/tune_vosk.py``): per population, its error rate against its goal.
+"""The vosk tuning rule's cost (:mod:`agent.tuning.vosk`): per population, its error rate against its goal.
 
 Why a test: the cost decides every shipped vosk setting, and it is meant to weigh a population by
-the goal issue 15 sets it, not by how many clips it has; a population counted twice or by clip
-count would silently choose other settings. The rows are vosk results as JSON, replayed through
-the engine's own :func:`~speech.recognizers.vosk_engine.decide`.
+the goal the speech goals set it, not by how many clips it has; a population counted twice or by
+clip count would silently choose other settings. The rows are vosk results as JSON, replayed
+through the engine's own :func:`~speech.recognizers.vosk_decision.decide`.
 """
 
 from __future__ import annotations
 
-import importlib.util
 from fractions import Fraction
-from types import ModuleType
 from typing import Any
 
-import pytest
-
+from agent.tuning import vosk as tune_vosk
 from speech.recognizers.vosk_decision import Grammar, VoskDecision
-from tests.conftest import REPO
-
-
-@pytest.fixture(scope="module")
-def tune_vosk() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("tune_vosk", REPO / "bench" / "tune_vosk.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
 
 GRAMMAR = Grammar(entries=("yes", "no", "[unk]"), phrases=frozenset({"yes", "no"}), fillers=frozenset())
 
@@ -37,7 +23,7 @@ def _row(family: str, heard: str, expected: tuple[str, ...]) -> dict[str, Any]:
             "grammar": [{"alternatives": [{"text": heard, "confidence": 100.0}]}], "free": []}
 
 
-def test_each_population_weighs_its_error_rate_against_its_goal(tune_vosk: ModuleType) -> None:
+def test_each_population_weighs_its_error_rate_against_its_goal() -> None:
     rows = [_row("people", "yes", ("yes",)), _row("people", "[unk]", ("no",)),  # one of two people's answers missed
             _row("flite", "no", ()), _row("flite", "[unk]", ()),  # one of two non-answers taken as "no"
             _row("espeak-ng", "yes", ("no",))]  # the one synthetic answer taken as another answer
@@ -47,7 +33,7 @@ def test_each_population_weighs_its_error_rate_against_its_goal(tune_vosk: Modul
                                    + Fraction(1, 1) / Fraction(5, 1000))
 
 
-def test_a_population_does_not_weigh_more_for_having_more_clips(tune_vosk: ModuleType) -> None:
+def test_a_population_does_not_weigh_more_for_having_more_clips() -> None:
     people = [_row("people", "yes", ("yes",)), _row("people", "[unk]", ("no",))]
     non_answers = [_row("flite", "no", ()), _row("flite", "[unk]", ())]
     once = tune_vosk.cost(tune_vosk.figures(people + non_answers, GRAMMAR, VoskDecision()))
