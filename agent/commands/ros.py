@@ -233,7 +233,8 @@ def handle_voice(args: argparse.Namespace) -> int:
         from agent.users.answers import read_answers
 
         read_answers(args.answers)
-    from agent.users.voice import ChannelSetupError, SpeechSettings
+    from agent.users.errors import ChannelSetupError
+    from agent.users.voice import SpeechSettings
     from speech.errors import SpeechError
 
     if args.listen_timeout <= 0:

@@ -43,7 +43,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 async def _transcribe(args: argparse.Namespace, audios: list) -> list[dict]:
     from agent.disambiguation.intents import understand
-    from agent.users.voice import expected_phrases_default
+    from agent.users.decoding import expected_phrases_default
     from speech.recognizers import make_recognizer
 
     stt = make_recognizer(args.engine, args.vosk_model, args.whisper_model, args.second_opinion)

@@ -3,7 +3,7 @@
 Why a node of its own: the microphone and speaker may sit on another machine than the robot, and
 another speech stack may take this node's place — the agent only sees answers on
 ``/clarify/dialogue/answer`` with the question's id, whoever sent them. The node reuses the
-channels of ``--user voice`` / ``text`` / ``--answers`` (:mod:`agent.users.voice`) to speak and
+channels of ``--user voice`` / ``text`` / ``--answers`` (:mod:`agent.users.factory`) to speak and
 listen, and :func:`agent.disambiguation.intents.understand` for the intent it publishes beside
 the text (the agent re-reads the text itself; the intent is for other listeners). Without this
 node the agent's own ``--user`` channels work as before. Questions and sentences are heard only

@@ -124,13 +124,10 @@ def make_speech_channel(kind: str, inner_sim_user: UserChannel | None, settings:
 
     Speech engines load lazily: a run with the plain simulated user never imports them.
     """
-    from agent.users.voice import (
-        ChannelSetupError,
-        ReplayChannel,
-        SimVoiceChannel,
-        TextChannel,
-        VoiceChannel,
-    )
+    from agent.users.errors import ChannelSetupError
+    from agent.users.keyboard import TextChannel
+    from agent.users.replay import ReplayChannel
+    from agent.users.voice import SimVoiceChannel, VoiceChannel
     from speech.recognizers import make_recognizer
     from speech.recognizers.base import SpeechToText
     from speech.tts import Pyttsx3Speaker

@@ -1,53 +1,39 @@
-"""User channels that go through speech or text: sim-voice, recorded answers, keyboard, microphone.
+"""User channels that go through speech: the simulated person's voice and the microphone.
 
 Why: the dialogue manager talks to one :class:`agent.disambiguation.channel.UserChannel`; these implementations
-put real TTS and STT (or the keyboard) between it and the person, so the same dialogue is tested
-with synthetic voices in simulated time and used with a real person in real time.
+put real TTS and STT between it and the person, so the same dialogue is tested with synthetic
+voices in simulated time and used with a real person in real time.
 
 * :class:`SimVoiceChannel` — a simulated user's text answer goes TTS → audio → the recogniser;
   the clock advances by the audio's duration (question and answer), so runs stay in simulated time.
-* :class:`ReplayChannel` — ``--answers FILE``: one answer per line, text or a WAV path (recognised).
-* :class:`TextChannel` — prints the question, reads a line from the keyboard on a reader thread.
 * :class:`VoiceChannel` — speaker + microphone + recogniser, with end-of-utterance detection.
 
-Every ``ask`` decodes against the phrases that answer the question (:func:`expected_phrases`).
+The keyboard is :mod:`agent.users.keyboard`'s, replayed answers :mod:`agent.users.replay`'s. Every
+``ask`` decodes against the phrases that answer the question (:mod:`agent.users.decoding`).
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
-import sys
-import threading
-from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, TextIO
+from typing import Any
 
 import numpy as np
 
-from agent.disambiguation import intents
-from agent.users.answers import MAX_ANSWER_S
 from agent.disambiguation.channel import (
-    ChannelClosedError,
     Heard,
     Question,
     UserChannel,
 )
+from agent.users.decoding import decided_by, expected_phrases
 from core.clock import Clock
-from core.errors import BadInputError
 from speech.conversation import ConversationRecording
-from speech.errors import AudioFileError
-from speech.recognizers.base import END_SILENCE_S, Recognition, SpeechToText, how_decided
+from speech.recognizers.base import END_SILENCE_S, SpeechToText
 from speech.tts import TextToSpeech
-from speech.wav import SAMPLE_RATE_HZ, duration_s, read_wav, read_wav_info
+from speech.wav import SAMPLE_RATE_HZ
 
 log = logging.getLogger(__name__)
-
-
-
-class ChannelSetupError(BadInputError, ValueError):
-    """A channel cannot be built from what the user gave (an answers file, a device, a voice)."""
 
 
 @dataclass(frozen=True)
@@ -64,36 +50,8 @@ class SpeechSettings:
     save_audio: str | None = None  #: write the whole conversation here as one WAV (sim-voice)
 
 
-def expected_phrases_default() -> tuple[str, ...]:
-    """The grammar for an answer to no particular question (``transcribe``)."""
-    return tuple(intents.expected_phrases(None))
-
-
-def expected_phrases(question: Question) -> tuple[str, ...]:
-    """The phrases that answer ``question``: the recogniser's grammar for this turn.
-
-    Taken from :func:`agent.disambiguation.intents.expected_phrases`, the one place that knows what answers mean.
-    """
-    return tuple(intents.expected_phrases(question))
-
-
 #: Seconds of quiet a microphone records around an answer in the simulated person's voice.
 ROOM_SILENCE_S = 0.3
-
-
-def engine_label(stt: SpeechToText) -> str:
-    """Which recogniser (and model) decides, as transcripts and reports name it; with the Whisper
-    model of its second opinion when it has one."""
-    model = getattr(stt, "model_path", None)
-    label = f"{stt.name} ({Path(model).name})" if model else stt.name
-    listener = getattr(stt, "listener", None)
-    return f"{label}, second opinion {listener.name}" if listener is not None else label
-
-
-def decided_by(stt: SpeechToText, recognition: Recognition) -> str:
-    """Which recogniser, model and pass decided one answer: "vosk (vosk-model-small-en-us-0.15), free pass"."""
-    label = f"{recognition.engine} ({recognition.model})" if recognition.model else engine_label(stt)
-    return label + how_decided(recognition.decided_by)
 
 
 def _with_room_silence(audio: np.ndarray) -> np.ndarray:
@@ -151,142 +109,6 @@ class SimVoiceChannel:
         await self._tts.close()
         if self._robot_tts is not None:
             await self._robot_tts.close()
-
-
-def _is_wav_line(line: str) -> bool:
-    return line.lower().endswith(".wav")
-
-
-class ReplayChannel:
-    """Answers replayed from a file (``--answers FILE``): text lines, or WAV paths to recognise.
-
-    Blank lines are silence, ``#`` starts a comment line; relative WAV paths are taken from the
-    answers file's folder. Every WAV is checked when the channel is built, so a bad file fails
-    before the robot moves.
-    """
-
-    def __init__(self, answers: Sequence[str], clock: Clock, stt: SpeechToText | None = None,
-                 base_dir: Path | None = None, out: TextIO | None = None) -> None:
-        self._clock = clock
-        self._stt = stt
-        self._out = out
-        self._lines: list[str] = []
-        base = base_dir or Path.cwd()
-        for number, raw in enumerate(answers, start=1):
-            line = raw.strip()
-            if line.startswith("#"):
-                continue
-            if _is_wav_line(line):  # checked whole here: the run replays it later
-                path = Path(line) if Path(line).is_absolute() else base / line
-                try:
-                    read_wav_info(path, max_duration_s=MAX_ANSWER_S)
-                except AudioFileError as exc:
-                    raise ChannelSetupError(f"answer {number}: {exc}") from exc
-                if stt is None:
-                    raise ChannelSetupError(f"answer {number} is a WAV ({line}) but no recogniser was given")
-                line = str(path)
-            self._lines.append(line)
-        self._next = 0
-
-    @classmethod
-    def from_file(cls, path: str | Path, clock: Clock, stt: SpeechToText | None = None,
-                  out: TextIO | None = None) -> ReplayChannel:
-        from agent.users.answers import AnswersFileError, read_answers
-
-        try:
-            lines = read_answers(path)
-        except AnswersFileError as exc:
-            raise ChannelSetupError(str(exc)) from exc
-        return cls(lines, clock, stt, base_dir=Path(path).parent, out=out)
-
-    @staticmethod
-    def needs_recognizer(path: str | Path) -> bool:
-        """Whether an answers file holds WAV lines (so the caller builds a recogniser only then)."""
-        from agent.users.answers import AnswersFileError, read_answers
-
-        try:
-            return any(_is_wav_line(line) for line in read_answers(path))
-        except AnswersFileError as exc:
-            raise ChannelSetupError(str(exc)) from exc
-
-    @property
-    def remaining(self) -> int:
-        return len(self._lines) - self._next
-
-    async def say(self, text: str) -> None:
-        if self._out is not None:
-            print(f"robot: {text}", file=self._out, flush=True)
-
-    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
-        if self._next >= len(self._lines):
-            raise ChannelClosedError(f"no answer left for {question.text!r}: all {len(self._lines)} replayed")
-        await self.say(question.text)
-        line = self._lines[self._next]
-        self._next += 1
-        if not line:
-            await self._clock.sleep(listen_timeout_s)
-            return Heard(text="", confidence=0.0, source="answers:silence")
-        if not _is_wav_line(line):
-            return Heard(text=line, confidence=1.0, source="answers")
-        assert self._stt is not None  # checked in __init__
-        audio = await asyncio.to_thread(read_wav, line, MAX_ANSWER_S)
-        recognition = await self._stt.transcribe(audio, expected_phrases(question))
-        await self._clock.sleep(duration_s(audio))
-        return Heard(text=recognition.text, confidence=recognition.confidence, audio_s=duration_s(audio),
-                     source=line, engine=decided_by(self._stt, recognition))
-
-    async def close(self) -> None:
-        if self._stt is not None:
-            await self._stt.close()
-
-
-class TextChannel:
-    """The keyboard: prints the question and reads one line per answer.
-
-    A daemon thread reads stdin (a blocking ``readline`` has no place in the event loop) and hands
-    lines over with ``call_soon_threadsafe``; end of input closes the channel.
-    """
-
-    def __init__(self, clock: Clock, stdin: TextIO | None = None, stdout: TextIO | None = None) -> None:
-        self._clock = clock
-        self._stdin = stdin or sys.stdin
-        self._stdout = stdout or sys.stdout
-        self._queue: asyncio.Queue[str | None] | None = None
-        self._reader: threading.Thread | None = None
-
-    def _start_reader(self) -> asyncio.Queue[str | None]:
-        if self._queue is None:
-            loop = asyncio.get_running_loop()
-            queue: asyncio.Queue[str | None] = asyncio.Queue()
-
-            def read_lines() -> None:
-                for line in self._stdin:
-                    loop.call_soon_threadsafe(queue.put_nowait, line.rstrip("\n"))
-                loop.call_soon_threadsafe(queue.put_nowait, None)
-
-            self._reader = threading.Thread(target=read_lines, name="keyboard", daemon=True)
-            self._reader.start()
-            self._queue = queue
-        return self._queue
-
-    async def say(self, text: str) -> None:
-        print(f"robot: {text}", file=self._stdout, flush=True)
-
-    async def ask(self, question: Question, listen_timeout_s: float) -> Heard:
-        queue = self._start_reader()
-        print(f"robot: {question.text}", file=self._stdout, flush=True)
-        print("you> ", end="", file=self._stdout, flush=True)
-        try:
-            line = await self._clock.wait_for(queue.get(), listen_timeout_s)
-        except TimeoutError:
-            print(file=self._stdout, flush=True)
-            return Heard(text="", confidence=0.0, source="keyboard")
-        if line is None:
-            raise ChannelClosedError("the keyboard input ended")
-        return Heard(text=line.strip(), confidence=1.0, source="keyboard")
-
-    async def close(self) -> None:
-        return None
 
 
 class VoiceChannel:

@@ -382,7 +382,7 @@ def test_whisper_vetoes_a_no_that_was_a_go_and_keeps_a_real_no() -> None:
 
 
 def test_a_veto_is_named_as_one_where_a_person_reads_who_decided() -> None:
-    from agent.users.voice import decided_by
+    from agent.users.decoding import decided_by
     from speech.recognizers.base import how_decided
 
     vetoed_no = replace(grammar_no(), text="", rejected=True, decided_by=WHISPER_VETO, model="whisper-base-ct2")

@@ -10,7 +10,9 @@ import pytest
 
 from agent.disambiguation.channel import ChannelClosedError, Heard, Question
 from core.clock import SimClock
-from agent.users.voice import ChannelSetupError, ReplayChannel, SimVoiceChannel
+from agent.users.errors import ChannelSetupError
+from agent.users.replay import ReplayChannel
+from agent.users.voice import SimVoiceChannel
 from speech.audio import ArraySource
 from speech.listen import listen
 from speech.recognizers import make_recognizer
