@@ -336,9 +336,13 @@ class SecondOpinionStream:
 
 
 class SecondOpinionRecognizer:
-    """Any engine, with Whisper asked when the engine heard speech but took no answer, and to check
-    a one-word answer it took (when its rule has a veto).
+    """A :class:`~speech.recognizers.base.SpeechToText` that wraps any engine and asks Whisper when
+    the engine heard speech but took no answer, and to check a one-word answer it took (when its
+    rule has a veto).
 
+    Why a wrapper: the engines stay unaware of Whisper, and every caller gets the second opinion by
+    asking the factory for a recogniser. It offers the protocol and, by name, what callers read of
+    the engine (:attr:`name`, :attr:`model_path`); anything else is the engine's, on :attr:`inner`.
     Whisper runs on a worker thread of its own, so the event loop only awaits it. The rule is the
     engine's (:data:`RULES`): each was chosen on that engine's tuning-part results.
     """
@@ -350,11 +354,11 @@ class SecondOpinionRecognizer:
         self.name = inner.name
         self._thread = SingleThreadWorker("whisper")
 
-    def __getattr__(self, name: str) -> Any:
-        """The engine's own attributes (``model_path``, ``decision`` ...) read through the wrapper."""
-        if name == "inner":  # not set yet (copying, unpickling): no recursion
-            raise AttributeError(name)
-        return getattr(self.inner, name)
+    @property
+    def model_path(self) -> Path | None:
+        """The engine's model folder, for the labels of who decided; None for a bundled model."""
+        path = getattr(self.inner, "model_path", None)  # not every engine has one (SpeechToText does not say)
+        return Path(path) if path is not None else None
 
     async def load(self) -> None:
         """Load the engine's model and Whisper's now (otherwise the first utterance does)."""

@@ -389,3 +389,18 @@ def test_a_veto_is_named_as_one_where_a_person_reads_who_decided() -> None:
     assert decided_by(HeardNo(), vetoed_no) == "vosk (whisper-base-ct2), the engine's answer vetoed by whisper"
     assert how_decided(WHISPER_VETO) == ", the engine's answer vetoed by whisper"
     assert how_decided(GRAMMAR_PASS) == ", grammar pass" and how_decided("") == ""
+
+
+def test_the_wrapper_names_the_engine_and_its_model_and_a_misspelt_attribute_fails() -> None:
+    from agent.users.decoding import engine_label
+    from speech.recognizers.second_opinion import SecondOpinionRecognizer
+
+    class VoskLike(HeardNo):
+        model_path = "/models/vosk-model-small-en-us-0.15"
+
+    stt = SecondOpinionRecognizer(VoskLike(), WhisperListener("/models/whisper-base-ct2"))
+    assert stt.name == "vosk" and stt.model_path == Path("/models/vosk-model-small-en-us-0.15")
+    assert engine_label(stt) == "vosk (vosk-model-small-en-us-0.15), second opinion whisper-base-ct2"
+    assert SecondOpinionRecognizer(HeardNo(), WhisperListener("/models/whisper-base-ct2")).model_path is None
+    with pytest.raises(AttributeError):
+        stt.model_pathh  # noqa: B018 - a typo is an error, not the engine's attribute read through
