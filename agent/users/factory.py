@@ -40,7 +40,7 @@ CHANNEL_KINDS = ("sim-voice", "text", "voice", "answers")
 TYPED_ERROR_RATE = 0.03
 #: For a spoken answer (``voice``, ``ros``, a WAV line of ``--answers``), the typed rate plus the
 #: recogniser's held-out figures (README, Speech models): real people's non-answers taken as an
-#: answer 2/216 (0.9 %) and answers heard as another answer 0/138 (under 2.2 % at 95 %).
+#: answer about 1 % (2 to 3 of 216) and answers heard as another answer 0/138 (under 2.2 % at 95 %).
 SPOKEN_ERROR_RATE = 0.06
 #: The least error rate assumed for a noisy simulated person: below it the dialogue would trust a
 #: flipped answer more than the bench's rounds can check.

@@ -5,10 +5,10 @@ silence*, exact zeros that no microphone produces. PocketSphinx's front end take
 each filter-bank energy, so zeros give extreme cepstra that drag its running cepstral mean and its
 silence and noise models far from anything in training; the first words after such a stretch are
 then misheard or lost ("no" heard as the filler "oh"). A faint white noise at about -60 dBFS, the
-room tone of a quiet room through a microphone, removes that without masking speech: on the
-espeak-ng recordings it took pocketsphinx from 28/36 to 33/36 right intents, and on the human
-Speech Commands answers from 28/40 to 32/40, with no more non-answers heard as yes/no (see
-``bench/bench_speech.py``). On real microphone audio, whose own floor is louder, it changes little.
+room tone of a quiet room through a microphone, removes that without masking speech: pocketsphinx
+heard more of both the espeak-ng recordings and the human Speech Commands answers, with no more
+non-answers heard as yes/no (docs/speech-tuning.md; ``bench/bench_speech.py`` measures it). On
+real microphone audio, whose own floor is louder, it changes little.
 
 The noise is pseudo-random from a fixed seed per utterance, so a clip decodes the same way however
 it is cut into chunks and however often it is decoded.

@@ -11,9 +11,9 @@ Before decoding, a faint synthetic noise floor is mixed in (:mod:`speech.recogni
 the digital silence of synthesised and zero-padded clips otherwise throws the front end off.
 
 Each utterance starts from a fresh front end and the same cepstral mean (:data:`CMN_PRIOR`): the
-decoder is created once and reused, and its live cepstral-mean normalisation otherwise carried the
-previous clip's mean into the next, so a clip's result depended on what was decoded before it (five
-of the first 40 clean recordings came out differently decoded in reverse order). Resetting at
+decoder is created once and reused, and its live cepstral-mean normalisation otherwise carries the
+previous clip's mean into the next, so a clip's result would depend on what was decoded before it
+(some clean recordings decode differently in reverse order). Resetting at
 ``start_utt`` keeps chunked live decoding, costs about 0.03 ms, and makes every result reproducible.
 
 Decoding runs on the engine's worker thread; the decoder is created there once and reused.
@@ -152,13 +152,12 @@ class PocketSphinxRecognizer:
                  noise_floor_dbfs: float | None = DEFAULT_NOISE_FLOOR_DBFS, cmn_prior: str | None = CMN_PRIOR,
                  free_vocabulary: bool = False, **config: Any) -> None:
         # bestpath off: the lattice rescoring pass picked an empty, all-silence path through our
-        # nested JSGF rules (every clip came out "" with the bare answer grammar), and the first
-        # pass alone measured 28/36 clean against 25/36 with it on the espeak-ng recordings.
+        # nested JSGF rules (every clip came out "" with the bare answer grammar); the first pass
+        # alone heard more of the espeak-ng recordings.
         # pip 5: a phone insertion *bonus* (the default is 1, neutral). Short filler words ("you",
-        # "new", "oh") otherwise beat the longer answer they sound like ("yeah", "nope", "no"):
-        # on the tuning clips (six espeak-ng voices, half the Speech Commands words) 97/108 and
-        # 14/20 right became 102/108 and 14/20, still no non-answer heard as an answer; 4 to 6.5
-        # measured the same, 10 heard loud white noise as an answer.
+        # "new", "oh") otherwise beat the longer answer they sound like ("yeah", "nope", "no");
+        # from 4 to 6.5 it measured the same, at 10 loud white noise was heard as an answer.
+        # The measurements: docs/speech-tuning.md.
         self.free_vocabulary = free_vocabulary
         if free_vocabulary:  # the wheel's language model, nothing of ours: the untuned comparison
             noise_floor_dbfs, cmn_prior = None, None

@@ -101,20 +101,13 @@ class WhisperReading:
 
 @dataclass(frozen=True)
 class SecondOpinionRule:
-    """When Whisper's reading is taken (chosen on the tuning part by ``bench/tune_second_opinion.py``).
+    """When Whisper's reading is taken, chosen per engine on the tuning part by
+    :mod:`agent.tuning.second_opinion` (``bench/tune_second_opinion.py``).
 
-    The rule's grid: min_score -3.0 to -0.3, max_no_speech 0.1 to 1.0, on the 552 tuning clips
-    (Whisper asked on 341 of them). The cheapest points (cost 5.23 against vosk alone's 7.32: the
-    tuning people's answers 102 -> 107/111, noisy flite 9 -> 10/12, no non-answer more taken as yes
-    or no, no answer taken as another) are min_score -3.0 to -2.0 with max_no_speech 0.5 to 1.0;
-    the rule takes the strictest of them. At min_score -1.5 or max_no_speech 0.4 a real answer is
-    lost again (cost 5.83, 5.53).
-
-    vosk's veto: on the tuning part vosk took a one-word answer on 136 clips. Margins -6.0 to -4.0
-    all cost 2.99 (against 5.23 without a veto): the 4 non-answers vosk took as yes or no (flite's
-    "dog", "house", "up", "nine") are all dropped, and no answer is lost. At -6.5 one of those
-    non-answers is taken again (3.55); at -3.5 an answer is lost (3.58). The rule takes the middle
-    of that run, -5.0.
+    The rescue takes the strictest of the cheapest grid points (the highest score floor, then the
+    lowest no-speech ceiling): a looser point lets more non-answers through for no answer more. The
+    veto takes the middle of the cheapest run of margins, the furthest from both dropping answers
+    and keeping non-answers. What each engine's choice traded, measured: docs/speech-tuning.md.
     """
 
     min_score: float = -2.0
@@ -396,16 +389,9 @@ class SecondOpinionRecognizer:
         self.listener.close()
 
 
-#: Each engine's rule, chosen on its own tuning-part results by ``bench/tune_second_opinion.py``.
-#: vosk: see :class:`SecondOpinionRule`. pocketsphinx (Whisper asked on 333 of the 552 tuning clips):
-#: the only cheapest point is min_score -2.0 with no no-speech ceiling (cost 22.43 against
-#: pocketsphinx alone's 36.25; 24.27 with the ceiling at 0.5): the tuning people's answers 77 ->
-#: 99/111, noisy espeak-ng 9 -> 16/18, noisy flite 0 -> 5/12, clean espeak-ng and flite 35 -> 36/36
-#: and 17 -> 18/18; but 2 more non-answers taken as yes or no (14 -> 16/357), and still 3 answers
-#: taken as another (pocketsphinx's own, which the second opinion never overrules). Its veto: margins
-#: -4.0 and -3.5 cost least (20.19 against 22.43 without; 20.75 from -7.0 to -4.5, 20.78 at -3.0):
-#: 16 -> 12/357 non-answers taken as yes or no, no answer lost; the rule takes -4.0 (the middle of a
-#: run of two is taken as its first: the margin that overrules less).
+#: Each engine's rule, chosen on its own tuning-part results by :mod:`agent.tuning.second_opinion`
+#: (what each traded: docs/speech-tuning.md). pocketsphinx's rescue has no no-speech ceiling: it
+#: wins back many real answers for two more non-answers taken, which its veto then more than drops.
 RULES: dict[str, SecondOpinionRule] = {
     "vosk": SecondOpinionRule(min_score=-2.0, max_no_speech=0.5, veto_margin=-5.0),
     "pocketsphinx": SecondOpinionRule(min_score=-2.0, max_no_speech=1.0, veto_margin=-4.0),

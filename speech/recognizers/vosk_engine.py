@@ -193,7 +193,7 @@ class VoskRecognizer:
     """Vosk with a per-utterance grammar and a free-vocabulary pass beside it.
 
     ``free_vocabulary=True`` decodes with the free pass alone (no grammar); ``two_pass=False``
-    with the grammar alone (the decoding before the free pass was added, for comparison).
+    with the grammar alone (for comparison: what the free pass adds).
     """
 
     name = "vosk"

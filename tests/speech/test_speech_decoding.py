@@ -92,7 +92,7 @@ def test_an_unsure_grammar_no_is_not_taken_when_the_free_pass_hears_another_word
     got = decide(grammar, [free(("down", 0.6))], GRAMMAR, SHIPPED)
     assert got.text == "" and got.rejected and got.decided_by == ""
     kept = decide(grammar, [free(("down", 0.6))], GRAMMAR, VoskDecision(0.4, 0.6, keep_unsure=True))
-    assert kept.text == "no"  # the rule before the threshold took it
+    assert kept.text == "no"  # keeping unsure answers would take it
 
 
 def test_an_unsure_grammar_answer_defers_to_a_sure_free_answer() -> None:
@@ -151,7 +151,7 @@ def test_a_long_phrase_is_judged_per_word_so_its_many_rivals_do_not_make_it_unsu
 
 
 def test_a_sure_rejection_skips_the_free_pass_and_ignores_what_it_would_hear() -> None:
-    # Issue 17: the free pass costs 0.36 s a clip; a "go" the grammar's whole N-best reads as
+    # The free pass costs several times the grammar pass; a "go" the grammar's whole N-best reads as
     # fillers or [unk] does not get it, and a free-pass "no" (a real "learn" at 0.52) cannot win.
     sure_go = [alternatives(("go", 0.0), ("[unk]", -1.0), ("down go", -2.0))]
     assert rejection_posterior(sure_go, GRAMMAR) > 0.9999

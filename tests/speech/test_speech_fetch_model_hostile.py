@@ -1,8 +1,7 @@
 """``fetch-model`` against hostile archives served from 127.0.0.1: it writes inside ``--dest`` only.
 
-The issue's archive named a member ``vosk-model-small-en-us-0.15//some/absolute/path``; the old
-check caught ``../`` and a leading ``/`` only, and the member was written at ``/some/absolute/path``.
-Every archive here is built to escape (double slash, drive letter, backslash, ``..``, symlink, hard
+An archive may name a member ``vosk-model-small-en-us-0.15//some/absolute/path``: a check that
+catches only ``../`` and a leading ``/`` writes it at ``/some/absolute/path``. Every archive here is built to escape (double slash, drive letter, backslash, ``..``, symlink, hard
 link or device entry, a name given twice) and must be refused with exit 2 and one line, leaving
 nothing outside the destination and the previous model exactly as it was.
 """

@@ -42,7 +42,7 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 
 # The held-out figures measured with the shipped settings (chosen on the tuning part; ``bench/tune_vosk.py``),
 # 138 answers and 216 non-answers of real people, 54 festival answers.
-#: vosk 131/138 (94.9%; the issue's goal is 97%, NOT reached), with Whisper's second opinion
+#: vosk 131/138 (94.9%; the goal is 97%, NOT reached), with Whisper's second opinion
 #: (speech.recognizers.second_opinion: asked when vosk heard speech but took no answer, and to check
 #: a one-word answer vosk took; its three thresholds chosen on the tuning part by
 #: ``bench/tune_second_opinion.py``, this figure looked at once after they were fixed). vosk alone:
@@ -52,7 +52,7 @@ needs_vosk = pytest.mark.skipif(not HAS_VOSK, reason=f"vosk model not at {VOSK_M
 #: Of the other 6 misses, 4 are "nothing heard" (vosk heard no speech, so Whisper is not asked)
 #: and 2 are rejections Whisper mishears too ("gina", "now"); none is another answer. vosk alone's honest estimate,
 #: its 2-fold cross-validation by speaker (``bench/tune_vosk.py --cross-validate``): 191/209
-#: answers, 4/256 non-answers as yes/no (187/209 in a run before vosk's dither was seeded); with
+#: answers, 4/256 non-answers as yes/no; with
 #: Whisper (``bench/tune_second_opinion.py --cross-validate``) 199/209 and 2/256. Untuned free
 #: decoding: 117/138.
 VOSK_PEOPLE_RIGHT = 131
@@ -60,8 +60,8 @@ VOSK_PEOPLE_RIGHT = 131
 #: takes 3 too: two "down"s of one speaker as "no" by the grammar, sure, and a "learn" as "no" by the
 #: free pass. With the locked packages (requirements/test.txt) Whisper's veto drops neither "down":
 #: its readings ("Don.") lead its forced " No." by less than the 5 nats the veto needs. The "learn" sits on
-#: the free pass's threshold (0.5): before vosk's dither was seeded (speech.recognizers.vosk_model)
-#: it was taken in some runs and not in others; now it is taken in every run.
+#: the free pass's threshold (0.5); with vosk's dither seeded (speech.recognizers.vosk_model) it is
+#: taken in every run.
 VOSK_PEOPLE_AS_YES_NO = 3
 #: pocketsphinx 113/138 (81.9%) with Whisper's second opinion (its rule chosen on pocketsphinx's
 #: tuning-part results by ``bench/tune_second_opinion.py --engine pocketsphinx``; looked at once,

@@ -91,8 +91,8 @@ def test_vosk_noisy_speech_intent_accuracy() -> None:
 @pytest.mark.slow
 def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
     # Goal 95% reached: 61/63 (97%) over all clean clips, espeak-ng 35/36 (97%), flite 17/18,
-    # festival 9/9 (57/63 and 32/36 before: cepstral mean carried over from clip to clip, phone
-    # insertion neutral). Left: en-gb-x-rp "nope" and flite awb "correct" lost to fillers. The
+    # festival 9/9 (docs/speech-tuning.md: what the settings changed). Left: en-gb-x-rp "nope" and
+    # flite awb "correct" lost to fillers. The
     # broader per-voice sweep (tests/test_speech_voices.py) is at 129/144.
     accuracy, wrong = _accuracy("pocketsphinx", "clean")
     assert accuracy >= 0.95, wrong
@@ -101,8 +101,8 @@ def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
 
 
 def test_pocketsphinx_result_does_not_depend_on_what_was_decoded_before() -> None:
-    # One decoder serves every utterance; its live cepstral mean used to carry over, and 5 of these
-    # clips came out differently decoded in reverse order. Each utterance now starts afresh.
+    # One decoder serves every utterance; were its live cepstral mean carried over, a clip's result
+    # would depend on the clips before it. Each utterance starts afresh.
     files = [ROOT / "recordings" / r["file"] for r in _manifest("clean")[:24]]
     forward = _intents("pocketsphinx", files)
     backward = _intents("pocketsphinx", files[::-1])[::-1]
@@ -157,9 +157,9 @@ def test_human_non_answers_never_come_out_as_yes_or_no(engine: str) -> None:
         items = [item for word in NON_ANSWERS for item in [i for i in items if i[0] == word][:3]]
     got = _intents(engine, [f for _, f in items])
     false = [(w, f.name, g) for (w, f), g in zip(items, got) if g[1] in ("yes", "no")]
-    # measured 0/100 for both. pocketsphinx heard one "down" (563aa4e6_nohash_2) as "no" while its
-    # cepstral mean carried over from clip to clip; from CMN_PRIOR it is rejected (a close call:
-    # its free LM decoding and a phone loop hear "no"/"N OW" too).
+    # measured 0/100 for both. One "down" (563aa4e6_nohash_2) is a close call: pocketsphinx rejects
+    # it only with its cepstral mean prior (CMN_PRIOR); its free LM decoding and a phone loop hear
+    # "no"/"N OW" too.
     assert not false
 
 

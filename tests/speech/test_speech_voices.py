@@ -67,8 +67,7 @@ def test_vosk_understands_every_voice() -> None:
 
 @pytest.mark.slow
 def test_pocketsphinx_per_voice_at_the_level_reached() -> None:
-    # Goal 95% NOT reached: measured 129/144 (90%; 123/144 with the cepstral mean carried over
-    # from clip to clip and no phone insertion bonus, 103/144 before the -60 dBFS noise floor).
+    # Goal 95% NOT reached: measured 129/144 (90%; what each setting added: docs/speech-tuning.md).
     # Tuned (CMN_PRIOR, PHONE_INSERTION) on six voices: 102/108; held out, en-029 12/18 and
     # en-gb-x-rp 15/18 (short "yeah"/"no"/"nope" lost to fillers, "correct" heard "repeat").
     result = _per_voice("pocketsphinx")
