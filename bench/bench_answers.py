@@ -11,15 +11,13 @@ it) and missed (asks again). Then times understanding plus weighing, per answer,
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agent.disambiguation.answer_corpus import load_corpus, load_exclusions, outcome_of, score  # noqa: E402
+from agent.disambiguation.answer_corpus import load_corpus, load_exclusions, outcome_of, score
 
 
 def main(argv: list[str] | None = None) -> int:

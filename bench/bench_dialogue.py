@@ -20,19 +20,16 @@ from __future__ import annotations
 import argparse
 import asyncio
 import math
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from core.clock import SimClock  # noqa: E402
-from agent.disambiguation.dialogue import (DEFAULT_RISK, DialogueManager, DisambiguationFailedError,  # noqa: E402
+from core.clock import SimClock
+from agent.disambiguation.dialogue import (DEFAULT_RISK, DialogueManager, DisambiguationFailedError,
                                            SceneObject)
-from agent.disambiguation.questions import QuestionGenerator  # noqa: E402
-from agent.users.simulated import SimulatedUser  # noqa: E402
+from agent.disambiguation.questions import QuestionGenerator
+from agent.users.simulated import SimulatedUser
 
 USER = (1.2, 0.0)
 LANDMARKS = ("bowl", "cup", "apple", "box", "plate", "mug", "can", "lemon", "pear", "sponge", "spoon", "orange")

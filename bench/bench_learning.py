@@ -12,17 +12,14 @@ from __future__ import annotations
 import argparse
 import logging
 import statistics
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from core.demonstrations import DemonstrationError  # noqa: E402
-from bt.learning import PlanningError, learn_tree  # noqa: E402
-from bt.learning.synthetic import generate, random_task  # noqa: E402
+from core.demonstrations import DemonstrationError
+from bt.learning import PlanningError, learn_tree
+from bt.learning.synthetic import generate, random_task
 
 RIGHT = [("drop", "banana", "bowl"), ("pick", "banana", "banana")]
 

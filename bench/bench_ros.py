@@ -27,10 +27,9 @@ from pathlib import Path
 
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
 from agent.experiments import EXPERIMENTS
+
+REPO = Path(__file__).resolve().parents[1]
 
 DEMOS = REPO.parent / "shared" / "datasets" / "paper-demonstrations" / "banana_in_bowl_hri"
 

@@ -1,6 +1,7 @@
 """Simulator speed: wall time per pick-and-drop, physics steps per second, camera frame time.
 
-Run: ``.venv/bin/python bench/bench_sim.py [--rounds N]``; prints a table per robot model and look.
+Run from the checkout: ``.venv/bin/python -m bench.bench_sim [--rounds N]`` (it borrows the sim tests' harness,
+``tests.sim``, so the checkout must be on the path); prints a table per robot model and look.
 ``--sweeps`` instead runs the success-rate statistics the slow tests used to run on every CI run (they now run a
 designed set of placements, tests/sim/placements.py): 50 random pick-and-drops per arm's side and 50 random
 carries across the table per robot model (the seeds the tests had), and prints each success rate (goal: >= 98 %).
@@ -17,23 +18,20 @@ from __future__ import annotations
 import argparse
 import asyncio
 import math
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from core.clock import SimClock  # noqa: E402
-from sim.camera import SimCamera  # noqa: E402
-from sim.physics import run_physics  # noqa: E402
-from sim.robot import SimRobot  # noqa: E402
-from sim.scene import Scene, default_scene  # noqa: E402
-from sim.world import SimWorld  # noqa: E402
-from core.pose import Pose, quat_from_rpy  # noqa: E402
-from tests.sim.harness import grasp_of, release_over, run_skills  # noqa: E402
-from tests.sim.placements import inside_bowl, opposite_sides, random_single_banana  # noqa: E402
+from core.clock import SimClock
+from sim.camera import SimCamera
+from sim.physics import run_physics
+from sim.robot import SimRobot
+from sim.scene import Scene, default_scene
+from sim.world import SimWorld
+from core.pose import Pose, quat_from_rpy
+from tests.sim.harness import grasp_of, release_over, run_skills
+from tests.sim.placements import inside_bowl, opposite_sides, random_single_banana
 
 ACROSS = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
                       {"category": "banana", "position": [0.45, 0.05], "yaw": -20},

@@ -13,7 +13,7 @@ Prints tables (markdown):
    festival voices; clean and noisy);
 4. the human Speech Commands words (``../shared/datasets/speech-commands-sample``, when present):
    answers understood (yes/no/left/right; "right" may be a yes) and non-answers heard as yes/no;
-5. intent accuracy per engine and voice: every answer phrase of ``scripts/make_recordings.py``
+5. intent accuracy per engine and voice: every answer phrase of :mod:`speech.recordings`
    synthesised now in every espeak-ng voice (``--no-voices`` skips it);
 6. the tuning and the held-out parts (:mod:`speech.corpora`), per engine and per voice family:
    real people split by speaker (Speech Commands dev and sample), synthetic voices by family
@@ -32,7 +32,6 @@ from __future__ import annotations
 import argparse
 import asyncio
 import csv
-import importlib.util
 import statistics
 import sys
 import time
@@ -40,15 +39,14 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from agent.disambiguation.channel import Question
+from agent.disambiguation.intents import expected_phrases, understand
+from speech import corpora, recordings
+from speech.recognizers import make_recognizer
+from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText
+from speech.wav import SAMPLE_RATE_HZ, read_wav
 
-from agent.disambiguation.channel import Question  # noqa: E402
-from agent.disambiguation.intents import expected_phrases, understand  # noqa: E402
-from speech import corpora  # noqa: E402
-from speech.recognizers import make_recognizer  # noqa: E402
-from speech.recognizers.base import CHUNK_SAMPLES, SpeechToText  # noqa: E402
-from speech.wav import SAMPLE_RATE_HZ, read_wav  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 DEFAULT_VOSK = ROOT.parent / "shared" / "models" / "vosk-model-small-en-us-0.15"
 DATASETS = ROOT.parent / "shared" / "datasets"
@@ -67,14 +65,6 @@ TICK_S = 0.005
 def manifest() -> list[dict[str, str]]:
     with open(ROOT / "recordings" / "manifest.csv", encoding="utf-8") as handle:
         return list(csv.DictReader(handle))
-
-
-def recordings_script():  # noqa: ANN201 - the module object of scripts/make_recordings.py
-    spec = importlib.util.spec_from_file_location("make_recordings", ROOT / "scripts" / "make_recordings.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def make(engine: str, vosk_model: Path) -> SpeechToText:
@@ -170,13 +160,12 @@ async def voice_clips() -> list[tuple[str, str, str, np.ndarray]]:
     """(voice, text, intent, audio) for every phrase in every voice of the recordings script."""
     from speech.tts import Pyttsx3Speaker
 
-    script = recordings_script()
     out = []
-    for voice, rate in script.VOICES:
+    for voice, rate in recordings.VOICES:
         speaker = Pyttsx3Speaker(voice, rate)
         try:
-            for text, intent in script.PHRASES:
-                out.append((f"{voice} {rate}", text, intent, script.pad((await speaker.synthesize(text)).audio)))
+            for text, intent in recordings.PHRASES:
+                out.append((f"{voice} {rate}", text, intent, recordings.pad((await speaker.synthesize(text)).audio)))
         finally:
             await speaker.close()
     return out

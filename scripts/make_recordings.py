@@ -31,74 +31,20 @@ from typing import Callable
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from core.atomic_io import atomic_write_text  # noqa: E402
-from speech.tts import Pyttsx3Speaker  # noqa: E402
-from speech.wav import SAMPLE_RATE_HZ, read_wav_info, to_mono16k, write_wav  # noqa: E402
-
-#: (text, intent) — the answers a person gives to "Is the banana to the left of the bowl?"
-PHRASES: tuple[tuple[str, str], ...] = (
-    ("yes", "yes"),
-    ("yeah", "yes"),
-    ("yes it is", "yes"),
-    ("correct", "yes"),
-    ("no", "no"),
-    ("nope", "no"),
-    ("no it isn't", "no"),
-    ("no, the other one", "other"),
-    ("the other one", "other"),
-    ("the left one", "left"),
-    ("the one on the left", "left"),
-    ("the right one", "right"),
-    ("the one on the right", "right"),
-    ("I don't know", "unknown"),
-    ("I'm not sure", "unknown"),
-    ("say that again", "repeat"),
-    ("repeat please", "repeat"),
-    ("pardon", "repeat"),
+from core.atomic_io import atomic_write_text
+from speech.tts import Pyttsx3Speaker
+from speech.recordings import (
+    FLITE_VOICES,
+    HELD_OUT_FESTIVAL_VOICES,
+    NOISY_SNR_DB,
+    PHRASES,
+    VOICES,
+    mix_at_snr,
+    pad,
+    slug,
 )
-
-#: (espeak-ng voice, words per minute); each phrase is spoken by two of them, in rotation.
-VOICES: tuple[tuple[str, int], ...] = (
-    ("gmw/en-us", 160),
-    ("en-gb", 175),
-    ("en-gb-x-rp", 140),
-    ("en-us+f3", 190),
-    ("en-gb-scotland", 150),
-    ("en-us+m3", 220),
-    ("en-029", 165),
-    ("en-us+f5", 130),
-)
-
-#: flite voices, one per phrase in rotation (kal is flite's 8 kHz diphone voice, the others
-#: clustergen voices of the CMU ARCTIC speakers).
-FLITE_VOICES: tuple[str, ...] = ("kal", "slt", "rms", "awb")
-#: festival voices held out from all tuning (``speech.corpora``): every phrase in each. Debian
-#: packages festvox-kallpc16k, festvox-kdlpc16k and festvox-us-slt-hts.
-HELD_OUT_FESTIVAL_VOICES: tuple[str, ...] = ("kal_diphone", "ked_diphone", "cmu_us_slt_arctic_hts")
-
-NOISY_SNR_DB = (20.0, 10.0)
-LEAD_S, TAIL_S = 0.3, 0.4
-
-
-def slug(text: str) -> str:
-    return "".join(c if c.isalnum() else "-" for c in text.lower()).strip("-").replace("--", "-")
-
-
-def mix_at_snr(speech: np.ndarray, snr_db: float, rng: np.random.Generator) -> np.ndarray:
-    """Add white noise so that speech power / noise power = ``snr_db`` (power over voiced samples)."""
-    x = speech.astype(np.float64)
-    voiced = x[np.abs(x) > 0.02 * np.abs(x).max()]
-    p_speech = float(np.mean(voiced**2))
-    noise = rng.normal(0.0, np.sqrt(p_speech / 10 ** (snr_db / 10.0)), size=len(x))
-    return np.clip(np.round(x + noise), -32768, 32767).astype(np.int16)
-
-
-def pad(audio: np.ndarray) -> np.ndarray:
-    return np.concatenate([np.zeros(int(LEAD_S * SAMPLE_RATE_HZ), np.int16), audio,
-                           np.zeros(int(TAIL_S * SAMPLE_RATE_HZ), np.int16)])
-
+from speech.wav import SAMPLE_RATE_HZ, read_wav_info, to_mono16k, write_wav
 
 async def make(out: Path, seed: int) -> list[dict[str, str]]:
     rng = np.random.default_rng(seed)

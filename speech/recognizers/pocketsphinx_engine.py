@@ -47,7 +47,7 @@ from speech.wav import SAMPLE_RATE_HZ
 log = logging.getLogger(__name__)
 
 #: Cepstral mean every utterance starts from: the median cepstral mean of the tuning clips (the
-#: answer phrases in six of the eight espeak-ng voices of ``scripts/make_recordings.py``, all but
+#: answer phrases in six of the eight espeak-ng voices of :mod:`speech.recordings`, all but
 #: en-029 and en-gb-x-rp), each decoded from upstream's en-us ``cmninit``
 #: (41.00,-5.29,-0.12,5.09,2.48,-4.07,-1.37,-1.78,-5.08,-2.05,-6.45,-1.42,1.17). On the tuning clips
 #: plus half the Speech Commands words it was as good as a mean of those words and better than

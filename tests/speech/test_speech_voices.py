@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import asyncio
-import importlib.util
 from pathlib import Path
 
 import pytest
 
 from agent.disambiguation.channel import Question
 from agent.disambiguation.intents import expected_phrases, understand
+from speech import recordings
 from speech.recognizers import make_recognizer
 from speech.tts import Pyttsx3Speaker
 
@@ -19,26 +19,17 @@ Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), 
              "left_of", "bowl")
 
 
-def _script():  # noqa: ANN202
-    spec = importlib.util.spec_from_file_location("make_recordings", ROOT / "scripts" / "make_recordings.py")
-    module = importlib.util.module_from_spec(spec)  # type: ignore[arg-type]
-    spec.loader.exec_module(module)  # type: ignore[union-attr]
-    return module
-
-
 def _per_voice(engine: str) -> dict[str, tuple[int, int, list[tuple[str, str]]]]:
-    script = _script()
-
     async def run() -> dict[str, tuple[int, int, list[tuple[str, str]]]]:
         stt = make_recognizer(engine, VOSK_MODEL if engine == "vosk" else None)
         out = {}
         try:
-            for voice, rate in script.VOICES:
+            for voice, rate in recordings.VOICES:
                 speaker = Pyttsx3Speaker(voice, rate)
                 ok, wrong = 0, []
                 try:
-                    for text, intent in script.PHRASES:
-                        audio = script.pad((await speaker.synthesize(text)).audio)
+                    for text, intent in recordings.PHRASES:
+                        audio = recordings.pad((await speaker.synthesize(text)).audio)
                         heard = (await stt.transcribe(audio, expected_phrases(Q))).text
                         if understand(heard, Q).intent == intent:
                             ok += 1
@@ -46,7 +37,7 @@ def _per_voice(engine: str) -> dict[str, tuple[int, int, list[tuple[str, str]]]]
                             wrong.append((text, heard))
                 finally:
                     await speaker.close()
-                out[voice] = (ok, len(script.PHRASES), wrong)
+                out[voice] = (ok, len(recordings.PHRASES), wrong)
         finally:
             await stt.close()
         return out
