@@ -21,7 +21,7 @@ import tempfile
 import threading
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Protocol, TextIO
+from typing import Any, BinaryIO, Protocol, TextIO
 
 import numpy as np
 
@@ -91,8 +91,24 @@ class _DropSavedNotice(io.TextIOBase):
     def flush(self) -> None:
         self._inner.flush()
 
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self._inner, name)
+    # What else a writer may ask of stdout, the real one's answers (named, so a typo fails).
+    @property
+    def encoding(self) -> str:  # type: ignore[override]
+        return self._inner.encoding
+
+    @property
+    def errors(self) -> str | None:  # type: ignore[override]
+        return self._inner.errors
+
+    @property
+    def buffer(self) -> BinaryIO:
+        return self._inner.buffer
+
+    def fileno(self) -> int:
+        return self._inner.fileno()
+
+    def isatty(self) -> bool:
+        return self._inner.isatty()
 
 
 class Pyttsx3Speaker:
