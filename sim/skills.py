@@ -1,6 +1,6 @@
 """The simulated YuMi's skills: pick, drop, place, open the gripper, go home.
 
-Each skill plans on the kinematics worker (:class:`sim.planner.SkillPlanner`) and streams the plan
+Each skill plans on the kinematics worker (:class:`sim.skill_planner.SkillPlanner`) and streams the plan
 (:class:`sim.motion.ArmMotion`); :class:`sim.robot.SimRobot` wraps them behind the
 :class:`core.robot.Robot` protocol (and takes an arm home when a skill is cancelled).
 
@@ -46,7 +46,7 @@ from core.robot import GraspMissedError, ObjectSlippedError, SkillError, Unreach
 from sim.kinematics import HOME_Q
 from sim.motion import ArmMotion, MotionSettings, Segment, command_close, command_open, open_grippers
 from sim.objects import footprint_in_table
-from sim.planner import PICK_ROLLS_RAD, PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
+from sim.skill_planner import PICK_ROLLS_RAD, PLACE_TURNS_RAD, GraspCandidate, SkillPlanner
 from sim.robot_model import ARMS, FINGER_TRAVEL_M
 from sim.world import SimWorld
 
