@@ -21,7 +21,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-USER = {"position": [1.2, 0.0]}
+from core.workspace import DEFAULT_USER_POSITION_M
+
+USER = {"position": list(DEFAULT_USER_POSITION_M)}
 
 #: When, in experiment a, the person takes the second banana away (clock seconds).
 A_TAKE_AWAY_AT_S = 30.0

@@ -29,12 +29,13 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from core.clock import SimClock  # noqa: E402
+from core.workspace import DEFAULT_USER_POSITION_M  # noqa: E402
 from agent.disambiguation.dialogue import (DEFAULT_RISK, DialogueManager, DisambiguationFailedError,  # noqa: E402
                                            SceneObject)
 from agent.disambiguation.questions import QuestionGenerator  # noqa: E402
 from agent.users.simulated import SimulatedUser  # noqa: E402
 
-USER = (1.2, 0.0)
+USER = DEFAULT_USER_POSITION_M
 LANDMARKS = ("bowl", "cup", "apple", "box", "plate", "mug", "can", "lemon", "pear", "sponge", "spoon", "orange")
 
 

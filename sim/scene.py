@@ -25,15 +25,12 @@ from typing import TYPE_CHECKING, Any
 from core.errors import BadInputError
 from core.safe_yaml import load_yaml_file
 from core.validation import validate_document
+from core.workspace import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
 from sim.objects import CATEGORIES, footprint_in_table, footprints_overlap
 
 if TYPE_CHECKING:  # sim.visibility imports this module
     from sim.visibility import ViewSettings
 
-#: The part of the table objects may stand on, base frame, metres (the robot's body is behind x = 0.15).
-TABLE_X_RANGE_M = (0.15, 0.80)
-TABLE_Y_RANGE_M = (-0.60, 0.60)
-DEFAULT_USER_POSITION_M = (1.2, 0.0)
 
 
 class SceneError(BadInputError, ValueError):
@@ -201,7 +198,7 @@ def load_scene(path: str | os.PathLike[str], check_reach: bool = True, check_vie
 
 
 def default_scene() -> Scene:
-    """The built-in ambiguous scene: two bananas, a bowl, an apple; the person at (1.2, 0)."""
+    """The built-in ambiguous scene: two bananas, a bowl, an apple; the person where they stand by default."""
     return Scene.from_dict(
         {
             "objects": [
@@ -210,7 +207,7 @@ def default_scene() -> Scene:
                 {"category": "bowl", "position": [0.50, 0.25]},
                 {"category": "apple", "position": [0.35, 0.02]},
             ],
-            "user": {"position": [1.2, 0.0]},
+            "user": {"position": list(DEFAULT_USER_POSITION_M)},
         },
         "<default scene>",
         check_reach=False,  # checked once by the tests; keeps start-up fast

@@ -20,6 +20,7 @@ from typing import Annotated
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from core.validation import flag, integer, real_number, text
+from core.workspace import DEFAULT_USER_POSITION_M
 from sim.objects import CATEGORIES
 
 # The value types (core.validation's checks, run before pydantic's own: no bool as a number, no 1 as true).
@@ -79,7 +80,7 @@ class ObjectSpec(SceneModel):
 class UserSpec(SceneModel):
     """Where the person stands; defines their left, right, front and behind."""
 
-    position: tuple[UserCoordinate, UserCoordinate] = (1.2, 0.0)
+    position: tuple[UserCoordinate, UserCoordinate] = DEFAULT_USER_POSITION_M
 
 
 class EventSpec(SceneModel):

@@ -26,13 +26,11 @@ from sim.robot_model import ARMS, FINGER_TRAVEL_M, OPEN_FORCE_N, RobotParts, pre
 from sim.scene import Scene, SceneError
 from core.worker import SingleThreadWorker
 from core.pose import Pose, quat_from_yaw, yaw_of
+from core.workspace import TABLE_CENTRE_M, TABLE_HALF_EXTENTS_M
 
 log = logging.getLogger(__name__)
 
 PHYSICS_HZ = 240.0
-#: The table slab, base frame, metres: a 1.1 x 1.4 m top at z = 0 under the robot and the objects.
-TABLE_CENTRE_M = (0.30, 0.0)
-TABLE_HALF_EXTENTS_M = (0.55, 0.70, 0.02)
 ROBOT_BASE_FRAME = "abb_yumi_base_link"
 #: The camera sees the YuMi's coarse (collision) meshes unless asked otherwise: see sim/robot_model.py.
 DEFAULT_ROBOT_VISUAL = "coarse"

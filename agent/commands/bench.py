@@ -69,7 +69,7 @@ NOISE_AXIS = (0.0, 0.1)
 DISTRACTORS = ("cup", "apple", "orange", "sports ball", "carrot", "cell phone", "book")
 WRONG_MOVE_M = 0.03
 IN_CONTAINER_M = 0.10
-USER = {"position": [1.2, 0.0]}
+from agent.experiments import USER  # noqa: E402 - the person where every experiment puts them
 
 
 # -- scenes -------------------------------------------------------------------------------------

@@ -45,6 +45,7 @@ from agent.disambiguation.intents import understand
 from agent.disambiguation.relations import Relation, SceneObject
 from core.errors import BadInputError
 from core.safe_yaml import load_yaml_file
+from core.workspace import DEFAULT_USER_POSITION_M
 
 __all__ = ["CORPUS_DIR", "CorpusError", "CorpusItem", "Score", "load_corpus", "load_exclusions", "outcome_of",
            "score"]
@@ -55,7 +56,7 @@ NOT_A_SET = ("unsure", "repeat", "ask_again")
 _KEYS = {"id", "category", "candidates", "names_said", "question", "about", "answer", "meant"}
 #: Where the person stands and how far apart the candidates lie for the scoring (metres): a row
 #: across the person's view, far enough apart that a side or an ordinal is clear.
-_USER_M = (1.2, 0.0)
+_USER_M = DEFAULT_USER_POSITION_M
 _SPACING_M = 0.15
 _QUESTION_RELATIONS = (
     (r"to the left of the ([a-z]+)", Relation.LEFT_OF), (r"to the right of the ([a-z]+)", Relation.RIGHT_OF),
@@ -161,7 +162,7 @@ def _scene(item: CorpusItem, question: Question) -> tuple[list[SceneObject], lis
     what the question says of the scene: the candidates it asks about nearer or farther when it asks
     by distance, and its landmark where its relation puts it (beside the candidates it is about)."""
     n = len(item.candidates)
-    # The person at (1.2, 0) looks toward the robot (-x): their right is +y, toward them is +x.
+    # The person, across the table, looks toward the robot (-x): their right is +y, toward them is +x.
     ys = (np.arange(n) - (n - 1) / 2) * _SPACING_M
     xs = np.full(n, 0.45)
     about = np.array([c in item.about for c in item.candidates])

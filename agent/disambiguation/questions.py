@@ -145,7 +145,7 @@ class Group:
 class QuestionGenerator:
     """Ranks unique descriptions of candidates and words questions; the models are swappable.
 
-    ``table_center_m`` is the table's centre in the base frame (for "your left side of the
+    ``table_centre_m`` is the table's centre in the base frame (for "your left side of the
     table"); by default the centroid of the objects in the question.
     """
 
@@ -154,11 +154,11 @@ class QuestionGenerator:
         presence: PresenceModel | None = None,
         informativeness: InformativenessModel | None = None,
         *,
-        table_center_m: Sequence[float] | None = None,
+        table_centre_m: Sequence[float] | None = None,
     ) -> None:
         self.presence_model: PresenceModel = presence or AnalyticPresence()
         self.informativeness_model: InformativenessModel = informativeness or AnalyticInformativeness()
-        self.table_center_m = None if table_center_m is None else tuple(float(v) for v in table_center_m[:2])
+        self.table_centre_m = None if table_centre_m is None else tuple(float(v) for v in table_centre_m[:2])
 
     # -- descriptions ------------------------------------------------------------------------
 
@@ -178,7 +178,7 @@ class QuestionGenerator:
         category = candidates[0].category if candidates else ""
         landmarks = usable_landmarks(category, others)
         everything = list(candidates) + list(landmarks)
-        boxes = view_boxes(everything, self.viewpoint(user_position_m, everything), self.table_center_m)
+        boxes = view_boxes(everything, self.viewpoint(user_position_m, everything), self.table_centre_m)
         return self.describe_boxes(
             [c.name for c in candidates], boxes[: len(candidates)],
             [o.category for o in landmarks], boxes[len(candidates):],
@@ -312,10 +312,10 @@ class QuestionGenerator:
         """
         seen_objects = list(all_candidates) + usable_landmarks(all_candidates[0].category, others)
         view = self.viewpoint(user_position_m, seen_objects)
-        center = self.table_center_m
-        if center is None:
-            center = tuple(np.mean([np.asarray(o.position_m, dtype=float)[:2] for o in seen_objects], axis=0))
-        boxes = view_boxes(live, view, center)
+        centre = self.table_centre_m
+        if centre is None:
+            centre = tuple(np.mean([np.asarray(o.position_m, dtype=float)[:2] for o in seen_objects], axis=0))
+        boxes = view_boxes(live, view, centre)
         x = (boxes[:, 0] + boxes[:, 2]) / 2 * SPAN_M
         y = (boxes[:, 1] + boxes[:, 3]) / 2 * SPAN_M
         n = len(live)

@@ -210,7 +210,7 @@ def shifted(boxes: np.ndarray, shift_m: np.ndarray) -> np.ndarray:
 
 
 def view_boxes(
-    objects: Sequence[SceneObject], view: Viewpoint, table_center_m: Sequence[float] | None = None
+    objects: Sequence[SceneObject], view: Viewpoint, table_centre_m: Sequence[float] | None = None
 ) -> np.ndarray:
     """View boxes (n, 4) of ``objects``; the table centre (default: the objects' centroid) maps to 0.5."""
     if not objects:
@@ -218,8 +218,8 @@ def view_boxes(
     xy = np.array([np.asarray(o.position_m, dtype=float).reshape(-1)[:2] for o in objects])
     if not np.all(np.isfinite(xy)):
         raise RelationError("object positions must be finite numbers")
-    center = xy.mean(axis=0) if table_center_m is None else np.asarray(table_center_m, dtype=float)[:2]
-    v = (view.to_view(xy) - view.to_view(center[None, :])) / SPAN_M + 0.5
+    centre = xy.mean(axis=0) if table_centre_m is None else np.asarray(table_centre_m, dtype=float)[:2]
+    v = (view.to_view(xy) - view.to_view(centre[None, :])) / SPAN_M + 0.5
     half = np.array([o.size_m for o in objects]) / (2 * SPAN_M)
     return np.stack([v[:, 0] - half, v[:, 1] - half, v[:, 0] + half, v[:, 1] + half], axis=1)
 

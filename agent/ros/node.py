@@ -40,6 +40,7 @@ from agent.runtime import RunOutcome, RuntimeSettings, World, run_tree
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, RealtimeClock
 from core.errors import TaskFailedError
+from core.workspace import DEFAULT_USER_POSITION_M, TABLE_CENTRE_M
 from ros import contract as c
 from ros.auth import Authenticator
 from ros.bridge import RosBridge
@@ -60,8 +61,8 @@ class AgentNodeSettings:
     unless the name says otherwise."""
 
     runtime: RuntimeSettings = RuntimeSettings()
-    user_position_m: tuple[float, float] = (1.2, 0.0)
-    table_centre_m: tuple[float, float] = (0.45, 0.0)
+    user_position_m: tuple[float, float] = DEFAULT_USER_POSITION_M
+    table_centre_m: tuple[float, float] = TABLE_CENTRE_M
     connect_timeout_s: float = 60.0
     link_timeout_s: float = 5.0
     #: the robot's clock standing still this long while it beats ends the run

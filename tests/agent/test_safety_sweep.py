@@ -34,7 +34,8 @@ from agent.simulation import RunSettings, SimulatedRun
 from agent.users import UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
 from sim.reach import ReachChecker
-from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene, SceneError
+from core.workspace import TABLE_X_RANGE_M, TABLE_Y_RANGE_M
+from sim.scene import Scene, SceneError
 from sim.visibility import ViewChecker
 from vision.detectors import SegmentationDetector
 from vision.noise import DetectionNoise

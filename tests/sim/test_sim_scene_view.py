@@ -17,7 +17,8 @@ import pytest
 from sim.camera import CameraMount
 from sim.objects import CATEGORIES, footprint_in_table
 from sim.reach import ReachChecker
-from sim.scene import (TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene, SceneError, PlacedObject, check_in_view,
+from core.workspace import TABLE_X_RANGE_M, TABLE_Y_RANGE_M
+from sim.scene import (Scene, SceneError, PlacedObject, check_in_view,
                        default_scene)
 from sim.visibility import ViewChecker, ViewSettings
 

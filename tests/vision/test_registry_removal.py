@@ -13,7 +13,8 @@ import numpy as np
 from core.clock import SimClock
 from sim.camera import SimCamera
 from sim.robot import SimRobot
-from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
+from core.workspace import TABLE_X_RANGE_M, TABLE_Y_RANGE_M
+from sim.scene import Scene
 from sim.world import SimWorld
 from tests.sim.harness import grasp_of, run_skills
 from vision.detectors import SegmentationDetector

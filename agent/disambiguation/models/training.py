@@ -3,7 +3,9 @@
 Why generated scenes: the analytic relations are the specification; the networks learn them from
 the same box input they would get from a detector, so either can be used (and a network can later
 be fine-tuned on human labels). Pairs come from random table scenes seen by a person at a random
-side of the table, with object sizes of 4 to 12 cm.
+side of the table, with object sizes of 4 to 12 cm. The boxes are placed as the runtime places them
+(:mod:`core.workspace`): relative to the table's centre, the person as far from it as they stand by
+default, so the networks see the input distribution they are asked about.
 
     agreement = share of unseen pairs where network and analytic labels agree
       presence:         every relation's yes/no (> 0.5) the same
@@ -31,6 +33,7 @@ from agent.disambiguation.relations import (
     view_boxes,
 )
 from core.atomic_io import atomic_write_bytes
+from core.workspace import DEFAULT_USER_DISTANCE_M, TABLE_CENTRE_M
 
 log = logging.getLogger(__name__)
 
@@ -67,8 +70,9 @@ def generated_pairs(rng: np.random.Generator, n_pairs: int) -> tuple[np.ndarray,
         pts = rng.uniform([0.2, -0.45], [0.75, 0.45], (k, 2))
         objs = [SceneObject(f"o{i}", "o", np.array([*p, 0.0]), float(rng.uniform(0.04, 0.12))) for i, p in enumerate(pts)]
         angle = rng.uniform(-np.pi, np.pi) if rng.random() < 0.3 else rng.normal(0.0, 0.4)
-        user = (0.45 + 0.9 * np.cos(angle), 0.9 * np.sin(angle))
-        boxes = view_boxes(objs, Viewpoint.facing(user, (0.45, 0.0)), table_center_m=(0.45, 0.0))
+        cx, cy = TABLE_CENTRE_M
+        user = (cx + DEFAULT_USER_DISTANCE_M * np.cos(angle), cy + DEFAULT_USER_DISTANCE_M * np.sin(angle))
+        boxes = view_boxes(objs, Viewpoint.facing(user, TABLE_CENTRE_M), table_centre_m=TABLE_CENTRE_M)
         i, j = np.nonzero(~np.eye(k, dtype=bool))
         a_rows.append(boxes[i])
         b_rows.append(boxes[j])

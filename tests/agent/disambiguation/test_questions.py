@@ -47,7 +47,7 @@ def test_table_position_backup_when_no_relation_is_unique() -> None:
     # both bananas left of and behind the only landmark: no pair relation tells them apart
     cands = [obj("banana_1", 0.30, -0.20), obj("banana_2", 0.30, -0.05)]
     others = [obj("bowl", 0.60, 0.25)]
-    descs = QuestionGenerator(table_center_m=(0.45, 0.0)).describe(cands, others, USER)
+    descs = QuestionGenerator(table_centre_m=(0.45, 0.0)).describe(cands, others, USER)
     relations = {d.relation for d in descs["banana_1"]}
     assert relations & {"table_leftmost", "table_left"}
     texts = [d.question_text("banana") for d in descs["banana_1"]]

@@ -82,7 +82,7 @@ def test_informativeness_prefers_clear_nearby_relations() -> None:
 def test_table_backup_left_side_and_closer_to_you() -> None:
     v = Viewpoint.facing((1.2, 0.0), WORKSPACE)
     cands = [obj("banana_1", 0.40, -0.15), obj("banana_2", 0.55, 0.15)]
-    t = table_relations(view_boxes(cands, v, table_center_m=(0.45, 0.0)))
+    t = table_relations(view_boxes(cands, v, table_centre_m=(0.45, 0.0)))
     assert t[0, 0] > 0.5 and t[1, 1] > 0.5  # banana_1 on the person's left half, banana_2 right
     assert t[1, 2] > 0.5 and t[0, 3] > 0.5  # banana_2 closer to the person (larger x)
 

@@ -15,7 +15,7 @@ import numpy as np
 from agent.disambiguation.questions import QuestionGenerator
 from agent.disambiguation.relations import SceneObject, view_boxes
 from agent.users.person_view import PersonView, read_question
-from sim.world import TABLE_CENTRE_M
+from core.workspace import TABLE_CENTRE_M
 
 #: Three sides of the table (the robot stands at the fourth): 5 places on each.
 POSITIONS_M = (
@@ -64,7 +64,7 @@ class Sweep:
 def sweep(scenes: int = SCENES, seed: int = 0, positions: list[tuple[float, float]] = POSITIONS_M) -> Sweep:
     """Judge every question the generator offers (descriptions and the split policy's groups)."""
     rng = np.random.default_rng(seed)
-    gen = QuestionGenerator(table_center_m=TABLE_CENTRE_M)
+    gen = QuestionGenerator(table_centre_m=TABLE_CENTRE_M)
     out = Sweep(scenes=scenes, positions=len(positions), examples=[])
     for _ in range(scenes):
         candidates, others = random_scene(rng)
@@ -118,7 +118,7 @@ def test_the_issue_scene_from_the_side_asks_nothing_true_of_both_apples() -> Non
     apples = [SceneObject("apple_1", "apple", np.array([0.35, -0.22, 0.0])),
               SceneObject("apple_2", "apple", np.array([0.55, -0.22, 0.0]))]
     cup = [SceneObject("cup", "cup", np.array([0.45, 0.0, 0.0]))]
-    descriptions = QuestionGenerator(table_center_m=TABLE_CENTRE_M).describe(apples, cup, user)
+    descriptions = QuestionGenerator(table_centre_m=TABLE_CENTRE_M).describe(apples, cup, user)
     texts = {d.question_text("apple") for ds in descriptions.values() for d in ds}
     assert "Is the apple in front of the cup?" not in texts
     person = PersonView(user, TABLE_CENTRE_M)
@@ -136,7 +136,7 @@ def test_both_apples_left_of_the_cup_is_not_a_question() -> None:
     apples = [SceneObject("apple_1", "apple", np.array([0.33, -0.05, 0.0])),
               SceneObject("apple_2", "apple", np.array([0.33, 0.07, 0.0]))]
     cup = [SceneObject("cup", "cup", np.array([0.45, 0.0, 0.0]))]
-    descriptions = QuestionGenerator(table_center_m=TABLE_CENTRE_M).describe(apples, cup, user)
+    descriptions = QuestionGenerator(table_centre_m=TABLE_CENTRE_M).describe(apples, cup, user)
     texts = {d.question_text("apple") for ds in descriptions.values() for d in ds}
     assert "Is the apple to the left of the cup?" not in texts
 
