@@ -41,6 +41,7 @@ from bt.behaviours.disambiguate import Disambiguate
 from bt.builder import build_tree
 from bt.tree_spec import NodeSpec
 from core.clock import Clock
+from core.conversation import LISTEN_TIMEOUT_S
 from core.robot import Robot
 from vision.camera import Camera
 from vision.detectors import Detector
@@ -99,7 +100,7 @@ class RuntimeSettings:
     tick_hz: float = 0.4
     perception_hz: float = 1.0
     policy: str = "paper"
-    listen_timeout_s: float = 8.0
+    listen_timeout_s: float = LISTEN_TIMEOUT_S
     max_unclear: int = 2
     #: How often the dialogue assumes an answer is wrong (0 trusts every answer, as the paper did).
     answer_error_rate: float = 0.0
@@ -123,11 +124,11 @@ RELATION_KINDS = ("analytic", "learned")
 def make_question_generator(relations: str, table_centre_m: tuple[float, float]) -> QuestionGenerator:
     """The question generator with the relation models ``relations`` names."""
     if relations == "analytic":
-        return QuestionGenerator(table_center_m=table_centre_m)
+        return QuestionGenerator(table_centre_m=table_centre_m)
     if relations == "learned":
         from agent.disambiguation.models import load_informativeness, load_presence
 
-        return QuestionGenerator(load_presence(), load_informativeness(), table_center_m=table_centre_m)
+        return QuestionGenerator(load_presence(), load_informativeness(), table_centre_m=table_centre_m)
     raise ValueError(f"unknown relations {relations!r} (choose from {', '.join(RELATION_KINDS)})")
 
 

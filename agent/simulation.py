@@ -15,11 +15,11 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import Enum
-from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
+from agent.detection import DetectorChoice
 from agent.disambiguation.channel import Transcript, UserChannel
 from agent.report import ObjectEntry, QuestionEntry, RunReport, StepEntry
 from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
@@ -27,24 +27,20 @@ from agent.scenario import ScriptedPerson, parse_events, timed_events
 from bt.behaviours.context import RELEASE_STARTED, EventKind
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, PacedClock, RealtimeClock, SimClock
-from core.errors import BadInputError
+from core.workspace import TABLE_CENTRE_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
 from sim.camera import SimCamera
 from sim.physics import run_physics
 from sim.robot import SimRobot
-from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
+from sim.scene import Scene
 from sim.visibility import ViewSettings
-from sim.world import DEFAULT_ROBOT_VISUAL, TABLE_CENTRE_M, SimWorld
-from vision.detectors import Detector, SegmentationDetector
+from sim.world import DEFAULT_ROBOT_VISUAL, SimWorld
+from vision.detectors import Detector
 from vision.noise import DetectionNoise
 from vision.registry import FrameError, FrameRegistry
 from vision.tracking import absent_frames_for
 
 if TYPE_CHECKING:
     from agent.users.person import TableTruth
-
-#: The detectors a run can use: the simulator's segmentation, or DETR from a local checkpoint.
-DETECTOR_KINDS = ("sim", "detr")
-
 
 class Pace(str, Enum):
     """Which clock a run keeps: one choice, made by the CLI from who answers and whether anyone watches."""
@@ -75,7 +71,8 @@ class RunSettings:
     window_size: tuple[int, int] = (1024, 768)
     camera_size: tuple[int, int] = (320, 240)
     robot_model: str = "yumi"
-    #: "sim" (segmentation from the simulator) or "detr" (a transformers checkpoint on the RGB image)
+    #: One of agent.detection.DETECTOR_KINDS: "sim" (the simulator's segmentation) or "detr" (a
+    #: transformers checkpoint on the RGB image).
     detector: str = "sim"
     detector_checkpoint: str | None = None
     #: Noise on the simulated detector (missed detections, jitter, wrong labels); None: clean.
@@ -95,6 +92,10 @@ class RunSettings:
         """The window shows the robot's fine meshes to the person watching; headless, the coarse ones."""
         return "full" if self.gui else DEFAULT_ROBOT_VISUAL
 
+    @property
+    def detector_choice(self) -> DetectorChoice:
+        return DetectorChoice(self.detector, self.detector_checkpoint, self.detection_noise, self.seed)
+
     def view(self) -> ViewSettings:
         """How this run's camera sees the scene, for the scene check made before it starts (the check's
         pixel threshold is twice the detector's: sim.visibility.MIN_VISIBLE_PIXELS)."""
@@ -110,35 +111,6 @@ class ChannelFactory(Protocol):
                  table: TableTruth | None = None) -> UserChannel: ...
 
 
-def check_detector(settings: RunSettings) -> None:
-    """Refuse a detector choice that cannot work, before anything starts (exit 2)."""
-    if settings.detector not in DETECTOR_KINDS:
-        raise BadInputError(f"unknown --detector {settings.detector!r} (choose from {', '.join(DETECTOR_KINDS)})")
-    if settings.detector == "detr":
-        if settings.detector_checkpoint is None:
-            raise BadInputError("--detector detr needs --detector-checkpoint DIR (a local transformers checkpoint)")
-        if not Path(settings.detector_checkpoint).is_dir():
-            raise BadInputError(f"--detector-checkpoint {settings.detector_checkpoint}: no such folder")
-
-
-def make_detector(settings: RunSettings) -> Detector:
-    """The detector the settings name (``--detector``); a DETR checkpoint loads from disk only."""
-    check_detector(settings)
-    if settings.detector == "sim":
-        return SegmentationDetector(noise=settings.detection_noise, rng=np.random.default_rng(settings.seed + 1))
-    if settings.detector == "detr":
-        assert settings.detector_checkpoint is not None  # check_detector
-        from vision.detr import DetrDetector
-
-        detector: Detector = DetrDetector(settings.detector_checkpoint)
-        if settings.detection_noise is not None and settings.detection_noise.enabled:
-            from vision.noise import NoisyDetector
-
-            detector = NoisyDetector(detector, settings.detection_noise, np.random.default_rng(settings.seed + 1))
-        return detector
-    raise AssertionError(settings.detector)  # check_detector refused it
-
-
 class SimulatedRun:
     """One run of a tree in a simulated scene: builds the world, runs, reports from ground truth."""
 
@@ -151,7 +123,7 @@ class SimulatedRun:
         self.scene = scene
         self.settings = settings
         self.channel_factory = channel_factory
-        self.detector = detector if detector is not None else make_detector(settings)
+        self.detector = detector if detector is not None else settings.detector_choice.make()
         self.clock: Clock = settings.pace.clock()
         # A noisy detector needs more missed frames before an object counts as taken away.
         miss_p = settings.detection_noise.miss_p if settings.detection_noise is not None else 0.0

@@ -14,5 +14,7 @@ which allows only a whitelist (a new dependency fails there first).
 ``safe_yaml``       YAML without aliases, duplicate keys or deep nesting
 ``validation``      value checks, one-line schema errors, JSON Schema tidy-up (stdlib only)
 ``errors``          the error root, and the one table that maps errors to exit statuses
+``workspace``       the table, where objects may stand and where the person stands (metres)
+``conversation``    how long the person is given to start an answer
 ==================  ==========================================================================
 """

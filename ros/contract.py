@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError
 from core.inputs import excerpt
 from core.pose import Pose
@@ -278,7 +279,7 @@ class QuestionMessage:
     text: str
     category: str
     candidates: tuple[str, ...] = ()
-    listen_timeout_s: float = 8.0
+    listen_timeout_s: float = LISTEN_TIMEOUT_S
 
     def to_json(self) -> str:
         return json.dumps({**asdict(self), "candidates": list(self.candidates)})
@@ -290,7 +291,7 @@ class QuestionMessage:
         candidates = []
         for k, name in enumerate(f.items("candidates", MAX_CANDIDATES, [])):
             candidates.append(_Fields({"name": name}, f"question: candidates[{k}]").text("name", MAX_NAME_CHARS))
-        timeout_s = f.number("listen_timeout_s", 0.0, MAX_LISTEN_TIMEOUT_S, 8.0)
+        timeout_s = f.number("listen_timeout_s", 0.0, MAX_LISTEN_TIMEOUT_S, LISTEN_TIMEOUT_S)
         if timeout_s <= 0:
             raise ContractError("question: listen_timeout_s: expected a positive number of seconds")
         return QuestionMessage(question_id, f.text("text", MAX_TEXT_CHARS, nonempty=True),

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from core.clock import Clock
+from core.conversation import LISTEN_TIMEOUT_S
 from speech.recognizers.base import END_SILENCE_S, Recognition, SpeechToText
 from speech.wav import SAMPLE_RATE_HZ
 
@@ -53,7 +54,7 @@ class EnergyVad:
 
 
 async def listen(source, stt: SpeechToText, expected_phrases: Sequence[str], clock: Clock,  # noqa: ANN001
-                 listen_timeout_s: float = 8.0, end_silence_s: float = END_SILENCE_S, max_speech_s: float = 10.0,
+                 listen_timeout_s: float = LISTEN_TIMEOUT_S, end_silence_s: float = END_SILENCE_S, max_speech_s: float = 10.0,
                  vad: EnergyVad | None = None, ready: asyncio.Event | None = None) -> Listened:
     """Listen for one utterance from ``source`` and decode it against ``expected_phrases``.
 

@@ -14,7 +14,7 @@ timeouts (seconds)     finite, in (0, 3600]; a run's ``--duration`` in (0, 86400
 sensor rates (hertz)   finite, in (0, 100] (``ros sim --camera-hz``)
 ``--seed``             an integer in [0, 2**32)
 probabilities          finite, in [0, 1) (``--user-noise``: [0, 0.5))
-counts                 integers >= 1 with a per-option ceiling
+counts                 integers >= 1 with a per-option ceiling (``ros sim --camera-frames``: >= 0)
 ``--eps`` (metres)     finite, in (0, 1]
 ``--rate`` (wpm)       integers in [40, 600]
 ``--window-size``      ``WIDTHxHEIGHT``, each in [160, 4096] pixels
@@ -109,9 +109,9 @@ def probability_below(limit: float) -> Callable[[str], float]:
     return _in_range(_float, "a probability", 0.0, limit, name="probability", open_high=True)
 
 
-def count(maximum: int) -> Callable[[str], int]:
-    """An integer in [1, maximum]."""
-    return _in_range(_int, "a count", 1, maximum, name="count")
+def count(maximum: int, minimum: int = 1) -> Callable[[str], int]:
+    """An integer in [minimum, maximum] (by default at least 1)."""
+    return _in_range(_int, "a count", minimum, maximum, name="count")
 
 
 MIN_WINDOW_PX, MAX_WINDOW_PX = 160, 4096

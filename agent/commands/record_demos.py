@@ -23,6 +23,7 @@ from core.demonstrations import DemonstrationSet
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_dir, check_outputs_apart
 from core.robot import SkillError
+from sim.robot_model import ROBOT_MODELS
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet; load it only when recording starts
     from sim.demonstrator import DemonstrationTask
@@ -50,7 +51,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--step", action="append", metavar="OBJECT:TARGET[:drop|place]",
                         help="one step of a task of several, done in this order in every demonstration (repeat it: "
                              "--step banana:bowl --step apple:cup); instead of --object, --target and --action")
-    parser.add_argument("--robot-model", choices=("yumi", "primitive"),
+    parser.add_argument("--robot-model", choices=ROBOT_MODELS,
                         help="robot model (same kinematics; default: primitive, fast; yumi with --gui)")
     parser.add_argument("--gui", action="store_true",
                         help="teach it yourself in PyBullet's window: drag the magenta handle, up/down arrows for "

@@ -18,10 +18,17 @@ import sys
 from typing import Any
 
 from agent.commands import options
+from agent.detection import DETECTOR_KINDS
+from agent.disambiguation.policies import POLICIES
+from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
+from sim.robot_model import ROBOT_MODELS
+from speech.recognizers.factory import ENGINES
 
 ROLES = ("sim", "agent", "voice", "keygen")
+#: The most camera frames ``ros sim --camera-frames`` may allow before the camera stops.
+MAX_CAMERA_FRAMES = 1_000_000
 AGENT_USERS = ("sim", "text", "ros")
 
 
@@ -59,10 +66,6 @@ def handle_sim(args: argparse.Namespace) -> int:
     key = _key(args)
 
     scene = _load_scene(args.scene)
-    if args.camera_frames is not None and args.camera_frames < 0:
-        raise BadInputError(f"--camera-frames must be at least 0, got {args.camera_frames}")
-    if args.camera_hz <= 0:
-        raise BadInputError(f"--camera-hz must be positive, got {args.camera_hz}")
     settings = SimNodeSettings(realtime=args.realtime, robot_model=args.robot_model, seed=args.seed,
                                slip_probability=args.slip_probability, camera_frames=args.camera_frames,
                                camera_hz=args.camera_hz)
@@ -151,8 +154,7 @@ def handle_agent(args: argparse.Namespace) -> int:
         task_steps,
     )
     from bt.tree_spec import load_tree
-    from sim.scene import DEFAULT_USER_POSITION_M
-    from sim.world import TABLE_CENTRE_M
+    from core.workspace import DEFAULT_USER_POSITION_M, TABLE_CENTRE_M
 
     tree = load_tree(args.tree)
     scene = _load_scene(args.scene) if args.scene else None
@@ -162,9 +164,6 @@ def handle_agent(args: argparse.Namespace) -> int:
         check_tree_fits_scene(tree, scene)
         if args.user == "sim":
             check_intended_marks(scene)
-    for name in ("tick_hz", "listen_timeout", "connect_timeout", "link_timeout", "skill_timeout"):
-        if getattr(args, name) <= 0:
-            raise BadInputError(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
@@ -173,10 +172,10 @@ def handle_agent(args: argparse.Namespace) -> int:
         table_centre_m=TABLE_CENTRE_M,
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout, skill_timeout_s=args.skill_timeout,
         expect_segmentation=args.detector == "sim")
-    from agent.simulation import RunSettings, make_detector
+    from agent.detection import DetectorChoice
 
-    detector = make_detector(RunSettings(detector=args.detector, detector_checkpoint=args.detector_checkpoint,
-                                         seed=args.seed))
+    detector = DetectorChoice(args.detector, args.detector_checkpoint, seed=args.seed).make()
+
     async def agent() -> Any:
         interrupt = asyncio.Event()
         _stop_on_signals(interrupt)
@@ -236,8 +235,6 @@ def handle_voice(args: argparse.Namespace) -> int:
     from agent.users.voice import ChannelSetupError, SpeechSettings
     from speech.errors import SpeechError
 
-    if args.listen_timeout <= 0:
-        raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
     speech = SpeechSettings(engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout,
                             answers_file=args.answers)
     settings = VoiceNodeSettings(key=key, kind="answers" if args.answers else args.input, speech=speech)
@@ -289,11 +286,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--scene", required=True, help="scene YAML (objects, user position)")
     sim.add_argument("--realtime", action="store_true", help="pace to the wall clock (no /clock is published)")
     sim.add_argument("--report", metavar="FILE", help="on exit, write every object's start and end (JSON)")
-    sim.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi")
+    sim.add_argument("--robot-model", choices=ROBOT_MODELS, default="yumi")
     sim.add_argument("--seed", type=options.seed, default=0)
     sim.add_argument("--slip-probability", type=options.probability_below(1.0), default=0.0, metavar="P")
     sim.add_argument("--camera-hz", type=options.rate_hz, default=2.0, help="camera frames per second of the node's clock")
-    sim.add_argument("--camera-frames", type=int, metavar="N",
+    sim.add_argument("--camera-frames", type=options.count(MAX_CAMERA_FRAMES, minimum=0), metavar="N",
                      help="fault injection: the camera stops after N frames to a subscriber")
     sim.add_argument("--duration", type=options.duration_s, metavar="S", help="end after S wall seconds (default: on a signal)")
     _add_key_option(sim)
@@ -304,16 +301,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     agent.add_argument("--user", choices=AGENT_USERS, default="ros",
                        help="sim: a simulated person (needs --scene); text: the keyboard; ros: the dialogue topics")
     agent.add_argument("--scene", help="the scene file the simulated person reads the meant objects from")
-    agent.add_argument("--policy", choices=("paper", "split"), default="paper")
+    agent.add_argument("--policy", choices=tuple(POLICIES), default="paper")
     agent.add_argument("--seed", type=options.seed, default=0)
     agent.add_argument("--tick-hz", type=options.tick_hz, default=0.4)
-    agent.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    agent.add_argument("--listen-timeout", type=options.seconds, default=LISTEN_TIMEOUT_S, metavar="S")
     options.add_dialogue_options(agent)
     agent.add_argument("--connect-timeout", type=options.seconds, default=60.0, metavar="S",
                        help="wall seconds to wait for the robot node")
     agent.add_argument("--link-timeout", type=options.seconds, default=5.0, metavar="S",
                        help="wall seconds of silence after which the robot node is taken for gone")
-    agent.add_argument("--detector", choices=("sim", "detr"), default="sim",
+    agent.add_argument("--detector", choices=DETECTOR_KINDS, default="sim",
                        help="sim: the segmentation topic (a simulator's); detr: a DETR checkpoint on the colour image")
     agent.add_argument("--detector-checkpoint", metavar="DIR", help="local transformers checkpoint for --detector detr")
     agent.add_argument("--report", metavar="FILE", help="write the run report (JSON)")
@@ -328,9 +325,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     voice.add_argument("--input", choices=("voice", "text"), default="voice",
                        help="voice: microphone and speaker; text: the keyboard")
     voice.add_argument("--answers", metavar="FILE", help="replay answers (one per line, text or WAV paths)")
-    voice.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto")
+    voice.add_argument("--engine", choices=ENGINES, default="auto")
     voice.add_argument("--vosk-model", metavar="DIR")
-    voice.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    voice.add_argument("--listen-timeout", type=options.seconds, default=LISTEN_TIMEOUT_S, metavar="S")
     _add_key_option(voice)
     voice.set_defaults(handler=handle)
 

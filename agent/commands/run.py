@@ -7,11 +7,16 @@ import sys
 from typing import TYPE_CHECKING, TextIO
 
 from agent.commands import options
+from agent.detection import DETECTOR_KINDS
+from agent.disambiguation.policies import POLICIES
+from agent.users import USER_KINDS, UserSettings, channel_factory
+from bt.tree_spec import NodeSpec, load_tree
+from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file, check_outputs_apart
 from core.robot import SLIP_PHASES
-from agent.users import USER_KINDS, UserSettings, channel_factory
-from bt.tree_spec import NodeSpec, load_tree
+from sim.robot_model import ROBOT_MODELS
+from speech.recognizers.factory import ENGINES
 
 if TYPE_CHECKING:  # the simulator pulls in PyBullet, the report pydantic; load them only when a run starts
     from agent.report import RunReport
@@ -28,7 +33,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="who answers: simulated (text), a simulated person with their own view and words "
                              "(person), simulated through TTS+STT, keyboard, microphone")
     parser.add_argument("--answers", metavar="FILE", help="replay answers: one per line, text or a WAV path")
-    parser.add_argument("--policy", choices=("paper", "split"), default="paper",
+    parser.add_argument("--policy", choices=tuple(POLICIES), default="paper",
                         help="paper: one candidate per question; split: questions about groups")
     parser.add_argument("--seed", type=options.seed, default=0, help="random seed (simulated user, world)")
     parser.add_argument("--tick-hz", type=options.tick_hz, default=0.4, help="tree ticks per second (paper: 0.4)")
@@ -37,16 +42,16 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--window-size", type=options.window_size, default=(1024, 768), metavar="WxH",
                         help="the window's size in pixels with --gui (default 1024x768; smaller draws faster "
                              "with software OpenGL)")
-    parser.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi",
+    parser.add_argument("--robot-model", choices=ROBOT_MODELS, default="yumi",
                         help="YuMi meshes, or primitive shapes with the same kinematics (faster)")
-    parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
+    parser.add_argument("--engine", choices=ENGINES, default="auto",
                         help="speech recogniser for sim-voice, voice and WAV answers")
     parser.add_argument("--vosk-model", metavar="DIR", help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, ~/.cache/vosk)")
-    parser.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S", help="seconds to wait for an answer")
+    parser.add_argument("--listen-timeout", type=options.seconds, default=LISTEN_TIMEOUT_S, metavar="S", help="seconds to wait for an answer")
     parser.add_argument("--max-attempts", type=options.count(MAX_ATTEMPTS), default=3, metavar="N",
                         help="times each action (pick, drop, place, open gripper) may run its skill; when its goal "
                              "still does not hold after that, the run stops and says so, exit 1 (default 3)")
-    parser.add_argument("--detector", choices=("sim", "detr"), default="sim",
+    parser.add_argument("--detector", choices=DETECTOR_KINDS, default="sim",
                         help="sim: the simulator's segmentation; detr: a DETR checkpoint on the camera image")
     parser.add_argument("--detector-checkpoint", metavar="DIR",
                         help="local transformers object-detection checkpoint for --detector detr (nothing is downloaded)")
@@ -98,7 +103,7 @@ def check_run_inputs(args: argparse.Namespace) -> None:
 def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
     """Frozen settings from the parsed options (ranges already checked by :mod:`agent.commands.options`)."""
     from agent.runtime import RuntimeSettings
-    from agent.simulation import Pace, RunSettings, check_detector
+    from agent.simulation import Pace, RunSettings
     from vision.noise import DetectionNoise
 
     if args.gui:
@@ -125,7 +130,7 @@ def settings_from(args: argparse.Namespace) -> tuple[RunSettings, UserSettings]:
                       seed=args.seed, detector=args.detector, detector_checkpoint=args.detector_checkpoint,
                       detection_noise=DetectionNoise.typical() if args.detection_noise else None,
                       slip_probability=args.slip_probability, slip_once_in=args.slip_once_in)
-    check_detector(run)
+    run.detector_choice.check()
     if args.user == "voice" and not args.answers:  # before any work: a person needs a microphone and a speaker
         from speech.audio import require_audio_devices
 

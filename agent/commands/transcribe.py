@@ -20,6 +20,8 @@ import asyncio
 import json
 import os
 
+from speech.recognizers.factory import ENGINES
+
 #: The longest file transcribed (seconds): a file is decoded whole, and ten minutes of 16 kHz audio
 #: already take a recogniser minutes.
 MAX_TRANSCRIBE_S = 600.0
@@ -28,7 +30,7 @@ MAX_TRANSCRIBE_S = 600.0
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("transcribe", help="recognise spoken answers in WAV files")
     parser.add_argument("wavs", metavar="WAV", nargs="+")
-    parser.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto",
+    parser.add_argument("--engine", choices=ENGINES, default="auto",
                         help="auto: vosk when its model is found, else pocketsphinx")
     parser.add_argument("--vosk-model", metavar="DIR", default=None,
                         help="vosk model folder (else $CLARIFY_BT_VOSK_MODEL, else ~/.cache/vosk/)")

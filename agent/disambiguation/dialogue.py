@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 from agent.disambiguation.channel import ChannelClosedError, Heard, Question, Transcript, UserChannel
 from core.clock import Clock
+from core.conversation import LISTEN_TIMEOUT_S
 from agent.disambiguation.evidence import Evidence, Outcome, weigh
 from agent.disambiguation.intents import understand
 from agent.disambiguation.policies import DialogueState, Policy, make_policy, order_by_informativeness
@@ -130,7 +131,7 @@ class DialogueManager:
         *,
         policy: str = "paper",
         generator: QuestionGenerator | None = None,
-        listen_timeout_s: float = 8.0,
+        listen_timeout_s: float = LISTEN_TIMEOUT_S,
         max_unclear: int = 2,
         transcript: Transcript | None = None,
         answer_error_rate: float = 0.0,

@@ -22,6 +22,7 @@ import numpy as np
 
 from agent.disambiguation.channel import UserChannel
 from core.clock import Clock
+from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError
 
 if TYPE_CHECKING:  # speech loads only for the channels that speak
@@ -72,7 +73,7 @@ class UserSettings:
     vosk_model: str | None = None
     voice: str | None = None
     rate_wpm: int | None = None
-    listen_timeout_s: float = 8.0
+    listen_timeout_s: float = LISTEN_TIMEOUT_S
     save_audio: str | None = None  #: sim-voice: the whole conversation as one WAV
     #: person: the folder of the answer corpus (``*.yaml``); None: the repository's data/answers/corpus
     answer_corpus: str | None = None

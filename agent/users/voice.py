@@ -35,6 +35,7 @@ from agent.disambiguation.channel import (
     UserChannel,
 )
 from core.clock import Clock
+from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError
 from speech.conversation import ConversationRecording
 from speech.errors import AudioFileError
@@ -58,7 +59,7 @@ class SpeechSettings:
     vosk_model: str | None = None  #: folder of a vosk model; None: $CLARIFY_BT_VOSK_MODEL, then the cache
     voice: str | None = None  #: espeak-ng voice of the robot (None: gmw/en-us)
     rate: int | None = None  #: robot's speech rate, words per minute
-    listen_timeout_s: float = 8.0  #: how long to wait for the person to start answering
+    listen_timeout_s: float = LISTEN_TIMEOUT_S  #: how long to wait for the person to start answering
     user_voice: str = "en-us+f3"  #: voice of the simulated user in sim-voice runs (en-gb's "no" is often lost by pocketsphinx)
     answers_file: str | None = None  #: ``--answers FILE`` for the "answers" kind
     save_audio: str | None = None  #: write the whole conversation here as one WAV (sim-voice)
