@@ -18,6 +18,7 @@ import numpy as np
 
 from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError
+from core.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
 from core.inputs import excerpt
 from core.pose import Pose
 from core.validation import flag, real_number
@@ -56,8 +57,25 @@ SKILLS = ("open_gripper", "close_gripper", "pick", "place", "drop")
 #: ``SkillResult.status`` values, after action_msgs/GoalStatus.
 SUCCEEDED, ABORTED, CANCELED, REJECTED = "succeeded", "aborted", "canceled", "rejected"
 STATUSES = (SUCCEEDED, ABORTED, CANCELED, REJECTED)
-#: ``SkillResult.error`` kinds, one per core.robot error.
-ERROR_KINDS = ("unreachable", "grasp_missed", "slipped", "skill", "busy", "invalid")
+#: ``SkillResult.error`` kinds for the core.robot errors: the robot node sends the kind of the error its
+#: skill raised (:func:`error_kind`), the agent raises the error of the kind it hears (:func:`skill_error`).
+SKILL_ERRORS: dict[str, type[SkillError]] = {"unreachable": UnreachableError, "grasp_missed": GraspMissedError,
+                                             "slipped": ObjectSlippedError, "skill": SkillError}
+#: Every ``SkillResult.error`` kind: those above, and a goal refused because another runs or it is malformed.
+ERROR_KINDS = (*SKILL_ERRORS, "busy", "invalid")
+
+
+def error_kind(error: BaseException) -> str:
+    """The ``SkillResult.error`` kind of a skill's error (``skill`` for any other)."""
+    for kind, error_type in SKILL_ERRORS.items():
+        if error_type is not SkillError and isinstance(error, error_type):
+            return kind
+    return "skill"
+
+
+def skill_error(kind: str | None, reason: str) -> SkillError:
+    """The core.robot error a ``SkillResult.error`` kind stands for (``SkillError`` for the others)."""
+    return SKILL_ERRORS.get(kind or "", SkillError)(reason)
 
 
 #: Caps on every string (characters): ids, short names, one human line, a sentence to say.

@@ -34,12 +34,7 @@ from typing import Any
 import numpy as np
 
 from core.clock import Clock, RealtimeClock, SimClock
-from core.robot import (
-    GraspMissedError,
-    ObjectSlippedError,
-    SkillError,
-    UnreachableError,
-)
+from core.robot import SkillError
 from ros import contract as c
 from ros.auth import Authenticator
 from ros.bridge import RosBridge
@@ -76,16 +71,6 @@ class SimNodeResult:
     end: dict[int, np.ndarray]
     sim_time_s: float
     goals: int
-
-
-def _error_kind(error: BaseException) -> str:
-    if isinstance(error, UnreachableError):
-        return "unreachable"
-    if isinstance(error, GraspMissedError):
-        return "grasp_missed"
-    if isinstance(error, ObjectSlippedError):
-        return "slipped"
-    return "skill"
 
 
 def _readable_goal_id(text: str) -> str | None:
@@ -301,7 +286,7 @@ class SimNode:
         except asyncio.CancelledError:
             status, reason = c.CANCELED, "canceled on request"
         except SkillError as exc:
-            status, error, reason = c.ABORTED, _error_kind(exc), str(exc)
+            status, error, reason = c.ABORTED, c.error_kind(exc), str(exc)
         except Exception as exc:  # noqa: BLE001 - a goal's failure is its result, never the node's end
             log.error("skill %s crashed: %s: %s", goal.skill, exc.__class__.__name__, exc)
             status, error, reason = c.ABORTED, "skill", f"{exc.__class__.__name__}: {exc}"[: c.MAX_REASON_CHARS]

@@ -32,19 +32,11 @@ import uuid
 
 from core.clock import Clock
 from core.pose import Pose
-from core.robot import (
-    GraspMissedError,
-    ObjectSlippedError,
-    SkillError,
-    UnreachableError,
-)
+from core.robot import SkillError
 from ros import contract as c
 from ros.bridge import RosBridge
 
 log = logging.getLogger(__name__)
-
-_ERRORS: dict[str, type[SkillError]] = {"unreachable": UnreachableError, "grasp_missed": GraspMissedError,
-                                         "slipped": ObjectSlippedError}
 
 
 class RobotLinkLostError(SkillError):
@@ -230,7 +222,7 @@ class RosRobot:
         if self._failures >= self.max_failures:
             self._lose(f"{self._failures} skills failed in a row without progress (last: {skill}: {reason}); "
                        "stopped, no further motion requested")
-        raise _ERRORS.get(result.error or "", SkillError)(reason)
+        raise c.skill_error(result.error, reason)
 
     def _cancel(self, goal_id: str) -> None:
         self._pending.pop(goal_id, None)

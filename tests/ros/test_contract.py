@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from core.pose import Pose
+from core.robot import GraspMissedError, ObjectSlippedError, SkillError, UnreachableError
 from ros import contract as c
 
 
@@ -107,3 +108,18 @@ def test_the_robot_clock_round_trips_and_refuses_a_time_that_is_no_time():
     for bad in ('{"stamp_s": -1}', '{"stamp_s": 1e300}', '{"stamp_s": "now"}', "{}"):
         with pytest.raises(c.ContractError, match="robot clock"):
             c.RobotClock.from_json(bad)
+
+
+@pytest.mark.parametrize("error", [UnreachableError("too far"), GraspMissedError("closed on nothing"),
+                                   ObjectSlippedError("fell"), SkillError("other")])
+def test_a_skill_error_crosses_the_link_as_the_same_error_type(error):
+    kind = c.error_kind(error)
+    assert kind in c.ERROR_KINDS
+    back = c.skill_error(kind, str(error))
+    assert type(back) is type(error) and str(back) == str(error)
+
+
+def test_an_error_of_no_skill_kind_is_a_plain_skill_error_both_ways():
+    assert c.error_kind(RuntimeError("crash")) == "skill"
+    assert type(c.skill_error("busy", "another goal runs")) is SkillError
+    assert type(c.skill_error(None, "aborted")) is SkillError
