@@ -1,9 +1,8 @@
 """The simulator as one world for the runtime: the composition root of ``run`` and ``demo``.
 
 Why apart from :mod:`agent.runtime`: the runtime is given its world and knows nothing of PyBullet.
-This module builds the simulated one — :class:`~sim.world.SimWorld` with its physics task, the
-:class:`~sim.robot.SimRobot`, the :class:`~sim.camera.SimCamera` and a detector of the caller's
-choice — and adds what only a simulator can: the simulated person's oracle (which registry name
+This module builds the simulated one — the simulated robot (:class:`~sim.rig.SimRig`: the world
+with its physics task, the robot and the camera) and a detector of the caller's choice — and adds what only a simulator can: the simulated person's oracle (which registry name
 stands for the object the scene marks ``intended``), scripted events (a person takes an object
 away), and a report whose ``objects`` come from ground truth.
 """
@@ -28,9 +27,7 @@ from bt.behaviours.context import RELEASE_STARTED, EventKind
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, PacedClock, RealtimeClock, SimClock
 from core.workspace import TABLE_CENTRE_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
-from sim.camera import SimCamera
-from sim.physics import run_physics
-from sim.robot import SimRobot
+from sim.rig import RigSettings, SimRig
 from sim.scene import Scene
 from sim.visibility import ViewSettings
 from sim.world import DEFAULT_ROBOT_VISUAL, SimWorld
@@ -96,6 +93,11 @@ class RunSettings:
     def detector_choice(self) -> DetectorChoice:
         return DetectorChoice(self.detector, self.detector_checkpoint, self.detection_noise, self.seed)
 
+    def rig(self) -> RigSettings:
+        """How this run's simulated robot is built."""
+        return RigSettings(robot_model=self.robot_model, camera_size=self.camera_size, seed=self.seed,
+                           slip_probability=self.slip_probability, robot_visual=self.robot_visual)
+
     def view(self) -> ViewSettings:
         """How this run's camera sees the scene, for the scene check made before it starts (the check's
         pixel threshold is twice the detector's: sim.visibility.MIN_VISIBLE_PIXELS)."""
@@ -159,36 +161,32 @@ class SimulatedRun:
 
     # -- the run --------------------------------------------------------------------------------
 
-    async def _open_world(self) -> SimWorld:
+    async def _open_rig(self) -> SimRig:
         world_type: type[SimWorld] = SimWorld
         if self.settings.gui:  # PyBullet's window
             from sim.gui import GuiSimWorld
 
             world_type = GuiSimWorld.sized(self.settings.window_size)
-        return await world_type.open(self.scene, robot_model=self.settings.robot_model,
-                                     camera_size=self.settings.camera_size, seed=self.settings.seed,
-                                     slip_probability=self.settings.slip_probability,
-                                     robot_visual=self.settings.robot_visual)
+        return await SimRig.open(self.scene, self.clock, self.settings.rig(), world_type)
 
     async def run(self) -> RunReport:
         wall_start = time.perf_counter()
-        self.world = world = await self._open_world()
+        rig = await self._open_rig()
+        self.world = world = rig.world
         try:
             start = self._object_positions(world)
             channel = self.channel_factory(self.is_intended, self.clock, GroundTruthTable(self))
             if any(e.at_s is None for e in self.events):
                 channel = ScriptedPerson(channel, self.events, self._take_away, self.clock)
-            background = [lambda stop: run_physics(world, self.clock, stop)]
+            background = [rig.physics]
             if any(e.at_s is not None for e in self.events):
                 background.append(lambda stop: timed_events(self.events, self._take_away, self.clock, stop))
             try:
-                camera = SimCamera(world, self.clock, size=self.settings.camera_size)
-                robot = SimRobot(world, self.clock)
                 if self.settings.slip_once_in is not None:
-                    robot.force_slip(self.settings.slip_once_in)
+                    rig.robot.force_slip(self.settings.slip_once_in)
                 sim_world = World(
-                    robot=robot,
-                    perception=CameraPerception(camera, self.detector),
+                    robot=rig.robot,
+                    perception=CameraPerception(rig.camera, self.detector),
                     clock=self.clock,
                     channel=channel,
                     user_position_m=self.scene.user_position_m,
@@ -202,7 +200,7 @@ class SimulatedRun:
                 await channel.close()
             end = self._object_positions(world)
         finally:
-            await asyncio.to_thread(world.close)
+            await rig.close()
         return self._report(outcome, start, end, time.perf_counter() - wall_start)
 
     # -- report ---------------------------------------------------------------------------------

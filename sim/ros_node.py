@@ -2,8 +2,9 @@
 
 Why: with this node the agent acts on the simulator through the same topics it would use on a real
 YuMi (docs/ros2.md): whatever replaces this node — a robot driver, a camera driver — needs to offer
-the same topics and nothing else. It composes the simulated world as :mod:`agent.simulation` does
-(SimWorld, its physics task, SimRobot, SimCamera) and adds, on its own Clock:
+the same topics and nothing else. It opens the simulated robot as ``run`` and ``demo`` do
+(:class:`sim.rig.SimRig`: the world, its physics task, the robot and the camera) and adds, on its
+own Clock:
 
 * ``/clock`` after every physics chunk when it runs in simulated time (SimClock: as fast as the
   CPU allows; the agent's clock follows it) — none with ``--realtime``;
@@ -39,7 +40,7 @@ from ros import contract as c
 from ros.auth import Authenticator
 from ros.bridge import RosBridge
 from sim.camera import SimCamera
-from sim.physics import run_physics
+from sim.rig import RigSettings, SimRig
 from sim.robot import SimRobot
 from sim.scene import Scene
 from sim.world import SimWorld
@@ -299,16 +300,16 @@ class SimNode:
     async def run(self, stop: asyncio.Event) -> SimNodeResult:
         """Open the world, publish and serve until ``stop``; the start and end of every object."""
         s = self.settings
-        self.world = world = await SimWorld.open(self.scene, robot_model=s.robot_model, camera_size=s.camera_size,
-                                                 seed=s.seed, slip_probability=s.slip_probability)
+        rig = await SimRig.open(self.scene, self.clock, RigSettings(robot_model=s.robot_model, camera_size=s.camera_size,
+                                                                    seed=s.seed, slip_probability=s.slip_probability))
+        self.world, self.robot = rig.world, rig.robot
         try:
             start = await self._positions()
-            self.robot = SimRobot(world, self.clock)
-            camera = SimCamera(world, self.clock, size=s.camera_size)
+            camera = rig.camera
             self._bridge = RosBridge(s.node_name, asyncio.get_running_loop(), self._auth)
             self._open_topics()
             inner = asyncio.Event()
-            tasks = [self.clock.create_task(run_physics(world, self.clock, inner), name="sim"),
+            tasks = [self.clock.create_task(rig.physics(inner), name="sim"),
                      self.clock.create_task(self._camera_loop(camera, inner), name="camera")]
             if not s.realtime:
                 tasks.append(self.clock.create_task(self._clock_loop(inner), name="clock"))
@@ -335,4 +336,4 @@ class SimNode:
         finally:
             if self._bridge is not None:
                 self._bridge.close()
-            await asyncio.to_thread(world.close)
+            await rig.close()
