@@ -2,9 +2,10 @@
 
 Why apart from :mod:`agent.runtime`: the runtime is given its world and knows nothing of PyBullet.
 This module builds the simulated one — the simulated robot (:class:`~sim.rig.SimRig`: the world
-with its physics task, the robot and the camera) and a detector of the caller's choice — and adds what only a simulator can: the simulated person's oracle (which registry name
-stands for the object the scene marks ``intended``), scripted events (a person takes an object
-away), and a report whose ``objects`` come from ground truth.
+with its physics task, the robot and the camera) and a detector of the caller's choice — and adds
+what only a simulator can: ground truth for the simulated person's oracle
+(:mod:`agent.users.oracle`) and eyes, scripted events (a person takes an object away), and a
+report whose ``objects`` come from ground truth (:mod:`agent.report`).
 """
 
 from __future__ import annotations
@@ -20,10 +21,10 @@ import numpy as np
 
 from agent.detection import DetectorChoice
 from agent.disambiguation.channel import Transcript, UserChannel
-from agent.report import ObjectEntry, QuestionEntry, RunReport, StepEntry
+from agent.report import RunReport, report_in_scene
 from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
 from agent.scenario import ScriptedPerson, parse_events, timed_events
-from bt.behaviours.context import RELEASE_STARTED, EventKind
+from agent.users.oracle import SAME_OBJECT_RADIUS_M, is_intended_in
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, PacedClock, RealtimeClock, SimClock
 from core.workspace import TABLE_CENTRE_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
@@ -116,9 +117,6 @@ class ChannelFactory(Protocol):
 class SimulatedRun:
     """One run of a tree in a simulated scene: builds the world, runs, reports from ground truth."""
 
-    #: How far a registry instance may be from a scene object to stand for it (the sim user's oracle).
-    SAME_OBJECT_RADIUS_M = 0.10
-
     def __init__(self, tree: NodeSpec, scene: Scene, settings: RunSettings, channel_factory: ChannelFactory,
                  detector: Detector | None = None) -> None:
         self.tree_spec = tree
@@ -142,16 +140,10 @@ class SimulatedRun:
         poses = world.object_poses()
         return {i: poses[o.id].position.copy() for i, o in enumerate(self.scene.objects)}
 
-    def _scene_index_at(self, position: np.ndarray, poses: dict[int, np.ndarray],
-                        category: str | None = None) -> int | None:
-        """The scene object (index) nearest to a base-frame position."""
-        return scene_index_at(self.scene, position, poses, category)
-
     def is_intended(self, instance_name: str) -> bool:
         """Does the registry instance ``instance_name`` stand for the scene object marked ``intended``?"""
         assert self.world is not None
-        return is_intended_in(self.scene, self.registry, self._object_positions(self.world), instance_name,
-                              self.SAME_OBJECT_RADIUS_M)
+        return is_intended_in(self.scene, self.registry, self._object_positions(self.world), instance_name)
 
     async def _take_away(self, index: int) -> None:
         assert self.world is not None
@@ -205,20 +197,9 @@ class SimulatedRun:
 
     # -- report ---------------------------------------------------------------------------------
 
-    def _label(self, index: int | None) -> str | None:
-        return scene_object_label(self.scene, index)
-
     def _report(self, outcome: RunOutcome, start: dict[int, np.ndarray], end: dict[int, np.ndarray],
                 wall_s: float) -> RunReport:
-        picked, placed_in = picked_and_placed(self.scene, outcome, start)
-        return report_from_outcome(
-            outcome, wall_s,
-            picked=self._label(picked),
-            placed_in=self._label(placed_in),
-            steps=task_steps(self.scene, outcome, start),
-            objects=[ObjectEntry(o.category, [round(float(v), 4) for v in start[i]],
-                                 [round(float(v), 4) for v in end[i]]) for i, o in enumerate(self.scene.objects)],
-        )
+        return report_in_scene(outcome, wall_s, self.scene, start, end)
 
 
 class GroundTruthTable:
@@ -240,8 +221,8 @@ class GroundTruthTable:
         except FrameError:
             return None
         positions = self._on_table()
-        index = scene_index_at(self.run.scene, obj.position, positions, obj.category)
-        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > self.run.SAME_OBJECT_RADIUS_M:
+        index = self.run.scene.index_at(obj.position, positions, obj.category)
+        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > SAME_OBJECT_RADIUS_M:
             return None
         return float(positions[index][0]), float(positions[index][1])
 
@@ -250,125 +231,6 @@ class GroundTruthTable:
         for i, p in self._on_table().items():
             by_category.setdefault(self.run.scene.objects[i].category, []).append(p)
         return {c: (float(ps[0][0]), float(ps[0][1])) for c, ps in by_category.items() if len(ps) == 1}
-
-
-def scene_index_at(scene: Scene, position: np.ndarray, poses: dict[int, np.ndarray],
-                   category: str | None = None) -> int | None:
-    """The scene object (index into ``scene.objects``) whose position in ``poses`` is nearest to
-    ``position`` (base frame, compared in x and y), of ``category`` when given."""
-    best, best_d = None, float("inf")
-    for i, obj in enumerate(scene.objects):
-        if (category is not None and obj.category != category) or i not in poses:
-            continue
-        d = float(np.linalg.norm(poses[i][:2] - np.asarray(position)[:2]))
-        if d < best_d:
-            best, best_d = i, d
-    return best
-
-
-def is_intended_in(scene: Scene, registry: FrameRegistry, positions: dict[int, np.ndarray], instance_name: str,
-                   radius_m: float = SimulatedRun.SAME_OBJECT_RADIUS_M) -> bool:
-    """The simulated person's oracle: does the registry instance ``instance_name`` stand for the scene
-    object marked ``intended``, given where the scene objects are (``positions``, by index)?
-
-    The name is the one the question used: it stands for the object last called so
-    (:meth:`~vision.registry.FrameRegistry.last_known`), even while the detector misses it — a
-    person sees the table, not our detector. An object the registry no longer knows is not meant.
-    """
-    try:
-        obj = registry.last_known(instance_name)
-    except FrameError:
-        return False
-    index = scene_index_at(scene, obj.position, positions, obj.category)
-    if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > radius_m:
-        return False  # e.g. the object was taken away: nobody means what is no longer there
-    return bool(scene.objects[index].intended)
-
-
-def picked_and_placed(scene: Scene, outcome: RunOutcome, start: dict[int, np.ndarray]) -> tuple[int | None, int | None]:
-    """Which scene objects (indices) were picked and released into, from the run's events and the
-    objects' start positions: the first pick and the first release (a re-pick takes the same object)."""
-    picked = placed_in = None
-    for event in outcome.events:
-        if event.kind == EventKind.PICK_STARTED and picked is None:
-            picked = scene_index_at(scene, np.asarray(event.detail["grasp_in_base"]), start, event.detail["object"])
-        elif event.kind in RELEASE_STARTED and placed_in is None:
-            poses = {i: p for i, p in start.items() if i != picked}
-            placed_in = scene_index_at(scene, np.asarray(event.detail["release_in_base"]), poses,
-                                       event.detail["frame"])
-    return picked, placed_in
-
-
-def task_steps(scene: Scene, outcome: RunOutcome, start: dict[int, np.ndarray]) -> list[StepEntry]:
-    """One entry per object category the run moved, in the order first picked: which scene object was
-    picked, where it was released, and the questions of the rounds about its category or its container's.
-
-    Why by category: a step of a learned task moves one category into one frame; a re-pick after a slip
-    is the same step.
-    """
-    picks: dict[str, int | None] = {}
-    releases: dict[str, tuple[int | None, str]] = {}
-    for event in outcome.events:
-        category = str(event.detail.get("object", ""))
-        if event.kind == EventKind.PICK_STARTED and category not in picks:
-            picks[category] = scene_index_at(scene, np.asarray(event.detail["grasp_in_base"]), start, category)
-        elif event.kind in RELEASE_STARTED and category not in releases:
-            poses = {i: p for i, p in start.items() if i != picks.get(category)}
-            releases[category] = (scene_index_at(scene, np.asarray(event.detail["release_in_base"]), poses,
-                                                 event.detail["frame"]), str(event.detail["frame"]))
-    rounds = [(e.at_s, str(e.detail["category"])) for e in outcome.events if e.kind == EventKind.DISAMBIGUATION_STARTED]
-
-    def about(at_s: float) -> str | None:
-        earlier = [category for started, category in rounds if started <= at_s]
-        return earlier[-1] if earlier else None
-
-    steps = []
-    for category, picked in picks.items():
-        placed, frame = releases.get(category, (None, ""))
-        mine = {category, frame}
-        steps.append(StepEntry(category, scene_object_label(scene, picked), scene_object_label(scene, placed),
-                               [q.text for q in outcome.questions if about(q.at_s) in mine]))
-    return steps
-
-
-def scene_object_label(scene: Scene, index: int | None) -> str | None:
-    """A scene object as the report names it: ``objects[1] (banana)``."""
-    return None if index is None else f"objects[{index}] ({scene.objects[index].category})"
-
-
-def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None = None, placed_in: str | None = None,
-                        objects: list[ObjectEntry] | None = None, steps: list[StepEntry] | None = None) -> RunReport:
-    """The run report (DESIGN.md) of an outcome; what only ground truth knows is passed in."""
-    return RunReport(
-        success=outcome.success,
-        error=outcome.error,
-        questions=[QuestionEntry(r.text, list(r.candidates), r.heard, r.intent, r.heard_by, list(r.about))
-                   for r in outcome.questions],
-        resolved=outcome.resolved,
-        picked=picked,
-        placed_in=placed_in,
-        objects=objects or [],
-        ticks=outcome.ticks,
-        sim_time_s=round(outcome.sim_time_s, 3),
-        wall_s=round(wall_s, 3),
-        transcript=[{"t_s": round(t, 2), "speaker": who, "text": text} for t, who, text in outcome.transcript],
-        events=[{"t_s": round(e.at_s, 2), "kind": e.kind, **_jsonable(e.detail)} for e in outcome.events],
-        tree_status=dict(outcome.statuses),
-        relations=outcome.relations,
-        beliefs=[r.to_dict() for r in outcome.resolutions],
-        steps=steps or [],
-    )
-
-
-def _jsonable(detail: dict[str, Any]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in detail.items():
-        if isinstance(value, np.ndarray):
-            value = value.tolist()
-        if isinstance(value, list):
-            value = [round(v, 4) if isinstance(v, float) else v for v in value]
-        out[key] = value
-    return out
 
 
 def run_task(tree: NodeSpec, scene: Scene, settings: RunSettings, channel_factory: ChannelFactory) -> RunReport:

@@ -22,6 +22,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from core.errors import BadInputError
 from core.safe_yaml import load_yaml_file
 from core.validation import validate_document
@@ -103,6 +105,23 @@ class Scene:
             if obj.category == category:
                 return obj
         raise SceneError(f"{self.source}: no {category} in the scene")
+
+    def placed_positions_m(self) -> dict[int, np.ndarray]:
+        """Where the file places each object (base frame, z 0 on the table), by index into ``objects``."""
+        return {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(self.objects)}
+
+    def index_at(self, position_m: np.ndarray, positions_m: dict[int, np.ndarray],
+                 category: str | None = None) -> int | None:
+        """The object (index into ``objects``) whose position in ``positions_m`` is nearest to
+        ``position_m`` (base frame, compared in x and y), of ``category`` when given."""
+        best, best_d = None, float("inf")
+        for i, obj in enumerate(self.objects):
+            if (category is not None and obj.category != category) or i not in positions_m:
+                continue
+            d = float(np.linalg.norm(positions_m[i][:2] - np.asarray(position_m)[:2]))
+            if d < best_d:
+                best, best_d = i, d
+        return best
 
 
 def _parse(data: object, source: str) -> Scene:

@@ -58,7 +58,7 @@ def handle_sim(args: argparse.Namespace) -> int:
     from ros.env import require_rclpy
 
     require_rclpy()
-    from agent.report import ObjectEntry, RunReport
+    from agent.report import objects_report
     from sim.ros_node import SimNode, SimNodeSettings
 
     if args.report is not None:
@@ -89,49 +89,20 @@ def handle_sim(args: argparse.Namespace) -> int:
         return await waiter, time.perf_counter() - started
 
     result, wall_s = asyncio.run(serve())
-    objects = [ObjectEntry(o.category, [round(float(v), 4) for v in result.start[i]],
-                           [round(float(v), 4) for v in result.end[i]]) for i, o in enumerate(scene.objects)]
     print(f"sim node done: {result.goals} skill goal(s), {result.sim_time_s:.1f} s simulated, {wall_s:.1f} s wall",
           flush=True)
     if args.report:
-        RunReport(success=True, error=None, objects=objects, sim_time_s=round(result.sim_time_s, 3),
-                  wall_s=round(wall_s, 3)).save(args.report)
+        objects_report(scene, result.start, result.end, result.sim_time_s, wall_s).save(args.report)
     return 0
 
 
 # -- agent ----------------------------------------------------------------------------------------
 
 
-def _channel_maker(args: argparse.Namespace, scene: Any) -> Any:
-    """(bridge, clock, registry) -> the person's channel for ``--user``."""
-    import numpy as np
-
-    from agent.users import UserSettings, channel_factory
-
-    if args.user == "ros":
-        from agent.ros.channel import RosChannel
-
-        return lambda bridge, clock, registry: RosChannel(bridge, clock)
-    factory = channel_factory(UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout,
-                                           noise_p=args.user_noise or 0.0))
-
-    def make(bridge: Any, clock: Any, registry: Any) -> Any:
-        if scene is None:
-            return factory(lambda name: False, clock)
-        from agent.simulation import is_intended_in
-
-        # The person knows where the objects stood in the scene file (no ground truth over ROS).
-        positions = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
-        return factory(lambda name: is_intended_in(scene, registry, positions, name), clock)
-
-    return make
-
-
 def handle_agent(args: argparse.Namespace) -> int:
     from ros.env import require_rclpy
 
     require_rclpy()
-    import numpy as np
 
     for path, what in ((args.report, "report"), (args.stats, "link statistics")):
         if path is not None:
@@ -144,15 +115,9 @@ def handle_agent(args: argparse.Namespace) -> int:
         print_dialogue,
         print_outcome,
     )
-    from agent.report import RunReport
-    from agent.ros.node import AgentNodeSettings, run_agent
+    from agent.ros.node import AgentNodeSettings, person_channel_maker, run_agent
     from agent.runtime import RuntimeSettings
-    from agent.simulation import (
-        picked_and_placed,
-        report_from_outcome,
-        scene_object_label,
-        task_steps,
-    )
+    from agent.users import UserSettings
     from bt.tree_spec import load_tree
     from core.workspace import DEFAULT_USER_POSITION_M, TABLE_CENTRE_M
 
@@ -176,26 +141,19 @@ def handle_agent(args: argparse.Namespace) -> int:
 
     detector = DetectorChoice(args.detector, args.detector_checkpoint, seed=args.seed).make()
 
+    people = UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout,
+                          noise_p=args.user_noise or 0.0)
+    make_channel = person_channel_maker(args.user, people, scene)
+
     async def agent() -> Any:
         interrupt = asyncio.Event()
         _stop_on_signals(interrupt)
-        return await run_agent(tree, settings, _channel_maker(args, scene), key, detector, interrupt)
+        return await run_agent(tree, settings, make_channel, key, detector, interrupt)
 
     run = asyncio.run(agent())
     if run.interrupted:
         raise KeyboardInterrupt  # the CLI's one line and exit 130; the skill under way was cancelled
-    if run.outcome is not None:
-        picked = placed = None
-        steps = []
-        if scene is not None:
-            start = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
-            p, q = picked_and_placed(scene, run.outcome, start)
-            picked, placed = scene_object_label(scene, p), scene_object_label(scene, q)
-            steps = task_steps(scene, run.outcome, start)
-        report = report_from_outcome(run.outcome, run.wall_s, picked=picked, placed_in=placed, steps=steps)
-    else:
-        report = RunReport(success=False, error=run.error, wall_s=round(run.wall_s, 3),
-                           transcript=[{"t_s": round(t, 2), "speaker": w, "text": x} for t, w, x in run.transcript])
+    report = run.report(scene)
     print_dialogue(report)
     print_outcome(report)
     if args.report:
@@ -203,15 +161,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     if args.stats:
         from core.atomic_io import atomic_write_text
 
-        trips = [{"goal_id": g, "skill": s, "round_trip_s": round(rt, 4), "robot_wall_s": round(d, 4),
-                  "overhead_s": round(rt - d, 4)} for g, s, rt, d in run.round_trips]
-        atomic_write_text(args.stats, json.dumps({
-            "clock": run.clock, "wall_s": round(run.wall_s, 3),
-            "camera": {"frames": run.camera.frames, "bytes": run.camera.bytes, "rate_hz": round(run.camera.rate_hz(), 3),
-                       "bytes_per_frame": run.camera.bytes // max(1, run.camera.frames)},
-            "skills": trips, "goals_sent": run.goals_sent, "goals_after_link_lost": run.goals_after_link_lost,
-            "dropped": run.dropped,
-        }, indent=2) + "\n")
+        atomic_write_text(args.stats, json.dumps(run.stats(), indent=2) + "\n")
     if not report.success:
         raise TaskFailedError(report.error or "the task failed")
     return 0

@@ -30,13 +30,16 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from agent.disambiguation.channel import Transcript, UserChannel
 from agent.ros.camera import CameraStats, RosCamera, RosPerception
-from agent.ros.channel import FreshSceneChannel
+from agent.report import RunReport, failed_before_running, report_from_outcome, report_in_scene
+from agent.ros.channel import FreshSceneChannel, RosChannel
 from agent.ros.robot import RosRobot
 from agent.runtime import RunOutcome, RuntimeSettings, World, run_tree
+from agent.users import UserSettings, channel_factory
+from agent.users.oracle import is_intended_in
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, RealtimeClock
 from core.errors import TaskFailedError
@@ -47,6 +50,9 @@ from ros.bridge import RosBridge
 from ros.clock import ClockJumpError, FollowedClock
 from vision.detectors import Detector, SegmentationDetector
 from vision.registry import FrameRegistry
+
+if TYPE_CHECKING:
+    from sim.scene import Scene
 
 log = logging.getLogger(__name__)
 
@@ -83,6 +89,23 @@ class AgentNodeSettings:
 ChannelMaker = Callable[[RosBridge, Clock, FrameRegistry], UserChannel]
 
 
+def person_channel_maker(user: str, settings: UserSettings, scene: Scene | None = None) -> ChannelMaker:
+    """The channel of ``--user``: ``ros`` the dialogue topics (a voice node answers), else a channel of
+    :mod:`agent.users` (``sim``: a simulated person who means the objects ``scene`` marks ``intended``,
+    where the file places them)."""
+    if user == "ros":
+        return lambda bridge, clock, registry: RosChannel(bridge, clock)
+    factory = channel_factory(settings)
+
+    def make(bridge: RosBridge, clock: Clock, registry: FrameRegistry) -> UserChannel:
+        if scene is None:
+            return factory(lambda name: False, clock)
+        positions_m = scene.placed_positions_m()
+        return factory(lambda name: is_intended_in(scene, registry, positions_m, name), clock)
+
+    return make
+
+
 @dataclass
 class AgentRun:
     """The run as the agent saw it, with what the closing note measures."""
@@ -101,6 +124,29 @@ class AgentRun:
     dropped: dict[str, int] = field(default_factory=dict)
     #: stopped by ``interrupt`` (a signal: the CLI exits 130), after the skill under way was cancelled
     interrupted: bool = False
+
+    def report(self, scene: Scene | None = None) -> RunReport:
+        """The run report; with the scene file, which of its objects were picked and placed in (judged
+        from where the file places them: no ground truth crosses ROS)."""
+        if self.outcome is None:
+            return failed_before_running(self.error, self.wall_s, self.transcript)
+        if scene is None:
+            return report_from_outcome(self.outcome, self.wall_s)
+        return report_in_scene(self.outcome, self.wall_s, scene, scene.placed_positions_m())
+
+    def stats(self) -> dict[str, Any]:
+        """The link's measurements (``--stats``): the clock, the camera's rate and size, each skill's round
+        trip and the part of it the robot node spent, the goals sent, and the messages dropped."""
+        camera = self.camera
+        trips = [{"goal_id": g, "skill": s, "round_trip_s": round(rt, 4), "robot_wall_s": round(d, 4),
+                  "overhead_s": round(rt - d, 4)} for g, s, rt, d in self.round_trips]
+        return {
+            "clock": self.clock, "wall_s": round(self.wall_s, 3),
+            "camera": {"frames": camera.frames, "bytes": camera.bytes, "rate_hz": round(camera.rate_hz(), 3),
+                       "bytes_per_frame": camera.bytes // max(1, camera.frames)},
+            "skills": trips, "goals_sent": self.goals_sent, "goals_after_link_lost": self.goals_after_link_lost,
+            "dropped": self.dropped,
+        }
 
 
 #: How many namings ``/clarify/frames/names`` keeps for a subscriber that joins late.

@@ -225,7 +225,7 @@ def test_a_banana_put_down_during_a_question_is_asked_about_not_ruled_out_by_eli
 def test_the_simulators_person_answers_about_a_banana_its_detector_misses_right_now() -> None:
     """agent.simulation's oracle (``run``/``demo --user sim``, the ROS agent): the name a question used
     stands for the object last called so, absent track or not; a forgotten one is nobody's."""
-    from agent.simulation import is_intended_in
+    from agent.users.oracle import is_intended_in
     from sim.scene import Scene
     from tests.fakes import see, sighting
 

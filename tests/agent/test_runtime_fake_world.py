@@ -81,7 +81,7 @@ def test_two_bananas_one_question_and_the_meant_banana_in_the_bowl(learned_tree)
     assert outcome.resolved == {"banana": "banana_1"}
     # the report says which candidate the question described: the one on the person's left
     from agent.report import ReportFile
-    from agent.simulation import report_from_outcome
+    from agent.report import report_from_outcome
 
     body = json.loads(report_from_outcome(outcome, wall_s=0.0).to_json())
     assert [q["about"] for q in body["questions"]] == [["banana_1"]]

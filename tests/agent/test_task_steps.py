@@ -7,7 +7,7 @@ import numpy as np
 
 from agent.disambiguation.dialogue import QuestionRecord
 from agent.runtime import RunOutcome
-from agent.simulation import task_steps
+from agent.report import task_steps
 from bt.behaviours.context import EventKind, ExecutionEvent
 from sim.scene import Scene
 
