@@ -1,6 +1,6 @@
 """ROS 2 plumbing shared by the sim, agent and voice nodes: the interface contract and one bridge.
 
-Why a package of its own: the simulator's node (:mod:`sim.ros_node`) and the agent's nodes
+Why a package of its own: the simulator's node (:mod:`sim.sim_node`) and the agent's nodes
 (:mod:`agent.ros`) speak the same topics, and ``sim`` may not import ``agent``. This package holds
 what both need — topic names, frame ids and the JSON payloads (:mod:`ros.contract`), the signed
 envelope they travel in (:mod:`ros.auth`), message conversions (:mod:`ros.messages`), the

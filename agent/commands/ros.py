@@ -59,7 +59,7 @@ def handle_sim(args: argparse.Namespace) -> int:
 
     require_rclpy()
     from agent.report import objects_report
-    from sim.ros_node import SimNode, SimNodeSettings
+    from sim.sim_node import SimNode, SimNodeSettings
 
     if args.report is not None:
         check_output_file(args.report, "report")
@@ -115,7 +115,7 @@ def handle_agent(args: argparse.Namespace) -> int:
         print_dialogue,
         print_outcome,
     )
-    from agent.ros.node import AgentNodeSettings, person_channel_maker, run_agent
+    from agent.ros.agent_node import AgentNodeSettings, person_channel_maker, run_agent
     from agent.runtime import RuntimeSettings
     from agent.users import UserSettings
     from bt.tree_spec import load_tree
@@ -174,7 +174,7 @@ def handle_voice(args: argparse.Namespace) -> int:
     from ros.env import require_rclpy
 
     require_rclpy()
-    from agent.ros.voice import VoiceNodeSettings, serve_voice
+    from agent.ros.voice_node import VoiceNodeSettings, serve_voice
 
     key = _key(args)
 

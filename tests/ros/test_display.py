@@ -16,7 +16,7 @@ require_rclpy()
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
 
-from agent.ros.node import NAMINGS_KEPT, _Display  # noqa: E402
+from agent.ros.agent_node import NAMINGS_KEPT, _Display  # noqa: E402
 from core.clock import SimClock  # noqa: E402
 from ros import contract as c  # noqa: E402
 from ros.auth import KEY_BYTES, Authenticator  # noqa: E402

@@ -60,7 +60,7 @@ class Listener:
         self.node.create_subscription(String, "/clarify/tree/status", lambda m: self.statuses.append(json.loads(m.data)), 10)
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-        from agent.ros.node import NAMINGS_KEPT
+        from agent.ros.agent_node import NAMINGS_KEPT
 
         # Latched: the namings sent before discovery found the agent (a loaded machine: seconds) still arrive.
         latched = QoSProfile(depth=NAMINGS_KEPT, reliability=ReliabilityPolicy.RELIABLE,

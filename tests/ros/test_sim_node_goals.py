@@ -14,7 +14,7 @@ require_rclpy()
 
 from ros import contract as c  # noqa: E402
 from ros.auth import KEY_BYTES  # noqa: E402
-from sim.ros_node import SimNode, SimNodeSettings  # noqa: E402
+from sim.sim_node import SimNode, SimNodeSettings  # noqa: E402
 from sim.scene import load_scene  # noqa: E402
 from tests.conftest import REPO  # noqa: E402
 
