@@ -34,6 +34,7 @@ from agent.disambiguation.dialogue import (
     QuestionRecord,
     Resolution,
 )
+from agent.disambiguation.models import RELATION_KINDS
 from agent.disambiguation.questions import QuestionGenerator
 from agent.disambiguation.relations import SceneObject
 from bt.behaviours.context import EventKind, ExecutionContext, ExecutionEvent
@@ -116,9 +117,6 @@ class RuntimeSettings:
     #: A tree without the disambiguation subtree that meets an ambiguous frame waits this long
     #: (clock seconds) for the person to take all but one instance away, then gives up (exit 1).
     ambiguity_wait_s: float = 120.0
-
-
-RELATION_KINDS = ("analytic", "learned")
 
 
 def make_question_generator(relations: str, table_centre_m: tuple[float, float]) -> QuestionGenerator:

@@ -38,9 +38,9 @@ DEFAULT_ROBOT_VISUAL = "coarse"
 
 #: How far past the opening they closed to the fingers are driven while they hold an object, metres.
 GRIP_SQUEEZE_M = 0.001
-#: The fingers' top speed, metres per second (a full stroke in the skills' 0.5 s gripper time). Without
-#: it they slammed shut: the first to touch a banana pushed it 9 mm aside and the other went into it
-#: (closed on nothing, the banana tipped onto its side and no longer detected: bench b round 14).
+#: The fingers' top speed, metres per second (a full stroke in the skills' 0.5 s gripper time). Why a
+#: limit: fingers that slam shut push a banana aside with the first to touch it, and the other goes into
+#: it: the grip closes on nothing and the banana tips onto its side, out of the detector's sight.
 FINGER_SPEED_M_S = 0.05
 
 

@@ -1,9 +1,10 @@
 """Every numeric option's range, in one place, checked while the command line is parsed.
 
-Why here: ``--tick-hz nan`` used to hang the tick loop, ``--seed -1`` crashed numpy after the
-simulator had started, ``learn --eps nan`` clustered nothing. Each option now names its type
-below (``type=options.tick_hz``), so argparse refuses a bad value before any work starts, with
-one line (:class:`OneLineParser`) and exit status 2.
+Why here: a bad number found late costs a run or hangs it (``--tick-hz nan`` would hang the tick
+loop, ``--seed -1`` crash numpy after the simulator has started, ``learn --eps nan`` cluster
+nothing). Each option names its type below (``type=options.tick_hz``), so argparse refuses a bad
+value before any work starts, with one line (:class:`OneLineParser`) and exit status 2; no command
+checks a range again.
 
 Ranges:
 
@@ -29,6 +30,7 @@ import sys
 from collections.abc import Callable
 from typing import Any, NoReturn, TypeVar
 
+from agent.disambiguation.models import RELATION_KINDS
 from core.inputs import excerpt
 
 MIN_TICK_HZ = 0.01
@@ -131,8 +133,6 @@ def window_size(text: str) -> tuple[int, int]:
 
 #: The most times one question may be asked (``--tries``).
 MAX_TRIES = 10
-#: The relation models a run may use (``agent.runtime.RELATION_KINDS``; written here so parsing needs no runtime).
-RELATIONS = ("analytic", "learned")
 #: The parsers of those options, made once so every command shares them.
 user_noise = probability_below(0.5)
 risk = probability_below(0.5)
@@ -153,7 +153,7 @@ def add_dialogue_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tries", type=tries, default=3, metavar="N",
                         help="times one question is asked while the answers stay unclear (silence, \"I don't "
                              "know\", words that are no answer) before the robot gives up without moving (default 3)")
-    parser.add_argument("--relations", choices=RELATIONS, default="analytic",
+    parser.add_argument("--relations", choices=RELATION_KINDS, default="analytic",
                         help="relation models for the questions: analytic, or learned (the shipped networks, the paper's RPN and RIN)")
     parser.add_argument("--risk", type=risk, default=0.001, metavar="P",
                         help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")

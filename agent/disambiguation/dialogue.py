@@ -12,7 +12,7 @@ on, for the run report. It never guesses: when answers stay unclear, contradict 
 repair, or the questions run out, it raises :class:`DisambiguationFailedError` with a one-line
 reason, after telling the person why the robot will not move.
 
-Stale evidence (issue 13): in a run the candidates are tracks, and a detector blinks. Given a
+Stale evidence: in a run the candidates are tracks, and a detector blinks. Given a
 ``watch`` (what the candidates are now), the round's belief is about the objects it started with,
 by track identity (a state's names are bound to ``instance_id``; a rename is a change). It never
 acts — on a "yes" or by elimination — while a candidate it holds a belief about is unseen: it waits

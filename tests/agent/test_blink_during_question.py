@@ -6,7 +6,7 @@ for three frames while they think (so its track is *absent*, unnamed, when the a
 a banana the robot had not seen is put down while a question is open. The person answers about
 the object the question described — a real person sees the table, not the robot's detector — and
 the robot must then act on the person's banana, or on none: never infer one from a stale set
-(issue 13; seeds 1149 and 5017 of the noisy sweeps in test_vision_never_wrong.py).
+(as seeds 1149 and 5017 of the noisy sweeps in test_vision_never_wrong.py do).
 """
 
 from __future__ import annotations

@@ -55,7 +55,7 @@ def _dialogue_actions(parser: argparse.ArgumentParser) -> dict[str, argparse.Act
 def test_run_and_ros_agent_take_the_same_dialogue_options() -> None:
     """``ros agent`` runs the same dialogue as ``run``: the same options, parsed alike, set the same settings."""
     from agent.cli import build_parser
-    from agent.runtime import RELATION_KINDS
+    from agent.disambiguation.models import RELATION_KINDS
 
     top = build_parser()
     commands = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction)).choices

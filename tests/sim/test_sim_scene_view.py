@@ -1,8 +1,8 @@
 """Scenes the robot cannot see are refused, and every reachable placement is seen.
 
-The issue's scene had the meant banana where an arm reached it but the robot did not see it: it
-saw one banana, asked nothing, and grasped the other. Validation now renders the first camera frame
-(the run's world, camera and detector) and refuses an object it would not detect. The walk below
+Why: with the meant banana where an arm reaches it but the camera does not see it, the robot sees
+one banana, asks nothing, and grasps the other. Validation renders the first camera frame (the
+run's world, camera and detector) and refuses an object it would not detect. The walk below
 places each kind of object over the table; wherever an arm reaches it, the camera must see it, so
 no placement passes validation unseen (a finer walk runs in the slow job).
 """

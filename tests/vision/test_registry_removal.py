@@ -23,7 +23,7 @@ from vision.registry import FrameRegistry, NameChange
 OBJECTS = [{"category": "banana", "position": [0.40, -0.12], "yaw": 20},
            {"category": "banana", "position": [0.46, 0.10], "yaw": -30},
            {"category": "bowl", "position": [0.52, 0.28]}]
-PERIODS = 2  # what the issue allows: the candidates are right within two detection periods
+PERIODS = 2  # the bound held: the candidates are right within two detection periods
 
 
 def _world() -> SimWorld:

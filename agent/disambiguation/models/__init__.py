@@ -17,6 +17,10 @@ from agent.disambiguation.models.networks import NumpyInformativeness, NumpyPres
 from agent.disambiguation.relations import RelationError
 from core.errors import missing_dependency
 
+#: The relation models a question generator may use (``--relations``): the analytic ones
+#: (:mod:`agent.disambiguation.relations`), or these networks.
+RELATION_KINDS = ("analytic", "learned")
+
 WEIGHTS_DIR = Path(__file__).resolve().parent
 PRESENCE_WEIGHTS = WEIGHTS_DIR / "presence.pt"
 INFORMATIVENESS_WEIGHTS = WEIGHTS_DIR / "informativeness.pt"

@@ -111,7 +111,7 @@ def test_no_question_is_true_of_another_candidate_or_false_of_its_own_from_any_s
     assert result.disagreements == 0, "\n".join(result.examples or [])
 
 
-def test_the_issue_scene_from_the_side_asks_nothing_true_of_both_apples() -> None:
+def test_two_apples_before_a_cup_seen_from_the_side_get_no_question_true_of_both() -> None:
     # the person at the table's side, the cup straight ahead, two apples 10 cm to either side of
     # it and 22 cm nearer: "in front of the cup" is true of both for anyone standing there
     user = (0.45, -1.0)
