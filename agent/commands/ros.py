@@ -119,7 +119,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     from agent.runtime import RuntimeSettings
     from agent.users import UserSettings
     from bt.tree_spec import load_tree
-    from core.workspace import DEFAULT_USER_POSITION_M, TABLE_CENTRE_M
+    from core.workspace import DEFAULT_USER_POSITION_M
 
     tree = load_tree(args.tree)
     scene = _load_scene(args.scene) if args.scene else None
@@ -134,7 +134,6 @@ def handle_agent(args: argparse.Namespace) -> int:
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                                 **options.dialogue_settings(args, channel=args.user)),
         user_position_m=(float(user_position[0]), float(user_position[1])),
-        table_centre_m=TABLE_CENTRE_M,
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout, skill_timeout_s=args.skill_timeout,
         expect_segmentation=args.detector == "sim")
     from agent.detection import DetectorChoice

@@ -7,7 +7,7 @@ import numpy as np
 
 from agent.disambiguation.dialogue import QuestionRecord
 from agent.runtime import RunOutcome
-from agent.report import task_steps
+from agent.report import report_in_scene, task_steps
 from bt.behaviours.context import EventKind, ExecutionEvent
 from sim.scene import Scene
 
@@ -60,3 +60,23 @@ def test_a_step_never_released_has_no_container() -> None:
     steps = task_steps(SCENE, RunOutcome(error="stopped", ticks=3, sim_time_s=9.0, events=events), START)
     assert [(s.object, s.picked, s.placed_in, s.questions) for s in steps] == [
         ("banana", "objects[0] (banana)", None, [])]
+
+
+def test_a_report_in_the_scene_names_what_was_picked_and_placed_and_every_objects_end() -> None:
+    events = [_event(5.0, EventKind.PICK_STARTED, object="banana", instance=2, grasp_in_base=[0.45, 0.10, 0.03]),
+              _event(15.0, EventKind.DROP_STARTED, object="banana", frame="bowl", instance=3,
+                     release_in_base=[0.53, 0.28, 0.12])]
+    end = dict(START)
+    end[1] = np.array([0.521234567, 0.28, 0.05])
+    report = report_in_scene(RunOutcome(error=None, ticks=8, sim_time_s=16.0, events=events), 2.5, SCENE, START, end)
+    assert (report.success, report.picked, report.placed_in) == (True, "objects[1] (banana)", "objects[2] (bowl)")
+    assert [o.category for o in report.objects] == [o.category for o in SCENE.objects]
+    assert report.objects[1].start == [0.45, 0.1, 0.0] and report.objects[1].end == [0.5212, 0.28, 0.05]
+    # from the scene file alone (the ROS 2 agent): the same judgement, and no object rows to claim
+    assert report_in_scene(RunOutcome(error=None, ticks=8, sim_time_s=16.0, events=events), 2.5, SCENE, SCENE.placed_positions_m()).objects == []
+
+
+def test_the_nearest_scene_object_is_of_the_category_asked_for() -> None:
+    assert SCENE.index_at(np.array([0.31, 0.04, 0.0]), START) == 3
+    assert SCENE.index_at(np.array([0.31, 0.04, 0.0]), START, "banana") == 1
+    assert SCENE.index_at(np.array([0.31, 0.04, 0.0]), {}, "banana") is None
