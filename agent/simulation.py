@@ -1,11 +1,11 @@
 """The simulator as one world for the runtime: the composition root of ``run`` and ``demo``.
 
 Why apart from :mod:`agent.runtime`: the runtime is given its world and knows nothing of PyBullet.
-This module builds the simulated one — :class:`~sim.world.SimWorld` with its physics task, the
-:class:`~sim.robot.SimRobot`, the :class:`~sim.camera.SimCamera` and a detector of the caller's
-choice — and adds what only a simulator can: the simulated person's oracle (which registry name
-stands for the object the scene marks ``intended``), scripted events (a person takes an object
-away), and a report whose ``objects`` come from ground truth.
+This module builds the simulated one — the simulated robot (:class:`~sim.rig.SimRig`: the world
+with its physics task, the robot and the camera) and a detector of the caller's choice — and adds
+what only a simulator can: ground truth for the simulated person's oracle
+(:mod:`agent.users.oracle`) and eyes, scripted events (a person takes an object away), and a
+report whose ``objects`` come from ground truth (:mod:`agent.report`).
 """
 
 from __future__ import annotations
@@ -15,36 +15,30 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import Enum
-from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
+from agent.detection import DetectorChoice
 from agent.disambiguation.channel import Transcript, UserChannel
-from agent.report import ObjectEntry, QuestionEntry, RunReport, StepEntry
+from agent.report import RunReport, report_in_scene
 from agent.runtime import CameraPerception, RunOutcome, RuntimeSettings, World, run_tree
 from agent.scenario import ScriptedPerson, parse_events, timed_events
-from bt.behaviours.context import RELEASE_STARTED, EventKind
+from agent.users.oracle import SAME_OBJECT_RADIUS_M, is_intended_in
 from bt.tree_spec import NodeSpec
 from core.clock import Clock, PacedClock, RealtimeClock, SimClock
-from core.errors import BadInputError
-from sim.camera import SimCamera
-from sim.physics import run_physics
-from sim.robot import SimRobot
-from sim.scene import TABLE_X_RANGE_M, TABLE_Y_RANGE_M, Scene
+from core.workspace import TABLE_CENTRE_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
+from sim.rig import RigSettings, SimRig
+from sim.scene import Scene
 from sim.visibility import ViewSettings
-from sim.world import DEFAULT_ROBOT_VISUAL, TABLE_CENTRE_M, SimWorld
-from vision.detectors import Detector, SegmentationDetector
+from sim.world import DEFAULT_ROBOT_VISUAL, SimWorld
+from vision.detectors import Detector
 from vision.noise import DetectionNoise
 from vision.registry import FrameError, FrameRegistry
 from vision.tracking import absent_frames_for
 
 if TYPE_CHECKING:
     from agent.users.person import TableTruth
-
-#: The detectors a run can use: the simulator's segmentation, or DETR from a local checkpoint.
-DETECTOR_KINDS = ("sim", "detr")
-
 
 class Pace(str, Enum):
     """Which clock a run keeps: one choice, made by the CLI from who answers and whether anyone watches."""
@@ -75,7 +69,8 @@ class RunSettings:
     window_size: tuple[int, int] = (1024, 768)
     camera_size: tuple[int, int] = (320, 240)
     robot_model: str = "yumi"
-    #: "sim" (segmentation from the simulator) or "detr" (a transformers checkpoint on the RGB image)
+    #: One of agent.detection.DETECTOR_KINDS: "sim" (the simulator's segmentation) or "detr" (a
+    #: transformers checkpoint on the RGB image).
     detector: str = "sim"
     detector_checkpoint: str | None = None
     #: Noise on the simulated detector (missed detections, jitter, wrong labels); None: clean.
@@ -95,6 +90,15 @@ class RunSettings:
         """The window shows the robot's fine meshes to the person watching; headless, the coarse ones."""
         return "full" if self.gui else DEFAULT_ROBOT_VISUAL
 
+    @property
+    def detector_choice(self) -> DetectorChoice:
+        return DetectorChoice(self.detector, self.detector_checkpoint, self.detection_noise, self.seed)
+
+    def rig(self) -> RigSettings:
+        """How this run's simulated robot is built."""
+        return RigSettings(robot_model=self.robot_model, camera_size=self.camera_size, seed=self.seed,
+                           slip_probability=self.slip_probability, robot_visual=self.robot_visual)
+
     def view(self) -> ViewSettings:
         """How this run's camera sees the scene, for the scene check made before it starts (the check's
         pixel threshold is twice the detector's: sim.visibility.MIN_VISIBLE_PIXELS)."""
@@ -110,40 +114,8 @@ class ChannelFactory(Protocol):
                  table: TableTruth | None = None) -> UserChannel: ...
 
 
-def check_detector(settings: RunSettings) -> None:
-    """Refuse a detector choice that cannot work, before anything starts (exit 2)."""
-    if settings.detector not in DETECTOR_KINDS:
-        raise BadInputError(f"unknown --detector {settings.detector!r} (choose from {', '.join(DETECTOR_KINDS)})")
-    if settings.detector == "detr":
-        if settings.detector_checkpoint is None:
-            raise BadInputError("--detector detr needs --detector-checkpoint DIR (a local transformers checkpoint)")
-        if not Path(settings.detector_checkpoint).is_dir():
-            raise BadInputError(f"--detector-checkpoint {settings.detector_checkpoint}: no such folder")
-
-
-def make_detector(settings: RunSettings) -> Detector:
-    """The detector the settings name (``--detector``); a DETR checkpoint loads from disk only."""
-    check_detector(settings)
-    if settings.detector == "sim":
-        return SegmentationDetector(noise=settings.detection_noise, rng=np.random.default_rng(settings.seed + 1))
-    if settings.detector == "detr":
-        assert settings.detector_checkpoint is not None  # check_detector
-        from vision.detr import DetrDetector
-
-        detector: Detector = DetrDetector(settings.detector_checkpoint)
-        if settings.detection_noise is not None and settings.detection_noise.enabled:
-            from vision.noise import NoisyDetector
-
-            detector = NoisyDetector(detector, settings.detection_noise, np.random.default_rng(settings.seed + 1))
-        return detector
-    raise AssertionError(settings.detector)  # check_detector refused it
-
-
 class SimulatedRun:
     """One run of a tree in a simulated scene: builds the world, runs, reports from ground truth."""
-
-    #: How far a registry instance may be from a scene object to stand for it (the sim user's oracle).
-    SAME_OBJECT_RADIUS_M = 0.10
 
     def __init__(self, tree: NodeSpec, scene: Scene, settings: RunSettings, channel_factory: ChannelFactory,
                  detector: Detector | None = None) -> None:
@@ -151,7 +123,7 @@ class SimulatedRun:
         self.scene = scene
         self.settings = settings
         self.channel_factory = channel_factory
-        self.detector = detector if detector is not None else make_detector(settings)
+        self.detector = detector if detector is not None else settings.detector_choice.make()
         self.clock: Clock = settings.pace.clock()
         # A noisy detector needs more missed frames before an object counts as taken away.
         miss_p = settings.detection_noise.miss_p if settings.detection_noise is not None else 0.0
@@ -168,16 +140,10 @@ class SimulatedRun:
         poses = world.object_poses()
         return {i: poses[o.id].position.copy() for i, o in enumerate(self.scene.objects)}
 
-    def _scene_index_at(self, position: np.ndarray, poses: dict[int, np.ndarray],
-                        category: str | None = None) -> int | None:
-        """The scene object (index) nearest to a base-frame position."""
-        return scene_index_at(self.scene, position, poses, category)
-
     def is_intended(self, instance_name: str) -> bool:
         """Does the registry instance ``instance_name`` stand for the scene object marked ``intended``?"""
         assert self.world is not None
-        return is_intended_in(self.scene, self.registry, self._object_positions(self.world), instance_name,
-                              self.SAME_OBJECT_RADIUS_M)
+        return is_intended_in(self.scene, self.registry, self._object_positions(self.world), instance_name)
 
     async def _take_away(self, index: int) -> None:
         assert self.world is not None
@@ -187,36 +153,32 @@ class SimulatedRun:
 
     # -- the run --------------------------------------------------------------------------------
 
-    async def _open_world(self) -> SimWorld:
+    async def _open_rig(self) -> SimRig:
         world_type: type[SimWorld] = SimWorld
         if self.settings.gui:  # PyBullet's window
             from sim.gui import GuiSimWorld
 
             world_type = GuiSimWorld.sized(self.settings.window_size)
-        return await world_type.open(self.scene, robot_model=self.settings.robot_model,
-                                     camera_size=self.settings.camera_size, seed=self.settings.seed,
-                                     slip_probability=self.settings.slip_probability,
-                                     robot_visual=self.settings.robot_visual)
+        return await SimRig.open(self.scene, self.clock, self.settings.rig(), world_type)
 
     async def run(self) -> RunReport:
         wall_start = time.perf_counter()
-        self.world = world = await self._open_world()
+        rig = await self._open_rig()
+        self.world = world = rig.world
         try:
             start = self._object_positions(world)
             channel = self.channel_factory(self.is_intended, self.clock, GroundTruthTable(self))
             if any(e.at_s is None for e in self.events):
                 channel = ScriptedPerson(channel, self.events, self._take_away, self.clock)
-            background = [lambda stop: run_physics(world, self.clock, stop)]
+            background = [rig.physics]
             if any(e.at_s is not None for e in self.events):
                 background.append(lambda stop: timed_events(self.events, self._take_away, self.clock, stop))
             try:
-                camera = SimCamera(world, self.clock, size=self.settings.camera_size)
-                robot = SimRobot(world, self.clock)
                 if self.settings.slip_once_in is not None:
-                    robot.force_slip(self.settings.slip_once_in)
+                    rig.robot.force_slip(self.settings.slip_once_in)
                 sim_world = World(
-                    robot=robot,
-                    perception=CameraPerception(camera, self.detector),
+                    robot=rig.robot,
+                    perception=CameraPerception(rig.camera, self.detector),
                     clock=self.clock,
                     channel=channel,
                     user_position_m=self.scene.user_position_m,
@@ -230,25 +192,14 @@ class SimulatedRun:
                 await channel.close()
             end = self._object_positions(world)
         finally:
-            await asyncio.to_thread(world.close)
+            await rig.close()
         return self._report(outcome, start, end, time.perf_counter() - wall_start)
 
     # -- report ---------------------------------------------------------------------------------
 
-    def _label(self, index: int | None) -> str | None:
-        return scene_object_label(self.scene, index)
-
     def _report(self, outcome: RunOutcome, start: dict[int, np.ndarray], end: dict[int, np.ndarray],
                 wall_s: float) -> RunReport:
-        picked, placed_in = picked_and_placed(self.scene, outcome, start)
-        return report_from_outcome(
-            outcome, wall_s,
-            picked=self._label(picked),
-            placed_in=self._label(placed_in),
-            steps=task_steps(self.scene, outcome, start),
-            objects=[ObjectEntry(o.category, [round(float(v), 4) for v in start[i]],
-                                 [round(float(v), 4) for v in end[i]]) for i, o in enumerate(self.scene.objects)],
-        )
+        return report_in_scene(outcome, wall_s, self.scene, start, end)
 
 
 class GroundTruthTable:
@@ -270,8 +221,8 @@ class GroundTruthTable:
         except FrameError:
             return None
         positions = self._on_table()
-        index = scene_index_at(self.run.scene, obj.position, positions, obj.category)
-        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > self.run.SAME_OBJECT_RADIUS_M:
+        index = self.run.scene.index_at(obj.position, positions, obj.category)
+        if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > SAME_OBJECT_RADIUS_M:
             return None
         return float(positions[index][0]), float(positions[index][1])
 
@@ -280,125 +231,6 @@ class GroundTruthTable:
         for i, p in self._on_table().items():
             by_category.setdefault(self.run.scene.objects[i].category, []).append(p)
         return {c: (float(ps[0][0]), float(ps[0][1])) for c, ps in by_category.items() if len(ps) == 1}
-
-
-def scene_index_at(scene: Scene, position: np.ndarray, poses: dict[int, np.ndarray],
-                   category: str | None = None) -> int | None:
-    """The scene object (index into ``scene.objects``) whose position in ``poses`` is nearest to
-    ``position`` (base frame, compared in x and y), of ``category`` when given."""
-    best, best_d = None, float("inf")
-    for i, obj in enumerate(scene.objects):
-        if (category is not None and obj.category != category) or i not in poses:
-            continue
-        d = float(np.linalg.norm(poses[i][:2] - np.asarray(position)[:2]))
-        if d < best_d:
-            best, best_d = i, d
-    return best
-
-
-def is_intended_in(scene: Scene, registry: FrameRegistry, positions: dict[int, np.ndarray], instance_name: str,
-                   radius_m: float = SimulatedRun.SAME_OBJECT_RADIUS_M) -> bool:
-    """The simulated person's oracle: does the registry instance ``instance_name`` stand for the scene
-    object marked ``intended``, given where the scene objects are (``positions``, by index)?
-
-    The name is the one the question used: it stands for the object last called so
-    (:meth:`~vision.registry.FrameRegistry.last_known`), even while the detector misses it — a
-    person sees the table, not our detector. An object the registry no longer knows is not meant.
-    """
-    try:
-        obj = registry.last_known(instance_name)
-    except FrameError:
-        return False
-    index = scene_index_at(scene, obj.position, positions, obj.category)
-    if index is None or np.linalg.norm(positions[index][:2] - obj.position[:2]) > radius_m:
-        return False  # e.g. the object was taken away: nobody means what is no longer there
-    return bool(scene.objects[index].intended)
-
-
-def picked_and_placed(scene: Scene, outcome: RunOutcome, start: dict[int, np.ndarray]) -> tuple[int | None, int | None]:
-    """Which scene objects (indices) were picked and released into, from the run's events and the
-    objects' start positions: the first pick and the first release (a re-pick takes the same object)."""
-    picked = placed_in = None
-    for event in outcome.events:
-        if event.kind == EventKind.PICK_STARTED and picked is None:
-            picked = scene_index_at(scene, np.asarray(event.detail["grasp_in_base"]), start, event.detail["object"])
-        elif event.kind in RELEASE_STARTED and placed_in is None:
-            poses = {i: p for i, p in start.items() if i != picked}
-            placed_in = scene_index_at(scene, np.asarray(event.detail["release_in_base"]), poses,
-                                       event.detail["frame"])
-    return picked, placed_in
-
-
-def task_steps(scene: Scene, outcome: RunOutcome, start: dict[int, np.ndarray]) -> list[StepEntry]:
-    """One entry per object category the run moved, in the order first picked: which scene object was
-    picked, where it was released, and the questions of the rounds about its category or its container's.
-
-    Why by category: a step of a learned task moves one category into one frame; a re-pick after a slip
-    is the same step.
-    """
-    picks: dict[str, int | None] = {}
-    releases: dict[str, tuple[int | None, str]] = {}
-    for event in outcome.events:
-        category = str(event.detail.get("object", ""))
-        if event.kind == EventKind.PICK_STARTED and category not in picks:
-            picks[category] = scene_index_at(scene, np.asarray(event.detail["grasp_in_base"]), start, category)
-        elif event.kind in RELEASE_STARTED and category not in releases:
-            poses = {i: p for i, p in start.items() if i != picks.get(category)}
-            releases[category] = (scene_index_at(scene, np.asarray(event.detail["release_in_base"]), poses,
-                                                 event.detail["frame"]), str(event.detail["frame"]))
-    rounds = [(e.at_s, str(e.detail["category"])) for e in outcome.events if e.kind == EventKind.DISAMBIGUATION_STARTED]
-
-    def about(at_s: float) -> str | None:
-        earlier = [category for started, category in rounds if started <= at_s]
-        return earlier[-1] if earlier else None
-
-    steps = []
-    for category, picked in picks.items():
-        placed, frame = releases.get(category, (None, ""))
-        mine = {category, frame}
-        steps.append(StepEntry(category, scene_object_label(scene, picked), scene_object_label(scene, placed),
-                               [q.text for q in outcome.questions if about(q.at_s) in mine]))
-    return steps
-
-
-def scene_object_label(scene: Scene, index: int | None) -> str | None:
-    """A scene object as the report names it: ``objects[1] (banana)``."""
-    return None if index is None else f"objects[{index}] ({scene.objects[index].category})"
-
-
-def report_from_outcome(outcome: RunOutcome, wall_s: float, picked: str | None = None, placed_in: str | None = None,
-                        objects: list[ObjectEntry] | None = None, steps: list[StepEntry] | None = None) -> RunReport:
-    """The run report (docs/design.md, 'File formats') of an outcome; what only ground truth knows is passed in."""
-    return RunReport(
-        success=outcome.success,
-        error=outcome.error,
-        questions=[QuestionEntry(r.text, list(r.candidates), r.heard, r.intent, r.heard_by, list(r.about))
-                   for r in outcome.questions],
-        resolved=outcome.resolved,
-        picked=picked,
-        placed_in=placed_in,
-        objects=objects or [],
-        ticks=outcome.ticks,
-        sim_time_s=round(outcome.sim_time_s, 3),
-        wall_s=round(wall_s, 3),
-        transcript=[{"t_s": round(t, 2), "speaker": who, "text": text} for t, who, text in outcome.transcript],
-        events=[{"t_s": round(e.at_s, 2), "kind": e.kind, **_jsonable(e.detail)} for e in outcome.events],
-        tree_status=dict(outcome.statuses),
-        relations=outcome.relations,
-        beliefs=[r.to_dict() for r in outcome.resolutions],
-        steps=steps or [],
-    )
-
-
-def _jsonable(detail: dict[str, Any]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in detail.items():
-        if isinstance(value, np.ndarray):
-            value = value.tolist()
-        if isinstance(value, list):
-            value = [round(v, 4) if isinstance(v, float) else v for v in value]
-        out[key] = value
-    return out
 
 
 def run_task(tree: NodeSpec, scene: Scene, settings: RunSettings, channel_factory: ChannelFactory) -> RunReport:

@@ -26,12 +26,13 @@ import numpy as np
 
 
 from core.clock import SimClock
+from core.workspace import DEFAULT_USER_POSITION_M
 from agent.disambiguation.dialogue import (DEFAULT_RISK, DialogueManager, DisambiguationFailedError,
                                            SceneObject)
 from agent.disambiguation.questions import QuestionGenerator
 from agent.users.simulated import SimulatedUser
 
-USER = (1.2, 0.0)
+USER = DEFAULT_USER_POSITION_M
 LANDMARKS = ("bowl", "cup", "apple", "box", "plate", "mug", "can", "lemon", "pear", "sponge", "spoon", "orange")
 
 

@@ -22,18 +22,17 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from core.errors import BadInputError
 from core.safe_yaml import load_yaml_file
 from core.validation import validate_document
+from core.workspace import DEFAULT_USER_POSITION_M, TABLE_X_RANGE_M, TABLE_Y_RANGE_M
 from sim.objects import CATEGORIES, footprint_in_table, footprints_overlap
 
 if TYPE_CHECKING:  # sim.visibility imports this module
     from sim.visibility import ViewSettings
 
-#: The part of the table objects may stand on, base frame, metres (the robot's body is behind x = 0.15).
-TABLE_X_RANGE_M = (0.15, 0.80)
-TABLE_Y_RANGE_M = (-0.60, 0.60)
-DEFAULT_USER_POSITION_M = (1.2, 0.0)
 
 
 class SceneError(BadInputError, ValueError):
@@ -106,6 +105,23 @@ class Scene:
             if obj.category == category:
                 return obj
         raise SceneError(f"{self.source}: no {category} in the scene")
+
+    def placed_positions_m(self) -> dict[int, np.ndarray]:
+        """Where the file places each object (base frame, z 0 on the table), by index into ``objects``."""
+        return {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(self.objects)}
+
+    def index_at(self, position_m: np.ndarray, positions_m: dict[int, np.ndarray],
+                 category: str | None = None) -> int | None:
+        """The object (index into ``objects``) whose position in ``positions_m`` is nearest to
+        ``position_m`` (base frame, compared in x and y), of ``category`` when given."""
+        best, best_d = None, float("inf")
+        for i, obj in enumerate(self.objects):
+            if (category is not None and obj.category != category) or i not in positions_m:
+                continue
+            d = float(np.linalg.norm(positions_m[i][:2] - np.asarray(position_m)[:2]))
+            if d < best_d:
+                best, best_d = i, d
+        return best
 
 
 def _parse(data: object, source: str) -> Scene:
@@ -201,7 +217,7 @@ def load_scene(path: str | os.PathLike[str], check_reach: bool = True, check_vie
 
 
 def default_scene() -> Scene:
-    """The built-in ambiguous scene: two bananas, a bowl, an apple; the person at (1.2, 0)."""
+    """The built-in ambiguous scene: two bananas, a bowl, an apple; the person where they stand by default."""
     return Scene.from_dict(
         {
             "objects": [
@@ -210,7 +226,7 @@ def default_scene() -> Scene:
                 {"category": "bowl", "position": [0.50, 0.25]},
                 {"category": "apple", "position": [0.35, 0.02]},
             ],
-            "user": {"position": [1.2, 0.0]},
+            "user": {"position": list(DEFAULT_USER_POSITION_M)},
         },
         "<default scene>",
         check_reach=False,  # checked once by the tests; keeps start-up fast

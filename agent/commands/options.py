@@ -1,9 +1,10 @@
 """Every numeric option's range, in one place, checked while the command line is parsed.
 
-Why here: unchecked, ``--tick-hz nan`` would hang the tick loop, ``--seed -1`` crash numpy after
-the simulator had started, ``learn --eps nan`` cluster nothing. Each option names its type
-below (``type=options.tick_hz``), so argparse refuses a bad value before any work starts, with
-one line (:class:`OneLineParser`) and exit status 2.
+Why here: a bad number found late costs a run or hangs it (``--tick-hz nan`` would hang the tick
+loop, ``--seed -1`` crash numpy after the simulator has started, ``learn --eps nan`` cluster
+nothing). Each option names its type below (``type=options.tick_hz``), so argparse refuses a bad
+value before any work starts, with one line (:class:`OneLineParser`) and exit status 2; no command
+checks a range again.
 
 Ranges:
 
@@ -14,7 +15,7 @@ timeouts (seconds)     finite, in (0, 3600]; a run's ``--duration`` in (0, 86400
 sensor rates (hertz)   finite, in (0, 100] (``ros sim --camera-hz``)
 ``--seed``             an integer in [0, 2**32)
 probabilities          finite, in [0, 1) (``--user-noise``: [0, 0.5))
-counts                 integers >= 1 with a per-option ceiling
+counts                 integers >= 1 with a per-option ceiling (``ros sim --camera-frames``: >= 0)
 ``--eps`` (metres)     finite, in (0, 1]
 ``--rate`` (wpm)       integers in [40, 600]
 ``--window-size``      ``WIDTHxHEIGHT``, each in [160, 4096] pixels
@@ -29,6 +30,7 @@ import sys
 from collections.abc import Callable
 from typing import Any, NoReturn, TypeVar
 
+from agent.disambiguation.models import RELATION_KINDS
 from core.inputs import excerpt
 
 MIN_TICK_HZ = 0.01
@@ -109,9 +111,9 @@ def probability_below(limit: float) -> Callable[[str], float]:
     return _in_range(_float, "a probability", 0.0, limit, name="probability", open_high=True)
 
 
-def count(maximum: int) -> Callable[[str], int]:
-    """An integer in [1, maximum]."""
-    return _in_range(_int, "a count", 1, maximum, name="count")
+def count(maximum: int, minimum: int = 1) -> Callable[[str], int]:
+    """An integer in [minimum, maximum] (by default at least 1)."""
+    return _in_range(_int, "a count", minimum, maximum, name="count")
 
 
 MIN_WINDOW_PX, MAX_WINDOW_PX = 160, 4096
@@ -131,8 +133,6 @@ def window_size(text: str) -> tuple[int, int]:
 
 #: The most times one question may be asked (``--tries``).
 MAX_TRIES = 10
-#: The relation models a run may use (``agent.runtime.RELATION_KINDS``; written here so parsing needs no runtime).
-RELATIONS = ("analytic", "learned")
 #: The parsers of those options, made once so every command shares them.
 user_noise = probability_below(0.5)
 risk = probability_below(0.5)
@@ -153,7 +153,7 @@ def add_dialogue_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tries", type=tries, default=3, metavar="N",
                         help="times one question is asked while the answers stay unclear (silence, \"I don't "
                              "know\", words that are no answer) before the robot gives up without moving (default 3)")
-    parser.add_argument("--relations", choices=RELATIONS, default="analytic",
+    parser.add_argument("--relations", choices=RELATION_KINDS, default="analytic",
                         help="relation models for the questions: analytic, or learned (the shipped networks, the paper's RPN and RIN)")
     parser.add_argument("--risk", type=risk, default=0.001, metavar="P",
                         help="the dialogue acts once the chance it has the wrong one is at most P (default 0.001)")

@@ -18,10 +18,17 @@ import sys
 from typing import Any
 
 from agent.commands import options
+from agent.detection import DETECTOR_KINDS
+from agent.disambiguation.policies import POLICIES
+from core.conversation import LISTEN_TIMEOUT_S
 from core.errors import BadInputError, TaskFailedError
 from core.inputs import check_output_file
+from sim.robot_model import ROBOT_MODELS
+from speech.recognizers.factory import ENGINES
 
 ROLES = ("sim", "agent", "voice", "keygen")
+#: The most camera frames ``ros sim --camera-frames`` may allow before the camera stops.
+MAX_CAMERA_FRAMES = 1_000_000
 AGENT_USERS = ("sim", "text", "ros")
 
 
@@ -52,17 +59,13 @@ def handle_sim(args: argparse.Namespace) -> int:
     from ros.env import require_rclpy
 
     require_rclpy()
-    from agent.report import ObjectEntry, RunReport
-    from sim.ros_node import SimNode, SimNodeSettings
+    from agent.report import objects_report
+    from sim.sim_node import SimNode, SimNodeSettings
 
     if args.report is not None:
         check_output_file(args.report, "report")
     key = _key(args)
 
-    if args.camera_frames is not None and args.camera_frames < 0:
-        raise BadInputError(f"--camera-frames must be at least 0, got {args.camera_frames}")
-    if args.camera_hz <= 0:
-        raise BadInputError(f"--camera-hz must be positive, got {args.camera_hz}")
     settings = SimNodeSettings(realtime=args.realtime, robot_model=args.robot_model, seed=args.seed,
                                slip_probability=args.slip_probability, camera_frames=args.camera_frames,
                                camera_hz=args.camera_hz)
@@ -89,49 +92,20 @@ def handle_sim(args: argparse.Namespace) -> int:
         return await waiter, time.perf_counter() - started
 
     result, wall_s = asyncio.run(serve())
-    objects = [ObjectEntry(o.category, [round(float(v), 4) for v in result.start[i]],
-                           [round(float(v), 4) for v in result.end[i]]) for i, o in enumerate(scene.objects)]
     print(f"sim node done: {result.goals} skill goal(s), {result.sim_time_s:.1f} s simulated, {wall_s:.1f} s wall",
           flush=True)
     if args.report:
-        RunReport(success=True, error=None, objects=objects, sim_time_s=round(result.sim_time_s, 3),
-                  wall_s=round(wall_s, 3)).save(args.report)
+        objects_report(scene, result.start, result.end, result.sim_time_s, wall_s).save(args.report)
     return 0
 
 
 # -- agent ----------------------------------------------------------------------------------------
 
 
-def _channel_maker(args: argparse.Namespace, scene: Any) -> Any:
-    """(bridge, clock, registry) -> the person's channel for ``--user``."""
-    import numpy as np
-
-    from agent.users import UserSettings, channel_factory
-
-    if args.user == "ros":
-        from agent.ros.channel import RosChannel
-
-        return lambda bridge, clock, registry: RosChannel(bridge, clock)
-    factory = channel_factory(UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout,
-                                           noise_p=args.user_noise or 0.0))
-
-    def make(bridge: Any, clock: Any, registry: Any) -> Any:
-        if scene is None:
-            return factory(lambda name: False, clock)
-        from agent.simulation import is_intended_in
-
-        # The person knows where the objects stood in the scene file (no ground truth over ROS).
-        positions = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
-        return factory(lambda name: is_intended_in(scene, registry, positions, name), clock)
-
-    return make
-
-
 def handle_agent(args: argparse.Namespace) -> int:
     from ros.env import require_rclpy
 
     require_rclpy()
-    import numpy as np
 
     for path, what in ((args.report, "report"), (args.stats, "link statistics")):
         if path is not None:
@@ -144,18 +118,11 @@ def handle_agent(args: argparse.Namespace) -> int:
         print_dialogue,
         print_outcome,
     )
-    from agent.report import RunReport
-    from agent.ros.node import AgentNodeSettings, run_agent
+    from agent.ros.agent_node import AgentNodeSettings, person_channel_maker, run_agent
     from agent.runtime import RuntimeSettings
-    from agent.simulation import (
-        picked_and_placed,
-        report_from_outcome,
-        scene_object_label,
-        task_steps,
-    )
+    from agent.users import UserSettings
     from bt.tree_spec import load_tree
-    from sim.scene import DEFAULT_USER_POSITION_M
-    from sim.world import TABLE_CENTRE_M
+    from core.workspace import DEFAULT_USER_POSITION_M
 
     tree = load_tree(args.tree)
     scene = _load_scene(args.scene) if args.scene else None
@@ -165,41 +132,30 @@ def handle_agent(args: argparse.Namespace) -> int:
         check_tree_fits_scene(tree, scene)
         if args.user == "sim":
             check_intended_marks(scene)
-    for name in ("tick_hz", "listen_timeout", "connect_timeout", "link_timeout", "skill_timeout"):
-        if getattr(args, name) <= 0:
-            raise BadInputError(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
     user_position = scene.user_position_m if scene is not None else DEFAULT_USER_POSITION_M
     settings = AgentNodeSettings(
         runtime=RuntimeSettings(tick_hz=args.tick_hz, policy=args.policy, listen_timeout_s=args.listen_timeout,
                                 **options.dialogue_settings(args, channel=args.user)),
         user_position_m=(float(user_position[0]), float(user_position[1])),
-        table_centre_m=TABLE_CENTRE_M,
         connect_timeout_s=args.connect_timeout, link_timeout_s=args.link_timeout, skill_timeout_s=args.skill_timeout,
         expect_segmentation=args.detector == "sim")
-    from agent.simulation import RunSettings, make_detector
+    from agent.detection import DetectorChoice
 
-    detector = make_detector(RunSettings(detector=args.detector, detector_checkpoint=args.detector_checkpoint,
-                                         seed=args.seed))
+    detector = DetectorChoice(args.detector, args.detector_checkpoint, seed=args.seed).make()
+
+    people = UserSettings(kind=args.user, seed=args.seed, listen_timeout_s=args.listen_timeout,
+                          noise_p=args.user_noise or 0.0)
+    make_channel = person_channel_maker(args.user, people, scene)
+
     async def agent() -> Any:
         interrupt = asyncio.Event()
         _stop_on_signals(interrupt)
-        return await run_agent(tree, settings, _channel_maker(args, scene), key, detector, interrupt)
+        return await run_agent(tree, settings, make_channel, key, detector, interrupt)
 
     run = asyncio.run(agent())
     if run.interrupted:
         raise KeyboardInterrupt  # the CLI's one line and exit 130; the skill under way was cancelled
-    if run.outcome is not None:
-        picked = placed = None
-        steps = []
-        if scene is not None:
-            start = {i: np.array([o.x_m, o.y_m, 0.0]) for i, o in enumerate(scene.objects)}
-            p, q = picked_and_placed(scene, run.outcome, start)
-            picked, placed = scene_object_label(scene, p), scene_object_label(scene, q)
-            steps = task_steps(scene, run.outcome, start)
-        report = report_from_outcome(run.outcome, run.wall_s, picked=picked, placed_in=placed, steps=steps)
-    else:
-        report = RunReport(success=False, error=run.error, wall_s=round(run.wall_s, 3),
-                           transcript=[{"t_s": round(t, 2), "speaker": w, "text": x} for t, w, x in run.transcript])
+    report = run.report(scene)
     print_dialogue(report)
     print_outcome(report)
     if args.report:
@@ -207,15 +163,7 @@ def handle_agent(args: argparse.Namespace) -> int:
     if args.stats:
         from core.atomic_io import atomic_write_text
 
-        trips = [{"goal_id": g, "skill": s, "round_trip_s": round(rt, 4), "robot_wall_s": round(d, 4),
-                  "overhead_s": round(rt - d, 4)} for g, s, rt, d in run.round_trips]
-        atomic_write_text(args.stats, json.dumps({
-            "clock": run.clock, "wall_s": round(run.wall_s, 3),
-            "camera": {"frames": run.camera.frames, "bytes": run.camera.bytes, "rate_hz": round(run.camera.rate_hz(), 3),
-                       "bytes_per_frame": run.camera.bytes // max(1, run.camera.frames)},
-            "skills": trips, "goals_sent": run.goals_sent, "goals_after_link_lost": run.goals_after_link_lost,
-            "dropped": run.dropped,
-        }, indent=2) + "\n")
+        atomic_write_text(args.stats, json.dumps(run.stats(), indent=2) + "\n")
     if not report.success:
         raise TaskFailedError(report.error or "the task failed")
     return 0
@@ -228,7 +176,7 @@ def handle_voice(args: argparse.Namespace) -> int:
     from ros.env import require_rclpy
 
     require_rclpy()
-    from agent.ros.voice import VoiceNodeSettings, serve_voice
+    from agent.ros.voice_node import VoiceNodeSettings, serve_voice
 
     key = _key(args)
 
@@ -240,8 +188,6 @@ def handle_voice(args: argparse.Namespace) -> int:
     from agent.users.voice import SpeechSettings
     from speech.errors import SpeechError
 
-    if args.listen_timeout <= 0:
-        raise BadInputError(f"--listen-timeout must be positive, got {args.listen_timeout}")
     speech = SpeechSettings(engine=args.engine, vosk_model=args.vosk_model, listen_timeout_s=args.listen_timeout,
                             answers_file=args.answers)
     settings = VoiceNodeSettings(key=key, kind="answers" if args.answers else args.input, speech=speech)
@@ -293,11 +239,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--scene", required=True, help="scene YAML (objects, user position)")
     sim.add_argument("--realtime", action="store_true", help="pace to the wall clock (no /clock is published)")
     sim.add_argument("--report", metavar="FILE", help="on exit, write every object's start and end (JSON)")
-    sim.add_argument("--robot-model", choices=("yumi", "primitive"), default="yumi")
+    sim.add_argument("--robot-model", choices=ROBOT_MODELS, default="yumi")
     sim.add_argument("--seed", type=options.seed, default=0)
     sim.add_argument("--slip-probability", type=options.probability_below(1.0), default=0.0, metavar="P")
     sim.add_argument("--camera-hz", type=options.rate_hz, default=2.0, help="camera frames per second of the node's clock")
-    sim.add_argument("--camera-frames", type=int, metavar="N",
+    sim.add_argument("--camera-frames", type=options.count(MAX_CAMERA_FRAMES, minimum=0), metavar="N",
                      help="fault injection: the camera stops after N frames to a subscriber")
     sim.add_argument("--duration", type=options.duration_s, metavar="S", help="end after S wall seconds (default: on a signal)")
     _add_key_option(sim)
@@ -308,16 +254,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     agent.add_argument("--user", choices=AGENT_USERS, default="ros",
                        help="sim: a simulated person (needs --scene); text: the keyboard; ros: the dialogue topics")
     agent.add_argument("--scene", help="the scene file the simulated person reads the meant objects from")
-    agent.add_argument("--policy", choices=("paper", "split"), default="paper")
+    agent.add_argument("--policy", choices=tuple(POLICIES), default="paper")
     agent.add_argument("--seed", type=options.seed, default=0)
     agent.add_argument("--tick-hz", type=options.tick_hz, default=0.4)
-    agent.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    agent.add_argument("--listen-timeout", type=options.seconds, default=LISTEN_TIMEOUT_S, metavar="S")
     options.add_dialogue_options(agent)
     agent.add_argument("--connect-timeout", type=options.seconds, default=60.0, metavar="S",
                        help="wall seconds to wait for the robot node")
     agent.add_argument("--link-timeout", type=options.seconds, default=5.0, metavar="S",
                        help="wall seconds of silence after which the robot node is taken for gone")
-    agent.add_argument("--detector", choices=("sim", "detr"), default="sim",
+    agent.add_argument("--detector", choices=DETECTOR_KINDS, default="sim",
                        help="sim: the segmentation topic (a simulator's); detr: a DETR checkpoint on the colour image")
     agent.add_argument("--detector-checkpoint", metavar="DIR", help="local transformers checkpoint for --detector detr")
     agent.add_argument("--report", metavar="FILE", help="write the run report (JSON)")
@@ -332,9 +278,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     voice.add_argument("--input", choices=("voice", "text"), default="voice",
                        help="voice: microphone and speaker; text: the keyboard")
     voice.add_argument("--answers", metavar="FILE", help="replay answers (one per line, text or WAV paths)")
-    voice.add_argument("--engine", choices=("auto", "vosk", "pocketsphinx"), default="auto")
+    voice.add_argument("--engine", choices=ENGINES, default="auto")
     voice.add_argument("--vosk-model", metavar="DIR")
-    voice.add_argument("--listen-timeout", type=options.seconds, default=8.0, metavar="S")
+    voice.add_argument("--listen-timeout", type=options.seconds, default=LISTEN_TIMEOUT_S, metavar="S")
     _add_key_option(voice)
     voice.set_defaults(handler=handle)
 

@@ -2,8 +2,9 @@
 
 Why: with this node the agent acts on the simulator through the same topics it would use on a real
 YuMi (docs/ros2.md): whatever replaces this node — a robot driver, a camera driver — needs to offer
-the same topics and nothing else. It composes the simulated world as :mod:`agent.simulation` does
-(SimWorld, its physics task, SimRobot, SimCamera) and adds, on its own Clock:
+the same topics and nothing else. It opens the simulated robot as ``run`` and ``demo`` do
+(:class:`sim.rig.SimRig`: the world, its physics task, the robot and the camera) and adds, on its
+own Clock:
 
 * ``/clock`` after every physics chunk when it runs in simulated time (SimClock: as fast as the
   CPU allows; the agent's clock follows it) — none with ``--realtime``;
@@ -34,17 +35,12 @@ from typing import Any
 import numpy as np
 
 from core.clock import Clock, RealtimeClock, SimClock
-from core.robot import (
-    GraspMissedError,
-    ObjectSlippedError,
-    SkillError,
-    UnreachableError,
-)
+from core.robot import SkillError
 from ros import contract as c
 from ros.auth import Authenticator
 from ros.bridge import RosBridge
 from sim.camera import SimCamera
-from sim.physics import run_physics
+from sim.rig import RigSettings, SimRig
 from sim.robot import SimRobot
 from sim.scene import Scene
 from sim.world import SimWorld
@@ -76,16 +72,6 @@ class SimNodeResult:
     end: dict[int, np.ndarray]
     sim_time_s: float
     goals: int
-
-
-def _error_kind(error: BaseException) -> str:
-    if isinstance(error, UnreachableError):
-        return "unreachable"
-    if isinstance(error, GraspMissedError):
-        return "grasp_missed"
-    if isinstance(error, ObjectSlippedError):
-        return "slipped"
-    return "skill"
 
 
 def _readable_goal_id(text: str) -> str | None:
@@ -301,7 +287,7 @@ class SimNode:
         except asyncio.CancelledError:
             status, reason = c.CANCELED, "canceled on request"
         except SkillError as exc:
-            status, error, reason = c.ABORTED, _error_kind(exc), str(exc)
+            status, error, reason = c.ABORTED, c.error_kind(exc), str(exc)
         except Exception as exc:  # noqa: BLE001 - a goal's failure is its result, never the node's end
             log.error("skill %s crashed: %s: %s", goal.skill, exc.__class__.__name__, exc)
             status, error, reason = c.ABORTED, "skill", f"{exc.__class__.__name__}: {exc}"[: c.MAX_REASON_CHARS]
@@ -314,16 +300,16 @@ class SimNode:
     async def run(self, stop: asyncio.Event) -> SimNodeResult:
         """Open the world, publish and serve until ``stop``; the start and end of every object."""
         s = self.settings
-        self.world = world = await SimWorld.open(self.scene, robot_model=s.robot_model, camera_size=s.camera_size,
-                                                 seed=s.seed, slip_probability=s.slip_probability)
+        rig = await SimRig.open(self.scene, self.clock, RigSettings(robot_model=s.robot_model, camera_size=s.camera_size,
+                                                                    seed=s.seed, slip_probability=s.slip_probability))
+        self.world, self.robot = rig.world, rig.robot
         try:
             start = await self._positions()
-            self.robot = SimRobot(world, self.clock)
-            camera = SimCamera(world, self.clock, size=s.camera_size)
+            camera = rig.camera
             self._bridge = RosBridge(s.node_name, asyncio.get_running_loop(), self._auth)
             self._open_topics()
             inner = asyncio.Event()
-            tasks = [self.clock.create_task(run_physics(world, self.clock, inner), name="sim"),
+            tasks = [self.clock.create_task(rig.physics(inner), name="sim"),
                      self.clock.create_task(self._camera_loop(camera, inner), name="camera")]
             if not s.realtime:
                 tasks.append(self.clock.create_task(self._clock_loop(inner), name="clock"))
@@ -350,4 +336,4 @@ class SimNode:
         finally:
             if self._bridge is not None:
                 self._bridge.close()
-            await asyncio.to_thread(world.close)
+            await rig.close()
