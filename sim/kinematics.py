@@ -49,10 +49,6 @@ _DAMPING = 1e-3 * np.eye(6)
 STALL_WINDOW_ITERATIONS = 10
 STALL_GAIN = 0.02
 STALL_FAR_FACTOR = 2.5
-#: A start is also given up, near a tolerance or not, once its error has stopped moving: less than this
-#: fraction gained over the window. Why: such a start sits against a joint limit where the target is
-#: out of its reach; its steps have shrunk to nothing and the rest of the budget would not change it.
-FIXED_POINT_GAIN = 1e-3
 
 
 @dataclass(frozen=True)
@@ -213,7 +209,8 @@ class KinematicModel:
             costs.append(pos_err + 0.05 * ang_err)
             if _stalled(costs, pos_err, ang_err):
                 break
-            dq = _step_within_limits(self._jacobian(arm), err, q, lower, upper)
+            jac = self._jacobian(arm)
+            dq = jac.T @ np.linalg.solve(jac @ jac.T + _DAMPING, err)
             step = float(np.max(np.abs(dq)))
             if step > 0.3:
                 dq *= 0.3 / step
@@ -276,43 +273,11 @@ class KinematicModel:
         return best
 
 
-def _damped_step(jac: np.ndarray, err: np.ndarray) -> np.ndarray:
-    """The damped least-squares step ``J^T (J J^T + D)^-1 err``."""
-    return jac.T @ np.linalg.solve(jac @ jac.T + _DAMPING, err)
-
-
-def _step_within_limits(jac: np.ndarray, err: np.ndarray, q: np.ndarray, lower: np.ndarray,
-                        upper: np.ndarray) -> np.ndarray:
-    """The damped step, with each joint the step would carry past a limit stopped at it and the others
-    solved again for what that joint no longer does.
-
-    Why: clamping the plain step throws away part of the motion the other joints were balanced against,
-    so the tool moved off target (a start 1 mm away ended several mm away) and crept back over the
-    whole iteration budget; most of the solver's iterations went there.
-    """
-    dq = _damped_step(jac, err)
-    fixed = np.zeros(len(q), dtype=bool)
-    for _ in range(3):
-        over = ((q + dq < lower) | (q + dq > upper)) & ~fixed
-        if not over.any():
-            break
-        fixed |= over
-        to_limit = np.clip(q + dq, lower, upper) - q
-        dq = np.where(fixed, to_limit, 0.0)
-        free = ~fixed
-        if free.any():
-            dq[free] = _damped_step(jac[:, free], err - jac[:, fixed] @ to_limit[fixed])
-    return dq
-
-
 def _stalled(costs: list[float], pos_err_m: float, ang_err_rad: float) -> bool:
-    """True when a start creeps (see ``STALL_GAIN``) far from every tolerance, or has stopped moving
-    (``FIXED_POINT_GAIN``); ``costs`` per iteration so far."""
+    """True when a start creeps (see ``STALL_GAIN``) far from every tolerance; ``costs`` per iteration so far."""
     window = STALL_WINDOW_ITERATIONS
     if len(costs) <= 2 * window or costs[-1] <= (1.0 - STALL_GAIN) * costs[-1 - window]:
         return False
-    if costs[-1] > (1.0 - FIXED_POINT_GAIN) * costs[-1 - window]:
-        return True
     return (pos_err_m > STALL_FAR_FACTOR * VIA_POSITION_TOLERANCE_M
             or ang_err_rad > STALL_FAR_FACTOR * VIA_ANGLE_TOLERANCE_RAD)
 
