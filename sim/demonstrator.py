@@ -71,6 +71,25 @@ class DemonstrationTask:
         tips_depth = radius - math.sqrt(max(radius**2 - half_width**2, 0.0))
         return min(self.grasp_depth_m, tips_depth - PAD_TIPS_BELOW_TOOL_M)
 
+    def release_offset_for(self, object_category: str, target_category: str) -> np.ndarray:
+        """Where over ``target_category``'s frame the hand lets go of ``object_category``, metres.
+
+        Why: a person aims a little off the middle of a wide bowl, but lets an apple go over the
+        middle of a cup it barely fits (7.4 cm in an 8.4 cm mouth): 2 cm off, it lands on the rim
+        and bounces off the table. Over a container, the sideways part of ``release_offset_m`` is
+        cut to the room the object's thickest part leaves inside the opening.
+        """
+        offset = np.array(self.release_offset_m, dtype=float)
+        opening_m = CATEGORIES[target_category].opening_radius_m
+        if opening_m <= 0.0:
+            return offset  # not a container: nothing to fall into
+        thickest_m = max(r for _, _, r in CATEGORIES[object_category].footprint)
+        room_m = max(opening_m - thickest_m, 0.0)
+        sideways_m = float(np.hypot(offset[0], offset[1]))
+        if sideways_m > room_m:
+            offset[:2] *= room_m / sideways_m
+        return offset
+
 
 #: How many random placements one demonstration may draw: one the arms cannot demonstrate (out of
 #: reach, a wrist that would flip) is drawn again, and said so, rather than ending the recording.
@@ -225,7 +244,8 @@ async def _one(world: SimWorld, clock: Clock, steps: tuple[DemonstrationTask, ..
         await robot.pick(grasp)
         actions.append(DemonstratedAction("pick", pose_in_frames(grasp, frames_at_grasp), name))
         target_frame = world.object_frames()[target_id]
-        offset = np.array(task.release_offset_m) + rng.normal(0.0, task.position_noise_m, 3)
+        offset = task.release_offset_for(task.object_category, task.target_category) + \
+            rng.normal(0.0, task.position_noise_m, 3)
         if task.action == "place":
             offset[2] = 0.0
         release = Pose(target_frame.transform_point(offset),

@@ -716,12 +716,28 @@ class SkillPlanner:
         return segments + [self._segment(arm, home, self.settings.tool_speed_m_s)]
 
     def release_reach(self, arm: str, hint: Pose | None) -> int:
-        """How well ``arm`` reaches where the object goes next: 1/0 for a hint, else containers reached."""
+        """How well ``arm`` reaches where the object goes next, higher is better.
+
+        With a hint: 2 when the arm comes straight down to it from the travel height with the
+        hint's own yaw (or the gripper turned by a half), as a place does; 1 when it reaches the
+        point only with another yaw; 0 not at all. Why: a drop may turn the wrist freely, a place
+        keeps the object's yaw and comes down a straight line; an arm that reaches the point alone
+        (on another branch of its joints) picks the object and then cannot place it. Without a
+        hint: the containers it reaches.
+        """
         planner = self._arm_planner()
         seed: Config = tuple(HOME_Q[arm])
         yaws = [k * math.pi / 2 for k in range(4)]
         if hint is not None:
             point = np.asarray(hint.position, dtype=float).copy()
+            above = np.array([point[0], point[1], max(self.travel_z(), float(point[2]))])
+            own = [yaw_of(hint.orientation) + t for t in PLACE_TURNS_RAD]
+            for _, sol in planner.solve_down(arm, above, own, seed, restarts=1):
+                try:
+                    planner.line(arm, sol.q, [point])
+                except UnreachableError:
+                    continue
+                return 2
             point[2] = max(point[2], CONTAINER_REACH_HEIGHT_M)
             return int(bool(planner.solve_down(arm, point, yaws, seed, restarts=1, first_only=True)))
         count = 0

@@ -95,12 +95,17 @@ class ObjectRoughlyAt(Condition):
     def update(self) -> Status:
         try:
             reference = self.lookup(self.frame, located=True)
+            # Identity first: still in the gripper it is not placed yet, wherever it is. Why before
+            # its pose: after a release that failed before letting go, the held object is not seen
+            # where the release would have put it, and waiting to see it there would wait for ever.
+            target = self.lookup(self.obj)
+            if self.context.blackboard.held == target.instance_id and self.context.is_holding():
+                self.feedback_message = f"{self.obj} is still in the gripper"
+                return Status.FAILURE
             target = self.lookup(self.obj, located=True)
         except FrameError as exc:
             self.feedback_message = str(exc)
             return Status.FAILURE
-        if self.context.blackboard.held == target.instance_id and self.context.is_holding():
-            return Status.FAILURE  # still in the gripper: not placed yet
         offset = reference.pose_in_base.inverse().transform_point(target.position) - self.position
         if self.shape == "cylinder":
             # Paper: a drop lands anywhere inside a 10 cm cylinder; the object rests below the release point.

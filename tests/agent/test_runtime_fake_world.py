@@ -149,3 +149,19 @@ def test_the_runtime_and_its_world_import_no_pybullet() -> None:
             "print(__import__('json').dumps(sorted(m for m in sys.modules if m.startswith('pybullet') or m == 'sim')))")
     out = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True)
     assert json.loads(out.stdout) == []
+
+
+def test_a_release_that_fails_before_moving_is_tried_max_attempts_times_then_the_run_stops(learned_tree) -> None:
+    """The drop fails with the banana still in the gripper (no arm reaches over the bowl): the goal
+    "banana in bowl" is false while it is held, so the drop is tried again, and the run ends naming
+    the drop once it ran out of attempts, not after the whole time limit spent waiting to see where
+    the held banana went."""
+    scene = {"objects": [{"category": "banana", "position": [0.40, -0.18], "yaw": 30},
+                         {"category": "bowl", "position": [0.45, 0.62]}],  # beyond the fake's 0.75 m reach
+             "user": {"position": list(USER_M)}}
+    settings = RuntimeSettings(max_attempts=2)
+    outcome, _, robot = run_fake(learned_tree, scene, settings)
+    assert not outcome.success
+    assert "tried 2 times" in (outcome.error or "") and "drop" in (outcome.error or ""), outcome.error
+    assert outcome.sim_time_s < settings.max_sim_time_s / 4, outcome.sim_time_s
+    assert [c[0] for c in robot.calls].count("pick") == 1  # the banana never left the gripper

@@ -125,3 +125,60 @@ def test_cancelled_pick_parks_the_arm_and_the_next_pick_works(world_factory) -> 
     assert seen["parking"] is True
     assert min(seen["tools_z"].values()) > 0.28  # both hands back up at home
     assert inside_bowl(world, "obj0", "obj1")
+
+
+def test_a_pick_takes_the_arm_that_can_come_down_to_the_place_with_its_yaw(world_factory) -> None:
+    """A carrot on the right, the bowl far on the left, the place keeping the carrot's learned yaw:
+    the right arm reaches that point only on another branch of its joints, so picking with it (the
+    arm on the carrot's side) left the carrot in a gripper that could not place it."""
+    scene = Scene.from_dict({"objects": [
+        {"category": "bowl", "position": [0.506, 0.299]},
+        {"category": "carrot", "position": [0.3935, -0.2325], "yaw": 31.4},
+    ]}, check_reach=False)
+    world = world_factory(scene)
+    grasp = Pose(np.array([0.3934, -0.2367, 0.0204]), np.array([0.96631, 0.25738, 0.0, 0.0]))
+    place = Pose(np.array([0.5297, 0.2963, 0.0894]), np.array([0.99997, 0.00830, 0.0, 0.0]))
+    seen: dict[str, object] = {}
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        await robot.pick(grasp, release_hint=place)
+        seen["arm"] = robot.last_arm
+        await robot.place(place)
+        await clock.sleep(1.0)
+
+    run_skills(world, body)
+    assert seen["arm"] == "left"
+    assert inside_bowl(world, "obj1", "obj0"), world.object_poses()["obj1"]
+
+
+#: How far off the cup's middle an apple inside it rests, at most (it fits with 5 mm to spare), metres.
+SNUG_M = 0.01
+
+
+@pytest.mark.parametrize("cup_m", [(0.55, 0.17), (0.47, -0.10)])
+def test_an_apple_let_go_where_the_demonstrator_lets_it_go_lands_in_the_cup(world_factory, cup_m) -> None:
+    """An apple (7.4 cm) fits a cup's mouth (8.4 cm) with millimetres to spare: released 2 cm off
+    the middle, as over a bowl, it landed on the rim and bounced off the table."""
+    from sim.demonstrator import DemonstrationTask
+
+    task = DemonstrationTask("apple", "cup")
+    scene = Scene.from_dict({"objects": [
+        {"category": "cup", "position": list(cup_m)},
+        {"category": "apple", "position": [0.38, 0.0]},
+    ]}, check_reach=False)
+    world = world_factory(scene)
+    frame = world.object_frames()["obj1"]
+    grasp = Pose(frame.position - np.array([0.0, 0.0, task.grasp_depth_for("apple")]), quat_from_rpy(math.pi, 0.0, 0.0))
+    cup = world.object_frames()["obj0"]
+    release = Pose(cup.transform_point(task.release_offset_for("apple", "cup")), quat_from_rpy(math.pi, 0.0, 0.0))
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        await robot.pick(grasp, release_hint=release)
+        await robot.drop(release)
+        await clock.sleep(1.5)
+
+    run_skills(world, body)
+    apple, cup_now = world.object_poses()["obj1"].position, world.object_poses()["obj0"].position
+    # In the cup it sits snug in the middle; on the rim it rests 2 cm or more off it, astride the wall.
+    assert float(np.linalg.norm(apple[:2] - cup_now[:2])) < SNUG_M, (apple, cup_now)
+    assert float(np.linalg.norm(cup_now[:2] - np.asarray(cup_m))) < 0.005, "the cup was not knocked"
