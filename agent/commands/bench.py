@@ -1,8 +1,9 @@
 """``clarify-bt bench``: the paper's experiments over many randomised scenes, in simulated time.
 
-Each task (``--task``: banana-bowl, apple-cup, carrot-bowl) is taught by three scripted
-demonstrations, learned, and run in the experiments with its object in the banana's part and its
-container in the bowl's.
+Each task (``--task``: banana-bowl, apple-cup, carrot-bowl, and banana-bowl+apple-cup, two steps
+in one tree) is taught by three scripted demonstrations, learned, and run in the experiments with
+its object in the banana's part and its container in the bowl's (in a task of two steps, each step's
+object and container: an ambiguity in each step).
 
 For every combination of the axes (each narrowed from the command line) it runs ``--rounds``
 random scenes of the experiment — positions, yaw, distractors from the COCO objects the
@@ -10,9 +11,10 @@ simulator has, 2 to 6 instances of the ambiguous category (bowls: 2 to 3, they a
 bananas and 2 bowls), which
 one is meant — with a simulated person, and checks against ground truth:
 
-* success: the run succeeded, the meant object ended in the meant container, and no wrong pick;
-* wrong pick: any object other than the meant one grasped, or moved by more than 3 cm (an
-  object the person took away does not count).
+* success: the run succeeded, the meant object ended in the meant container (each step's), and no
+  wrong pick;
+* wrong pick: any object other than the meant one (each step's) grasped, or moved by more than
+  3 cm (an object the person took away does not count).
 
 A scene depends only on the experiment, the round and ``--seed``, so every user, policy,
 relation model and noise level meets the same scenes. Runs go to ``--jobs`` processes, with a
@@ -51,13 +53,20 @@ from core.errors import BadInputError, missing_dependency
 from core.inputs import check_output_file, check_outputs_apart
 
 EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
-#: The tasks taught and run: name -> (the object to move, the container it goes in, drop or place). In every
-#: experiment the object plays the banana's part and the container the bowl's.
-TASKS: dict[str, tuple[str, str, str]] = {
-    "banana-bowl": ("banana", "bowl", "drop"),
-    "apple-cup": ("apple", "cup", "drop"),
-    "carrot-bowl": ("carrot", "bowl", "place"),
+#: One step of a task: the object to move, the container it goes in, drop or place.
+Step = tuple[str, str, str]
+#: The tasks taught and run: name -> its steps, done in this order. In every experiment each step's
+#: object plays the banana's part and its container the bowl's.
+TASKS: dict[str, tuple[Step, ...]] = {
+    "banana-bowl": (("banana", "bowl", "drop"),),
+    "apple-cup": (("apple", "cup", "drop"),),
+    "carrot-bowl": (("carrot", "bowl", "place"),),
+    "banana-bowl+apple-cup": (("banana", "bowl", "drop"), ("apple", "cup", "drop")),
 }
+#: In a task of several steps, at most this many of each step's object and of its container (the
+#: first step's container; the later steps' have one), and two of each object beside two containers:
+#: two steps' worth of them fit within the arms' reach.
+MULTI_STEP_MAX = (3, 2)
 TASK_AXIS = tuple(TASKS)
 USER_AXIS = ("sim", "person", "sim-voice")
 #: Without --user: the person needs an answer corpus (data/answers/corpus), so it is asked for by name.
@@ -89,17 +98,23 @@ def _counts(experiment: str, rng: np.random.Generator) -> tuple[int, int]:
 def random_scene(experiment: str, seed: int, round_index: int, task: str = "banana-bowl") -> dict[str, Any]:
     """A valid, reachable random scene of ``experiment`` for ``task`` (the same for the same seed and round).
 
-    ``meant`` names the meant object and container (indices into ``objects``); banana-bowl keeps the
-    scenes it had before there were other tasks.
+    ``meant`` names the meant object and container (indices into ``objects``); a task of several
+    steps has them per step (``meant["steps"]``). banana-bowl keeps the scenes it had before there
+    were other tasks.
     """
     from sim.scene import Scene, SceneError
 
-    thing, container, _ = TASKS[task]
+    steps = TASKS[task]
+    containers = {container for _, container, _ in steps}
     streams = [seed, zlib.crc32(experiment.encode()), round_index]
     rng = np.random.default_rng(streams if task == "banana-bowl" else [*streams, zlib.crc32(task.encode())])
-    distractors = [d for d in DISTRACTORS if d not in (thing, container)]
+    distractors = [d for d in DISTRACTORS if all(d not in (thing, container) for thing, container, _ in steps)]
     for _ in range(500):
-        bananas, bowls = _counts(experiment, rng)
+        counts = [_counts(experiment, rng) for _ in steps]
+        if len(steps) > 1:
+            most_things, most_containers = MULTI_STEP_MAX
+            capped = [min(m, most_containers if k == 0 else 1) for k, (_, m) in enumerate(counts)]
+            counts = [(min(n, most_things if max(capped) < 2 else 2), m) for (n, _), m in zip(counts, capped, strict=True)]
         objects: list[dict[str, Any]] = []
 
         def put(category: str, x_range: tuple[float, float], y_half: float, yaw: bool = True,
@@ -107,63 +122,84 @@ def random_scene(experiment: str, seed: int, round_index: int, task: str = "bana
             """One object away from the others (centres: containers 15 cm, the rest 10 cm), 50 tries."""
             for _ in range(50):
                 xy = [float(rng.uniform(*x_range)), float(rng.uniform(-y_half, y_half))]
-                gap = [0.15 if container in (category, o["category"]) else 0.10 for o in objects]
+                gap = [0.15 if {category, o["category"]} & containers else 0.10 for o in objects]
                 if all(math.dist(xy, o["position"]) >= g for o, g in zip(objects, gap, strict=True)):
                     objects.append({"category": category, "position": xy,
                                     **({"yaw": float(rng.uniform(-90, 90))} if yaw else {})})
                     return
 
-        for _ in range(bowls):
-            put(container, (0.38, 0.56), 0.30, yaw=False)
-        for _ in range(bananas):
-            # where both the learned grasp and the drop are in an arm's reach (x 0.34-0.50 m, |y| <= 0.25 m)
-            put(thing, (0.34, 0.50), 0.25)
+        for (_, container, _), (_, bowls) in zip(steps, counts, strict=True):
+            for _ in range(bowls):
+                put(container, (0.38, 0.56), 0.30, yaw=False)
+        for (thing, _, _), (bananas, _) in zip(steps, counts, strict=True):
+            for _ in range(bananas):
+                # where both the learned grasp and the drop are in an arm's reach (x 0.34-0.50 m, |y| <= 0.25 m)
+                put(thing, (0.34, 0.50), 0.25)
         for name in rng.choice(distractors, size=int(rng.integers(0, 3)), replace=False):
             put(str(name), (0.28, 0.62), 0.35)
-        if [o["category"] for o in objects].count(thing) != bananas or \
-                [o["category"] for o in objects].count(container) != bowls:
+        cats = [o["category"] for o in objects]
+        if any(cats.count(thing) != bananas or cats.count(container) != bowls
+               for (thing, container, _), (bananas, bowls) in zip(steps, counts, strict=True)):
             continue
-        banana_idx = [i for i, o in enumerate(objects) if o["category"] == thing]
-        bowl_idx = [i for i, o in enumerate(objects) if o["category"] == container]
-        meant_banana = int(rng.choice(banana_idx))
-        meant_bowl = int(rng.choice(bowl_idx))
-        if len(banana_idx) > 1 or experiment == "a":
-            objects[meant_banana]["intended"] = True
-        if len(bowl_idx) > 1:
-            objects[meant_bowl]["intended"] = True
-        others = [i for i in banana_idx if i != meant_banana]
+        meant, others = [], []
+        for thing, container, _ in steps:
+            banana_idx = [i for i, c in enumerate(cats) if c == thing]
+            bowl_idx = [i for i, c in enumerate(cats) if c == container]
+            meant_banana = int(rng.choice(banana_idx))
+            meant_bowl = int(rng.choice(bowl_idx))
+            if len(banana_idx) > 1 or experiment == "a":
+                objects[meant_banana]["intended"] = True
+            if len(bowl_idx) > 1:
+                objects[meant_bowl]["intended"] = True
+            meant.append({"object": meant_banana, "container": meant_bowl})
+            others.append([i for i in banana_idx if i != meant_banana])
         body: dict[str, Any] = {"objects": objects, "user": USER}
         if experiment == "a":
-            body["events"] = [{"at_s": 30.0, "remove": i} for i in others]
+            body["events"] = [{"at_s": 30.0, "remove": i} for step_others in others for i in step_others]
         elif experiment == "e-remove":
-            body["events"] = [{"during_question": 1, "remove": int(rng.choice(others))}]
+            body["events"] = [{"during_question": 1, "remove": int(rng.choice(others[0]))}]
         try:
             Scene.from_dict(body, f"<bench {task} {experiment} round {round_index}>")
         except SceneError:
             continue
-        body["meant"] = {"object": meant_banana, "container": meant_bowl}
+        body["meant"] = meant[0] if len(steps) == 1 else {"steps": meant}
         return body
     raise RuntimeError(f"could not draw a valid random scene for {task} experiment {experiment} in 500 tries")
+
+
+def meant_steps(body: dict[str, Any]) -> list[dict[str, int]]:
+    """The meant object and container of each step of a bench scene, in order."""
+    meant = body["meant"]
+    return list(meant["steps"]) if "steps" in meant else [meant]
 
 
 # -- one run (in a worker process) ----------------------------------------------------------------
 
 
 def judge(body: dict[str, Any], report: Any) -> dict[str, Any]:
-    """Success and wrong pick of one report against the scene's ground truth."""
-    meant_banana, meant_bowl = body["meant"]["object"], body["meant"]["container"]
+    """Success and wrong pick of one report against the scene's ground truth, every step of it."""
+    steps = meant_steps(body)
     taken = {e["remove"] for e in body.get("events", [])}
     objects = report.objects
-    category = body["objects"][meant_banana]["category"]
-    wrong = report.picked is not None and report.picked != f"objects[{meant_banana}] ({category})"
+    picked = {entry.object: entry.picked for entry in getattr(report, "steps", None) or []}
+    wrong = False
+    for k, step in enumerate(steps):
+        category = body["objects"][step["object"]]["category"]
+        # the first step's pick is the report's first pick; every step's, its entry in ``steps``
+        chosen = picked.get(category, report.picked if k == 0 else None)
+        if chosen is not None and chosen != f"objects[{step['object']}] ({category})":
+            wrong = True
+    meant_objects = {step["object"] for step in steps}
     for i, o in enumerate(objects):
-        if i in (meant_banana,) or i in taken:
+        if i in meant_objects or i in taken:
             continue
         if math.hypot(o.end[0] - o.start[0], o.end[1] - o.start[1]) > WRONG_MOVE_M:
             wrong = True
-    end, bowl = objects[meant_banana].end, objects[meant_bowl].end
-    in_bowl = math.hypot(end[0] - bowl[0], end[1] - bowl[1]) <= IN_CONTAINER_M
-    return {"success": bool(report.success and in_bowl and not wrong), "wrong_pick": bool(wrong)}
+    in_containers = all(
+        math.hypot(objects[step["object"]].end[0] - objects[step["container"]].end[0],
+                   objects[step["object"]].end[1] - objects[step["container"]].end[1]) <= IN_CONTAINER_M
+        for step in steps)
+    return {"success": bool(report.success and in_containers and not wrong), "wrong_pick": bool(wrong)}
 
 
 def run_one(job: dict[str, Any]) -> dict[str, Any]:
@@ -308,14 +344,16 @@ def handle(args: argparse.Namespace) -> int:
 
 def learned_trees(task: str, seed: int, robot_model: str) -> dict[bool, Any]:
     """The trees of ``task`` (with and without disambiguation) from three scripted demonstrations in
-    the built-in demonstration scene of its object and container."""
+    the built-in demonstration scene of its objects and containers (every step in each demonstration)."""
     from bt.learning import learn_tree
     from sim.demonstrator import DemonstrationTask, record_demonstrations
     from sim.scene import demonstration_scene
 
-    thing, container, action = TASKS[task]
-    demos = record_demonstrations(demonstration_scene(thing, container), n=3, out_dir=None, seed=seed,
-                                  robot_model=robot_model, task=DemonstrationTask(thing, container, action))
+    steps = TASKS[task]
+    (thing, container, _), *rest = steps
+    scene = demonstration_scene(thing, container, second_step=(rest[0][0], rest[0][1]) if rest else None)
+    demos = record_demonstrations(scene, n=3, out_dir=None, seed=seed, robot_model=robot_model,
+                                  task=[DemonstrationTask(o, t, a) for o, t, a in steps])
     return {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
 
 
@@ -398,7 +436,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                             formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rounds", type=options.count(1000), default=2, help="random scenes per experiment (default 2)")
     parser.add_argument("--task", metavar="LIST",
-                        help=f"comma-separated, of {', '.join(TASK_AXIS)} (object-container; default all)")
+                        help=f"comma-separated, of {', '.join(TASK_AXIS)} (object-container, '+' between "
+                             "the steps of one task; default all)")
     parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
     parser.add_argument("--user", metavar="LIST",
                         help=f"comma-separated, of {', '.join(USER_AXIS)} (default {', '.join(DEFAULT_USERS)})")

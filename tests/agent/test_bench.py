@@ -6,8 +6,8 @@ from types import SimpleNamespace
 
 import pytest
 
-from agent.commands.bench import EXPERIMENT_AXIS, TASKS, judge, markdown_table, random_scene
-from agent.report import ObjectEntry
+from agent.commands.bench import EXPERIMENT_AXIS, TASKS, judge, markdown_table, meant_steps, random_scene
+from agent.report import ObjectEntry, StepEntry
 from sim.scene import Scene
 
 
@@ -34,15 +34,25 @@ def test_random_scenes_are_valid_repeatable_and_ambiguous_as_the_experiment_need
 @pytest.mark.parametrize("task", [t for t in TASKS if t != "banana-bowl"])
 @pytest.mark.parametrize("experiment", ["c", "e"])
 def test_every_task_has_its_object_and_container_in_the_parts_of_the_banana_and_the_bowl(task: str, experiment: str) -> None:
-    thing, container, _ = TASKS[task]
     for k in range(3):
         body = random_scene(experiment, seed=3, round_index=k, task=task)
         Scene.from_dict({key: v for key, v in body.items() if key != "meant"})
         cats = [o["category"] for o in body["objects"]]
-        assert cats.count(thing) >= 2, "two or more of the object to pick: an ambiguity to ask about"
-        assert cats[body["meant"]["object"]] == thing and cats[body["meant"]["container"]] == container
-        assert body["objects"][body["meant"]["object"]].get("intended")
-        assert cats.count(container) == (2 if experiment == "e" else 1)
+        meant = meant_steps(body)
+        assert len(meant) == len(TASKS[task])
+        for step, (thing, container, _) in zip(meant, TASKS[task], strict=True):
+            assert cats.count(thing) >= 2, "two or more of each step's object: an ambiguity to ask about in each"
+            assert cats[step["object"]] == thing and cats[step["container"]] == container
+            assert body["objects"][step["object"]].get("intended")
+        first_container = TASKS[task][0][1]
+        assert cats.count(first_container) == (2 if experiment == "e" else 1)
+
+
+@pytest.mark.parametrize("experiment", EXPERIMENT_AXIS)
+def test_a_two_step_task_has_a_scene_in_every_experiment(experiment: str) -> None:
+    for k in range(5):
+        body = random_scene(experiment, seed=0, round_index=k, task="banana-bowl+apple-cup")
+        Scene.from_dict({key: v for key, v in body.items() if key != "meant"})
 
 
 def _report(picked: str | None, moves: dict[int, tuple[float, float]], n: int = 4, success: bool = True):
@@ -62,6 +72,24 @@ def test_a_wrong_pick_is_another_object_grasped_or_moved_more_than_3_cm() -> Non
     taken = {**body, "events": [{"at_s": 30.0, "remove": 2}]}
     assert not judge(taken, _report("objects[1] (banana)", {**into_bowl, 2: (2.0, 0.0)}))["wrong_pick"]
     assert not judge(body, _report("objects[1] (banana)", {}))["success"]  # not in the bowl
+
+
+def test_a_task_of_two_steps_is_judged_step_by_step() -> None:
+    """banana (1) into the bowl (3), then apple (4) into the cup (5); objects[0] a banana, [2] an apple."""
+    body = {"meant": {"steps": [{"object": 1, "container": 3}, {"object": 4, "container": 5}]},
+            "objects": [{"category": c} for c in ("banana", "banana", "apple", "bowl", "apple", "cup")]}
+    both = {1: (0.0, 0.2), 4: (0.0, 0.1)}  # each ends on its container
+
+    def report(picks: tuple[str, str], moves: dict[int, tuple[float, float]], success: bool = True):
+        r = _report(picks[0], moves, n=6, success=success)
+        r.steps = [StepEntry("banana", picks[0], "objects[3] (bowl)"), StepEntry("apple", picks[1], "objects[5] (cup)")]
+        return r
+
+    right = ("objects[1] (banana)", "objects[4] (apple)")
+    assert judge(body, report(right, both)) == {"success": True, "wrong_pick": False}
+    assert judge(body, report(("objects[1] (banana)", "objects[2] (apple)"), both))["wrong_pick"]  # the other apple
+    assert not judge(body, report(right, {1: (0.0, 0.2), 4: (0.0, -0.2)}))["success"]  # the apple missed the cup
+    assert judge(body, report(right, {**both, 2: (0.05, 0.0)}))["wrong_pick"]  # the other apple knocked 5 cm
 
 
 def test_the_table_has_a_row_per_combination() -> None:
