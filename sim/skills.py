@@ -176,7 +176,7 @@ class Skills:
                 f"({r[0]:.3f}, {r[1]:.3f}, {r[2]:.3f})"
             )
         best = max(c[0] for c in candidates)
-        _, arm, route, slide = next(c for c in candidates if c[0] == best)  # ties: the arm on the object's side
+        _, arm, route, slide = _tie_broken([c for c in candidates if c[0] == best], float(target[1]), release_hint)
         self._slide_m[arm] = abs(slide)
         self.next_arm = arm
         self.last_arm = arm
@@ -376,6 +376,21 @@ def _enough(candidates: list[_Candidate], scores: dict[str, int], release_hint: 
     """Done looking: an arm can take a planned grasp to the release, or no arm reaches the release at all."""
     usable = [c for c in candidates if release_hint is None or c[0] > 0]
     return bool(usable) or bool(candidates and all(scores.get(a) == 0 for a in ARMS))
+
+
+def _tie_broken(best: list[_Candidate], object_y_m: float, release_hint: Pose | None) -> _Candidate:
+    """Of the candidates that reach the release equally well, the arm on the object's side; but the
+    arm on the release's side when the release lies across the middle and farther out than the object.
+
+    Why: carrying from one side of the table to far out on the other, the arm on the object's side
+    ends at the edge of its reach, where the way across turns its wrist over (a banana picked at
+    y 0.22 m could not be taken to a bowl at y -0.29 m); the other arm reaches both with room.
+    """
+    if release_hint is not None:
+        release_y_m = float(release_hint.position[1])
+        if release_y_m * object_y_m < 0 and abs(release_y_m) > abs(object_y_m):
+            return next((c for c in best if c[1] == _arms_for(release_y_m)[0]), best[0])
+    return best[0]  # candidates come with the arm on the object's side first
 
 
 def _arms_for(y_m: float) -> tuple[str, ...]:

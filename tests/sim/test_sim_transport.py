@@ -182,3 +182,26 @@ def test_an_apple_let_go_where_the_demonstrator_lets_it_go_lands_in_the_cup(worl
     # In the cup it sits snug in the middle; on the rim it rests 2 cm or more off it, astride the wall.
     assert float(np.linalg.norm(apple[:2] - cup_now[:2])) < SNUG_M, (apple, cup_now)
     assert float(np.linalg.norm(cup_now[:2] - np.asarray(cup_m))) < 0.005, "the cup was not knocked"
+
+
+def test_carried_far_across_the_table_it_goes_with_the_arm_on_the_release_side(world_factory) -> None:
+    """A banana at y 0.22 m, the bowl far out at y -0.29 m: both arms reach both ends, and the left
+    arm (the banana's side) could not take it across (its wrist would turn over on the way)."""
+    scene = Scene.from_dict({"objects": [
+        {"category": "bowl", "position": [0.3823, -0.2912]},
+        {"category": "cup", "position": [0.5398, -0.2831]},
+        {"category": "banana", "position": [0.3595, 0.2209], "yaw": 3.04},
+    ]}, check_reach=False)
+    world = world_factory(scene)
+    release = Pose(np.array([0.4066, -0.2920, 0.1098]), quat_from_rpy(math.pi, 0.0, -0.067))
+    seen: dict[str, object] = {}
+
+    async def body(robot: SimRobot, clock: SimClock) -> None:
+        await robot.pick(grasp_of(world, "obj2"), release_hint=release)
+        seen["arm"] = robot.last_arm
+        await robot.drop(release)
+        await clock.sleep(1.0)
+
+    run_skills(world, body)
+    assert seen["arm"] == "right"
+    assert inside_bowl(world, "obj2", "obj0"), world.object_poses()["obj2"]
