@@ -85,7 +85,9 @@ def render_experiment_e_camera(out: Path) -> None:
 
 def write_bench(bench_jsons: list[Path], docs: Path) -> None:
     """The plot and table from one or more bench results; the figures are the first file's."""
-    from agent.commands.bench import TASK_AXIS, markdown_table, plot
+    from agent.bench.judging import markdown_table
+    from agent.bench.plots import plot
+    from agent.bench.scenes import TASK_AXIS
 
     from agent.experiments import EXPERIMENT_NAMES
 

@@ -6,7 +6,8 @@ from types import SimpleNamespace
 
 import pytest
 
-from agent.commands.bench import EXPERIMENT_AXIS, TASKS, judge, markdown_table, meant_steps, random_scene
+from agent.bench.judging import judge, markdown_table
+from agent.bench.scenes import EXPERIMENT_AXIS, TASKS, meant_steps, random_scene
 from agent.report import ObjectEntry, StepEntry
 from sim.scene import Scene
 
@@ -110,7 +111,7 @@ def test_a_bad_axis_is_exit_2_with_one_line(option: list[str], capsys: pytest.Ca
 @pytest.fixture(scope="module")
 def learned_trees():
     """The bench's banana-bowl trees: three scripted demonstrations in the demonstration scene, seed 0."""
-    from agent.commands.bench import learned_trees as bench_trees
+    from agent.bench.runs import learned_trees as bench_trees
 
     return bench_trees("banana-bowl", seed=0, robot_model="yumi")
 
@@ -123,10 +124,26 @@ def learned_trees():
     ("d", 1),   # flung out of the bowl too, then picked again where no arm reaches
 ])
 def test_bench_rounds_that_missed_now_succeed(learned_trees, experiment: str, round_index: int) -> None:
-    from agent.commands.bench import run_one
+    from agent.bench.runs import run_one
 
     job = {"task": "banana-bowl", "experiment": experiment, "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
            "round": round_index, "scene": random_scene(experiment, 0, round_index),
            "tree": learned_trees[experiment != "a"], "seed": round_index, "robot_model": "yumi"}
+    result = run_one(job)
+    assert result["success"] and not result["wrong_pick"], result["error"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("task", "round_index"), [
+    ("apple-cup", 12),   # let go 2.5 cm off the cup's middle, the apple bounced off the rim and the table
+    ("carrot-bowl", 2),  # picked with the arm that could not place it; then waited out the 900 s
+])
+def test_task_rounds_that_missed_now_succeed(task: str, round_index: int) -> None:
+    from agent.bench.runs import learned_trees as bench_trees, run_one
+
+    trees = bench_trees(task, seed=0, robot_model="primitive")
+    job = {"task": task, "experiment": "c", "user": "sim", "policy": "paper", "relations": "analytic", "noise": 0.0,
+           "round": round_index, "scene": random_scene("c", 0, round_index, task), "tree": trees[True],
+           "seed": round_index, "robot_model": "primitive"}
     result = run_one(job)
     assert result["success"] and not result["wrong_pick"], result["error"]

@@ -1,6 +1,6 @@
 """Over random placements and every option a user can pick, no accepted scene leads to a wrong pick.
 
-A wrong pick is another object grasped or moved (``agent.commands.bench.judge``). The scene check
+A wrong pick is another object grasped or moved (``agent.bench.judging.judge``). The scene check
 must judge a scene as the run will see it (robot model, camera, detector): a primitive robot's arm
 once hid a banana the YuMi's camera saw, and the robot then took the other one without asking.
 
@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from agent.commands.bench import judge
+from agent.bench.judging import judge
 from agent.simulation import RunSettings, SimulatedRun
 from agent.users import UserSettings, channel_factory
 from bt.tree_spec import NodeSpec, load_tree
