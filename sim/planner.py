@@ -730,6 +730,12 @@ class SkillPlanner:
         yaws = [k * math.pi / 2 for k in range(4)]
         if hint is not None:
             point = np.asarray(hint.position, dtype=float).copy()
+            reach_point = point.copy()
+            reach_point[2] = max(point[2], CONTAINER_REACH_HEIGHT_M)
+            # Any yaw first: at the edge of an arm's reach the answer depends on the IK's random
+            # restarts, and checked first it draws them as it does for a drop.
+            if not planner.solve_down(arm, reach_point, yaws, seed, restarts=1, first_only=True):
+                return 0
             above = np.array([point[0], point[1], max(self.travel_z(), float(point[2]))])
             own = [yaw_of(hint.orientation) + t for t in PLACE_TURNS_RAD]
             for _, sol in planner.solve_down(arm, above, own, seed, restarts=1):
@@ -738,8 +744,7 @@ class SkillPlanner:
                 except UnreachableError:
                     continue
                 return 2
-            point[2] = max(point[2], CONTAINER_REACH_HEIGHT_M)
-            return int(bool(planner.solve_down(arm, point, yaws, seed, restarts=1, first_only=True)))
+            return 1
         count = 0
         for obj_id, frame in self.world.object_frames().items():
             if self.world.specs[obj_id].opening_radius_m <= 0:
