@@ -1,8 +1,9 @@
 """``clarify-bt bench``: the paper's experiments over many randomised scenes, in simulated time.
 
-Each task (``--task``: banana-bowl, apple-cup, carrot-bowl) is taught by three scripted
-demonstrations, learned, and run in the experiments with its object in the banana's part and its
-container in the bowl's.
+Each task (``--task``: banana-bowl, apple-cup, carrot-bowl, and banana-bowl+apple-cup, two steps
+in one tree) is taught by three scripted demonstrations, learned, and run in the experiments with
+its object in the banana's part and its container in the bowl's (in a task of two steps, each step's
+object and container: an ambiguity in each step).
 
 For every combination of the axes (each narrowed from the command line) it runs ``--rounds``
 random scenes of the experiment — positions, yaw, distractors from the COCO objects the
@@ -10,9 +11,10 @@ simulator has, 2 to 6 instances of the ambiguous category (bowls: 2 to 3, they a
 bananas and 2 bowls), which
 one is meant — with a simulated person, and checks against ground truth:
 
-* success: the run succeeded, the meant object ended in the meant container, and no wrong pick;
-* wrong pick: any object other than the meant one grasped, or moved by more than 3 cm (an
-  object the person took away does not count).
+* success: the run succeeded, the meant object ended in the meant container (each step's), and no
+  wrong pick;
+* wrong pick: any object other than the meant one (each step's) grasped, or moved by more than
+  3 cm (an object the person took away does not count).
 
 A scene depends only on the experiment, the round and ``--seed``, so every user, policy,
 relation model and noise level meets the same scenes. Runs go to ``--jobs`` processes, with a
@@ -35,182 +37,27 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
-import math
-import statistics
 import sys
 import time
-import zlib
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
 
-import numpy as np
-
+from agent.bench.judging import figures_of, markdown_table, rows_of
+from agent.bench.plots import plot
+from agent.bench.runs import learned_trees, run_all
+from agent.bench.scenes import EXPERIMENT_AXIS, TASK_AXIS, random_scene
 from agent.commands import options
+from agent.disambiguation.models import RELATION_KINDS
+from agent.disambiguation.policies import POLICIES
 from core.atomic_io import atomic_write_text
-from core.errors import BadInputError, missing_dependency
+from core.errors import BadInputError
 from core.inputs import check_output_file, check_outputs_apart
 
-EXPERIMENT_AXIS = ("a", "b", "c", "d", "e", "e-remove")
-#: The tasks taught and run: name -> (the object to move, the container it goes in, drop or place). In every
-#: experiment the object plays the banana's part and the container the bowl's.
-TASKS: dict[str, tuple[str, str, str]] = {
-    "banana-bowl": ("banana", "bowl", "drop"),
-    "apple-cup": ("apple", "cup", "drop"),
-    "carrot-bowl": ("carrot", "bowl", "place"),
-}
-TASK_AXIS = tuple(TASKS)
 USER_AXIS = ("sim", "person", "sim-voice")
 #: Without --user: the person needs an answer corpus (data/answers/corpus), so it is asked for by name.
 DEFAULT_USERS = ("sim", "sim-voice")
-POLICY_AXIS = ("paper", "split")
-RELATIONS_AXIS = ("analytic", "learned")
+POLICY_AXIS = tuple(POLICIES)
+RELATIONS_AXIS = RELATION_KINDS
 NOISE_AXIS = (0.0, 0.1)
-#: The COCO objects of the simulator that stand around as distractors (not the tall bottle).
-DISTRACTORS = ("cup", "apple", "orange", "sports ball", "carrot", "cell phone", "book")
-WRONG_MOVE_M = 0.03
-IN_CONTAINER_M = 0.10
-from agent.experiments import USER  # noqa: E402 - the person where every experiment puts them
-
-
-# -- scenes -------------------------------------------------------------------------------------
-
-
-def _counts(experiment: str, rng: np.random.Generator) -> tuple[int, int]:
-    """(bananas, bowls) of a random scene of ``experiment``."""
-    if experiment == "b":
-        return 1, 1
-    if experiment in ("a", "c"):
-        return int(rng.integers(2, 7)), 1
-    if experiment == "d":
-        return 1, int(rng.integers(2, 4))
-    return int(rng.integers(2, 4)), 2  # e, e-remove: two bowls and two or three bananas fit in reach
-
-
-def random_scene(experiment: str, seed: int, round_index: int, task: str = "banana-bowl") -> dict[str, Any]:
-    """A valid, reachable random scene of ``experiment`` for ``task`` (the same for the same seed and round).
-
-    ``meant`` names the meant object and container (indices into ``objects``); banana-bowl keeps the
-    scenes it had before there were other tasks.
-    """
-    from sim.scene import Scene, SceneError
-
-    thing, container, _ = TASKS[task]
-    streams = [seed, zlib.crc32(experiment.encode()), round_index]
-    rng = np.random.default_rng(streams if task == "banana-bowl" else [*streams, zlib.crc32(task.encode())])
-    distractors = [d for d in DISTRACTORS if d not in (thing, container)]
-    for _ in range(500):
-        bananas, bowls = _counts(experiment, rng)
-        objects: list[dict[str, Any]] = []
-
-        def put(category: str, x_range: tuple[float, float], y_half: float, yaw: bool = True,
-                objects: list[dict[str, Any]] = objects) -> None:
-            """One object away from the others (centres: containers 15 cm, the rest 10 cm), 50 tries."""
-            for _ in range(50):
-                xy = [float(rng.uniform(*x_range)), float(rng.uniform(-y_half, y_half))]
-                gap = [0.15 if container in (category, o["category"]) else 0.10 for o in objects]
-                if all(math.dist(xy, o["position"]) >= g for o, g in zip(objects, gap, strict=True)):
-                    objects.append({"category": category, "position": xy,
-                                    **({"yaw": float(rng.uniform(-90, 90))} if yaw else {})})
-                    return
-
-        for _ in range(bowls):
-            put(container, (0.38, 0.56), 0.30, yaw=False)
-        for _ in range(bananas):
-            # where both the learned grasp and the drop are in an arm's reach (x 0.34-0.50 m, |y| <= 0.25 m)
-            put(thing, (0.34, 0.50), 0.25)
-        for name in rng.choice(distractors, size=int(rng.integers(0, 3)), replace=False):
-            put(str(name), (0.28, 0.62), 0.35)
-        if [o["category"] for o in objects].count(thing) != bananas or \
-                [o["category"] for o in objects].count(container) != bowls:
-            continue
-        banana_idx = [i for i, o in enumerate(objects) if o["category"] == thing]
-        bowl_idx = [i for i, o in enumerate(objects) if o["category"] == container]
-        meant_banana = int(rng.choice(banana_idx))
-        meant_bowl = int(rng.choice(bowl_idx))
-        if len(banana_idx) > 1 or experiment == "a":
-            objects[meant_banana]["intended"] = True
-        if len(bowl_idx) > 1:
-            objects[meant_bowl]["intended"] = True
-        others = [i for i in banana_idx if i != meant_banana]
-        body: dict[str, Any] = {"objects": objects, "user": USER}
-        if experiment == "a":
-            body["events"] = [{"at_s": 30.0, "remove": i} for i in others]
-        elif experiment == "e-remove":
-            body["events"] = [{"during_question": 1, "remove": int(rng.choice(others))}]
-        try:
-            Scene.from_dict(body, f"<bench {task} {experiment} round {round_index}>")
-        except SceneError:
-            continue
-        body["meant"] = {"object": meant_banana, "container": meant_bowl}
-        return body
-    raise RuntimeError(f"could not draw a valid random scene for {task} experiment {experiment} in 500 tries")
-
-
-# -- one run (in a worker process) ----------------------------------------------------------------
-
-
-def judge(body: dict[str, Any], report: Any) -> dict[str, Any]:
-    """Success and wrong pick of one report against the scene's ground truth."""
-    meant_banana, meant_bowl = body["meant"]["object"], body["meant"]["container"]
-    taken = {e["remove"] for e in body.get("events", [])}
-    objects = report.objects
-    category = body["objects"][meant_banana]["category"]
-    wrong = report.picked is not None and report.picked != f"objects[{meant_banana}] ({category})"
-    for i, o in enumerate(objects):
-        if i in (meant_banana,) or i in taken:
-            continue
-        if math.hypot(o.end[0] - o.start[0], o.end[1] - o.start[1]) > WRONG_MOVE_M:
-            wrong = True
-    end, bowl = objects[meant_banana].end, objects[meant_bowl].end
-    in_bowl = math.hypot(end[0] - bowl[0], end[1] - bowl[1]) <= IN_CONTAINER_M
-    return {"success": bool(report.success and in_bowl and not wrong), "wrong_pick": bool(wrong)}
-
-
-def run_one(job: dict[str, Any]) -> dict[str, Any]:
-    """One run of one combination on one scene; what the row and the figures need."""
-    import asyncio
-    import logging
-
-    logging.getLogger("agent.runtime").setLevel(logging.ERROR)  # experiment a's "ambiguous" line: in the report
-
-    from agent.runtime import RuntimeSettings
-    from agent.simulation import RunSettings, SimulatedRun
-    from agent.users import UserSettings, assumed_error_rate, channel_factory
-    from sim.scene import Scene
-
-    body = job["scene"]
-    scene = Scene.from_dict({k: v for k, v in body.items() if k != "meant"}, f"<bench {job['task']} {job['experiment']}>")
-    tree = job["tree"]
-    noise = job["noise"]
-    # the error rate the dialogue assumes for this user: none for the plain simulated user at noise 0,
-    # a person's typed rate for the simulated person (their words go through the understanding)
-    runtime = RuntimeSettings(policy=job["policy"], relations=job["relations"],
-                              answer_error_rate=assumed_error_rate(job["user"], noise if noise > 0 else None),
-                              ambiguity_wait_s=120.0)
-    settings = RunSettings(runtime=runtime, robot_model=job["robot_model"], seed=job["seed"])
-    user = UserSettings(kind=job["user"], noise_p=noise, seed=job["seed"], answer_corpus=job.get("answer_corpus"))
-    sim = SimulatedRun(tree, scene, settings, channel_factory(user))
-    error = None
-    try:
-        report = asyncio.run(sim.run())
-    except Exception as exc:  # noqa: BLE001 - a crash is a failed round, with its reason, not a lost bench
-        error = f"{exc.__class__.__name__}: {exc}"
-        return {**_key(job), "success": False, "wrong_pick": False, "questions": 0, "sim_s": 0.0, "wall_s": 0.0,
-                "error": error, "question_ready_ms": [], "tick_ms": [], "loop_lag_ms": []}
-    verdict = judge(body, report)
-    figures = sim.outcome.figures if sim.outcome is not None else None
-    return {**_key(job), **verdict, "questions": len(report.questions), "sim_s": report.sim_time_s,
-            "wall_s": report.wall_s, "error": report.error,
-            "question_ready_ms": list(figures.question_ready_ms) if figures else [],
-            "tick_ms": list(figures.tick_ms) if figures else [],
-            "loop_lag_ms": list(figures.loop_lag_ms) if figures else []}
-
-
-def _key(job: dict[str, Any]) -> dict[str, Any]:
-    return {k: job[k] for k in ("task", "experiment", "user", "policy", "relations", "noise", "round")}
-
-
-# -- the command ----------------------------------------------------------------------------------
 
 
 def _axis(text: str | None, allowed: tuple[Any, ...], name: str, cast: Any = str) -> tuple[Any, ...]:
@@ -224,10 +71,6 @@ def _axis(text: str | None, allowed: tuple[Any, ...], name: str, cast: Any = str
     if not values or bad:
         raise BadInputError(f"--{name} {text!r}: choose from {', '.join(map(str, allowed))} (comma-separated)")
     return values
-
-
-def _pct(values: list[float], q: float) -> float | None:
-    return round(float(np.percentile(values, q)), 3) if values else None
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -265,30 +108,12 @@ def handle(args: argparse.Namespace) -> int:
                     "scene": {**EXPERIMENTS["c"].scene, "meant": {"object": 1, "container": 2}},
                     "tree": trees["banana-bowl"][True], "seed": args.seed, "robot_model": args.robot_model}
         jobs.append(demo_job)
-    results = _run_all(jobs, args.jobs)
+    results = run_all(jobs, args.jobs)
     demo = [r for r in results if r["experiment"] == "demo-c"]
     results = [r for r in results if r["experiment"] != "demo-c"]
 
-    rows = []
-    for combo in itertools.product(tasks, experiments, users, policies, relations, noises):
-        mine = [r for r in results
-                if (r["task"], r["experiment"], r["user"], r["policy"], r["relations"], r["noise"]) == combo]
-        if not mine:
-            continue
-        n = len(mine)
-        rows.append({"task": combo[0], "experiment": combo[1], "user": combo[2], "policy": combo[3],
-                     "relations": combo[4], "noise": combo[5], "rounds": n,
-                     "success_rate": round(sum(r["success"] for r in mine) / n, 4),
-                     "wrong_pick_rate": round(sum(r["wrong_pick"] for r in mine) / n, 4),
-                     "questions_mean": round(statistics.fmean(r["questions"] for r in mine), 3),
-                     "sim_s_mean": round(statistics.fmean(r["sim_s"] for r in mine), 2),
-                     "wall_s_mean": round(statistics.fmean(r["wall_s"] for r in mine), 2)})
-    ready = [v for r in results for v in r["question_ready_ms"]]
-    ticks = [v for r in results for v in r["tick_ms"]]
-    lag = [v for r in results for v in r["loop_lag_ms"]]
-    figures = {"question_ready_ms_p50": _pct(ready, 50), "question_ready_ms_p99": _pct(ready, 99),
-               "tick_ms_p99": _pct(ticks, 99), "loop_lag_ms_p99": _pct(lag, 99), "learn_s": round(learn_s, 2),
-               "demo_wall_s": round(learn_s + demo[0]["wall_s"], 2) if demo else None}
+    rows = rows_of(results, (tasks, experiments, users, policies, relations, noises))
+    figures = figures_of(results, learn_s, demo[0]["wall_s"] if demo else None)
     print(markdown_table(rows))
     print()
     print("figures: " + ", ".join(f"{k} {v}" for k, v in figures.items()))
@@ -306,99 +131,13 @@ def handle(args: argparse.Namespace) -> int:
     return 0
 
 
-def learned_trees(task: str, seed: int, robot_model: str) -> dict[bool, Any]:
-    """The trees of ``task`` (with and without disambiguation) from three scripted demonstrations in
-    the built-in demonstration scene of its object and container."""
-    from bt.learning import learn_tree
-    from sim.demonstrator import DemonstrationTask, record_demonstrations
-    from sim.scene import demonstration_scene
-
-    thing, container, action = TASKS[task]
-    demos = record_demonstrations(demonstration_scene(thing, container), n=3, out_dir=None, seed=seed,
-                                  robot_model=robot_model, task=DemonstrationTask(thing, container, action))
-    return {True: learn_tree(demos).tree, False: learn_tree(demos, disambiguation=False).tree}
-
-
-def _run_all(jobs: list[dict[str, Any]], workers: int) -> list[dict[str, Any]]:
-    from tqdm import tqdm
-
-    results = []
-    with tqdm(total=len(jobs), desc="bench", unit="run") as bar:
-        if workers == 1:
-            for job in jobs:
-                results.append(run_one(job))
-                bar.update()
-        else:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                for future in as_completed([pool.submit(run_one, job) for job in jobs]):
-                    results.append(future.result())
-                    bar.update()
-    return results
-
-
-def markdown_table(rows: list[dict[str, Any]]) -> str:
-    lines = ["| task | experiment | user | policy | relations | noise | rounds | success | wrong picks | questions | "
-             "sim s | wall s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        # rows measured before the task axis are all banana-bowl
-        lines.append(f"| {r.get('task', 'banana-bowl')} | {r['experiment']} | {r['user']} | {r['policy']} | {r['relations']} | {r['noise']:g} | "
-                     f"{r['rounds']} | {r['success_rate']:.0%} | {r['wrong_pick_rate']:.0%} | {r['questions_mean']:.2f} | "
-                     f"{r['sim_s_mean']:.1f} | {r['wall_s_mean']:.1f} |")
-    return "\n".join(lines)
-
-
-def plot(rows: list[dict[str, Any]], path: str) -> None:
-    """Success and questions per experiment and policy (user sim, analytic relations), noise 0 and 0.1."""
-    import io
-
-    try:
-        import matplotlib
-    except ImportError as exc:
-        raise missing_dependency("matplotlib", "bench --plot") from exc
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from core.atomic_io import atomic_write_bytes
-
-    chosen = [r for r in rows if r["user"] == "sim" and r["relations"] == "analytic"] or rows
-    experiments = list(dict.fromkeys(r["experiment"] for r in chosen))
-    series = list(dict.fromkeys((r["policy"], r["noise"]) for r in chosen))
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    width = 0.8 / max(1, len(series))
-    for k, (policy, noise) in enumerate(series):
-        xs, success, questions = [], [], []
-        for i, e in enumerate(experiments):
-            row = next((r for r in chosen if (r["experiment"], r["policy"], r["noise"]) == (e, policy, noise)), None)
-            if row is not None:
-                xs.append(i + (k - (len(series) - 1) / 2) * width)
-                success.append(100 * row["success_rate"])
-                questions.append(row["questions_mean"])
-        label = f"{policy}, answer noise {noise:g}"
-        top.bar(xs, success, width, label=label)
-        bottom.bar(xs, questions, width, label=label)
-    rounds = sorted({r["rounds"] for r in chosen})
-    top.set_ylabel("success (%)")
-    top.set_ylim(0, 105)
-    top.set_title(f"clarify-bt bench: the paper's experiments over random scenes ({'/'.join(map(str, rounds))} rounds a bar)")
-    top.legend(loc="lower left", fontsize=8)
-    bottom.set_ylabel("questions per run (mean)")
-    bottom.set_xlabel("experiment")
-    bottom.set_xticks(range(len(experiments)), experiments)
-    fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110)
-    plt.close(fig)
-    atomic_write_bytes(path, buffer.getvalue())
-
-
 def register(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("bench", help="the paper's experiments over many random scenes", description=__doc__,
                             formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rounds", type=options.count(1000), default=2, help="random scenes per experiment (default 2)")
     parser.add_argument("--task", metavar="LIST",
-                        help=f"comma-separated, of {', '.join(TASK_AXIS)} (object-container; default all)")
+                        help=f"comma-separated, of {', '.join(TASK_AXIS)} (object-container, '+' between "
+                             "the steps of one task; default all)")
     parser.add_argument("--experiment", metavar="LIST", help=f"comma-separated, of {', '.join(EXPERIMENT_AXIS)} (default all)")
     parser.add_argument("--user", metavar="LIST",
                         help=f"comma-separated, of {', '.join(USER_AXIS)} (default {', '.join(DEFAULT_USERS)})")
