@@ -67,7 +67,7 @@ def test_a_negated_side_excludes_that_side_only(answer: str) -> None:
 
 @pytest.mark.parametrize("answer", ["not the left one", "anything but the left one", "the one that is not on the left",
                                     "left? nope"])
-def test_negation_scope_in_the_issues_own_words_on_another_scene(answer: str) -> None:
+def test_negation_scope_in_a_persons_own_words_on_another_scene(answer: str) -> None:
     assert outcome(answer, ask([P_LEFT], PAIR), PAIR) == {P_RIGHT}
     assert outcome(answer, ask([LEFT], CUPS), CUPS) == {MIDDLE, RIGHT}
 
