@@ -167,13 +167,13 @@ def test_a_repeated_category_without_an_intended_mark_is_exit_2_for_the_simulate
 def test_a_slipped_banana_is_picked_again_by_the_tree(real_tree, tmp_path):
     """Fault injection: the banana falls out of the gripper on the way; the reactive tree notices
     (not in the bowl, not in the gripper), finds it again and picks it again."""
-    # Seed 8 slips once, on the way to the bowl, and the banana is picked again. (Seed 1, since the grasp
-    # slides along a blocked banana, slipped twice; the second fall left the banana at (0.654, 0.177), out of
-    # both arms' reach, and the pick was refused there, as it should be: a fall decides where it lands.)
+    # Seed 3 slips once, on the way to the bowl, and the banana is picked again where it fell. Which seed does
+    # depends on the whole pick (arm, route, timing): a seed whose fall puts the banana out of the camera's view
+    # or both arms' reach ends the run with exit 1, as it should (a fall decides where it lands).
     result, report = _run(real_tree, DATA / "two_bananas_left.yaml", tmp_path, "--slip-probability", "0.5",
-                          "--seed", "8")
+                          "--seed", "3")
     slips = [e for e in report["events"] if e["kind"] == "skill_failed" and "lost" in e["reason"]]
-    assert slips, "seed 8 slips at least once; if the simulator changed, pick another seed"
+    assert slips, "seed 3 slips at least once; if the simulator changed, pick another seed"
     assert result.returncode == 0, result.stdout + result.stderr
     picks = [e for e in report["events"] if e["kind"] == "pick_started"]
     assert len(picks) >= 2  # picked again after the first slip
