@@ -6,7 +6,7 @@ loaded in milliseconds) and is only ever touched by its own worker thread.
 
 Why our own solver: PyBullet's ``calculateInverseKinematics`` ignores joint limits unless the
 null-space variant is used, and that one stalls millimetres short on the YuMi. A damped
-least-squares iteration on PyBullet's Jacobian, clamped to the limits, with a few restarts from
+least-squares iteration on the geometric Jacobian, clamped to the limits, with a few restarts from
 random seeds (as dm_control does), converges to 0.5 mm reliably.
 """
 
@@ -14,11 +14,13 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from sim.objects import CategorySpec, build
+from sim.serial_chain import SerialChain, quaternion_of
 from sim.robot_model import FINGER_TRAVEL_M, ArmParts, RobotParts, prepared_urdf, resolve_parts
 from core.pose import Pose
 
@@ -50,6 +52,11 @@ STALL_WINDOW_ITERATIONS = 10
 STALL_GAIN = 0.02
 STALL_FAR_FACTOR = 2.5
 
+#: A start is also given up, near a tolerance or not, once its error has stopped moving: less than this
+#: fraction gained over the window. Why: such a start sits against a joint limit where the target is
+#: out of its reach; its steps have shrunk to nothing and the rest of the budget would not change it.
+FIXED_POINT_GAIN = 1e-3
+
 
 @dataclass(frozen=True)
 class IkSolution:
@@ -79,21 +86,15 @@ class KinematicModel:
         self.client = pb.connect(pb.DIRECT)
         self.body = pb.loadURDF(str(prepared_urdf("primitive")), useFixedBase=True, physicsClientId=self.client)
         self.parts: RobotParts = resolve_parts(self.client, self.body)
-        self._n = len(self.parts.movable_joints)
         # The fingers stand open, as they are whenever an arm moves toward a grasp: checked closed,
         # an open finger landing on a neighbour (a banana's tip 2 cm from the grasp) went unseen.
         for arm in self.parts.arms.values():
             for finger in arm.fingers:
                 pb.resetJointState(self.body, finger, FINGER_TRAVEL_M, physicsClientId=self.client)
         self._obstacles: dict[str, int] = {}
-        # The joint values this client holds, in movable-joint order, mirrored here so the solver
-        # never reads them back (one getJointState per joint per iteration was most of its time).
-        states = pb.getJointStates(self.body, list(self.parts.movable_joints), physicsClientId=self.client)
-        self._q_all = np.array([st[0] for st in states], dtype=float)
-        self._cols = {name: np.array([self.parts.ik_index(j) for j in arm.joints])
-                      for name, arm in self.parts.arms.items()}
         self._limits = {name: (np.array(arm.lower), np.array(arm.upper)) for name, arm in self.parts.arms.items()}
-        self._zeros = [0.0] * self._n
+        self._chains = {name: SerialChain.measured(pb, self.client, self.body, arm.joints, arm.tool_link)
+                        for name, arm in self.parts.arms.items()}
 
     def set_scene(self, objects: dict[str, tuple[CategorySpec, Pose]], arms_q: dict[str, tuple[float, ...]]) -> None:
         """Mirror the objects (spec, body-frame pose) and the arms' joints, for collision checks.
@@ -140,19 +141,9 @@ class KinematicModel:
             pass
 
     def _set(self, arm: ArmParts, q: np.ndarray) -> None:
-        """Set the arm's seven joints in one call, and the mirror."""
-        values = [float(v) for v in q]
-        self._pb.resetJointStatesMultiDof(self.body, list(arm.joints), [[v] for v in values],
+        """Set the arm's seven joints in one call."""
+        self._pb.resetJointStatesMultiDof(self.body, list(arm.joints), [[float(v)] for v in q],
                                           physicsClientId=self.client)
-        self._q_all[self._cols[arm.arm]] = values
-
-    def _jacobian(self, arm: ArmParts) -> np.ndarray:
-        """The tool's 6 x 7 Jacobian (rotation rows scaled by 0.3) at the joint values set last."""
-        jac_t, jac_r = self._pb.calculateJacobian(self.body, arm.tool_link, [0.0, 0.0, 0.0], self._q_all.tolist(),
-                                                  self._zeros, self._zeros, physicsClientId=self.client)
-        jac = np.array(jac_t + jac_r)[:, self._cols[arm.arm]]
-        jac[3:] *= 0.3
-        return jac
 
     def forward(self, arm_name: str, q: tuple[float, ...] | np.ndarray) -> Pose:
         """Tool pose in the base frame for the arm's joint values ``q``."""
@@ -163,8 +154,14 @@ class KinematicModel:
         )
         return Pose(np.array(state[4]), np.array(state[5]))
 
-    def _tool_error(self, arm: ArmParts, target: tuple[float, ...]) -> tuple[np.ndarray, float, float]:
-        """The tool's error to ``target`` (x, y, z, qx, qy, qz, qw) at the joints set last.
+    def jacobian(self, arm_name: str, q: tuple[float, ...] | np.ndarray) -> np.ndarray:
+        """The tool's 6 x 7 Jacobian at ``q``: linear velocity (m/rad), then angular velocity x 0.3."""
+        return self._chains[arm_name].tool_frame_and_jacobian([float(v) for v in q])[2]
+
+    @staticmethod
+    def _tool_error(position: Sequence[float], orientation: Sequence[float],
+                    target: tuple[float, ...]) -> tuple[np.ndarray, float, float]:
+        """The error of a tool at ``position``, ``orientation`` to ``target`` (x, y, z, qx, qy, qz, qw).
 
         Returns the 6-vector the solver steps on (position, then 0.3 x the rotation vector that
         takes the tool's orientation to the target's, in the world frame), the position error (m)
@@ -172,10 +169,8 @@ class KinematicModel:
         Plain float arithmetic: a handful of numbers, where numpy's per-call overhead was most of
         the cost of an iteration.
         """
-        state = self._pb.getLinkState(self.body, arm.tool_link, computeForwardKinematics=True,
-                                      physicsClientId=self.client)
-        px, py, pz = state[4]
-        bx, by, bz, bw = state[5]
+        px, py, pz = position
+        bx, by, bz, bw = orientation
         tx, ty, tz, ax, ay, az, aw = target
         ex, ey, ez = tx - px, ty - py, tz - pz
         # target * conjugate(now), as core.pose.quat_multiply writes it
@@ -201,20 +196,23 @@ class KinematicModel:
         q = np.clip(q0, lower, upper)
         pos_err = ang_err = float("inf")
         costs: list[float] = []
+        chain = self._chains[arm.arm]
+        evaluated = q
         for _ in range(iterations):
-            self._set(arm, q)
-            err, pos_err, ang_err = self._tool_error(arm, goal)
+            evaluated = q
+            position, rotation, jac = chain.tool_frame_and_jacobian(q.tolist())
+            err, pos_err, ang_err = self._tool_error(position, quaternion_of(rotation), goal)
             if pos_err < POSITION_TOLERANCE_M * 0.5 and ang_err < ANGLE_TOLERANCE_RAD * 0.5:
                 break
             costs.append(pos_err + 0.05 * ang_err)
             if _stalled(costs, pos_err, ang_err):
                 break
-            jac = self._jacobian(arm)
-            dq = jac.T @ np.linalg.solve(jac @ jac.T + _DAMPING, err)
+            dq = _step_within_limits(jac, err, q, lower, upper)
             step = float(np.max(np.abs(dq)))
             if step > 0.3:
                 dq *= 0.3 / step
             q = np.clip(q + dq, lower, upper)
+        self._set(arm, evaluated)  # the client holds the arm as the solver left it, for the checks that follow
         return IkSolution(arm.arm, tuple(q.tolist()), pos_err, ang_err)
 
     def _polish(self, arm: ArmParts, target: Pose, sol: IkSolution, rest: np.ndarray,
@@ -225,17 +223,20 @@ class KinematicModel:
         eye = np.eye(len(arm.joints))
         q = np.array(sol.q)
         best = sol
+        chain = self._chains[arm.arm]
+        evaluated = q
         for _ in range(iterations):
-            self._set(arm, q)
-            err, pos_err, ang_err = self._tool_error(arm, goal)
+            evaluated = q
+            position, rotation, jac = chain.tool_frame_and_jacobian(q.tolist())
+            err, pos_err, ang_err = self._tool_error(position, quaternion_of(rotation), goal)
             if pos_err <= POSITION_TOLERANCE_M and ang_err <= ANGLE_TOLERANCE_RAD:  # reached()
                 best = IkSolution(arm.arm, tuple(q.tolist()), pos_err, ang_err)
-            jac = self._jacobian(arm)
             pinv = _pinv(jac)
             pull = (eye - pinv @ jac) @ (POSTURE_GAIN * (rest - q))
             if float(np.max(np.abs(pull))) < 1e-3:
                 break
             q = np.clip(q + pinv @ err + pull, lower, upper)
+        self._set(arm, evaluated)
         return best
 
     def solve(self, arm_name: str, target: Pose, seed: tuple[float, ...] | None = None,
@@ -273,11 +274,43 @@ class KinematicModel:
         return best
 
 
+def _damped_step(jac: np.ndarray, err: np.ndarray) -> np.ndarray:
+    """The damped least-squares step ``J^T (J J^T + D)^-1 err``."""
+    return jac.T @ np.linalg.solve(jac @ jac.T + _DAMPING, err)
+
+
+def _step_within_limits(jac: np.ndarray, err: np.ndarray, q: np.ndarray, lower: np.ndarray,
+                        upper: np.ndarray) -> np.ndarray:
+    """The damped step, with each joint the step would carry past a limit stopped at it and the others
+    solved again for what that joint no longer does.
+
+    Why: clamping the plain step throws away part of the motion the other joints were balanced against,
+    so the tool moved off target (a start 1 mm away ended several mm away) and crept back over the
+    whole iteration budget; most of the solver's iterations went there.
+    """
+    dq = _damped_step(jac, err)
+    fixed = np.zeros(len(q), dtype=bool)
+    for _ in range(3):
+        over = ((q + dq < lower) | (q + dq > upper)) & ~fixed
+        if not over.any():
+            break
+        fixed |= over
+        to_limit = np.clip(q + dq, lower, upper) - q
+        dq = np.where(fixed, to_limit, 0.0)
+        free = ~fixed
+        if free.any():
+            dq[free] = _damped_step(jac[:, free], err - jac[:, fixed] @ to_limit[fixed])
+    return dq
+
+
 def _stalled(costs: list[float], pos_err_m: float, ang_err_rad: float) -> bool:
-    """True when a start creeps (see ``STALL_GAIN``) far from every tolerance; ``costs`` per iteration so far."""
+    """True when a start creeps (see ``STALL_GAIN``) far from every tolerance, or has stopped moving
+    (``FIXED_POINT_GAIN``); ``costs`` per iteration so far."""
     window = STALL_WINDOW_ITERATIONS
     if len(costs) <= 2 * window or costs[-1] <= (1.0 - STALL_GAIN) * costs[-1 - window]:
         return False
+    if costs[-1] > (1.0 - FIXED_POINT_GAIN) * costs[-1 - window]:
+        return True
     return (pos_err_m > STALL_FAR_FACTOR * VIA_POSITION_TOLERANCE_M
             or ang_err_rad > STALL_FAR_FACTOR * VIA_ANGLE_TOLERANCE_RAD)
 

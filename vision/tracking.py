@@ -40,7 +40,7 @@ from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import linear_sum_assignment
+from vision.assignment import min_cost_assignment
 
 from core.pose import Pose, quat_from_yaw
 
@@ -303,7 +303,7 @@ class Tracker:
                     c += s.mismatch_cost_m
                 if c <= s.match_radius_m:
                     cost[i, j] = c
-        rows, cols = linear_sum_assignment(cost)
+        rows, cols = min_cost_assignment(cost)
         pairs, used = [], set()
         for r, c in zip(rows, cols, strict=True):
             if cost[r, c] < _FAR:
