@@ -6,8 +6,9 @@ loaded in milliseconds) and is only ever touched by its own worker thread.
 
 Why our own solver: PyBullet's ``calculateInverseKinematics`` ignores joint limits unless the
 null-space variant is used, and that one stalls millimetres short on the YuMi. A damped
-least-squares iteration on the geometric Jacobian, clamped to the limits, with a few restarts from
-random seeds (as dm_control does), converges to 0.5 mm reliably.
+least-squares iteration on the geometric Jacobian (sim.serial_chain: the client's own chain, in plain
+floats), its step kept within the joint limits, with a few restarts from random seeds (as dm_control
+does), converges to 0.5 mm reliably.
 """
 
 from __future__ import annotations
@@ -51,7 +52,6 @@ _DAMPING = 1e-3 * np.eye(6)
 STALL_WINDOW_ITERATIONS = 10
 STALL_GAIN = 0.02
 STALL_FAR_FACTOR = 2.5
-
 #: A start is also given up, near a tolerance or not, once its error has stopped moving: less than this
 #: fraction gained over the window. Why: such a start sits against a joint limit where the target is
 #: out of its reach; its steps have shrunk to nothing and the rest of the budget would not change it.

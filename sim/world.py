@@ -70,6 +70,22 @@ class Snapshot:
     physics_time_s: float = 0.0
 
 
+def _body_frame(com_position: Sequence[float], orientation: Sequence[float], com_offset_m: Sequence[float]) -> Pose:
+    """An object's body frame from its centre of mass's pose (PyBullet's base pose) and the offset of
+    that centre in the body frame: the body frame is the centre moved back by the rotated offset.
+
+    Plain floats: every physics chunk takes one per object, and numpy's pose algebra cost most of it.
+    """
+    x, y, z, w = orientation
+    ox, oy, oz = com_offset_m
+    # the offset rotated by the orientation (its rotation matrix, row by row)
+    rx = (1 - 2 * (y * y + z * z)) * ox + 2 * (x * y - z * w) * oy + 2 * (x * z + y * w) * oz
+    ry = 2 * (x * y + z * w) * ox + (1 - 2 * (x * x + z * z)) * oy + 2 * (y * z - x * w) * oz
+    rz = 2 * (x * z - y * w) * ox + 2 * (y * z + x * w) * oy + (1 - 2 * (x * x + y * y)) * oz
+    px, py, pz = com_position
+    return Pose(np.array([px - rx, py - ry, pz - rz]), np.array(orientation))
+
+
 class SimWorld:
     """The simulated YuMi world; create with :meth:`create` (blocking) or :meth:`open` (async)."""
 
@@ -222,8 +238,7 @@ class SimWorld:
         poses = {}
         for obj_id, body in self.bodies.items():
             pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
-            com_pose = Pose(np.array(pos), np.array(orn))
-            poses[obj_id] = com_pose.compose(Pose(-np.array(self.specs[obj_id].com_offset_m)))
+            poses[obj_id] = _body_frame(pos, orn, self.specs[obj_id].com_offset_m)
         tools = {arm: self.tool_pose(arm) for arm in self.arms}
         self.snapshot = Snapshot(poses, tools, self.steps / PHYSICS_HZ)
 

@@ -156,18 +156,24 @@ def test_banana_against_the_bowl_rim_is_picked_with_the_gripper_rolled_not_shove
     assert np.linalg.norm(np.asarray(seen["bowl_m"])[:2] - np.array([0.4694, -0.1309])) < 0.002
 
 
-@pytest.mark.parametrize(("taken", "at_s", "error"), [("obj0", 1.0, None), ("obj1", 3.3, ObjectSlippedError)])
+@pytest.mark.parametrize(("taken", "at_s", "error"), [("obj0", 1.0, None), ("obj1", None, ObjectSlippedError)])
 def test_a_person_taking_an_object_away_from_another_task_during_a_pick_hangs_nothing(
-        world_factory, taken: str, at_s: float, error: type[Exception] | None) -> None:
+        world_factory, taken: str, at_s: float | None, error: type[Exception] | None) -> None:
     """A suspected SimClock deadlock (world.physics.call(take_away) from a second task while a
     pick runs): the take-away is one more call queued on the physics worker between chunks; the
-    pick goes on (another banana) or reports the banana it lost (taken out of the gripper)."""
+    pick goes on (another banana, taken at ``at_s``) or reports the banana it lost (``at_s`` None:
+    taken out of the gripper as soon as it holds it, during the lift)."""
     world = world_factory()
     seen: dict[str, object] = {}
 
     async def body(robot: SimRobot, clock: SimClock) -> None:
         async def person() -> None:
-            await clock.sleep(at_s)
+            if at_s is None:
+                while world.held_object() != taken:
+                    await clock.sleep(0.05)
+            else:
+                await clock.sleep(at_s)
+            seen["asked_at_s"] = clock.now()
             await world.physics.call(world.take_away, taken)
             seen["taken_at_s"] = clock.now()
 
@@ -180,7 +186,9 @@ def test_a_person_taking_an_object_away_from_another_task_during_a_pick_hangs_no
             await taker
 
     run_skills(world, body)
-    assert seen["taken_at_s"] == pytest.approx(at_s)
+    assert seen["taken_at_s"] == pytest.approx(seen["asked_at_s"])  # queued between chunks, not held up
+    if at_s is not None:
+        assert seen["taken_at_s"] == pytest.approx(at_s)
     if error is None:
         assert "error" not in seen
     else:
