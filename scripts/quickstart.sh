@@ -61,11 +61,16 @@ install_venv() {
   for dir in ${CLARIFY_BT_FIND_LINKS:-$("$venv/bin/python" -m pip config get global.find-links 2>/dev/null || true)}; do
     find_links+=(--find-links "$dir")
   done
-  local uv=("$venv/bin/uv" pip)
+  local uv=("$venv/bin/uv" pip) compile=()
+  # The tests start hundreds of Python processes (the CLI, the ROS nodes, the workers), each importing numpy,
+  # PyBullet, torch: with the bytecode compiled once here, none compiles its imports again (where
+  # PYTHONDONTWRITEBYTECODE is set, every one did: seconds of CPU a process). The demo starts one, and compiles
+  # only what it imports.
+  [ "$cmd" = test ] && compile=(--compile-bytecode)
   # install, not sync: the ROS 2 wheels carry an egg-info for each Python package inside them
   # (sensor_msgs-5.3.6-py3.11.egg-info), which sync takes for a package the lock does not name and
   # uninstalls, deleting the package's files; a venv synced twice could no longer import rclpy.
-  "${uv[@]}" install -q --python "$venv/bin/python" --require-hashes "${find_links[@]}" -r "$lock"
+  "${uv[@]}" install -q --python "$venv/bin/python" --require-hashes "${compile[@]}" "${find_links[@]}" -r "$lock"
   "${uv[@]}" install -q --python "$venv/bin/python" --no-deps --no-build-isolation -e .
   echo "$want" > "$stamp"
 }
@@ -90,6 +95,9 @@ fi
 # The architecture's import rules and the lint (pyproject.toml), then every test but the window ones in one
 # pytest-xdist session (the longest first, tests/conftest.py), then the window ones alone.
 checks_from=$SECONDS
+# The checkout's own modules, compiled once for all the test processes (see install_venv); a file changed later
+# is compiled again by the process that imports it.
+"$venv/bin/python" -m compileall -q -j 0 agent bt core ros sim speech vision bench scripts tests >/dev/null
 say "checking that the lock files agree with pyproject.toml (scripts/check_lock.py)"
 "$venv/bin/python" scripts/check_lock.py
 say "checking the import contracts (lint-imports)"
