@@ -7,6 +7,7 @@ Only this module prints tracebacks-free one-line errors and calls ``sys.exit``; 
 from __future__ import annotations
 
 import argparse
+import asyncio
 import importlib
 import logging
 import os
@@ -67,7 +68,14 @@ def _ending_signals_as_interrupt(received: list[int]) -> Iterator[None]:
         if callable(on_interrupt):  # Python's default_int_handler, or asyncio's (it cancels the main task)
             on_interrupt(signal.SIGINT, frame)
             return
-        raise KeyboardInterrupt  # SIGINT ignored (a background job) or default: end all the same
+        # SIGINT ignored (a background job): end all the same. Inside a running event loop the interrupt is
+        # raised from a callback of the loop, between its steps: raised here, at whatever bytecode the loop's
+        # own machinery was running, it can leave the loop's state half changed and its shutdown waiting.
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            raise KeyboardInterrupt from None
+        loop.call_soon_threadsafe(_interrupt)
 
     previous: dict[signal.Signals, Callable[[int, FrameType | None], object] | int | None] = {}
     for ending in ENDING_SIGNALS:
@@ -77,6 +85,10 @@ def _ending_signals_as_interrupt(received: list[int]) -> Iterator[None]:
     finally:
         for ending, handler in previous.items():
             signal.signal(ending, handler if handler is not None else signal.SIG_DFL)
+
+
+def _interrupt() -> None:
+    raise KeyboardInterrupt
 
 
 def main(argv: Sequence[str] | None = None) -> int:
