@@ -7,6 +7,7 @@ pose algebra, and neither may import PyBullet.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -54,6 +55,15 @@ def rotate(q: Vector, v: Vector) -> Vector:
     """Rotate vector v by unit quaternion q."""
     qv = np.array([v[0], v[1], v[2], 0.0])
     return quat_multiply(quat_multiply(q, qv), quat_conjugate(q))[:3]
+
+
+def rotation_matrix(q: Sequence[float]) -> tuple[float, float, float, float, float, float, float, float, float]:
+    """The rotation matrix of a unit quaternion (x, y, z, w), its nine entries row by row, in plain floats
+    (for loops where numpy's per-call cost is most of the work: the IK solver, the physics snapshot)."""
+    x, y, z, w = q
+    return (1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
+            2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+            2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y))
 
 
 def _normalised(q: Vector) -> Vector:

@@ -88,15 +88,10 @@ class ArmParts:
 
 @dataclass(frozen=True)
 class RobotParts:
-    """Both arms plus every movable joint of the body (the IK solver's order)."""
+    """Both arms, and every link's name by its index."""
 
     arms: dict[str, ArmParts]
-    movable_joints: tuple[int, ...]
     link_names: dict[int, str]
-
-    def ik_index(self, joint: int) -> int:
-        """Position of ``joint`` in the vector PyBullet's IK returns (movable joints only)."""
-        return self.movable_joints.index(joint)
 
 
 def description_root() -> Path:
@@ -229,14 +224,11 @@ def resolve_parts(client: object, body: int) -> RobotParts:
     joint_by_name: dict[str, int] = {}
     link_by_name: dict[str, int] = {}
     info_by_index = {}
-    movable: list[int] = []
     for j in range(pb.getNumJoints(body, physicsClientId=cid)):
         info = pb.getJointInfo(body, j, physicsClientId=cid)
         joint_by_name[info[1].decode()] = j
         link_by_name[info[12].decode()] = j
         info_by_index[j] = info
-        if info[2] != pb.JOINT_FIXED:
-            movable.append(j)
 
     def joint(name: str) -> int:
         if name not in joint_by_name:
@@ -262,4 +254,4 @@ def resolve_parts(client: object, body: int) -> RobotParts:
             gripper_base_link=link(f"gripper_{s}_base"),
             shoulder_link=link(f"yumi_link_2_{s}"),
         )
-    return RobotParts(arms=arms, movable_joints=tuple(movable), link_names={v: k for k, v in link_by_name.items()})
+    return RobotParts(arms=arms, link_names={v: k for k, v in link_by_name.items()})

@@ -17,6 +17,8 @@ from typing import Any
 
 import numpy as np
 
+from core.pose import rotation_matrix
+
 #: A rotation as its nine entries, row by row; a point as three.
 Matrix = tuple[float, float, float, float, float, float, float, float, float]
 Vector3 = tuple[float, float, float]
@@ -24,13 +26,6 @@ Vector3 = tuple[float, float, float]
 
 class ChainShapeError(ValueError):
     """The arm is not a serial chain of revolute joints about their own z axes, which this module assumes."""
-
-
-def _rotation(quaternion: Sequence[float]) -> Matrix:
-    x, y, z, w = quaternion
-    return (1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
-            2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-            2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y))
 
 
 def _times(a: Matrix, b: Matrix) -> Matrix:
@@ -99,7 +94,7 @@ class SerialChain:
         pb.resetJointStatesMultiDof(body, list(joints), [[0.0]] * len(joints), physicsClientId=client)
         states = pb.getLinkStates(body, [*joints, tool_link], computeForwardKinematics=True,
                                   physicsClientId=client)
-        frames = [(tuple(st[4]), _rotation(st[5])) for st in states]
+        frames = [(tuple(st[4]), rotation_matrix(st[5])) for st in states]
         identity: Matrix = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
         offsets = [_relative(((0.0, 0.0, 0.0), identity), frames[0])]
         offsets += [_relative(frames[i - 1], frames[i]) for i in range(1, len(joints))]

@@ -25,7 +25,7 @@ from sim.objects import CATEGORIES, CategorySpec, build
 from sim.robot_model import ARMS, FINGER_TRAVEL_M, OPEN_FORCE_N, RobotParts, prepared_urdf, resolve_parts
 from sim.scene import Scene, SceneError
 from core.worker import SingleThreadWorker
-from core.pose import Pose, quat_from_yaw, yaw_of
+from core.pose import Pose, quat_from_yaw, rotation_matrix, yaw_of
 from core.workspace import TABLE_CENTRE_M, TABLE_HALF_EXTENTS_M
 
 log = logging.getLogger(__name__)
@@ -76,12 +76,9 @@ def _body_frame(com_position: Sequence[float], orientation: Sequence[float], com
 
     Plain floats: every physics chunk takes one per object, and numpy's pose algebra cost most of it.
     """
-    x, y, z, w = orientation
+    r0, r1, r2, r3, r4, r5, r6, r7, r8 = rotation_matrix(orientation)
     ox, oy, oz = com_offset_m
-    # the offset rotated by the orientation (its rotation matrix, row by row)
-    rx = (1 - 2 * (y * y + z * z)) * ox + 2 * (x * y - z * w) * oy + 2 * (x * z + y * w) * oz
-    ry = 2 * (x * y + z * w) * ox + (1 - 2 * (x * x + z * z)) * oy + 2 * (y * z - x * w) * oz
-    rz = 2 * (x * z - y * w) * ox + 2 * (y * z + x * w) * oy + (1 - 2 * (x * x + y * y)) * oz
+    rx, ry, rz = r0 * ox + r1 * oy + r2 * oz, r3 * ox + r4 * oy + r5 * oz, r6 * ox + r7 * oy + r8 * oz
     px, py, pz = com_position
     return Pose(np.array([px - rx, py - ry, pz - rz]), np.array(orientation))
 
