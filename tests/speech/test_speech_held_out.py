@@ -4,8 +4,10 @@ Real people of the Speech Commands sets whose speaker is in the held-out half (a
 other people), and the festival voices (a synthesiser family held out whole). Each clip is decoded
 against the grammar of "Is the banana to the left of the bowl?", as the dialogue decodes an
 answer. Every clip is decoded once per engine for the whole module, and the tests assert on that
-one pass; each engine's tests are an xdist group of their own (``--dist loadgroup``), so two
-workers share the decoding and neither engine's pass is made twice. Figures: ``bench/bench_speech.py``
+one pass. The module is one xdist group (``--dist loadgroup``): both engines consult Whisper on the
+same clips, and Whisper's reading of one audio is the same whichever engine asks, so the second
+engine's pass takes most of its readings from the first's (:func:`_sharing_readings`) instead of
+decoding them again. Figures: ``bench/bench_speech.py``
 (both parts, and the untuned free decoding beside them). Decoding is deterministic (vosk's dither
 and pocketsphinx's noise floor from fixed seeds, Whisper's beam search), so the floors are the
 figures measured.
@@ -14,23 +16,25 @@ figures measured.
 from __future__ import annotations
 
 import asyncio
+import hashlib
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from agent.disambiguation.channel import Question
 from agent.disambiguation.intents import expected_phrases, understand
 from speech import corpora
 from speech.recognizers import make_recognizer
+from speech.recognizers.base import SpeechToText
+from speech.recognizers.second_opinion import WhisperListener, WhisperReading
 from speech.wav import read_wav
 from tests.conftest import REPO, SHARED, VOSK_MODEL
 
-pytestmark = pytest.mark.slow
-#: One decoding pass per engine serves that engine's tests: they run on one xdist worker
-#: (``--dist loadgroup``), the other engine's on another, so no pass is made twice.
-vosk_group = pytest.mark.xdist_group("speech_held_out_vosk")
-pocketsphinx_group = pytest.mark.xdist_group("speech_held_out_pocketsphinx")
+#: One worker for the module (``--dist loadgroup``): each engine's pass is made once, and the
+#: second takes Whisper's readings from the first.
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("speech_held_out")]
 
 DATASETS = SHARED / "datasets"
 Q = Question("Is the banana to the left of the bowl?", "banana", ("banana_1",), ("banana_1", "banana_2"),
@@ -96,8 +100,34 @@ def _held_out() -> dict[str, list[corpora.Clip]]:
     return out
 
 
+#: Whisper's readings by (the audio's digest, the engine's one-word answer it checks), for the module.
+_WHISPER_READINGS: dict[tuple[bytes, str], WhisperReading] = {}
+
+
+def _sharing_readings(stt: SpeechToText) -> None:
+    """Let ``stt``'s Whisper listener (when it has one) take a reading another pass already made.
+
+    Exact, not an approximation: the reading is a function of the audio and the checked word
+    (Whisper's beam search and forced scoring are deterministic), so the figures are those of a
+    pass that asked Whisper every time; only the second engine's repeats are not computed again.
+    """
+    listener = getattr(stt, "listener", None)
+    if not isinstance(listener, WhisperListener):
+        return
+    hear = listener.hear_blocking
+
+    def remembered(audio: np.ndarray, check: str = "") -> WhisperReading:
+        key = (hashlib.sha256(np.ascontiguousarray(audio).tobytes()).digest(), check)
+        if key not in _WHISPER_READINGS:
+            _WHISPER_READINGS[key] = hear(audio, check)
+        return _WHISPER_READINGS[key]
+
+    listener.hear_blocking = remembered  # type: ignore[method-assign]
+
+
 async def _intents(engine: str, clips: list[corpora.Clip]) -> dict[Path, str]:
     stt = make_recognizer(engine, VOSK_MODEL if engine == "vosk" else None)
+    _sharing_readings(stt)
     try:
         return {c.path: understand((await stt.transcribe(read_wav(c.path), expected_phrases(Q))).text, Q).intent
                 for c in clips}
@@ -143,7 +173,6 @@ def test_the_held_out_part_is_split_by_speaker() -> None:
     assert all(c.part == corpora.HELD_OUT for c in corpora.recorded_clips(REPO / "recordings") if c.family == "festival")
 
 
-@vosk_group
 @needs_vosk
 @needs_people
 def test_vosk_on_real_people_it_was_not_tuned_on(vosk_figures: dict[str, Figures]) -> None:
@@ -156,14 +185,12 @@ def test_vosk_on_real_people_it_was_not_tuned_on(vosk_figures: dict[str, Figures
     assert not [f for f in got.as_yes_no if f[0].startswith(corpora.SAMPLE_SET)], got.as_yes_no
 
 
-@vosk_group
 @needs_vosk
 def test_vosk_on_synthetic_voices_it_was_not_tuned_on(vosk_figures: dict[str, Figures]) -> None:
     got = vosk_figures["festival"]
     assert got.right == got.answers == 54, got.misses  # the goal is 98%; untuned free decoding 54/54 too
 
 
-@pocketsphinx_group
 @needs_people
 def test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding(pocketsphinx_figures: dict[str, Figures]) -> None:
     got = pocketsphinx_figures["people"]
@@ -171,7 +198,6 @@ def test_pocketsphinx_on_real_people_at_least_its_untuned_free_decoding(pocketsp
     assert len(got.as_yes_no) <= POCKETSPHINX_PEOPLE_AS_YES_NO, got.as_yes_no
 
 
-@pocketsphinx_group
 def test_pocketsphinx_on_synthetic_voices_it_was_not_tuned_on(pocketsphinx_figures: dict[str, Figures]) -> None:
     got = pocketsphinx_figures["festival"]
     assert got.right >= POCKETSPHINX_FESTIVAL_RIGHT, got.misses

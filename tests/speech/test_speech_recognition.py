@@ -94,10 +94,13 @@ def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
     # festival 9/9 (docs/speech-tuning.md: what the settings changed). Left: en-gb-x-rp "nope" and
     # flite awb "correct" lost to fillers. The
     # broader per-voice sweep (tests/test_speech_voices.py) is at 129/144.
-    accuracy, wrong = _accuracy("pocketsphinx", "clean")
-    assert accuracy >= 0.95, wrong
-    accuracy, wrong = _accuracy("pocketsphinx", "clean", "espeak-ng")
-    assert accuracy >= 0.95, wrong
+    rows = _manifest("clean")
+    got = _intents("pocketsphinx", [ROOT / "recordings" / r["file"] for r in rows])  # decoded once for both checks
+    wrong = [(r["file"], r["intent"], g[1]) for r, g in zip(rows, got) if g[1] != r["intent"]]
+    assert 1 - len(wrong) / len(rows) >= 0.95, wrong
+    espeak = [r["file"] for r in rows if _synthesiser(r) == "espeak-ng"]
+    espeak_wrong = [w for w in wrong if w[0] in espeak]
+    assert 1 - len(espeak_wrong) / len(espeak) >= 0.95, espeak_wrong
 
 
 def test_pocketsphinx_result_does_not_depend_on_what_was_decoded_before() -> None:
