@@ -22,6 +22,7 @@ Both are slow (``-m slow``); each prints its figures.
 from __future__ import annotations
 
 import asyncio
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -166,16 +167,24 @@ def _run(tree: NodeSpec, body: dict[str, Any], model: str, noise: bool, side: st
     return {**judge(body, report), "picked": report.picked, "error": report.error}
 
 
+@functools.cache
+def _edge_sample(wanted: int) -> tuple[Sweep, list[dict[str, Any]]]:
+    """The whole runs' sample, drawn once a process: judging the placements renders each model's view and
+    solves reach (seconds of CPU), and the four tests below take their parts of the same draw."""
+    drawn = _sweep(seed=27, placements=PLACEMENTS, edge_every=1, enough_for_both=wanted)
+    return drawn, sorted(_accepted_by_both(drawn), key=_edge_distance)
+
+
+@pytest.mark.xdist_group("safety_sweep_whole_runs")  # one worker: the sample above is drawn once
 @pytest.mark.parametrize("noise", [False, True], ids=["clean", "detection-noise"])
 @pytest.mark.parametrize("model", ROBOT_MODELS)
 def test_whole_runs_on_scenes_at_the_edges_never_pick_wrong(model: str, noise: bool) -> None:
     """A sample of its own (placements with an object at an edge, accepted for both models), run whole with
     the person on each side; one robot model and one detector setting a test, so each command stays short.
-    The four tests share the sample (the same seed) and each runs its own part of it."""
+    The four tests share the sample (one draw, :func:`_edge_sample`) and each runs its own part of it."""
     part = [False, True].index(noise)
     wanted = 2 * len(SIDES) * RUNS_PER_COMBINATION
-    drawn = _sweep(seed=27, placements=PLACEMENTS, edge_every=1, enough_for_both=wanted)
-    sample = sorted(_accepted_by_both(drawn), key=_edge_distance)
+    drawn, sample = _edge_sample(wanted)
     assert len(sample) >= wanted, f"only {len(sample)} edge placements accepted for both models"
     tree = load_tree(CORPUS / "tree.yaml")
     results = []
