@@ -109,6 +109,11 @@ say "type checking (mypy: strict for core/ and agent/disambiguation/)"
 # One worker more than cores: many end-to-end tests wait on the wall clock (a person speaking through ALSA,
 # ROS discovery and link timeouts), and the spare worker fills that time (2 cores: 536 s against 559 s).
 jobs="${CLARIFY_BT_TEST_JOBS:-$(( $(nproc) + 1 ))}"
+# One thread for each library's own pool (OpenBLAS under numpy, OpenMP under torch and CTranslate2) in every
+# test process: the workers are the parallelism, and a pool's threads beside them only spin and contend (the
+# speech tests took 66 s against 60 s with one). A value already set is kept.
+export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}" \
+  MKL_NUM_THREADS="${MKL_NUM_THREADS:-1}"
 say "the checks took $(( SECONDS - checks_from )) s"
 say "the tests, fast and slow, on $jobs workers (plain pytest runs the fast ones only: -m 'not slow')"
 "$venv/bin/python" -m pytest -n "$jobs" --dist loadgroup -m "not window" -q "$@"
