@@ -59,10 +59,15 @@ def _intents(engine: str, files: list[Path]) -> list[tuple[str, str]]:
     return asyncio.run(run())
 
 
+def _wrong(engine: str, rows: list[dict[str, str]]) -> list[tuple[str, str, str]]:
+    """(file, meant, understood) for each manifest row ``engine`` understands otherwise."""
+    got = _intents(engine, [ROOT / "recordings" / r["file"] for r in rows])
+    return [(r["file"], r["intent"], g[1]) for r, g in zip(rows, got) if g[1] != r["intent"]]
+
+
 def _accuracy(engine: str, condition: str, synthesiser: str | None = None) -> tuple[float, list[tuple[str, str, str]]]:
     rows = _manifest(condition, synthesiser)
-    got = _intents(engine, [ROOT / "recordings" / r["file"] for r in rows])
-    wrong = [(r["file"], r["intent"], g[1]) for r, g in zip(rows, got) if g[1] != r["intent"]]
+    wrong = _wrong(engine, rows)
     return 1 - len(wrong) / len(rows), wrong
 
 
@@ -95,10 +100,9 @@ def test_pocketsphinx_clean_speech_intent_accuracy() -> None:
     # flite awb "correct" lost to fillers. The
     # broader per-voice sweep (tests/test_speech_voices.py) is at 129/144.
     rows = _manifest("clean")
-    got = _intents("pocketsphinx", [ROOT / "recordings" / r["file"] for r in rows])  # decoded once for both checks
-    wrong = [(r["file"], r["intent"], g[1]) for r, g in zip(rows, got) if g[1] != r["intent"]]
+    wrong = _wrong("pocketsphinx", rows)  # decoded once for both checks
     assert 1 - len(wrong) / len(rows) >= 0.95, wrong
-    espeak = [r["file"] for r in rows if _synthesiser(r) == "espeak-ng"]
+    espeak = {r["file"] for r in rows if _synthesiser(r) == "espeak-ng"}
     espeak_wrong = [w for w in wrong if w[0] in espeak]
     assert 1 - len(espeak_wrong) / len(espeak) >= 0.95, espeak_wrong
 
